@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(armtraj VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Time-optimal smooth joint trajectories for industrial robot arms")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ARMTRAJ_WERROR "Treat warnings as errors" OFF)
+option(ARMTRAJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARMTRAJ_BUILD_TESTS "Build the test suite" ON)
+option(ARMTRAJ_BUILD_BENCH "Build the Google Benchmark program" ON)
+option(ARMTRAJ_SANITIZER_RUN "Marks the sanitizer build (tests may reduce case counts)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+set(ARMTRAJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(ARMTRAJ_WERROR)
+  list(APPEND ARMTRAJ_WARNINGS -Werror)
+endif()
+if(ARMTRAJ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armtraj/version.hpp @ONLY)
+
+file(GLOB_RECURSE ARMTRAJ_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(armtraj ${ARMTRAJ_SOURCES})
+add_library(armtraj::armtraj ALIAS armtraj)
+target_include_directories(armtraj PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(armtraj PUBLIC Eigen3::Eigen PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
+target_compile_definitions(armtraj PRIVATE ARMTRAJ_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(apps)
+if(ARMTRAJ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ARMTRAJ_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# ---- install + export: find_package(armtraj) gives armtraj::armtraj ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS armtraj EXPORT armtrajTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/armtraj DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/armtraj/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armtraj)
+install(EXPORT armtrajTargets NAMESPACE armtraj:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armtraj)
+configure_package_config_file(cmake/armtrajConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/armtrajConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armtraj)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/armtrajConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/armtrajConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/armtrajConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armtraj)

@@ -1,0 +1,40 @@
+# armtraj — top-level entry points. Every target installs what is missing first.
+SHELL := /bin/bash
+BUILD ?= build
+JOBS ?= 2
+DEBS := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
+        libfmt-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev gnuplot-nox
+WERROR ?= $(if $(CI),ON,OFF)
+
+.PHONY: deps build demo test test-asan bench clean
+
+deps:
+	@missing=""; for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  export DEBIAN_FRONTEND=noninteractive; \
+	  apt-get update -qq && apt-get install -y -qq --no-install-recommends $$missing >/dev/null || \
+	    { echo "error: apt-get could not install:$$missing" >&2; exit 1; }; \
+	fi
+
+build: deps
+	cmake --preset release -DARMTRAJ_WERROR=$(WERROR) >/dev/null
+	cmake --build --preset release -j$(JOBS)
+
+demo: build
+	./$(BUILD)/release/apps/armtraj plan
+
+test: build
+	ctest --preset release -j$(JOBS)
+	$(MAKE) --no-print-directory test-asan
+
+test-asan: deps
+	cmake --preset asan -DARMTRAJ_WERROR=$(WERROR) >/dev/null
+	cmake --build --preset asan -j$(JOBS)
+	ctest --preset asan -j$(JOBS)
+
+bench: build
+	./$(BUILD)/release/bench/armtraj_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,5 @@
+add_executable(armtraj_cli armtraj.cpp)
+set_target_properties(armtraj_cli PROPERTIES OUTPUT_NAME armtraj)
+target_link_libraries(armtraj_cli PRIVATE armtraj::armtraj CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_options(armtraj_cli PRIVATE ${ARMTRAJ_WARNINGS})
+install(TARGETS armtraj_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

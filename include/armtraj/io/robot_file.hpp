@@ -1,0 +1,18 @@
+#pragma once
+/// @file robot_file.hpp
+/// Robot files (YAML; schema in docs/file-formats.md, example examples/paper_robot.yaml).
+#include <string>
+
+#include "armtraj/io/yaml_reader.hpp"
+#include "armtraj/robot/robot.hpp"
+
+namespace armtraj::io {
+
+/// Reads and validates a robot file; throws InputError naming file, line, field and problem.
+robot::Robot load_robot(const std::string& path);
+/// Reads a robot from a YAML mapping (also used for robots written inline in task files).
+robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::string& path);
+/// Writes the schema back (used to ship examples/paper_robot.yaml and to test the round trip).
+std::string robot_to_yaml(const robot::Robot& robot);
+
+}  // namespace armtraj::io

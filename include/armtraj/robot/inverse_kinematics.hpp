@@ -1,0 +1,47 @@
+#pragma once
+/// @file inverse_kinematics.hpp
+/// Inverse kinematics (paper Section 2.1): all analytic solutions for arms with a spherical wrist
+/// (Pieper's method, either DH convention), a numeric damped-least-squares solver for any arm, and
+/// the selection rule "inside the ranges, minimal joint motion".
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "armtraj/robot/kinematics.hpp"
+
+namespace armtraj::robot {
+
+struct IkSolution {
+  JointVector q;               ///< joint values [rad]/[mm]; revolute angles shifted by 2π into the range where possible
+  bool within_limits = false;  ///< every q_i inside its range
+};
+
+/// True when the arm is 6R and its last three axes intersect in one point (a spherical wrist),
+/// so that analytic_ik() applies.
+bool has_spherical_wrist(const Kinematics& kin);
+
+/// All distinct analytic solutions (up to 8) of FK(q) = target. Empty when the pose is unreachable.
+/// Throws std::invalid_argument when !has_spherical_wrist(kin).
+std::vector<IkSolution> analytic_ik(const Kinematics& kin, const Frame& target);
+
+struct NumericIkOptions {
+  int max_iterations = 200;     ///< per start
+  int restarts = 16;            ///< random starts after the given seed configuration
+  double position_tol = 1e-10;  ///< [mm]
+  double rotation_tol = 1e-12;  ///< [rad]
+  std::uint64_t seed = 1;       ///< seed of the random restarts
+};
+
+/// Levenberg–Marquardt / damped least squares with multi-start. Returns the first converged solution,
+/// or nullopt. Starts from `start`, then from seeded random configurations inside the ranges.
+std::optional<IkSolution> numeric_ik(const Kinematics& kin, const Frame& target, const JointVector& start,
+                                     const NumericIkOptions& opt = {});
+
+/// Selection rule: among solutions inside the ranges, the one closest to `previous` in the
+/// Euclidean joint distance (minimal joint motion); nullopt when none is inside the ranges.
+std::optional<JointVector> select_solution(const std::vector<IkSolution>& solutions, const JointVector& previous);
+
+/// Pose error: position distance [mm] and rotation angle [rad] between FK(q) and target.
+std::pair<double, double> pose_error(const Kinematics& kin, const JointVector& q, const Frame& target);
+
+}  // namespace armtraj::robot

@@ -1,0 +1,46 @@
+#pragma once
+/// @file trajectory.hpp
+/// A multi-joint piecewise-polynomial trajectory: evaluation at any time, sampling at a control
+/// period, and holding the final position after a joint arrives (the paper's per-joint mode).
+#include <vector>
+
+#include "armtraj/trajectory/polynomial.hpp"
+
+namespace armtraj::trajectory {
+
+/// The consecutive segments of one joint. After the last one the joint holds its final position.
+struct JointTrack {
+  std::vector<Segment> segments;
+  [[nodiscard]] double duration() const;
+  /// Position, velocity, acceleration at time t [s] (t < 0 → start state, t ≥ duration → hold).
+  void at(double t, double& q, double& qd, double& qdd) const;
+};
+
+struct Sample {
+  double t = 0;                       ///< [s]
+  std::vector<double> q, qd, qdd;     ///< per joint [rad], [rad/s], [rad/s²]
+};
+
+class Trajectory {
+ public:
+  Trajectory() = default;
+  explicit Trajectory(std::vector<JointTrack> joints);
+
+  [[nodiscard]] std::size_t joints() const { return joints_.size(); }
+  [[nodiscard]] const JointTrack& joint(std::size_t j) const { return joints_[j]; }
+  /// The time the last joint arrives [s].
+  [[nodiscard]] double duration() const { return duration_; }
+  [[nodiscard]] Sample at(double t) const;
+  /// Samples at t = 0, Δ, 2Δ, … and exactly at duration() (appended when not on the grid).
+  /// Throws std::invalid_argument for a non-positive or NaN period.
+  [[nodiscard]] std::vector<Sample> sample(double period) const;
+
+ private:
+  std::vector<JointTrack> joints_;
+  double duration_ = 0;
+};
+
+/// Per joint, the exact peaks over all segments (Extrema merged).
+std::vector<Extrema> exact_peaks(const Trajectory& traj);
+
+}  // namespace armtraj::trajectory

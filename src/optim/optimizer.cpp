@@ -1,0 +1,57 @@
+#include "armtraj/optim/optimizer.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "armtraj/optim/gkso.hpp"
+#include "armtraj/optim/pso.hpp"
+#include "detail.hpp"
+
+namespace armtraj::optim {
+
+void Settings::validate() const {
+  if (population < 2) throw std::invalid_argument(fmt::format("setting 'population' is {}, expected >= 2", population));
+  if (iterations < 1) throw std::invalid_argument(fmt::format("setting 'iterations' is {}, expected >= 1", iterations));
+  if (max_evaluations && *max_evaluations < population)
+    throw std::invalid_argument(fmt::format("setting 'max_evaluations' is {}, expected >= population ({})", *max_evaluations, population));
+}
+
+const std::vector<std::string>& optimizer_names() {
+  static const std::vector<std::string> names = {"gkso", "pso", "ipso"};
+  return names;
+}
+
+std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Settings& s) {
+  if (name == "gkso") return std::make_unique<Gkso>(s);
+  if (name == "pso") return std::make_unique<Pso>(s);
+  if (name == "ipso") return std::make_unique<Pso>(s, PsoOptions::improved());
+  throw std::invalid_argument(fmt::format("unknown optimizer '{}', expected gkso, pso or ipso", name));
+}
+
+namespace detail {
+std::vector<double> initial_population(const Problem& p, const Settings& s, Rng& rng) {
+  const std::size_t D = p.dimension(), N = s.population;
+  const auto& lo = p.lower();
+  const auto& hi = p.upper();
+  std::vector<double> X(N * D);
+  if (s.init == Initialisation::Uniform) {
+    for (std::size_t i = 0; i < N; ++i)
+      for (std::size_t d = 0; d < D; ++d) X[i * D + d] = rng.uniform(lo[d], hi[d]);
+    return X;
+  }
+  // Logistic map per dimension from a random start away from its fixed points and period-2 orbit.
+  for (std::size_t d = 0; d < D; ++d) {
+    double z = rng.uniform(0.05, 0.95);
+    while (std::abs(z - 0.75) < 1e-3 || std::abs(z - 0.5) < 1e-3) z = rng.uniform(0.05, 0.95);
+    for (std::size_t i = 0; i < N; ++i) {
+      z = 4 * z * (1 - z);
+      if (z <= 0 || z >= 1) z = rng.uniform(0.05, 0.95);
+      X[i * D + d] = lo[d] + z * (hi[d] - lo[d]);
+    }
+  }
+  return X;
+}
+}  // namespace detail
+
+}  // namespace armtraj::optim

@@ -1,0 +1,326 @@
+#include "armtraj/robot/inverse_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+namespace armtraj::robot {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+double wrap(double a) {
+  a = std::remainder(a, 2 * kPi);
+  return a <= -kPi ? a + 2 * kPi : a;
+}
+
+/// The arm rewritten in Craig's modified form: T = B · Π_i Rx(α_i)Tx(a_i)Rz(θ_i)Tz(d_i) · Tool,
+/// with the first link's Rx·Tx folded into B. Standard DH row i moves its (a, α) to link i+1.
+struct Canonical {
+  double alpha[7]{}, a[7]{}, d[7]{}, offset[7]{};  // 1-based
+  Frame base = Frame::Identity(), tool = Frame::Identity();
+};
+
+Canonical canonical(const Robot& r) {
+  Canonical c;
+  const auto& J = r.joints;
+  if (r.convention == DhConvention::Modified) {
+    for (int i = 1; i <= 6; ++i) {
+      c.alpha[i] = J[i - 1].alpha;
+      c.a[i] = J[i - 1].a;
+      c.d[i] = J[i - 1].d;
+      c.offset[i] = J[i - 1].offset;
+    }
+  } else {
+    for (int i = 1; i <= 6; ++i) {
+      c.alpha[i] = i == 1 ? 0.0 : J[i - 2].alpha;
+      c.a[i] = i == 1 ? 0.0 : J[i - 2].a;
+      c.d[i] = J[i - 1].d;
+      c.offset[i] = J[i - 1].offset;
+    }
+    c.tool = Frame(Eigen::Translation3d(J[5].a, 0, 0)) * Frame(Eigen::AngleAxisd(J[5].alpha, Eigen::Vector3d::UnitX()));
+  }
+  c.base = Frame(Eigen::AngleAxisd(c.alpha[1], Eigen::Vector3d::UnitX())) * Frame(Eigen::Translation3d(c.a[1], 0, 0));
+  return c;
+}
+
+double length_scale(const Robot& r) {
+  double s = 0;
+  for (const auto& j : r.joints) s += std::abs(j.a) + std::abs(j.d);
+  return std::max(s, 1.0);
+}
+
+/// Real roots in (−π, π] of the trigonometric polynomial of degree ≤ 2 given by f, found from the
+/// companion matrix of z²·f(z) on the unit circle, then polished by Newton's method on f.
+template <class F>
+std::vector<double> trig_roots(F&& f, double scale) {
+  // Exact coefficients from 5 equispaced samples (no aliasing for degree ≤ 2).
+  double s[5];
+  for (int k = 0; k < 5; ++k) s[k] = f(2 * kPi * k / 5);
+  double e[5]{};  // e0 + e1 cos + e2 sin + e3 cos2 + e4 sin2
+  for (int k = 0; k < 5; ++k) {
+    const double t = 2 * kPi * k / 5;
+    e[0] += s[k] / 5;
+    e[1] += 2 * s[k] * std::cos(t) / 5;
+    e[2] += 2 * s[k] * std::sin(t) / 5;
+    e[3] += 2 * s[k] * std::cos(2 * t) / 5;
+    e[4] += 2 * s[k] * std::sin(2 * t) / 5;
+  }
+  using C = std::complex<double>;
+  C coef[5] = {C(e[3], e[4]) / 2.0, C(e[1], e[2]) / 2.0, C(e[0], 0), C(e[1], -e[2]) / 2.0, C(e[3], -e[4]) / 2.0};
+  double cmax = 0;
+  for (auto& x : coef) cmax = std::max(cmax, std::abs(x));
+  std::vector<double> roots;
+  if (cmax <= 1e-300) return roots;
+  int lo = 0, hi = 4;  // strip symmetric tiny leading/trailing coefficients
+  while (hi - lo > 0 && std::abs(coef[hi]) < 1e-13 * cmax && std::abs(coef[lo]) < 1e-13 * cmax) { ++lo; --hi; }
+  const int deg = hi - lo;
+  if (deg <= 0) return roots;
+  Eigen::MatrixXcd M = Eigen::MatrixXcd::Zero(deg, deg);
+  for (int i = 0; i < deg; ++i) M(0, i) = -coef[hi - 1 - i] / coef[hi];
+  for (int i = 1; i < deg; ++i) M(i, i - 1) = 1.0;
+  Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(M, false);
+  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
+    const C z = es.eigenvalues()[i];
+    if (std::abs(std::abs(z) - 1.0) > 2e-2) continue;
+    double t = std::arg(z);
+    for (int it = 0; it < 30; ++it) {  // Newton polish with a numeric derivative
+      const double h = 1e-7;
+      const double v = f(t), dv = (f(t + h) - f(t - h)) / (2 * h);
+      if (dv == 0) break;
+      const double step = v / dv;
+      t -= std::clamp(step, -0.1, 0.1);
+      if (std::abs(step) < 1e-15) break;
+    }
+    if (std::abs(f(t)) > 1e-7 * scale) continue;
+    t = wrap(t);
+    bool dup = false;
+    for (double r : roots) dup |= std::abs(wrap(r - t)) < 1e-9;
+    if (!dup) roots.push_back(t);
+  }
+  return roots;
+}
+
+/// Solutions θ of A cos θ + B sin θ = C (two, one, or none).
+std::vector<double> solve_acbs(double A, double B, double C) {
+  const double R = std::hypot(A, B);
+  if (R < 1e-300) return {};
+  const double x = C / R;
+  if (x > 1 + 1e-9 || x < -1 - 1e-9) return {};
+  const double phi = std::atan2(B, A), dlt = std::acos(std::clamp(x, -1.0, 1.0));
+  if (dlt < 1e-12) return {wrap(phi)};
+  return {wrap(phi + dlt), wrap(phi - dlt)};
+}
+
+Eigen::Matrix3d Rx(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
+Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
+Eigen::Vector3d rot_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rt) {
+  const Eigen::AngleAxisd aa(Rt * R.transpose());
+  return aa.axis() * aa.angle();
+}
+
+/// Shift revolute angles by ±2π towards the range (joints with ranges wider than 2π keep the
+/// representative closest to `ref`).
+void fit_into_range(const Robot& r, JointVector& q, const JointVector* ref) {
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const auto& j = r.joints[static_cast<std::size_t>(i)];
+    if (j.type != JointType::Revolute) continue;
+    double best = q[i], best_cost = 1e300;
+    for (int k = -2; k <= 2; ++k) {
+      const double c = q[i] + 2 * kPi * k;
+      const bool inside = c >= j.lower - 1e-12 && c <= j.upper + 1e-12;
+      const double cost = (inside ? 0.0 : 1e6) + (ref ? std::abs(c - (*ref)[i]) : std::abs(c));
+      if (cost < best_cost) { best_cost = cost; best = c; }
+    }
+    q[i] = best;
+  }
+}
+}  // namespace
+
+bool has_spherical_wrist(const Kinematics& kin) {
+  const Robot& r = kin.robot();
+  if (r.dof() != 6) return false;
+  for (const auto& j : r.joints)
+    if (j.type != JointType::Revolute) return false;
+  const Canonical c = canonical(r);
+  const double tol = 1e-9 * length_scale(r);
+  return std::abs(c.a[5]) < tol && std::abs(c.a[6]) < tol && std::abs(c.d[5]) < tol &&
+         std::abs(std::sin(c.alpha[5]) * std::sin(c.alpha[6])) > 1e-9;
+}
+
+std::pair<double, double> pose_error(const Kinematics& kin, const JointVector& q, const Frame& target) {
+  const Frame T = kin.forward(q);
+  const double dp = (T.translation() - target.translation()).norm();
+  const double dr = Eigen::AngleAxisd(T.linear() * target.linear().transpose()).angle();
+  return {dp, std::abs(dr)};
+}
+
+std::vector<IkSolution> analytic_ik(const Kinematics& kin, const Frame& target) {
+  if (!has_spherical_wrist(kin))
+    throw std::invalid_argument("analytic IK needs a 6R arm with a spherical wrist (a4 = a5 = d5 = 0 in modified form)");
+  const Robot& rb = kin.robot();
+  const Canonical c = canonical(rb);
+  const double L = length_scale(rb);
+  const Frame T06 = c.base.inverse() * target * c.tool.inverse();
+  const Eigen::Vector3d p = T06.translation() - c.d[6] * T06.linear().col(2);  // wrist centre
+
+  // Pieper (Craig §4.7) with α1≡alpha[2], a1≡a[2], α2≡alpha[3], a2≡a[3], α3≡alpha[4], a3≡a[4].
+  const double sa1 = std::sin(c.alpha[2]), ca1 = std::cos(c.alpha[2]), a1 = c.a[2];
+  const double sa2 = std::sin(c.alpha[3]), ca2 = std::cos(c.alpha[3]), a2 = c.a[3];
+  const double sa3 = std::sin(c.alpha[4]), ca3 = std::cos(c.alpha[4]), a3 = c.a[4];
+  const double d2 = c.d[2], d3 = c.d[3], d4 = c.d[4], d1 = c.d[1];
+  auto fvec = [&](double t3) {
+    const double c3 = std::cos(t3), s3 = std::sin(t3);
+    const Eigen::Vector3d w(c3 * a3 + s3 * sa3 * d4, s3 * a3 - c3 * sa3 * d4, ca3 * d4 + d3);
+    return Eigen::Vector3d(a2 + w.x(), ca2 * w.y() - sa2 * w.z(), sa2 * w.y() + ca2 * w.z());
+  };
+  const double r = p.x() * p.x() + p.y() * p.y() + (p.z() - d1) * (p.z() - d1);
+  const double zp = p.z() - d1;
+  const bool a1_zero = std::abs(a1) < 1e-9 * L, sa1_zero = std::abs(sa1) < 1e-12;
+  if (a1_zero && sa1_zero) throw std::invalid_argument("analytic IK: joints 1 and 2 are coaxial; use numeric IK");
+
+  auto E = [&](double t3) {
+    const Eigen::Vector3d f = fvec(t3);
+    const double F3 = f.z() + d2;
+    const double k3 = f.x() * f.x() + f.y() * f.y() + F3 * F3 + a1 * a1, k4 = ca1 * F3;
+    if (a1_zero) return (k3 - r) / (L * L);
+    if (sa1_zero) return (k4 - zp) / L;
+    const double u = r - k3, v = zp - k4;
+    return (sa1 * sa1 * u * u + 4 * a1 * a1 * v * v - 4 * a1 * a1 * sa1 * sa1 * (f.x() * f.x() + f.y() * f.y())) / (L * L * L * L);
+  };
+
+  std::vector<IkSolution> out;
+  for (double t3 : trig_roots(E, 1.0)) {
+    const Eigen::Vector3d f = fvec(t3);
+    const double F3 = f.z() + d2, k3 = f.squaredNorm() + 2 * d2 * f.z() + d2 * d2 + a1 * a1, k4 = ca1 * F3;
+    std::vector<double> t2s;
+    if (a1_zero) {
+      t2s = solve_acbs(sa1 * f.y(), sa1 * f.x(), zp - k4);
+    } else if (sa1_zero) {
+      t2s = solve_acbs(2 * a1 * f.x(), -2 * a1 * f.y(), r - k3);
+    } else {
+      const double R = (r - k3) / (2 * a1), Z = (zp - k4) / sa1, n = f.x() * f.x() + f.y() * f.y();
+      if (n < 1e-300) continue;
+      t2s = {std::atan2((-f.y() * R + f.x() * Z) / n, (f.x() * R + f.y() * Z) / n)};
+    }
+    for (double t2 : t2s) {
+      const double c2 = std::cos(t2), s2 = std::sin(t2);
+      const Eigen::Vector3d F(f.x(), f.y(), F3);
+      const Eigen::Vector3d R2F(c2 * F.x() - s2 * F.y(), s2 * F.x() + c2 * F.y(), F.z());
+      const Eigen::Vector3d g(a1 + R2F.x(), ca1 * R2F.y() - sa1 * R2F.z(), sa1 * R2F.y() + ca1 * R2F.z());
+      const double t1 = std::hypot(g.x(), g.y()) < 1e-12 * L ? 0.0 : std::atan2(p.y(), p.x()) - std::atan2(g.y(), g.x());
+      // Wrist: R' = Rx(α4)^T R03^T R06 = Rz(θ4)Rx(α5')Rz(θ5)Rx(α6')Rz(θ6) with α5' = alpha[5], α6' = alpha[6].
+      const Eigen::Matrix3d R03 = Rz(t1) * Rx(c.alpha[2]) * Rz(t2) * Rx(c.alpha[3]) * Rz(t3);
+      const Eigen::Matrix3d Rp = Rx(c.alpha[4]).transpose() * R03.transpose() * T06.linear();
+      const double sa4 = std::sin(c.alpha[5]), ca4 = std::cos(c.alpha[5]), sa5 = std::sin(c.alpha[6]), ca5 = std::cos(c.alpha[6]);
+      const Eigen::Vector3d w = Rp.col(2);
+      const double c5 = std::clamp((ca4 * ca5 - w.z()) / (sa4 * sa5), -1.0, 1.0);
+      const double base5 = std::acos(c5);
+      for (double t5 : {base5, -base5}) {
+        const double s5 = std::sin(t5);
+        const Eigen::Vector2d v(sa5 * s5, -ca4 * sa5 * c5 - sa4 * ca5);
+        const double t4 = (v.norm() < 1e-12 || std::hypot(w.x(), w.y()) < 1e-12) ? 0.0 : std::atan2(w.y(), w.x()) - std::atan2(v.y(), v.x());
+        const Eigen::Matrix3d M = (Rz(t4) * Rx(c.alpha[5]) * Rz(t5) * Rx(c.alpha[6])).transpose() * Rp;
+        const double t6 = std::atan2(M(1, 0), M(0, 0));
+        const double th[6] = {t1, t2, t3, t4, t5, t6};
+        JointVector q(6);
+        for (int i = 0; i < 6; ++i) q[i] = wrap(th[i] - c.offset[i + 1]);
+        // Newton polish on the full pose (guards the 1e-9 accuracy near degenerate roots).
+        for (int it = 0; it < 3; ++it) {
+          const Frame T = kin.forward(q);
+          Eigen::Matrix<double, 6, 1> e;
+          e.head<3>() = target.translation() - T.translation();
+          e.tail<3>() = rot_error(T.linear(), target.linear());
+          if (e.head<3>().norm() < 1e-11 && e.tail<3>().norm() < 1e-13) break;
+          const Jacobian J = kin.jacobian(q);
+          Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(J.leftCols<6>());
+          if (lu.rank() < 6) break;
+          q += lu.solve(e);
+        }
+        const auto [ep, er] = pose_error(kin, q, target);
+        if (ep > 1e-6 * L || er > 1e-6) continue;
+        fit_into_range(rb, q, nullptr);
+        bool dup = false;
+        for (const auto& s : out) {
+          double dmax = 0;
+          for (int i = 0; i < 6; ++i) dmax = std::max(dmax, std::abs(wrap(s.q[i] - q[i])));
+          dup |= dmax < 1e-7;
+        }
+        if (!dup) out.push_back({q, kin.within_limits(q)});
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<IkSolution> numeric_ik(const Kinematics& kin, const Frame& target, const JointVector& start,
+                                     const NumericIkOptions& opt) {
+  const Robot& rb = kin.robot();
+  const auto n = static_cast<Eigen::Index>(rb.dof());
+  const double w = 1.0 / length_scale(rb);  // position error weight [1/mm]
+  std::mt19937_64 rng(opt.seed);
+  for (int s = 0; s <= opt.restarts; ++s) {
+    JointVector q(n);
+    if (s == 0) {
+      q = start;
+    } else {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const auto& j = rb.joints[static_cast<std::size_t>(i)];
+        q[i] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+      }
+    }
+    double lambda = 1e-3;
+    auto residual = [&](const JointVector& x) {
+      const Frame T = kin.forward(x);
+      Eigen::Matrix<double, 6, 1> e;
+      e.head<3>() = w * (target.translation() - T.translation());
+      e.tail<3>() = rot_error(T.linear(), target.linear());
+      return e;
+    };
+    Eigen::Matrix<double, 6, 1> e = residual(q);
+    for (int it = 0; it < opt.max_iterations; ++it) {
+      if (e.head<3>().norm() / w < opt.position_tol && e.tail<3>().norm() < opt.rotation_tol) break;
+      Jacobian J = kin.jacobian(q);
+      J.topRows<3>() *= w;
+      const Eigen::MatrixXd A = J.transpose() * J + lambda * Eigen::MatrixXd::Identity(n, n);
+      const JointVector dq = A.ldlt().solve(J.transpose() * e);
+      const JointVector qn = q + dq;
+      const auto en = residual(qn);
+      if (en.squaredNorm() < e.squaredNorm()) {
+        q = qn;
+        e = en;
+        lambda = std::max(lambda / 10, 1e-12);
+      } else {
+        lambda = std::min(lambda * 10, 1e6);
+      }
+    }
+    const auto [ep, er] = pose_error(kin, q, target);
+    if (ep < 1e-8 && er < 1e-10) {
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (rb.joints[static_cast<std::size_t>(i)].type == JointType::Revolute) q[i] = wrap(q[i]);
+      fit_into_range(rb, q, &start);
+      return IkSolution{q, kin.within_limits(q)};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<JointVector> select_solution(const std::vector<IkSolution>& solutions, const JointVector& previous) {
+  std::optional<JointVector> best;
+  double best_d = 1e300;
+  for (const auto& s : solutions) {
+    if (!s.within_limits) continue;
+    const double d = (s.q - previous).norm();
+    if (d < best_d) { best_d = d; best = s.q; }
+  }
+  return best;
+}
+
+}  // namespace armtraj::robot

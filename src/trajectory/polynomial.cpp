@@ -1,0 +1,221 @@
+#include "armtraj/trajectory/polynomial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace armtraj::trajectory {
+
+Segment cubic(double q0, double qf, double v0, double vf, double T) {
+  const double D = qf - q0;
+  Segment s;
+  s.duration = T;
+  s.c = {q0, v0, 3 * D / (T * T) - (2 * v0 + vf) / T, -2 * D / (T * T * T) + (v0 + vf) / (T * T), 0, 0};
+  return s;
+}
+
+Segment quintic(double q0, double qf, double v0, double vf, double a0, double af, double T) {
+  const double D = qf - q0, T2 = T * T, T3 = T2 * T;
+  Segment s;
+  s.duration = T;
+  s.c = {q0,
+         v0,
+         a0 / 2,
+         (20 * D - (8 * vf + 12 * v0) * T - (3 * a0 - af) * T2) / (2 * T3),
+         (-30 * D + (14 * vf + 16 * v0) * T + (3 * a0 - 2 * af) * T2) / (2 * T3 * T),
+         (12 * D - 6 * (vf + v0) * T + (af - a0) * T2) / (2 * T3 * T2)};
+  return s;
+}
+
+namespace {
+
+/// Polynomial p(τ) = Σ p[k] τ^k of degree ≤ 4 evaluated with its derivative.
+struct P {
+  double k[5];
+  int n;
+  [[nodiscard]] double f(double t) const {
+    double r = k[n];
+    for (int i = n - 1; i >= 0; --i) r = r * t + k[i];
+    return r;
+  }
+  [[nodiscard]] double df(double t) const {
+    double r = n * k[n];
+    for (int i = n - 1; i >= 1; --i) r = r * t + i * k[i];
+    return r;
+  }
+};
+
+/// Root of the monotone p on [lo, hi] with p(lo)·p(hi) < 0: Newton steps kept inside the bracket,
+/// bisection when a step leaves it.
+double bracketed_root(const P& p, double lo, double hi, double flo) {
+  double x = 0.5 * (lo + hi);
+  for (int it = 0; it < 80; ++it) {
+    const double fx = p.f(x);
+    if (fx == 0) return x;
+    if ((fx < 0) == (flo < 0)) lo = x; else hi = x;
+    const double d = p.df(x);
+    double xn = d != 0 ? x - fx / d : 0.5 * (lo + hi);
+    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
+    if (std::abs(xn - x) <= 1e-15 * (1 + std::abs(x)) || hi - lo <= 1e-15 * (1 + std::abs(x))) return xn;
+    x = xn;
+  }
+  return x;
+}
+
+/// Roots in (0, T) of p given the sorted critical points cps (roots of p') in (0, T).
+int roots_between(const P& p, double T, const double* cps, int ncp, double* out) {
+  int n = 0;
+  double a = 0, fa = p.f(0);
+  for (int i = 0; i <= ncp; ++i) {
+    const double b = i < ncp ? cps[i] : T;
+    const double fb = p.f(b);
+    if (fb == 0 && i < ncp) {
+      out[n++] = b;
+    } else if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) {
+      out[n++] = bracketed_root(p, a, b, fa);
+    }
+    a = b;
+    fa = fb;
+  }
+  return n;
+}
+
+/// Roots of c0 + c1 τ + c2 τ² in (0, T), sorted (numerically stable quadratic formula).
+int quad_roots(double c0, double c1, double c2, double T, double* out) {
+  int n = 0;
+  auto push = [&](double x) { if (x > 0 && x < T) out[n++] = x; };
+  const double scale = std::abs(c0) + std::abs(c1) * T + std::abs(c2) * T * T;
+  if (std::abs(c2) * T * T <= 1e-14 * scale) {
+    if (c1 != 0) push(-c0 / c1);
+    return n;
+  }
+  const double disc = c1 * c1 - 4 * c2 * c0;
+  if (disc < 0) return 0;
+  const double sq = std::sqrt(disc);
+  const double qv = -0.5 * (c1 + std::copysign(sq, c1));
+  double r1 = qv / c2, r2 = qv != 0 ? c0 / qv : r1;
+  if (r1 > r2) std::swap(r1, r2);
+  push(r1);
+  if (r2 != r1) push(r2);
+  return n;
+}
+
+struct Chain {
+  P pos, vel, acc, jer;
+  double jr[2];  int njr = 0;  // jerk roots  → acceleration extrema
+  double ar[3];  int nar = 0;  // acc roots   → velocity extrema
+  double vr[4];  int nvr = 0;  // vel roots   → position extrema
+};
+
+void make_polys(const Segment& s, Chain& ch) {
+  const auto& c = s.c;
+  ch.vel = P{{c[1], 2 * c[2], 3 * c[3], 4 * c[4], 5 * c[5]}, 4};
+  ch.acc = P{{2 * c[2], 6 * c[3], 12 * c[4], 20 * c[5], 0}, 3};
+  ch.jer = P{{6 * c[3], 24 * c[4], 60 * c[5], 0, 0}, 2};
+}
+
+}  // namespace
+
+int derivative_roots(const Segment& s, int order, std::array<double, 4>& out) {
+  Chain ch;
+  make_polys(s, ch);
+  const double T = s.duration;
+  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
+  if (order == 3) { std::copy_n(ch.jr, ch.njr, out.begin()); return ch.njr; }
+  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
+  if (order == 2) { std::copy_n(ch.ar, ch.nar, out.begin()); return ch.nar; }
+  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
+  std::copy_n(ch.vr, ch.nvr, out.begin());
+  return ch.nvr;
+}
+
+int critical_times(const Segment& s, double* out) {
+  Chain ch;
+  make_polys(s, ch);
+  const double T = s.duration;
+  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
+  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
+  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
+  int n = 0;
+  for (int i = 0; i < ch.njr; ++i) out[n++] = ch.jr[i];
+  for (int i = 0; i < ch.nar; ++i) out[n++] = ch.ar[i];
+  for (int i = 0; i < ch.nvr; ++i) out[n++] = ch.vr[i];
+  return n;
+}
+
+Extrema extrema(const Segment& s) {
+  Chain ch;
+  make_polys(s, ch);
+  const double T = s.duration;
+  Extrema e;
+  // jerk: quadratic, extremum at the snap root
+  e.j_abs = std::max(std::abs(s.jerk(0)), std::abs(s.jerk(T)));
+  if (s.c[5] != 0) {
+    const double ts = -24 * s.c[4] / (120 * s.c[5]);
+    if (ts > 0 && ts < T) e.j_abs = std::max(e.j_abs, std::abs(s.jerk(ts)));
+  }
+  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
+  e.a_abs = std::max(std::abs(s.acceleration(0)), std::abs(s.acceleration(T)));
+  for (int i = 0; i < ch.njr; ++i) e.a_abs = std::max(e.a_abs, std::abs(s.acceleration(ch.jr[i])));
+  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
+  e.v_abs = std::max(std::abs(s.velocity(0)), std::abs(s.velocity(T)));
+  for (int i = 0; i < ch.nar; ++i) e.v_abs = std::max(e.v_abs, std::abs(s.velocity(ch.ar[i])));
+  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
+  e.q_min = std::min(s.position(0), s.position(T));
+  e.q_max = std::max(s.position(0), s.position(T));
+  for (int i = 0; i < ch.nvr; ++i) {
+    const double q = s.position(ch.vr[i]);
+    e.q_min = std::min(e.q_min, q);
+    e.q_max = std::max(e.q_max, q);
+  }
+  return e;
+}
+
+bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
+  const double T = s.duration;
+  const double amax = lim.max_acceleration * (1 + tol), vmax = lim.max_velocity * (1 + tol), jmax = lim.max_jerk * (1 + tol);
+  const double span = (lim.upper - lim.lower);
+  const double qlo = lim.lower - tol * (std::isfinite(span) ? span : 0.0), qhi = lim.upper + tol * (std::isfinite(span) ? span : 0.0);
+  if (std::isfinite(jmax)) {
+    if (std::abs(s.jerk(0)) > jmax || std::abs(s.jerk(T)) > jmax) return false;
+    if (s.c[5] != 0) {
+      const double ts = -s.c[4] / (5 * s.c[5]);
+      if (ts > 0 && ts < T && std::abs(s.jerk(ts)) > jmax) return false;
+    }
+  }
+  Chain ch;
+  make_polys(s, ch);
+  if (std::abs(s.acceleration(0)) > amax || std::abs(s.acceleration(T)) > amax) return false;
+  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
+  for (int i = 0; i < ch.njr; ++i)
+    if (std::abs(s.acceleration(ch.jr[i])) > amax) return false;
+  if (std::abs(s.velocity(0)) > vmax || std::abs(s.velocity(T)) > vmax) return false;
+  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
+  for (int i = 0; i < ch.nar; ++i)
+    if (std::abs(s.velocity(ch.ar[i])) > vmax) return false;
+  const double p0 = s.position(0), pT = s.position(T);
+  if (p0 < qlo || p0 > qhi || pT < qlo || pT > qhi) return false;
+  if (!std::isfinite(lim.lower) && !std::isfinite(lim.upper)) return true;
+  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
+  for (int i = 0; i < ch.nvr; ++i) {
+    const double q = s.position(ch.vr[i]);
+    if (q < qlo || q > qhi) return false;
+  }
+  return true;
+}
+
+void JointLimits::validate() const {
+  if (std::isnan(lower) || std::isnan(upper)) throw std::invalid_argument(fmt::format("position range [{}, {}] contains NaN", lower, upper));
+  if (lower > upper) throw std::invalid_argument(fmt::format("position range lower {} > upper {}", lower, upper));
+  auto pos = [](const char* name, double v, bool allow_inf) {
+    if (std::isnan(v) || v <= 0 || (!allow_inf && std::isinf(v)))
+      throw std::invalid_argument(fmt::format("{} is {}, expected a finite number > 0", name, v));
+  };
+  pos("max_velocity", max_velocity, false);
+  pos("max_acceleration", max_acceleration, false);
+  pos("max_jerk", max_jerk, true);
+}
+
+}  // namespace armtraj::trajectory

@@ -1,0 +1,88 @@
+#include "armtraj/trajectory/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace armtraj::trajectory {
+
+double JointTrack::duration() const {
+  double d = 0;
+  for (const auto& s : segments) d += s.duration;
+  return d;
+}
+
+void JointTrack::at(double t, double& q, double& qd, double& qdd) const {
+  if (segments.empty()) { q = qd = qdd = 0; return; }
+  if (t <= 0) {
+    const auto& s = segments.front();
+    q = s.position(0); qd = s.velocity(0); qdd = s.acceleration(0);
+    return;
+  }
+  double start = 0;
+  for (const auto& s : segments) {
+    if (t <= start + s.duration) {
+      const double tau = t - start;
+      q = s.position(tau); qd = s.velocity(tau); qdd = s.acceleration(tau);
+      return;
+    }
+    start += s.duration;
+  }
+  const auto& s = segments.back();  // hold the final position
+  q = s.position(s.duration);
+  qd = 0;
+  qdd = 0;
+}
+
+Trajectory::Trajectory(std::vector<JointTrack> joints) : joints_(std::move(joints)) {
+  for (const auto& j : joints_) duration_ = std::max(duration_, j.duration());
+}
+
+Sample Trajectory::at(double t) const {
+  Sample s;
+  s.t = t;
+  s.q.resize(joints_.size());
+  s.qd.resize(joints_.size());
+  s.qdd.resize(joints_.size());
+  for (std::size_t j = 0; j < joints_.size(); ++j) joints_[j].at(t, s.q[j], s.qd[j], s.qdd[j]);
+  return s;
+}
+
+std::vector<Sample> Trajectory::sample(double period) const {
+  if (!std::isfinite(period) || period <= 0)
+    throw std::invalid_argument(fmt::format("control period is {}, expected a finite number > 0 [s]", period));
+  std::vector<Sample> out;
+  const auto steps = static_cast<std::size_t>(std::floor(duration_ / period + 1e-9));
+  out.reserve(steps + 2);
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * period;
+    if (t > duration_) break;
+    out.push_back(at(t));
+  }
+  if (out.empty() || duration_ - out.back().t > 1e-12 * std::max(1.0, duration_)) out.push_back(at(duration_));
+  else out.back() = at(duration_);
+  return out;
+}
+
+std::vector<Extrema> exact_peaks(const Trajectory& traj) {
+  std::vector<Extrema> out;
+  for (std::size_t j = 0; j < traj.joints(); ++j) {
+    Extrema m;
+    bool first = true;
+    for (const auto& s : traj.joint(j).segments) {
+      const Extrema e = extrema(s);
+      if (first) { m = e; first = false; continue; }
+      m.q_min = std::min(m.q_min, e.q_min);
+      m.q_max = std::max(m.q_max, e.q_max);
+      m.v_abs = std::max(m.v_abs, e.v_abs);
+      m.a_abs = std::max(m.a_abs, e.a_abs);
+      m.j_abs = std::max(m.j_abs, e.j_abs);
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace armtraj::trajectory
