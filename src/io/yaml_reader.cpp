@@ -1,6 +1,7 @@
 #include "armtraj/io/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -104,6 +105,10 @@ double YamlReader::number(const YAML::Node& n, const std::string& path) const {
   if (!n.IsScalar()) fail(n, path, "expected a number");
   const std::string s = n.Scalar();
   double v = 0;
+  std::string lower = s;
+  for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
+    fail(n, path, fmt::format("value '{}' is not finite, expected a finite number", s));
   if (!parse_pi_expr(s, v)) {
     try {
       std::size_t used = 0;

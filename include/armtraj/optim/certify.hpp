@@ -20,8 +20,8 @@
 namespace armtraj::optim {
 
 struct CertifyOptions {
-  double tolerance = 1e-5;          ///< certified gap [s]
-  std::size_t max_boxes = 5'000'000; ///< give up (status "budget") after this many boxes
+  double tolerance = 1e-6;          ///< certified gap [s]
+  std::size_t max_boxes = 2'000'000; ///< stop (status "budget", bounds still valid) after this many boxes
   /// Relative slack on limits when proving infeasibility, covering floating-point rounding.
   double rounding_margin = 1e-9;
 };

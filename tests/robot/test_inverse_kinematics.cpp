@@ -1,0 +1,110 @@
+// Analytic IK returns every solution and they all satisfy FK; numeric IK converges.
+#include <gtest/gtest.h>
+
+#include "armtraj/robot/inverse_kinematics.hpp"
+#include "support.hpp"
+
+using namespace armtraj;
+using armtraj::test::kPi;
+
+namespace {
+double angdist(double a, double b) { return std::abs(std::remainder(a - b, 2 * kPi)); }
+
+robot::JointVector random_q(const robot::Robot& r, std::mt19937_64& g) {
+  robot::JointVector q(6);
+  for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(r.joints[i].lower, r.joints[i].upper)(g);
+  return q;
+}
+}  // namespace
+
+class AnalyticIk : public ::testing::TestWithParam<int> {};
+
+TEST_P(AnalyticIk, AllSolutionsSatisfyFkAndContainTheGenerator) {
+  const std::vector<robot::Robot> arms = {robot::paper_robot(), test::puma_standard(), test::puma_modified()};
+  const auto& arm = arms[static_cast<std::size_t>(GetParam())];
+  robot::Kinematics kin(arm);
+  ASSERT_TRUE(robot::has_spherical_wrist(kin));
+  std::mt19937_64 g(1000 + GetParam());
+  int poses = 0, max_solutions = 0, near_singular = 0;
+  for (int n = 0; n < test::cases(3400); ++n) {
+    const auto q = random_q(arm, g);
+    const auto target = kin.forward(q);
+    const auto sols = robot::analytic_ik(kin, target);
+    ++poses;
+    ASSERT_FALSE(sols.empty()) << "no solution for a reachable pose";
+    ASSERT_LE(sols.size(), 8u);
+    max_solutions = std::max<int>(max_solutions, static_cast<int>(sols.size()));
+    bool found = false;
+    for (const auto& s : sols) {
+      const auto [dp, dr] = robot::pose_error(kin, s.q, target);
+      ASSERT_LT(dp, 1e-9) << arm.name;
+      ASSERT_LT(dr, 1e-9) << arm.name;
+      EXPECT_EQ(s.within_limits, kin.within_limits(s.q));
+      double dmax = 0;
+      for (int i = 0; i < 6; ++i) dmax = std::max(dmax, angdist(s.q[i], q[i]));
+      found |= dmax < 1e-6;
+    }
+    // At a wrist singularity (sin θ5 ≈ 0) only θ4 + θ6 is determined: the generator is then one of
+    // infinitely many solutions, so only FK is checked there.
+    if (std::abs(std::sin(q[4])) < 1e-3) { ++near_singular; continue; }
+    ASSERT_TRUE(found) << arm.name << ": the generating configuration is not among " << sols.size() << " solutions";
+  }
+  EXPECT_EQ(max_solutions, 8) << "a generic 6R arm with spherical wrist has 8 solutions somewhere";
+  EXPECT_GT(poses, 0);
+  EXPECT_LT(near_singular, poses / 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(Arms, AnalyticIk, ::testing::Values(0, 1, 2));
+
+TEST(AnalyticIk, UnreachablePoseGivesNoSolution) {
+  robot::Kinematics kin(robot::paper_robot());
+  const auto far = robot::pose_from_xyz_rpy({5000, 0, 0}, {0, 0, 0});
+  EXPECT_TRUE(robot::analytic_ik(kin, far).empty());
+}
+
+TEST(AnalyticIk, RejectsArmsWithoutSphericalWrist) {
+  robot::Kinematics kin(test::ur5_standard());
+  EXPECT_FALSE(robot::has_spherical_wrist(kin));
+  EXPECT_THROW((void)robot::analytic_ik(kin, kin.forward(robot::JointVector::Zero(6))), std::invalid_argument);
+}
+
+TEST(NumericIk, ConvergesOnAtLeast99PercentOfReachablePoses) {
+  const std::vector<robot::Robot> arms = {robot::paper_robot(), test::puma_standard(), test::ur5_standard()};
+  int total = 0, ok = 0;
+  for (const auto& arm : arms) {
+    robot::Kinematics kin(arm);
+    std::mt19937_64 g(77);
+    for (int n = 0; n < test::cases(3400); ++n) {
+      const auto q = random_q(arm, g);
+      const auto start = random_q(arm, g);  // not the generator
+      const auto target = kin.forward(q);
+      robot::NumericIkOptions opt;
+      opt.seed = static_cast<std::uint64_t>(n);
+      const auto sol = robot::numeric_ik(kin, target, start, opt);
+      ++total;
+      if (sol) {
+        const auto [dp, dr] = robot::pose_error(kin, sol->q, target);
+        ASSERT_LT(dp, 1e-8);
+        ASSERT_LT(dr, 1e-9);
+        ++ok;
+      }
+    }
+  }
+  EXPECT_GE(ok, total * 99 / 100) << ok << " of " << total;
+}
+
+TEST(SelectSolution, PicksTheClosestInsideTheRanges) {
+  robot::Kinematics kin(robot::paper_robot());
+  std::mt19937_64 g(9);
+  for (int n = 0; n < 200; ++n) {
+    const auto q = random_q(kin.robot(), g);
+    const auto sols = robot::analytic_ik(kin, kin.forward(q));
+    const auto pick = robot::select_solution(sols, q);
+    ASSERT_TRUE(pick.has_value());  // the generator is inside the ranges
+    EXPECT_TRUE(kin.within_limits(*pick));
+    for (const auto& s : sols)
+      if (s.within_limits) { EXPECT_LE((*pick - q).norm(), (s.q - q).norm() + 1e-12); }
+  }
+  std::vector<robot::IkSolution> none = {{robot::JointVector::Zero(6), false}};
+  EXPECT_FALSE(robot::select_solution(none, robot::JointVector::Zero(6)).has_value());
+}

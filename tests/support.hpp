@@ -1,0 +1,89 @@
+#pragma once
+// Shared fixtures for the tests: reference arms, the paper's task, seeded random draws.
+#include <cstdlib>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "armtraj/robot/robot.hpp"
+#include "armtraj/trajectory/polynomial.hpp"
+
+namespace armtraj::test {
+
+constexpr double kPi = std::numbers::pi;
+
+/// Case counts shrink under the sanitizer build, which runs ~10× slower; the release run uses the full counts.
+inline int cases(int n) { return ARMTRAJ_SANITIZED ? std::max(1, n / 10) : n; }
+
+inline robot::Robot make_arm(const std::string& name, robot::DhConvention c, const double (&alpha)[6], const double (&a)[6],
+                             const double (&d)[6], const double (&offset)[6]) {
+  robot::Robot r;
+  r.name = name;
+  r.convention = c;
+  for (int i = 0; i < 6; ++i) {
+    robot::Joint j;
+    j.name = fmt::format("j{}", i + 1);
+    j.alpha = alpha[i];
+    j.a = a[i];
+    j.d = d[i];
+    j.offset = offset[i];
+    j.lower = -kPi;
+    j.upper = kPi;
+    r.joints.push_back(j);
+  }
+  return r;
+}
+
+/// PUMA-560-like, standard DH (spherical wrist).
+inline robot::Robot puma_standard() {
+  return make_arm("puma_std", robot::DhConvention::Standard, {kPi / 2, 0, -kPi / 2, kPi / 2, -kPi / 2, 0},
+                  {0, 431.8, 20.32, 0, 0, 0}, {0, 0, 150.05, 431.8, 0, 56.25}, {0, 0, 0, 0, 0, 0});
+}
+/// PUMA 560 in Craig's modified DH (spherical wrist).
+inline robot::Robot puma_modified() {
+  return make_arm("puma_craig", robot::DhConvention::Modified, {0, -kPi / 2, 0, -kPi / 2, kPi / 2, -kPi / 2},
+                  {0, 0, 431.8, 20.32, 0, 0}, {0, 0, 149.09, 433.07, 0, 0}, {0, 0, 0, 0, 0, 0});
+}
+/// UR5-like, standard DH (no spherical wrist).
+inline robot::Robot ur5_standard() {
+  return make_arm("ur5_std", robot::DhConvention::Standard, {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0},
+                  {0, -425, -392.25, 0, 0, 0}, {89.159, 0, 0, 109.15, 94.65, 82.3}, {0, 0, 0, 0, 0, 0});
+}
+/// The same numbers read in the other convention.
+inline robot::Robot reread(robot::Robot r) {
+  r.convention = r.convention == robot::DhConvention::Standard ? robot::DhConvention::Modified : robot::DhConvention::Standard;
+  r.name += "_reread";
+  return r;
+}
+
+/// Paper Table 3 (joint 5 at C is 0.35 rad, errata item 7): waypoints[j] = {A, B, C, D} of joint j.
+inline std::vector<std::vector<double>> paper_waypoints() {
+  const double W[4][6] = {{-1.57, -0.79, 0.17, 0.35, 0.52, 0.70},
+                          {-0.79, -1.05, -0.34, 0, 0.17, -0.35},
+                          {0.61, -0.52, -0.61, -0.35, 0.35, 0.17},
+                          {1.40, 0.17, -1.05, 0.26, 0.52, 0.52}};
+  std::vector<std::vector<double>> out(6);
+  for (int j = 0; j < 6; ++j)
+    for (int k = 0; k < 4; ++k) out[j].push_back(W[k][j]);
+  return out;
+}
+
+/// The paper experiment's limits: Table 2 ranges, |q̇| ≤ 1.5 rad/s, |q̈| ≤ 2 rad/s² (errata item 9).
+inline std::vector<trajectory::JointLimits> paper_limits() {
+  const auto r = robot::paper_robot();
+  std::vector<trajectory::JointLimits> out;
+  for (const auto& j : r.joints) {
+    trajectory::JointLimits l;
+    l.lower = j.lower;
+    l.upper = j.upper;
+    l.max_velocity = 1.5;
+    l.max_acceleration = 2.0;
+    out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace armtraj::test
