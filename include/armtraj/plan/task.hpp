@@ -1,0 +1,75 @@
+#pragma once
+/// @file task.hpp
+/// A planning task: robot, waypoints, limits, optimizers and their settings (the problem, kept apart
+/// from the algorithm and the result). The paper's sorting task is built in.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "armtraj/optim/optimizer.hpp"
+#include "armtraj/robot/robot.hpp"
+#include "armtraj/trajectory/polynomial.hpp"
+
+namespace armtraj::plan {
+
+enum class Mode {
+  Synchronized,  ///< one duration vector for all joints: every joint passes waypoint k at the same instant (default)
+  PerJoint,      ///< the paper's mode: each joint its own durations; joints that arrive early hold
+};
+
+enum class Method {
+  Spline353,  ///< 3-5-3 (N = 4) and its N-waypoint scheme; durations from the metaheuristics
+  Smooth,     ///< quintic segments with free interior velocities/accelerations (plan/smooth.hpp)
+};
+
+const char* to_string(Mode m);
+const char* to_string(Method m);
+
+/// A Cartesian waypoint: end-effector position [mm] and fixed-axis roll-pitch-yaw [rad].
+struct CartesianPose {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+};
+
+struct Task {
+  std::string name = "task";
+  robot::Robot robot;
+  /// Joint-space waypoints, waypoints[k][j] [rad]. For Cartesian tasks filled by solve_waypoints().
+  std::vector<std::vector<double>> waypoints;
+  /// Cartesian waypoints (empty for joint-space tasks).
+  std::vector<CartesianPose> cartesian;
+  /// Configuration the first Cartesian waypoint's IK solution should be closest to (default: zeros).
+  std::optional<std::vector<double>> ik_start;
+  /// Per joint: range (from the robot) and velocity, acceleration, optional jerk limits.
+  std::vector<trajectory::JointLimits> limits;
+  std::vector<std::string> optimizers = {"gkso", "pso", "ipso"};
+  optim::Settings settings;  ///< population, iterations, seed, init (seed drives every optimizer)
+  Mode mode = Mode::Synchronized;
+  Method method = Method::Spline353;
+  double control_period = 0.001;                 ///< [s]
+  std::vector<double> baseline_durations;        ///< the unoptimized durations (paper: 3, 8, 3 s)
+  double min_duration = 0.05;                    ///< search box lower end where no bound follows [s]
+  double max_duration = 10.0;                    ///< search box upper end [s]
+  double certify_tolerance = 1e-6;               ///< [s]
+  /// Jerk limit [rad/s³] the smooth method applies to joints without one (built-in task: 20).
+  std::optional<double> smooth_jerk;
+
+  [[nodiscard]] std::size_t joints() const { return robot.dof(); }
+  /// Throws io::InputError-compatible std::invalid_argument naming the field and value.
+  void validate() const;
+};
+
+/// The paper's task: Table 3 waypoints A–D (joint 5 at C = 0.35 rad), |q̇| ≤ 1.5 rad/s,
+/// |q̈| ≤ 2 rad/s² for every joint, Table 2 ranges, GKSO/PSO/I-PSO with population 50 × 50
+/// iterations, seed 1, synchronized mode, 1 ms control period, baseline 3, 8, 3 s.
+/// The smooth method uses |jerk| ≤ 20 rad/s³ (set by the planner when method == Smooth).
+Task paper_task();
+
+/// Fills task.waypoints from task.cartesian by analytic IK (numeric IK when the arm has no closed
+/// form), picking per waypoint the in-range solution closest to the previous one. Returns per
+/// waypoint the number of solutions found. Throws io::InputError naming an unreachable waypoint.
+std::vector<std::size_t> solve_waypoints(Task& task);
+
+}  // namespace armtraj::plan

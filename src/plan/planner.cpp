@@ -1,0 +1,211 @@
+#include "armtraj/plan/planner.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "armtraj/io/error.hpp"
+#include "armtraj/plan/bound.hpp"
+#include "armtraj/plan/smooth.hpp"
+#include "armtraj/robot/kinematics.hpp"
+#include "armtraj/trajectory/multipoint.hpp"
+
+namespace armtraj::plan {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<double> column(const Task& t, std::size_t j) {
+  std::vector<double> q;
+  for (const auto& w : t.waypoints) q.push_back(w[j]);
+  return q;
+}
+
+trajectory::TimeObjective objective_for(const Task& t, const std::vector<std::size_t>& joints) {
+  std::vector<std::vector<double>> W;
+  std::vector<trajectory::JointLimits> L;
+  for (std::size_t j : joints) {
+    W.push_back(column(t, j));
+    L.push_back(t.limits[j]);
+  }
+  return trajectory::TimeObjective(std::move(W), std::move(L));
+}
+
+void fill_joint_reports(MethodResult& r, const std::vector<std::vector<double>>& durations) {
+  const auto peaks = trajectory::exact_peaks(r.trajectory);
+  r.joints.clear();
+  for (std::size_t j = 0; j < durations.size(); ++j) {
+    JointReport jr;
+    jr.segment_times = durations[j];
+    for (double x : durations[j]) jr.total_time += x;
+    jr.peaks = peaks[j];
+    r.joints.push_back(jr);
+  }
+  r.total_time = r.trajectory.duration();
+}
+
+bool check_limits(const Task& t, const MethodResult& r) {
+  for (std::size_t j = 0; j < r.joints.size(); ++j) {
+    const auto& p = r.joints[j].peaks;
+    const auto& L = t.limits[j];
+    const double tol = 1e-9;
+    if (p.v_abs > L.max_velocity * (1 + tol) || p.a_abs > L.max_acceleration * (1 + tol) || p.j_abs > L.max_jerk * (1 + tol) ||
+        p.q_min < L.lower - tol || p.q_max > L.upper + tol)
+      return false;
+  }
+  return true;
+}
+}  // namespace
+
+trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std::vector<double>>& durations) {
+  std::vector<trajectory::JointTrack> tracks;
+  const std::size_t n = task.waypoints.size();
+  for (std::size_t j = 0; j < task.joints(); ++j) {
+    const auto q = column(task, j);
+    trajectory::JointTrack tr;
+    for (std::size_t k = 0; k + 1 < n; ++k) tr.segments.push_back(trajectory::multipoint_segment(q.data(), durations[j].data(), n, k));
+    tracks.push_back(std::move(tr));
+  }
+  return trajectory::Trajectory(std::move(tracks));
+}
+
+double path_length(const robot::Robot& robot, const trajectory::Trajectory& traj, double period) {
+  robot::Kinematics kin(robot);
+  const auto samples = traj.sample(period);
+  double len = 0;
+  Eigen::Vector3d prev = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(samples[k].q.data(), static_cast<Eigen::Index>(samples[k].q.size()));
+    const Eigen::Vector3d p = kin.forward(q).translation();
+    if (k > 0) len += (p - prev).norm();
+    prev = p;
+  }
+  return len;
+}
+
+PlanOutput run_plan(Task task, const Progress& progress) {
+  auto say = [&](const std::string& s) { if (progress) progress(s); };
+  PlanOutput out;
+  if (!task.cartesian.empty()) {
+    say("solving inverse kinematics of the Cartesian waypoints");
+    out.ik_solutions = solve_waypoints(task);
+  }
+  try {
+    task.validate();
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(e.what());
+  }
+  const std::size_t nj = task.joints(), nseg = task.waypoints.size() - 1;
+  const double cycle_bound = physical_lower_bound(task).cycle;
+
+  // Baseline: the unoptimized durations (all joints share them).
+  if (!task.baseline_durations.empty()) {
+    MethodResult b;
+    b.optimizer = "baseline";
+    b.method = to_string(Method::Spline353);
+    b.mode = task.mode;
+    std::vector<std::vector<double>> d(nj, task.baseline_durations);
+    b.trajectory = build_trajectory(task, d);
+    fill_joint_reports(b, d);
+    b.within_limits = check_limits(task, b);
+    b.optimum = b.gap = kNaN;
+    b.lower_bound = cycle_bound;
+    for (auto& j : b.joints) j.optimum = j.gap = kNaN;
+    b.path_length_mm = path_length(task.robot, b.trajectory, task.control_period);
+    out.baseline = std::move(b);
+  }
+
+  if (task.method == Method::Smooth) {
+    say("planning with the smooth method");
+    auto r = plan_smooth(task);
+    r.lower_bound = cycle_bound;
+    r.path_length_mm = path_length(task.robot, r.trajectory, task.control_period);
+    out.results.push_back(std::move(r));
+    out.task = std::move(task);
+    return out;
+  }
+
+  // Problems and their certificates: one shared problem, or one per joint.
+  std::vector<std::vector<std::size_t>> groups;
+  if (task.mode == Mode::Synchronized) {
+    std::vector<std::size_t> all(nj);
+    for (std::size_t j = 0; j < nj; ++j) all[j] = j;
+    groups.push_back(all);
+  } else {
+    for (std::size_t j = 0; j < nj; ++j) groups.push_back({j});
+  }
+  struct Group {
+    trajectory::TimeObjective obj;
+    optim::DurationBox box;
+    optim::Certificate cert;
+  };
+  std::vector<Group> gs;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    auto obj = objective_for(task, groups[g]);
+    auto box = optim::default_duration_box(obj, task.min_duration, task.max_duration);
+    say(groups.size() == 1 ? std::string("certifying the optimum of the synchronized problem")
+                           : fmt::format("certifying the optimum of joint {}", g + 1));
+    optim::CertifyOptions co;
+    co.tolerance = task.certify_tolerance;
+    auto cert = optim::certify_optimum(obj, box.lower, box.upper, co);
+    if (cert.status == optim::Certificate::Status::Infeasible) {
+      const std::string who = groups.size() == 1 ? std::string("the synchronized problem") : fmt::format("joint {}", g + 1);
+      throw io::InputError(fmt::format("limits: no segment durations within [{}, {}] s satisfy the velocity, acceleration, jerk and range limits of {}",
+                                       task.min_duration, task.max_duration, who));
+    }
+    out.certificates.push_back(cert);
+    gs.push_back({std::move(obj), std::move(box), std::move(cert)});
+  }
+
+  for (const auto& name : task.optimizers) {
+    say(fmt::format("optimizing with {} ({} × {}, seed {})", name, task.settings.population, task.settings.iterations, task.settings.seed));
+    MethodResult r;
+    r.optimizer = name;
+    r.method = to_string(Method::Spline353);
+    r.mode = task.mode;
+    r.lower_bound = cycle_bound;
+    std::vector<std::vector<double>> durations(nj);
+    std::vector<double> optimum_of(nj, kNaN);
+    double cycle_optimum = 0;
+    bool all_certified = true;
+    for (std::size_t g = 0; g < gs.size(); ++g) {
+      optim::TimeProblem p(gs[g].obj, gs[g].box.lower, gs[g].box.upper);
+      const auto res = optim::make_optimizer(name, task.settings)->run(p);
+      if (!std::isfinite(res.best_f))
+        throw io::InputError(fmt::format("limits: {} found no durations within [{}, {}] s that satisfy the limits{}", name, task.min_duration,
+                                         task.max_duration, gs.size() > 1 ? fmt::format(" of joint {}", g + 1) : std::string()));
+      r.evaluations += res.evaluations;
+      r.runtime_ms += res.wall_ms;
+      r.convergence.push_back(res.best_per_iteration);
+      r.convergence_evaluations.push_back(res.evaluations_per_iteration);
+      r.first_iteration_best.push_back(res.best_per_iteration.empty() ? res.best_f : res.best_per_iteration.front());
+      const bool cert = gs[g].cert.status == optim::Certificate::Status::Certified || gs[g].cert.status == optim::Certificate::Status::Budget;
+      const double opt = cert ? gs[g].cert.upper : kNaN;
+      all_certified &= cert;
+      for (std::size_t j : groups[g]) {
+        durations[j] = res.best_x;
+        optimum_of[j] = opt;
+      }
+      cycle_optimum = std::max(cycle_optimum, opt);
+    }
+    r.trajectory = build_trajectory(task, durations);
+    fill_joint_reports(r, durations);
+    for (std::size_t j = 0; j < nj; ++j) {
+      r.joints[j].optimum = optimum_of[j];
+      r.joints[j].gap = r.joints[j].total_time - optimum_of[j];
+    }
+    r.optimum = all_certified ? cycle_optimum : kNaN;
+    r.gap = r.total_time - r.optimum;
+    r.within_limits = check_limits(task, r);
+    if (!r.within_limits) throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));
+    r.path_length_mm = path_length(task.robot, r.trajectory, task.control_period);
+    (void)nseg;
+    out.results.push_back(std::move(r));
+  }
+  out.task = std::move(task);
+  return out;
+}
+
+}  // namespace armtraj::plan

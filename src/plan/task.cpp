@@ -1,0 +1,119 @@
+#include "armtraj/plan/task.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "armtraj/io/error.hpp"
+#include "armtraj/robot/inverse_kinematics.hpp"
+
+namespace armtraj::plan {
+
+const char* to_string(Mode m) { return m == Mode::Synchronized ? "synchronized" : "per-joint"; }
+const char* to_string(Method m) { return m == Method::Spline353 ? "spline353" : "smooth"; }
+
+void Task::validate() const {
+  robot.validate();
+  const std::size_t n = joints();
+  if (waypoints.size() < 2) throw std::invalid_argument(fmt::format("waypoints: {} given, expected at least 2", waypoints.size()));
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    if (waypoints[k].size() != n)
+      throw std::invalid_argument(fmt::format("waypoints[{}] has {} values, expected {} (one per joint)", k, waypoints[k].size(), n));
+    for (std::size_t j = 0; j < n; ++j) {
+      const double q = waypoints[k][j];
+      const auto& J = robot.joints[j];
+      if (!std::isfinite(q)) throw std::invalid_argument(fmt::format("waypoints[{}] joint {} is {}, expected a finite number", k, j + 1, q));
+      if (q < J.lower || q > J.upper)
+        throw std::invalid_argument(fmt::format("waypoints[{}] joint {} is {} rad, outside its range [{}, {}]", k, j + 1, q, J.lower, J.upper));
+    }
+  }
+  if (limits.size() != n) throw std::invalid_argument(fmt::format("limits: {} joints, expected {}", limits.size(), n));
+  for (std::size_t j = 0; j < n; ++j) {
+    try {
+      limits[j].validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("limits of joint {}: {}", j + 1, e.what()));
+    }
+  }
+  if (method == Method::Spline353 && optimizers.empty()) throw std::invalid_argument("optimizers: empty, expected at least one of gkso, pso, ipso");
+  for (const auto& o : optimizers) {
+    bool known = false;
+    for (const auto& k : optim::optimizer_names()) known |= o == k;
+    if (!known) throw std::invalid_argument(fmt::format("optimizers: unknown optimizer '{}', expected gkso, pso or ipso", o));
+  }
+  settings.validate();
+  if (!std::isfinite(control_period) || control_period <= 0)
+    throw std::invalid_argument(fmt::format("control_period is {}, expected a number > 0 [s]", control_period));
+  if (!(min_duration > 0) || !(max_duration > min_duration) || !std::isfinite(max_duration))
+    throw std::invalid_argument(fmt::format("search durations [{}, {}]: expected 0 < min_duration < max_duration", min_duration, max_duration));
+  if (!baseline_durations.empty()) {
+    if (baseline_durations.size() != waypoints.size() - 1)
+      throw std::invalid_argument(fmt::format("baseline_durations has {} values, expected {} (one per segment)", baseline_durations.size(), waypoints.size() - 1));
+    for (double t : baseline_durations)
+      if (!std::isfinite(t) || t <= 0) throw std::invalid_argument(fmt::format("baseline_durations contains {}, expected numbers > 0", t));
+  }
+}
+
+Task paper_task() {
+  Task t;
+  t.name = "paper_task";
+  t.robot = robot::paper_robot();
+  t.waypoints = {{-1.57, -0.79, 0.17, 0.35, 0.52, 0.70},
+                 {-0.79, -1.05, -0.34, 0, 0.17, -0.35},
+                 {0.61, -0.52, -0.61, -0.35, 0.35, 0.17},
+                 {1.40, 0.17, -1.05, 0.26, 0.52, 0.52}};
+  for (const auto& j : t.robot.joints) {
+    trajectory::JointLimits l;
+    l.lower = j.lower;
+    l.upper = j.upper;
+    l.max_velocity = 1.5;
+    l.max_acceleration = 2.0;
+    t.limits.push_back(l);
+  }
+  t.settings.population = 50;
+  t.settings.iterations = 50;
+  t.settings.seed = 1;
+  t.baseline_durations = {3, 8, 3};
+  t.smooth_jerk = 20.0;
+  return t;
+}
+
+std::vector<std::size_t> solve_waypoints(Task& task) {
+  std::vector<std::size_t> counts;
+  if (task.cartesian.empty()) return counts;
+  robot::Kinematics kin(task.robot);
+  const auto n = static_cast<Eigen::Index>(task.joints());
+  robot::JointVector prev = robot::JointVector::Zero(n);
+  if (task.ik_start) {
+    if (task.ik_start->size() != task.joints())
+      throw io::InputError(fmt::format("waypoints.start has {} values, expected {}", task.ik_start->size(), task.joints()));
+    for (Eigen::Index i = 0; i < n; ++i) prev[i] = (*task.ik_start)[static_cast<std::size_t>(i)];
+  }
+  const bool analytic = robot::has_spherical_wrist(kin);
+  task.waypoints.clear();
+  for (std::size_t k = 0; k < task.cartesian.size(); ++k) {
+    const auto& c = task.cartesian[k];
+    const auto pose = robot::pose_from_xyz_rpy(c.xyz, c.rpy);
+    std::vector<robot::IkSolution> sols;
+    if (analytic) {
+      sols = robot::analytic_ik(kin, pose);
+    } else {
+      robot::NumericIkOptions o;
+      o.seed = task.settings.seed + k;
+      if (auto s = robot::numeric_ik(kin, pose, prev, o)) sols.push_back(*s);
+    }
+    const std::string where = fmt::format("waypoints.cartesian[{}] (xyz [{}, {}, {}] mm, rpy [{}, {}, {}])", k, c.xyz.x(), c.xyz.y(),
+                                          c.xyz.z(), c.rpy.x(), c.rpy.y(), c.rpy.z());
+    if (sols.empty()) throw io::InputError(fmt::format("{}: unreachable: no inverse-kinematics solution (outside the arm's reach or orientation)", where));
+    const auto pick = robot::select_solution(sols, prev);
+    if (!pick)
+      throw io::InputError(fmt::format("{}: unreachable within the joint ranges: all {} inverse-kinematics solutions violate a joint range", where, sols.size()));
+    counts.push_back(sols.size());
+    prev = *pick;
+    task.waypoints.emplace_back(pick->data(), pick->data() + pick->size());
+  }
+  return counts;
+}
+
+}  // namespace armtraj::plan
