@@ -1,1 +1,301 @@
-int main() { return 0; }
+// armtraj — command-line program over the library: fk, ik, workspace, plan, experiment.
+// Errors in the user's input: one line on stderr, exit code 2. Internal errors: exit code 1.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "armtraj/io/error.hpp"
+#include "armtraj/io/results.hpp"
+#include "armtraj/io/robot_file.hpp"
+#include "armtraj/io/task_file.hpp"
+#include "armtraj/plan/planner.hpp"
+#include "armtraj/robot/inverse_kinematics.hpp"
+#include "armtraj/robot/workspace.hpp"
+#include "armtraj/version.hpp"
+
+using namespace armtraj;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<double> parse_list(const std::string& flag, const std::string& text, std::size_t expected) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const double x = std::stod(item, &used);
+      if (used != item.size() || !std::isfinite(x)) throw std::invalid_argument(item);
+      v.push_back(x);
+    } catch (...) {
+      throw io::InputError(fmt::format("{} '{}': '{}' is not a finite number, expected {} comma-separated numbers", flag, text, item, expected));
+    }
+  }
+  if (v.size() != expected) throw io::InputError(fmt::format("{} '{}': {} values, expected {}", flag, text, v.size(), expected));
+  return v;
+}
+
+robot::Robot load_robot_opt(const std::string& path) { return path.empty() ? robot::paper_robot() : io::load_robot(path); }
+
+std::string fmt_num(double x, int prec = 4) { return std::isfinite(x) ? fmt::format("{:.{}f}", x, prec) : std::string("—"); }
+
+void print_table(const plan::PlanOutput& out) {
+  const auto& t = out.task;
+  const std::size_t nseg = t.waypoints.size() - 1;
+  std::string seg_head;
+  for (std::size_t k = 0; k < nseg && k < 6; ++k) seg_head += fmt::format("{:>9}", fmt::format("t{}", k + 1));
+  fmt::print("\narmtraj plan — task '{}', {} waypoints, {} mode, method {}, seed {}\n", t.name, t.waypoints.size(), plan::to_string(t.mode),
+             plan::to_string(t.method), t.settings.seed);
+  const std::string head = fmt::format("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}", "optimizer", "joint", seg_head, "total[s]", "optimum",
+                                       "gap[s]", "evals", "runtime", "limits");
+  fmt::print("{}\n{}\n", head, std::string(head.size(), '-'));
+  auto rows = [&](const plan::MethodResult& r) {
+    const bool shared = r.mode == plan::Mode::Synchronized;
+    for (std::size_t j = 0; j < (shared ? 1 : r.joints.size()); ++j) {
+      const auto& jr = r.joints[j];
+      std::string segs;
+      for (std::size_t k = 0; k < nseg && k < 6; ++k) segs += fmt::format("{:>9}", fmt_num(jr.segment_times[k]));
+      fmt::print("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}\n", j == 0 ? r.optimizer : "", shared ? "all" : t.robot.joints[j].name, segs,
+                 fmt_num(jr.total_time), fmt_num(jr.optimum), std::isfinite(jr.gap) ? fmt::format("{:.2e}", jr.gap) : "—",
+                 j == 0 ? fmt::format("{}", r.evaluations) : "", j == 0 ? fmt::format("{:.1f} ms", r.runtime_ms) : "", r.within_limits ? "ok" : "VIOLATED");
+    }
+    if (!shared) fmt::print("{:<9} {:<7}{} {:>9}   (cycle: last joint arrives)\n", "", "cycle", std::string(9 * std::min<std::size_t>(nseg, 6), ' '), fmt_num(r.total_time));
+  };
+  if (!t.baseline_durations.empty()) rows(out.baseline);
+  for (const auto& r : out.results) rows(r);
+  if (!out.results.empty())
+    fmt::print("physical lower bound of the cycle (bang-bang, per joint): {} s\n", fmt_num(out.results.front().lower_bound));
+}
+
+int cmd_fk(const std::string& robot_file, const std::string& qtext, bool json) {
+  robot::Kinematics kin(load_robot_opt(robot_file));
+  const auto qv = parse_list("--q", qtext, kin.dof());
+  const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(qv.data(), static_cast<Eigen::Index>(qv.size()));
+  const auto T = kin.forward(q);
+  const Eigen::Vector3d p = T.translation(), rpy = robot::matrix_to_rpy(T.linear());
+  nlohmann::json j;
+  j["position"] = {p.x(), p.y(), p.z()};
+  j["rpy"] = {rpy.x(), rpy.y(), rpy.z()};
+  j["matrix"] = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) j["matrix"].push_back({T.matrix()(r, 0), T.matrix()(r, 1), T.matrix()(r, 2), T.matrix()(r, 3)});
+  if (json) {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    fmt::print("position [mm]: {:.6f} {:.6f} {:.6f}\nrpy [rad]:     {:.9f} {:.9f} {:.9f}\n", p.x(), p.y(), p.z(), rpy.x(), rpy.y(), rpy.z());
+  }
+  return 0;
+}
+
+int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::string& rpy, const std::string& from, bool json) {
+  robot::Kinematics kin(load_robot_opt(robot_file));
+  const auto p = parse_list("--xyz", xyz, 3), r = parse_list("--rpy", rpy, 3);
+  robot::JointVector prev = robot::JointVector::Zero(static_cast<Eigen::Index>(kin.dof()));
+  if (!from.empty()) {
+    const auto f = parse_list("--from", from, kin.dof());
+    prev = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
+  }
+  const auto pose = robot::pose_from_xyz_rpy({p[0], p[1], p[2]}, {r[0], r[1], r[2]});
+  std::vector<robot::IkSolution> sols;
+  if (robot::has_spherical_wrist(kin)) sols = robot::analytic_ik(kin, pose);
+  else if (auto s = robot::numeric_ik(kin, pose, prev)) sols.push_back(*s);
+  if (sols.empty())
+    throw io::InputError(fmt::format("--xyz {} --rpy {}: unreachable pose: no inverse-kinematics solution", xyz, rpy));
+  const auto pick = robot::select_solution(sols, prev);
+  nlohmann::json j;
+  j["solutions"] = nlohmann::json::array();
+  for (const auto& s : sols) j["solutions"].push_back({{"q", std::vector<double>(s.q.data(), s.q.data() + s.q.size())}, {"within_limits", s.within_limits}});
+  j["selected"] = pick ? nlohmann::json(std::vector<double>(pick->data(), pick->data() + pick->size())) : nlohmann::json(nullptr);
+  if (json) {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    for (std::size_t i = 0; i < sols.size(); ++i)
+      fmt::print("solution {}: [{:.6f}]{}\n", i + 1, fmt::join(std::vector<double>(sols[i].q.data(), sols[i].q.data() + 6), ", "),
+                 sols[i].within_limits ? "" : "  (outside the joint ranges)");
+    if (pick) fmt::print("selected (inside the ranges, closest to --from): [{:.6f}]\n", fmt::join(std::vector<double>(pick->data(), pick->data() + pick->size()), ", "));
+    else fmt::print("selected: none inside the joint ranges\n");
+  }
+  return 0;
+}
+
+int cmd_workspace(const std::string& robot_file, std::size_t samples, std::uint64_t seed, const std::string& out, bool json, bool quiet) {
+  robot::Kinematics kin(load_robot_opt(robot_file));
+  if (samples == 0) throw io::InputError("--samples 0: expected at least 1");
+  robot::WorkspaceOptions o;
+  o.samples = samples;
+  o.seed = seed;
+  const auto ws = robot::sample_workspace(kin, o);
+  const fs::path dir = fs::absolute(out);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw io::InputError(fmt::format("--out {}: cannot create the folder ({})", out, ec ? ec.message() : "not a folder"));
+  const auto csv = (dir / "workspace.csv").string(), tmp = csv + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw io::InputError(fmt::format("--out {}: cannot write {}", out, csv));
+    f << "# Monte Carlo workspace: end-effector origin [mm]\nx,y,z\n";
+    for (const auto& p : ws.points) f << fmt::format("{},{},{}\n", p.x(), p.y(), p.z());
+  }
+  fs::rename(tmp, csv);
+  std::vector<std::string> files = {"workspace.csv"};
+  std::string note;
+  if (io::have_gnuplot()) {
+    const auto gp = (dir / "workspace.gp").string();
+    {
+      std::ofstream f(gp);
+      f << "set datafile separator ','\nset terminal pngcairo size 1200,1000 noenhanced\nset output 'workspace.png'\n"
+        << fmt::format("set title '{} workspace: {} random configurations (seed {})'\n", kin.robot().name, samples, seed)
+        << "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset zlabel 'z [mm]'\nset view 60,30\nset ticslevel 0\n"
+        << "splot 'workspace.csv' using 1:2:3 with dots lc rgb '#1f77b4' notitle\n";
+    }
+    if (io::run_gnuplot(gp)) files.push_back("workspace.png");
+    fs::remove(gp);
+  } else {
+    note = "gnuplot not found: workspace.png not drawn (install gnuplot-nox); the CSV is written";
+    if (!quiet) fmt::print(stderr, "armtraj: {}\n", note);
+  }
+  nlohmann::json j;
+  j["samples"] = samples;
+  j["seed"] = seed;
+  j["bounds_mm"] = {{"min", {ws.min.x(), ws.min.y(), ws.min.z()}}, {"max", {ws.max.x(), ws.max.y(), ws.max.z()}}};
+  j["volume_mm3"] = ws.volume_mm3;
+  j["volume_method"] = fmt::format("occupied {} mm voxels", o.voxel);
+  j["directory"] = dir.string();
+  j["files"] = files;
+  if (json) {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    fmt::print("workspace of '{}': {} samples, seed {}\n", kin.robot().name, samples, seed);
+    fmt::print("  x [{:.1f}, {:.1f}] mm, y [{:.1f}, {:.1f}] mm, z [{:.1f}, {:.1f}] mm\n", ws.min.x(), ws.max.x(), ws.min.y(), ws.max.y(), ws.min.z(), ws.max.z());
+    fmt::print("  volume ≈ {:.4g} mm³ ({} occupied {} mm voxels)\n", ws.volume_mm3, ws.voxels, o.voxel);
+    for (const auto& f : files) fmt::print("  wrote {}\n", (dir / f).string());
+  }
+  return 0;
+}
+
+struct PlanArgs {
+  std::string task, optimizer = "all", mode, method, out;
+  std::optional<std::uint64_t> seed;
+  bool json = false, quiet = false, no_plots = false;
+};
+
+plan::Task task_from(const std::string& file) { return file.empty() ? plan::paper_task() : io::load_task(file); }
+
+int cmd_plan(const PlanArgs& a) {
+  plan::Task t = task_from(a.task);
+  if (a.optimizer != "all") t.optimizers = {a.optimizer};
+  if (!a.mode.empty()) t.mode = a.mode == "synchronized" ? plan::Mode::Synchronized : plan::Mode::PerJoint;
+  if (!a.method.empty()) t.method = a.method == "smooth" ? plan::Method::Smooth : plan::Method::Spline353;
+  if (t.method == plan::Method::Smooth) t.mode = plan::Mode::Synchronized;
+  if (a.seed) t.settings.seed = *a.seed;
+  const std::string out = a.out.empty() ? fmt::format("results/{}", t.name) : a.out;
+  auto progress = [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); };
+  plan::PlanOutput po;
+  try {
+    po = plan::run_plan(t, progress);
+  } catch (const io::InputError& e) {
+    if (!a.task.empty() && std::string(e.what()).rfind(a.task, 0) != 0) throw io::InputError(fmt::format("{}: {}", a.task, e.what()));
+    throw;
+  }
+  progress(fmt::format("writing results to {}", out));
+  const auto rep = io::write_plan(po, out);
+  for (const auto& n : rep.notes) fmt::print(stderr, "armtraj: {}\n", n);
+  if (a.json) {
+    std::ifstream f(fs::path(out) / "summary.json");
+    std::cout << f.rdbuf();
+    return 0;
+  }
+  if (!a.quiet) {
+    print_table(po);
+    fmt::print("\nwrote {} files to {}/\n", rep.files.size(), fs::absolute(out).lexically_normal().string());
+    for (const auto& f : rep.files) fmt::print("  {}\n", f);
+  }
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"armtraj — time-optimal smooth joint trajectories for industrial robot arms"};
+  app.set_version_flag("--version", std::string(kVersion));
+  app.require_subcommand(1);
+
+  std::string robot_file, qtext, xyz, rpy, from, out;
+  bool json = false, quiet = false;
+  auto* fk = app.add_subcommand("fk", "forward kinematics of one configuration");
+  fk->add_option("--q", qtext, "joint values q1,...,qn [rad]")->required();
+  fk->add_option("--robot", robot_file, "robot file (default: the built-in paper arm)");
+  fk->add_flag("--json", json, "machine-readable output on stdout");
+
+  auto* ik = app.add_subcommand("ik", "all inverse-kinematics solutions of a pose");
+  ik->add_option("--xyz", xyz, "position x,y,z [mm]")->required();
+  ik->add_option("--rpy", rpy, "fixed-axis roll,pitch,yaw [rad]")->required();
+  ik->add_option("--robot", robot_file, "robot file (default: the built-in paper arm)");
+  ik->add_option("--from", from, "previous configuration for the selection (default zeros)");
+  ik->add_flag("--json", json, "machine-readable output on stdout");
+
+  std::size_t samples = 30000;
+  std::uint64_t seed = 1;
+  auto* ws = app.add_subcommand("workspace", "Monte Carlo workspace: point cloud CSV, bounds, volume, 3-D plot");
+  ws->add_option("--samples", samples, "number of random configurations")->check(CLI::PositiveNumber);
+  ws->add_option("--seed", seed, "random seed");
+  ws->add_option("--robot", robot_file, "robot file (default: the built-in paper arm)");
+  ws->add_option("--out", out, "output folder")->default_val("results/workspace");
+  ws->add_flag("--json", json, "machine-readable output on stdout");
+  ws->add_flag("--quiet", quiet, "no progress or notes on stderr");
+
+  PlanArgs pa;
+  auto* pl = app.add_subcommand("plan", "plan the task (default: the built-in paper task)");
+  pl->add_option("--task", pa.task, "task file (YAML)");
+  pl->add_option("--optimizer", pa.optimizer, "gkso | pso | ipso | all")->check(CLI::IsMember({"gkso", "pso", "ipso", "all"}));
+  pl->add_option("--mode", pa.mode, "synchronized | per-joint")->check(CLI::IsMember({"synchronized", "per-joint"}));
+  pl->add_option("--method", pa.method, "spline353 | smooth")->check(CLI::IsMember({"spline353", "smooth"}));
+  pl->add_option("--seed", pa.seed, "seed of every optimizer (overrides the task's)");
+  pl->add_option("--out", pa.out, "output folder (default results/<task name>/)");
+  pl->add_flag("--json", pa.json, "print summary.json on stdout");
+  pl->add_flag("--quiet", pa.quiet, "no progress and no table");
+
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    for (auto& c : msg) if (c == '\n') c = ' ';
+    fmt::print(stderr, "armtraj: error: {} (see --help)\n", msg);
+    return 2;
+  }
+  if (*fk) return cmd_fk(robot_file, qtext, json);
+  if (*ik) return cmd_ik(robot_file, xyz, rpy, from, json);
+  if (*ws) return cmd_workspace(robot_file, samples, seed, out, json, quiet);
+  if (*pl) return cmd_plan(pa);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const io::InputError& e) {
+    fmt::print(stderr, "armtraj: error: {}\n", e.what());
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "armtraj: error: {}\n", e.what());
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "armtraj: internal error: {}\n", e.what());
+    return 1;
+  }
+  return 2;
+}

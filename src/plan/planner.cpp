@@ -89,7 +89,6 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   auto say = [&](const std::string& s) { if (progress) progress(s); };
   PlanOutput out;
   if (!task.cartesian.empty()) {
-    say("solving inverse kinematics of the Cartesian waypoints");
     out.ik_solutions = solve_waypoints(task);
   }
   try {
@@ -127,7 +126,8 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     return out;
   }
 
-  // Problems and their certificates: one shared problem, or one per joint.
+  // Problems and their certificates: one shared problem, or one per joint. (No progress lines before
+  // this point: input errors found here must be the only line on stderr.)
   std::vector<std::vector<std::size_t>> groups;
   if (task.mode == Mode::Synchronized) {
     std::vector<std::size_t> all(nj);
@@ -145,8 +145,6 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   for (std::size_t g = 0; g < groups.size(); ++g) {
     auto obj = objective_for(task, groups[g]);
     auto box = optim::default_duration_box(obj, task.min_duration, task.max_duration);
-    say(groups.size() == 1 ? std::string("certifying the optimum of the synchronized problem")
-                           : fmt::format("certifying the optimum of joint {}", g + 1));
     optim::CertifyOptions co;
     co.tolerance = task.certify_tolerance;
     auto cert = optim::certify_optimum(obj, box.lower, box.upper, co);

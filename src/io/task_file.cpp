@@ -1,0 +1,169 @@
+#include "armtraj/io/task_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "armtraj/io/robot_file.hpp"
+#include "armtraj/io/yaml_reader.hpp"
+
+namespace armtraj::io {
+
+namespace {
+std::vector<double> per_joint(const YamlReader& r, const YAML::Node& n, const std::string& path, std::size_t joints, bool positive) {
+  if (n.IsSequence()) {
+    auto v = r.numbers(n, path, joints);
+    if (positive)
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (v[i] <= 0) r.fail(n[i], fmt::format("{}[{}]", path, i), fmt::format("value {} must be > 0", v[i]));
+    return v;
+  }
+  const double x = positive ? r.positive(n, path) : r.number(n, path);
+  return std::vector<double>(joints, x);
+}
+}  // namespace
+
+plan::Task load_task(const std::string& path) {
+  const auto r = YamlReader::from_file(path);
+  const YAML::Node& root = r.root();
+  r.check_keys(root, "", {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
+                          "control_period", "baseline_durations", "search", "certify_tolerance"});
+  plan::Task t;
+  t.name = root["name"] ? r.string(root["name"], "name") : std::filesystem::path(path).stem().string();
+  if (t.name.empty() || t.name.find('/') != std::string::npos) r.fail(root["name"], "name", fmt::format("'{}' is not a valid task name (used as a folder name)", t.name));
+
+  // robot: "paper" | path | inline mapping
+  const YAML::Node rb = r.required(root, "", "robot");
+  if (rb.IsMap()) {
+    t.robot = parse_robot(r, rb, "robot");
+  } else {
+    const std::string s = r.string(rb, "robot");
+    if (s == "paper") {
+      t.robot = robot::paper_robot();
+    } else {
+      auto p = std::filesystem::path(s);
+      if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+      t.robot = load_robot(p.string());
+    }
+  }
+  const std::size_t nj = t.robot.dof();
+
+  const YAML::Node wp = r.required(root, "", "waypoints");
+  r.check_keys(wp, "waypoints", {"joint", "cartesian", "start"});
+  if (wp["joint"] && wp["cartesian"]) r.fail(wp, "waypoints", "give either 'joint' or 'cartesian', not both");
+  if (wp["joint"]) {
+    r.require_sequence(wp["joint"], "waypoints.joint");
+    for (std::size_t k = 0; k < wp["joint"].size(); ++k) {
+      const auto row = r.numbers(wp["joint"][k], fmt::format("waypoints.joint[{}]", k), nj);
+      for (std::size_t j = 0; j < nj; ++j)
+        if (row[j] < t.robot.joints[j].lower || row[j] > t.robot.joints[j].upper)
+          r.fail(wp["joint"][k][j], fmt::format("waypoints.joint[{}][{}]", k, j),
+                 fmt::format("joint {} value {} rad is outside its range [{}, {}]", j + 1, row[j], t.robot.joints[j].lower, t.robot.joints[j].upper));
+      t.waypoints.push_back(row);
+    }
+    if (t.waypoints.size() < 2) r.fail(wp["joint"], "waypoints.joint", fmt::format("{} waypoints, expected at least 2", t.waypoints.size()));
+  } else if (wp["cartesian"]) {
+    r.require_sequence(wp["cartesian"], "waypoints.cartesian");
+    for (std::size_t k = 0; k < wp["cartesian"].size(); ++k) {
+      const YAML::Node c = wp["cartesian"][k];
+      const std::string p = fmt::format("waypoints.cartesian[{}]", k);
+      r.check_keys(c, p, {"xyz", "rpy"});
+      const auto xyz = r.numbers(r.required(c, p, "xyz"), p + ".xyz", 3);
+      const auto rpy = r.numbers(r.required(c, p, "rpy"), p + ".rpy", 3);
+      t.cartesian.push_back({Eigen::Vector3d(xyz[0], xyz[1], xyz[2]), Eigen::Vector3d(rpy[0], rpy[1], rpy[2])});
+    }
+    if (t.cartesian.size() < 2) r.fail(wp["cartesian"], "waypoints.cartesian", fmt::format("{} waypoints, expected at least 2", t.cartesian.size()));
+    if (wp["start"]) t.ik_start = r.numbers(wp["start"], "waypoints.start", nj);
+  } else {
+    r.fail(wp, "waypoints", "missing 'joint' or 'cartesian'");
+  }
+
+  const YAML::Node lim = r.required(root, "", "limits");
+  r.check_keys(lim, "limits", {"velocity", "acceleration", "jerk", "smooth_jerk", "from_robot"});
+  const bool from_robot = lim["from_robot"] && lim["from_robot"].as<std::string>() == "true";
+  std::vector<double> v(nj), a(nj), jk(nj, std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < nj; ++j) {
+    v[j] = t.robot.joints[j].max_velocity;
+    a[j] = t.robot.joints[j].max_acceleration;
+    if (t.robot.joints[j].max_jerk) jk[j] = *t.robot.joints[j].max_jerk;
+  }
+  if (!from_robot) {
+    v = per_joint(r, r.required(lim, "limits", "velocity"), "limits.velocity", nj, true);
+    a = per_joint(r, r.required(lim, "limits", "acceleration"), "limits.acceleration", nj, true);
+  }
+  if (lim["jerk"]) jk = per_joint(r, lim["jerk"], "limits.jerk", nj, true);
+  if (lim["smooth_jerk"]) t.smooth_jerk = r.positive(lim["smooth_jerk"], "limits.smooth_jerk");
+  for (std::size_t j = 0; j < nj; ++j) {
+    trajectory::JointLimits l;
+    l.lower = t.robot.joints[j].lower;
+    l.upper = t.robot.joints[j].upper;
+    l.max_velocity = v[j];
+    l.max_acceleration = a[j];
+    l.max_jerk = jk[j];
+    t.limits.push_back(l);
+  }
+
+  if (root["optimizers"]) {
+    t.optimizers.clear();
+    const YAML::Node o = root["optimizers"];
+    r.require_sequence(o, "optimizers");
+    for (std::size_t i = 0; i < o.size(); ++i) {
+      const auto name = r.string(o[i], fmt::format("optimizers[{}]", i));
+      bool known = false;
+      for (const auto& k : optim::optimizer_names()) known |= k == name;
+      if (!known) r.fail(o[i], fmt::format("optimizers[{}]", i), fmt::format("unknown optimizer '{}', expected gkso, pso or ipso", name));
+      t.optimizers.push_back(name);
+    }
+  }
+  if (root["settings"]) {
+    const YAML::Node s = root["settings"];
+    r.check_keys(s, "settings", {"population", "iterations", "max_evaluations", "init"});
+    if (s["population"]) t.settings.population = static_cast<std::size_t>(r.integer(s["population"], "settings.population", 2, 100000));
+    if (s["iterations"]) t.settings.iterations = static_cast<std::size_t>(r.integer(s["iterations"], "settings.iterations", 1, 1000000));
+    if (s["max_evaluations"]) t.settings.max_evaluations = static_cast<std::size_t>(r.integer(s["max_evaluations"], "settings.max_evaluations", 2, 1000000000));
+    if (s["init"]) {
+      const auto i = r.string(s["init"], "settings.init");
+      if (i == "uniform") t.settings.init = optim::Initialisation::Uniform;
+      else if (i == "chaotic") t.settings.init = optim::Initialisation::Chaotic;
+      else r.fail(s["init"], "settings.init", fmt::format("value '{}' is not an initialisation, expected 'uniform' or 'chaotic'", i));
+    }
+  }
+  if (root["seed"]) t.settings.seed = static_cast<std::uint64_t>(r.integer(root["seed"], "seed", 0, (1LL << 62)));
+  if (root["mode"]) {
+    const auto m = r.string(root["mode"], "mode");
+    if (m == "synchronized") t.mode = plan::Mode::Synchronized;
+    else if (m == "per-joint") t.mode = plan::Mode::PerJoint;
+    else r.fail(root["mode"], "mode", fmt::format("value '{}' is not a mode, expected 'synchronized' or 'per-joint'", m));
+  }
+  if (root["method"]) {
+    const auto m = r.string(root["method"], "method");
+    if (m == "spline353") t.method = plan::Method::Spline353;
+    else if (m == "smooth") t.method = plan::Method::Smooth;
+    else r.fail(root["method"], "method", fmt::format("value '{}' is not a method, expected 'spline353' or 'smooth'", m));
+  }
+  if (root["control_period"]) t.control_period = r.positive(root["control_period"], "control_period");
+  const std::size_t nw = t.cartesian.empty() ? t.waypoints.size() : t.cartesian.size();
+  if (root["baseline_durations"]) {
+    t.baseline_durations = r.numbers(root["baseline_durations"], "baseline_durations", nw - 1);
+    for (std::size_t i = 0; i < t.baseline_durations.size(); ++i)
+      if (t.baseline_durations[i] <= 0)
+        r.fail(root["baseline_durations"][i], fmt::format("baseline_durations[{}]", i), fmt::format("value {} must be > 0", t.baseline_durations[i]));
+  } else if (nw == 4) {
+    t.baseline_durations = {3, 8, 3};
+  } else {
+    t.baseline_durations.assign(nw - 1, 14.0 / static_cast<double>(nw - 1));
+  }
+  if (root["search"]) {
+    const YAML::Node s = root["search"];
+    r.check_keys(s, "search", {"min_duration", "max_duration"});
+    if (s["min_duration"]) t.min_duration = r.positive(s["min_duration"], "search.min_duration");
+    if (s["max_duration"]) t.max_duration = r.positive(s["max_duration"], "search.max_duration");
+    if (t.max_duration <= t.min_duration)
+      r.fail(s, "search", fmt::format("max_duration {} <= min_duration {}, expected max > min", t.max_duration, t.min_duration));
+  }
+  if (root["certify_tolerance"]) t.certify_tolerance = r.positive(root["certify_tolerance"], "certify_tolerance");
+  return t;
+}
+
+}  // namespace armtraj::io
