@@ -1,2 +1,150 @@
+// armtraj_bench — Google Benchmark programs for the hot paths and the issue targets.
+// Run: make bench   (or build/release/bench/armtraj_bench --benchmark_repetitions=5)
+#include <random>
+
 #include <benchmark/benchmark.h>
+
+#include "armtraj/optim/certify.hpp"
+#include "armtraj/optim/optimizer.hpp"
+#include "armtraj/plan/smooth.hpp"
+#include "armtraj/robot/inverse_kinematics.hpp"
+#include "armtraj/trajectory/polynomial.hpp"
+
+using namespace armtraj;
+
+namespace {
+const plan::Task& paper() {
+  static const plan::Task t = plan::paper_task();
+  return t;
+}
+std::vector<double> column(std::size_t j) {
+  std::vector<double> q;
+  for (const auto& w : paper().waypoints) q.push_back(w[j]);
+  return q;
+}
+trajectory::TimeObjective joint_objective(std::size_t j) { return trajectory::TimeObjective({column(j)}, {paper().limits[j]}); }
+trajectory::TimeObjective sync_objective() {
+  std::vector<std::vector<double>> W;
+  for (std::size_t j = 0; j < 6; ++j) W.push_back(column(j));
+  return trajectory::TimeObjective(W, paper().limits);
+}
+}  // namespace
+
+/// One objective evaluation for one joint: build the 3-5-3 from (t1, t2, t3) and check every limit
+/// exactly. Durations drawn within ±20 % of the joint's optimum (the region an optimizer spends its
+/// time in), cycling through 1024 precomputed triples.
+static void BM_Objective353(benchmark::State& st) {
+  const auto obj = joint_objective(static_cast<std::size_t>(st.range(0)));
+  const auto box = optim::default_duration_box(obj);
+  const auto c = optim::certify_optimum(obj, box.lower, box.upper);
+  std::mt19937_64 g(1);
+  std::uniform_real_distribution<double> u(0.8, 1.2);
+  std::vector<double> T(3 * 1024);
+  for (std::size_t i = 0; i < 1024; ++i)
+    for (std::size_t k = 0; k < 3; ++k) T[3 * i + k] = c.x[k] * u(g);
+  std::size_t i = 0, feasible = 0;
+  for (auto _ : st) {
+    const double f = obj(&T[3 * (i++ & 1023)]);
+    feasible += std::isfinite(f);
+    benchmark::DoNotOptimize(f);
+  }
+  st.counters["feasible_fraction"] = static_cast<double>(feasible) / static_cast<double>(st.iterations());
+}
+BENCHMARK(BM_Objective353)->DenseRange(0, 5);
+
+/// The same at feasible points only: every check runs to the end (no early exit).
+static void BM_Objective353Feasible(benchmark::State& st) {
+  const auto obj = joint_objective(static_cast<std::size_t>(st.range(0)));
+  const auto box = optim::default_duration_box(obj);
+  const auto c = optim::certify_optimum(obj, box.lower, box.upper);
+  std::mt19937_64 g(2);
+  std::uniform_real_distribution<double> u(1.0, 1.3);
+  std::vector<double> T;
+  while (T.size() < 3 * 1024) {
+    double t[3] = {c.x[0] * u(g), c.x[1] * u(g), c.x[2] * u(g)};
+    if (obj.feasible(t)) T.insert(T.end(), t, t + 3);
+  }
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(obj(&T[3 * (i++ & 1023)]));
+}
+BENCHMARK(BM_Objective353Feasible)->DenseRange(0, 5);
+
+static void BM_Extrema(benchmark::State& st) {
+  const auto s = trajectory::quintic(0.1, 1.3, 0.4, -0.2, 1.0, 0.5, 1.7);
+  for (auto _ : st) benchmark::DoNotOptimize(trajectory::extrema(s));
+}
+BENCHMARK(BM_Extrema);
+
+static void BM_GKSO_Joint(benchmark::State& st) {
+  const auto obj = joint_objective(static_cast<std::size_t>(st.range(0)));
+  const auto box = optim::default_duration_box(obj);
+  optim::TimeProblem p(obj, box.lower, box.upper);
+  optim::Settings s;
+  auto gk = optim::make_optimizer("gkso", s);
+  for (auto _ : st) benchmark::DoNotOptimize(gk->run(p));
+  st.SetLabel("population 50 x 50 iterations");
+}
+BENCHMARK(BM_GKSO_Joint)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+
+static void BM_AllJointsAllOptimizers(benchmark::State& st) {
+  std::vector<optim::TimeProblem> problems;
+  for (std::size_t j = 0; j < 6; ++j) {
+    const auto obj = joint_objective(j);
+    const auto box = optim::default_duration_box(obj);
+    problems.emplace_back(obj, box.lower, box.upper);
+  }
+  optim::Settings s;
+  for (auto _ : st)
+    for (const auto& name : optim::optimizer_names())
+      for (const auto& p : problems) benchmark::DoNotOptimize(optim::make_optimizer(name, s)->run(p));
+  st.SetLabel("6 joints x {gkso, pso, ipso}, 50 x 50");
+}
+BENCHMARK(BM_AllJointsAllOptimizers)->Unit(benchmark::kMillisecond);
+
+static void BM_CertifyJoint(benchmark::State& st) {
+  const auto obj = joint_objective(static_cast<std::size_t>(st.range(0)));
+  const auto box = optim::default_duration_box(obj);
+  for (auto _ : st) benchmark::DoNotOptimize(optim::certify_optimum(obj, box.lower, box.upper));
+  st.SetLabel("tolerance 1e-6 s");
+}
+BENCHMARK(BM_CertifyJoint)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+
+static void BM_CertifySynchronized(benchmark::State& st) {
+  const auto obj = sync_objective();
+  const auto box = optim::default_duration_box(obj);
+  for (auto _ : st) benchmark::DoNotOptimize(optim::certify_optimum(obj, box.lower, box.upper));
+  st.SetLabel("6 joints, tolerance 1e-6 s");
+}
+BENCHMARK(BM_CertifySynchronized)->Unit(benchmark::kMillisecond);
+
+static void BM_SmoothPaperTask(benchmark::State& st) {
+  auto t = paper();
+  t.method = plan::Method::Smooth;
+  double cycle = 0;
+  for (auto _ : st) {
+    const auto r = plan::plan_smooth(t);
+    cycle = r.total_time;
+    benchmark::DoNotOptimize(r);
+  }
+  st.counters["cycle_s"] = cycle;
+}
+BENCHMARK(BM_SmoothPaperTask)->Unit(benchmark::kMillisecond);
+
+static void BM_ForwardKinematics(benchmark::State& st) {
+  robot::Kinematics kin(robot::paper_robot());
+  robot::JointVector q(6);
+  q << 0.1, -0.2, 0.3, 0.4, -0.5, 0.6;
+  for (auto _ : st) benchmark::DoNotOptimize(kin.forward(q));
+}
+BENCHMARK(BM_ForwardKinematics);
+
+static void BM_AnalyticIK(benchmark::State& st) {
+  robot::Kinematics kin(robot::paper_robot());
+  robot::JointVector q(6);
+  q << 0.1, -0.2, 0.3, 0.4, -0.5, 0.6;
+  const auto T = kin.forward(q);
+  for (auto _ : st) benchmark::DoNotOptimize(robot::analytic_ik(kin, T));
+}
+BENCHMARK(BM_AnalyticIK)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_MAIN();

@@ -43,9 +43,17 @@ std::array<double, 5> hermite(double s, int d) {
 
 struct Interval { double lo, hi; };
 
+/// x^e for a small integer e (|e| ≤ 4) by multiplication.
+double ipow1(double x, int e) {
+  const int m = e < 0 ? -e : e;
+  double r = 1;
+  for (int i = 0; i < m; ++i) r *= x;
+  return e < 0 ? 1 / r : r;
+}
+
 Interval ipow(double l, double u, int e) {
   if (e == 0) return {1, 1};
-  const double a = std::pow(l, e), b = std::pow(u, e);
+  const double a = ipow1(l, e), b = ipow1(u, e);
   return e > 0 ? Interval{a, b} : Interval{b, a};
 }
 
@@ -122,7 +130,7 @@ class Solver {
           for (int k = 0; k < 3; ++k) {
             const Interval f = ipow(vl[k], vu[k], ex[t][k]);
             v = {v.lo * f.lo, v.hi * f.hi};
-            cv *= std::pow(vc[k], ex[t][k]);
+            cv *= ipow1(vc[k], ex[t][k]);
           }
           mono[d][t] = v;
           cval[d][t] = cv;

@@ -58,7 +58,9 @@ double bracketed_root(const P& p, double lo, double hi, double flo) {
     const double d = p.df(x);
     double xn = d != 0 ? x - fx / d : 0.5 * (lo + hi);
     if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
-    if (std::abs(xn - x) <= 1e-15 * (1 + std::abs(x)) || hi - lo <= 1e-15 * (1 + std::abs(x))) return xn;
+    // A root of a derivative locates an extremum: an error δ in t changes the peak by O(δ²), so
+    // δ ≤ 1e-13·(1 + |t|) is far below rounding of the peak value itself.
+    if (std::abs(xn - x) <= 1e-13 * (1 + std::abs(x)) || hi - lo <= 1e-13 * (1 + std::abs(x))) return xn;
     x = xn;
   }
   return x;
@@ -114,6 +116,112 @@ void make_polys(const Segment& s, Chain& ch) {
   ch.vel = P{{c[1], 2 * c[2], 3 * c[3], 4 * c[4], 5 * c[5]}, 4};
   ch.acc = P{{2 * c[2], 6 * c[3], 12 * c[4], 20 * c[5], 0}, 3};
   ch.jer = P{{6 * c[3], 24 * c[4], 60 * c[5], 0, 0}, 2};
+}
+
+/// Real roots in (0, T) of the cubic p (p.n == 3) in closed form (Cardano / trigonometric, on the
+/// scaled variable u = τ/T), each polished by two Newton steps; sorted. Used by within_limits(),
+/// which also evaluates q̇ at the jerk roots, so a near-double root the closed form might merge
+/// cannot hide a velocity peak (a missed pair of roots lies next to a jerk root).
+int cubic_roots(const P& p, double T, double* out) {
+  const double a0 = p.k[0], a1 = p.k[1] * T, a2 = p.k[2] * T * T, a3 = p.k[3] * T * T * T;
+  const double scale = std::abs(a0) + std::abs(a1) + std::abs(a2) + std::abs(a3);
+  double u[3];
+  int n = 0;
+  if (scale == 0) return 0;
+  if (std::abs(a3) <= 1e-12 * scale) {
+    n = quad_roots(a0, a1, a2, 1.0, u);
+  } else {
+    const double b = a2 / a3, c = a1 / a3, d = a0 / a3;
+    const double pp = c - b * b / 3, qq = 2 * b * b * b / 27 - b * c / 3 + d;
+    const double disc = qq * qq / 4 + pp * pp * pp / 27;
+    if (disc > 0) {
+      const double sq = std::sqrt(disc);
+      const double A = std::cbrt(-qq / 2 + (qq <= 0 ? sq : -sq));
+      const double y = A != 0 ? A - pp / (3 * A) : 0.0;
+      u[n++] = y - b / 3;
+    } else {
+      const double r = std::sqrt(std::max(0.0, -pp / 3));
+      const double arg = r > 0 ? std::clamp(-qq / (2 * r * r * r), -1.0, 1.0) : 0.0;
+      const double phi = std::acos(arg) / 3;
+      for (int k = 0; k < 3; ++k) u[n++] = 2 * r * std::cos(phi - 2.0943951023931957 * k) - b / 3;
+    }
+  }
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    double x = u[i] * T;
+    for (int it = 0; it < 2; ++it) {
+      const double d = p.df(x);
+      if (d != 0) x -= p.f(x) / d;
+    }
+    if (x > 0 && x < T) out[m++] = x;
+  }
+  std::sort(out, out + m);
+  return m;
+}
+
+/// Range of the Bernstein coefficients of Σ_k a_k u^k (degree n ≤ 5) on u ∈ [0, 1]: by the convex
+/// hull property the polynomial stays inside it.
+template <int N>
+struct BernsteinTable {  // w[i][k] = C(i, k) / C(N, k)
+  double w[N + 1][N + 1]{};
+  constexpr BernsteinTable() {
+    double C[N + 1][N + 1]{};
+    for (int i = 0; i <= N; ++i) {
+      C[i][0] = 1;
+      for (int k = 1; k <= i; ++k) C[i][k] = C[i - 1][k - 1] + (k <= i - 1 ? C[i - 1][k] : 0);
+    }
+    for (int i = 0; i <= N; ++i)
+      for (int k = 0; k <= i; ++k) w[i][k] = C[i][k] / C[N][k];
+  }
+};
+
+template <int N>
+void bernstein_hull(const double* a, double& lo, double& hi) {
+  static constexpr BernsteinTable<N> tab{};
+  lo = hi = a[0];
+  for (int i = 1; i <= N; ++i) {
+    double b = 0;
+    for (int k = 0; k <= i; ++k) b += tab.w[i][k] * a[k];
+    lo = std::min(lo, b);
+    hi = std::max(hi, b);
+  }
+}
+
+/// Bernstein coefficients of Σ_k a_k u^k (degree N) on [0, 1].
+template <int N>
+void to_bernstein(const double* a, double* b) {
+  static constexpr BernsteinTable<N> tab{};
+  for (int i = 0; i <= N; ++i) {
+    double x = 0;
+    for (int k = 0; k <= i; ++k) x += tab.w[i][k] * a[k];
+    b[i] = x;
+  }
+}
+
+enum class Hull { Inside, Outside, Unknown };
+
+/// Decides lo ≤ p(u) ≤ hi on [0, 1] from Bernstein coefficients b (degree N) by the convex hull
+/// property, splitting pieces in half (de Casteljau) up to `depth` times. Outside is certain (an
+/// end coefficient is a value of p); Unknown leaves the decision to the roots.
+template <int N>
+Hull hull_check(const double* b, double lo, double hi, int depth) {
+  if (b[0] < lo || b[0] > hi || b[N] < lo || b[N] > hi) return Hull::Outside;
+  double mn = b[0], mx = b[0];
+  for (int i = 1; i <= N; ++i) { mn = std::min(mn, b[i]); mx = std::max(mx, b[i]); }
+  if (mn >= lo && mx <= hi) return Hull::Inside;
+  if (depth == 0) return Hull::Unknown;
+  double l[N + 1], r[N + 1], w[N + 1];
+  for (int i = 0; i <= N; ++i) w[i] = b[i];
+  for (int k = 0; k <= N; ++k) {
+    l[k] = w[0];
+    r[N - k] = w[N - k];
+    for (int i = 0; i < N - k; ++i) w[i] = 0.5 * (w[i] + w[i + 1]);
+  }
+  const Hull a = hull_check<N>(l, lo, hi, depth - 1);
+  if (a == Hull::Outside) return a;
+  const Hull c = hull_check<N>(r, lo, hi, depth - 1);
+  if (c == Hull::Outside) return c;
+  return a == Hull::Inside && c == Hull::Inside ? Hull::Inside : Hull::Unknown;
 }
 
 }  // namespace
@@ -192,12 +300,34 @@ bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
   for (int i = 0; i < ch.njr; ++i)
     if (std::abs(s.acceleration(ch.jr[i])) > amax) return false;
   if (std::abs(s.velocity(0)) > vmax || std::abs(s.velocity(T)) > vmax) return false;
-  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
-  for (int i = 0; i < ch.nar; ++i)
-    if (std::abs(s.velocity(ch.ar[i])) > vmax) return false;
-  const double p0 = s.position(0), pT = s.position(T);
-  if (p0 < qlo || p0 > qhi || pT < qlo || pT > qhi) return false;
+  // Convex-hull shortcuts: the Bernstein coefficients on [0, T] (split up to 3 times) decide most
+  // cases without roots; exactness is kept (the hull bounds the polynomial, end coefficients are values).
+  double a[6], f = 1;
+  for (int k = 0; k < 6; ++k) { a[k] = s.c[static_cast<std::size_t>(k)] * f; f *= T; }
+  double va[5], vb[5];
+  for (int m = 0; m < 5; ++m) va[m] = (m + 1) * a[m + 1] / T;  // q̇ in u = τ/T
+  to_bernstein<4>(va, vb);
+  const Hull hv = hull_check<4>(vb, -vmax, vmax, 3);
+  if (hv == Hull::Outside) return false;
+  bool acc_roots = false;
+  if (hv == Hull::Unknown) {
+    ch.nar = cubic_roots(ch.acc, T, ch.ar);
+    acc_roots = true;
+    for (int i = 0; i < ch.nar; ++i)
+      if (std::abs(s.velocity(ch.ar[i])) > vmax) return false;
+    for (int i = 0; i < ch.njr; ++i)
+      if (std::abs(s.velocity(ch.jr[i])) > vmax) return false;
+  }
   if (!std::isfinite(lim.lower) && !std::isfinite(lim.upper)) return true;
+  double pb[6];
+  to_bernstein<5>(a, pb);
+  const Hull hp = hull_check<5>(pb, qlo, qhi, 3);
+  if (hp == Hull::Outside) return false;
+  if (hp == Hull::Inside) return true;
+  // The quartic's roots are bracketed by the acceleration roots (velocity is monotone between
+  // them), so this rare fallback uses the complete bracketed chain, not the closed form.
+  (void)acc_roots;
+  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
   ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
   for (int i = 0; i < ch.nvr; ++i) {
     const double q = s.position(ch.vr[i]);
