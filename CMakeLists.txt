@@ -30,6 +30,10 @@ if(ARMTRAJ_SANITIZE)
 endif()
 
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armtraj/version.hpp @ONLY)
+# The paper's published tables, embedded so the experiment report does not depend on the source tree.
+file(READ data/paper_tables.json ARMTRAJ_PAPER_TABLES_JSON)
+configure_file(cmake/paper_tables.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armtraj/paper_tables.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/paper_tables.json)
 
 file(GLOB_RECURSE ARMTRAJ_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(armtraj ${ARMTRAJ_SOURCES})

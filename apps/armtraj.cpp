@@ -1,6 +1,8 @@
 // armtraj — command-line program over the library: fk, ik, workspace, plan, experiment.
 // Errors in the user's input: one line on stderr, exit code 2. Internal errors: exit code 1.
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +19,7 @@
 #include "armtraj/io/results.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
+#include "armtraj/plan/experiment.hpp"
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/robot/workspace.hpp"
@@ -222,6 +225,50 @@ int cmd_plan(const PlanArgs& a) {
   return 0;
 }
 
+struct ExperimentArgs {
+  std::string task, shard = "1/1", out;
+  std::size_t seeds = 30;
+  unsigned jobs = 0;
+  bool quiet = false, no_plots = false;
+  std::vector<std::string> merge_dirs;
+};
+
+int cmd_experiment(const ExperimentArgs& a, bool merge) {
+  auto progress = [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); };
+  const std::string out = a.out.empty() ? std::string("results/experiment") : a.out;
+  if (merge) {
+    plan::merge_experiment(a.merge_dirs, out, !a.no_plots, progress);
+    if (!a.quiet) fmt::print("merged {} shards into {}/report.md\n", a.merge_dirs.size(), fs::absolute(out).lexically_normal().string());
+    return 0;
+  }
+  plan::ExperimentOptions o;
+  o.seeds = a.seeds;
+  o.jobs = a.jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : a.jobs;
+  o.out = out;
+  o.plots = !a.no_plots;
+  o.task_file = a.task.empty() ? std::string() : fs::absolute(a.task).string();
+  const auto slash = a.shard.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t u1 = 0, u2 = 0;
+    const std::string k = a.shard.substr(0, slash), n = a.shard.substr(slash + 1);
+    o.shard_index = std::stoul(k, &u1);
+    o.shard_count = std::stoul(n, &u2);
+    if (u1 != k.size() || u2 != n.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw io::InputError(fmt::format("--shard '{}': expected k/n, e.g. 1/4", a.shard));
+  }
+  const plan::Task t = task_from(a.task);
+  const auto start = std::chrono::steady_clock::now();
+  const auto recs = plan::run_experiment(t, o, progress);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!a.quiet) {
+    if (o.shard_count == 1) fmt::print("experiment: {} optimizer runs in {:.1f} s; report: {}/report.md\n", recs.size(), secs, fs::absolute(out).lexically_normal().string());
+    else fmt::print("experiment shard {}/{}: {} optimizer runs in {:.1f} s; merge the shards with `armtraj experiment merge DIR...`\n", o.shard_index, o.shard_count, recs.size(), secs);
+  }
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"armtraj — time-optimal smooth joint trajectories for industrial robot arms"};
   app.set_version_flag("--version", std::string(kVersion));
@@ -263,6 +310,21 @@ int run(int argc, char** argv) {
   pl->add_flag("--quiet", pa.quiet, "no progress and no table");
 
 
+  ExperimentArgs ea;
+  auto* ex = app.add_subcommand("experiment", "reproduce the paper's Tables 4-7 and Figures 9 and 11 with many seeds");
+  ex->add_option("--task", ea.task, "task file (default: the built-in paper task)");
+  ex->add_option("--seeds", ea.seeds, "seeds 1..N per cell")->check(CLI::PositiveNumber);
+  ex->add_option("--jobs", ea.jobs, "worker threads (default: all cores); results do not depend on it")->check(CLI::PositiveNumber);
+  ex->add_option("--shard", ea.shard, "run slice k of n of the seeds (k/n), for spreading over machines");
+  ex->add_option("--out", ea.out, "output folder (default results/experiment)");
+  ex->add_flag("--quiet", ea.quiet, "no progress on stderr");
+  ex->add_flag("--no-plots", ea.no_plots, "skip the PNG figures");
+  auto* merge = ex->add_subcommand("merge", "combine shard folders into the report a single run writes");
+  merge->add_option("dirs", ea.merge_dirs, "shard output folders")->required();
+  merge->add_option("--out", ea.out, "output folder (default results/experiment)");
+  merge->add_flag("--quiet", ea.quiet, "no progress on stderr");
+  merge->add_flag("--no-plots", ea.no_plots, "skip the PNG figures");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -281,6 +343,7 @@ int run(int argc, char** argv) {
   if (*ik) return cmd_ik(robot_file, xyz, rpy, from, json);
   if (*ws) return cmd_workspace(robot_file, samples, seed, out, json, quiet);
   if (*pl) return cmd_plan(pa);
+  if (*ex) return cmd_experiment(ea, static_cast<bool>(*merge));
   return 2;
 }
 

@@ -22,3 +22,4 @@ armtraj_test(test_trajectory trajectory/test_polynomial.cpp trajectory/test_spli
 armtraj_test(test_optim optim/test_optimizers.cpp optim/test_certify.cpp optim/test_paper_task.cpp)
 armtraj_test(test_cli apps/test_cli.cpp)
 add_dependencies(test_cli armtraj_cli)
+armtraj_test(test_plan plan/test_experiment.cpp plan/test_planner.cpp)

@@ -309,10 +309,8 @@ bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
   to_bernstein<4>(va, vb);
   const Hull hv = hull_check<4>(vb, -vmax, vmax, 3);
   if (hv == Hull::Outside) return false;
-  bool acc_roots = false;
   if (hv == Hull::Unknown) {
     ch.nar = cubic_roots(ch.acc, T, ch.ar);
-    acc_roots = true;
     for (int i = 0; i < ch.nar; ++i)
       if (std::abs(s.velocity(ch.ar[i])) > vmax) return false;
     for (int i = 0; i < ch.njr; ++i)
@@ -326,7 +324,6 @@ bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
   if (hp == Hull::Inside) return true;
   // The quartic's roots are bracketed by the acceleration roots (velocity is monotone between
   // them), so this rare fallback uses the complete bracketed chain, not the closed form.
-  (void)acc_roots;
   ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
   ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
   for (int i = 0; i < ch.nvr; ++i) {

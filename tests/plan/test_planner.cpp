@@ -1,0 +1,151 @@
+// The planner: physical bound, synchronized and per-joint plans against their certificates, the
+// smooth method's guarantees on the paper task and on random tasks.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "armtraj/io/error.hpp"
+#include "armtraj/plan/bound.hpp"
+#include "armtraj/plan/planner.hpp"
+#include "armtraj/plan/smooth.hpp"
+#include "support.hpp"
+
+using namespace armtraj;
+
+namespace {
+/// Dense-sample check of a trajectory against limits (independent of the root-based check).
+void expect_samples_within(const trajectory::Trajectory& tr, const std::vector<trajectory::JointLimits>& L) {
+  for (const auto& s : tr.sample(0.0005))
+    for (std::size_t j = 0; j < L.size(); ++j) {
+      ASSERT_LE(std::abs(s.qd[j]), L[j].max_velocity * (1 + 1e-9));
+      ASSERT_LE(std::abs(s.qdd[j]), L[j].max_acceleration * (1 + 1e-9));
+      ASSERT_GE(s.q[j], L[j].lower - 1e-12);
+      ASSERT_LE(s.q[j], L[j].upper + 1e-12);
+    }
+}
+void expect_c2_and_waypoints(const trajectory::Trajectory& tr, const std::vector<std::vector<double>>& W) {
+  for (std::size_t j = 0; j < tr.joints(); ++j) {
+    const auto& segs = tr.joint(j).segments;
+    ASSERT_EQ(segs.size(), W.size() - 1);
+    EXPECT_EQ(segs.front().velocity(0), 0.0);
+    EXPECT_EQ(segs.front().acceleration(0), 0.0);
+    EXPECT_NEAR(segs.back().velocity(segs.back().duration), 0.0, 1e-9);
+    EXPECT_NEAR(segs.back().acceleration(segs.back().duration), 0.0, 1e-9);
+    for (std::size_t k = 0; k < segs.size(); ++k) {
+      EXPECT_NEAR(segs[k].position(0), W[k][j], 1e-12);
+      EXPECT_NEAR(segs[k].position(segs[k].duration), W[k + 1][j], 1e-9);
+      if (k + 1 < segs.size()) {
+        EXPECT_NEAR(segs[k].velocity(segs[k].duration), segs[k + 1].velocity(0), 1e-9);
+        EXPECT_NEAR(segs[k].acceleration(segs[k].duration), segs[k + 1].acceleration(0), 1e-9);
+      }
+    }
+  }
+}
+plan::Task random_task(std::mt19937_64& g) {
+  plan::Task t = plan::paper_task();
+  const std::size_t n = std::uniform_int_distribution<std::size_t>(4, 8)(g);
+  t.waypoints.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    std::vector<double> w;
+    for (const auto& j : t.robot.joints) w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
+    t.waypoints.push_back(w);
+  }
+  for (auto& l : t.limits) {
+    l.max_velocity = std::uniform_real_distribution<double>(0.5, 3)(g);
+    l.max_acceleration = std::uniform_real_distribution<double>(0.5, 4)(g);
+  }
+  t.smooth_jerk = std::uniform_real_distribution<double>(5, 40)(g);
+  t.baseline_durations.clear();
+  t.max_duration = 30;
+  t.method = plan::Method::Smooth;
+  return t;
+}
+}  // namespace
+
+TEST(Bound, RestToRestTimeIsBangBang) {
+  EXPECT_DOUBLE_EQ(plan::rest_to_rest_time(1.0, 1.5, 2.0), 2 * std::sqrt(0.5));     // triangular: D < v²/a
+  EXPECT_DOUBLE_EQ(plan::rest_to_rest_time(3.0, 1.5, 2.0), 3.0 / 1.5 + 1.5 / 2.0);  // trapezoidal
+  EXPECT_DOUBLE_EQ(plan::rest_to_rest_time(-3.0, 1.5, 2.0), plan::rest_to_rest_time(3.0, 1.5, 2.0));
+}
+
+TEST(Bound, PaperTaskJoint6StopsOnlyWhereItReverses) {
+  const auto b = plan::physical_lower_bound(plan::paper_task());
+  // joint 6: 0.70 → −0.35 (reverses) → 0.17 → 0.52: runs of 1.05 and 0.87 rad, both triangular.
+  EXPECT_NEAR(b.joint[5], 2 * std::sqrt(1.05 / 2) + 2 * std::sqrt(0.87 / 2), 1e-12);
+  EXPECT_NEAR(b.cycle, b.joint[5], 1e-12);
+  EXPECT_NEAR(b.cycle, 2.77, 5e-3);
+}
+
+TEST(Planner, SynchronizedPlansAreWithinTheirCertificates) {
+  const auto out = plan::run_plan(plan::paper_task());
+  ASSERT_EQ(out.certificates.size(), 1u);
+  for (const auto& r : out.results) {
+    EXPECT_TRUE(r.within_limits);
+    EXPECT_GE(r.total_time, out.certificates[0].lower - 1e-12);
+    EXPECT_NEAR(r.gap, r.total_time - out.certificates[0].upper, 1e-12);
+    expect_samples_within(r.trajectory, out.task.limits);
+    expect_c2_and_waypoints(r.trajectory, out.task.waypoints);
+    EXPECT_GE(r.total_time, r.lower_bound);
+  }
+  EXPECT_FALSE(out.baseline.within_limits) << "3, 8, 3 s: joint 2's quintic overshoots its range";
+}
+
+TEST(Planner, PerJointPlansHoldAndMatchTheirCertificates) {
+  auto t = plan::paper_task();
+  t.mode = plan::Mode::PerJoint;
+  t.optimizers = {"gkso"};
+  const auto out = plan::run_plan(t);
+  ASSERT_EQ(out.certificates.size(), 6u);
+  const auto& r = out.results.front();
+  double slowest = 0;
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_GE(r.joints[j].total_time, out.certificates[j].lower - 1e-12);
+    slowest = std::max(slowest, r.joints[j].total_time);
+  }
+  EXPECT_DOUBLE_EQ(r.total_time, slowest);
+  expect_samples_within(r.trajectory, t.limits);
+}
+
+TEST(Planner, InfeasibleLimitsAreAnInputError) {
+  auto t = plan::paper_task();
+  t.max_duration = 0.3;
+  EXPECT_THROW((void)plan::run_plan(t), io::InputError);
+}
+
+TEST(Smooth, PaperTaskIsC2WithinAllLimitsAndBeats353) {
+  auto t = plan::paper_task();
+  t.method = plan::Method::Smooth;
+  const auto out = plan::run_plan(t);
+  const auto& r = out.results.front();
+  const auto L = plan::smooth_limits(out.task);
+  EXPECT_EQ(r.optimizer, "smooth");
+  EXPECT_TRUE(r.within_limits);
+  for (const auto& jr : r.joints) {
+    EXPECT_LE(jr.peaks.j_abs, 20.0);
+    EXPECT_LE(jr.peaks.v_abs, 1.5);
+    EXPECT_LE(jr.peaks.a_abs, 2.0);
+  }
+  expect_samples_within(r.trajectory, L);
+  expect_c2_and_waypoints(r.trajectory, out.task.waypoints);
+  EXPECT_LE(r.total_time, r.optimum) << "never slower than the optimal 3-5-3 of the same limits";
+  EXPECT_GE(r.total_time, r.lower_bound);
+  EXPECT_LE(r.total_time, 1.3 * r.lower_bound);
+}
+
+TEST(Smooth, RandomTasksNeverViolateAndNeverLoseTo353) {
+  std::mt19937_64 g(77);
+  plan::SmoothOptions fast;  // the guarantees hold at any effort; keep the test quick
+  fast.outer_evaluations = 40;
+  fast.inner_evaluations = 150;
+  fast.polish_rounds = 1;
+  for (int n = 0; n < armtraj::test::cases(15); ++n) {
+    auto t = random_task(g);
+    const auto r = plan::plan_smooth(t, fast);
+    const auto L = plan::smooth_limits(t);
+    ASSERT_TRUE(r.within_limits);
+    expect_samples_within(r.trajectory, L);
+    expect_c2_and_waypoints(r.trajectory, t.waypoints);
+    if (std::isfinite(r.optimum)) { ASSERT_LE(r.total_time, r.optimum * (1 + 1e-9)); }
+    ASSERT_GE(r.total_time, plan::physical_lower_bound(t).cycle * (1 - 1e-12));
+  }
+}
