@@ -19,31 +19,40 @@ namespace armtraj::plan {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct Shape {
-  std::size_t n = 0;                    // waypoints
-  std::vector<double> r;                // segment fractions, Σ = 1
-  std::vector<std::vector<double>> s;   // per joint: w1, α1, …, w_{n−2}, α_{n−2}
+/// Knots of the piecewise quintic in normalised time: every waypoint span k is split into m pieces
+/// of equal duration r_k/m. Knot g (0 ≤ g ≤ P = (n−1)m) is waypoint g/m when g mod m = 0 (position
+/// fixed; velocity and acceleration free inside, zero at both ends); other knots have free position,
+/// velocity and acceleration. A joint's state vector lists, for g = 1..P−1, (w, α) at waypoints and
+/// (q, w, α) elsewhere (σ-units: w = dq/dσ, α = d²q/dσ²).
+struct Layout {
+  std::size_t n = 0, m = 1;
+  [[nodiscard]] std::size_t pieces() const { return (n - 1) * m; }
+  [[nodiscard]] std::size_t size() const { return 2 * (n - 2) + 3 * (n - 1) * (m - 1); }
+  /// State of knot g: position, w, α.
+  void knot(const double* q, const double* st, std::size_t g, double& p, double& w, double& a) const {
+    const std::size_t P = pieces();
+    if (g == 0 || g == P) { p = q[g / m]; w = a = 0; return; }
+    // offset of knot g in the state vector
+    const std::size_t waypoint_knots = (g - 1) / m;  // knots 1..g−1 that are waypoints (2 states each)
+    const std::size_t off = 3 * (g - 1) - waypoint_knots;
+    if (g % m == 0) { p = q[g / m]; w = st[off]; a = st[off + 1]; }
+    else { p = st[off]; w = st[off + 1]; a = st[off + 2]; }
+  }
+  [[nodiscard]] trajectory::Segment piece(const double* q, const std::vector<double>& r, const double* st, std::size_t g) const {
+    double p0, w0, a0, p1, w1, a1;
+    knot(q, st, g, p0, w0, a0);
+    knot(q, st, g + 1, p1, w1, a1);
+    return trajectory::quintic(p0, p1, w0, w1, a0, a1, r[g / m] / static_cast<double>(m));
+  }
 };
 
-/// Segment k of joint j in normalised time (duration r_k).
-trajectory::Segment shape_segment(const double* q, const std::vector<double>& r, const double* st, std::size_t n, std::size_t k) {
-  auto state = [&](std::size_t i, double& w, double& a) {
-    if (i == 0 || i + 1 == n) { w = a = 0; return; }
-    w = st[2 * (i - 1)];
-    a = st[2 * (i - 1) + 1];
-  };
-  double w0, a0, w1, a1;
-  state(k, w0, a0);
-  state(k + 1, w1, a1);
-  return trajectory::quintic(q[k], q[k + 1], w0, w1, a0, a1, r[k]);
-}
-
-/// Shortest total time T for joint j's shape (+∞ when the shape leaves the position range).
-double joint_time(const double* q, const std::vector<double>& r, const double* st, std::size_t n, const trajectory::JointLimits& L) {
+/// Shortest total time T for one joint's shape: σ-peaks V, A, J scale as 1/T, 1/T², 1/T³
+/// (+∞ when the shape leaves the position range, which does not scale with T).
+double joint_time(const Layout& lay, const double* q, const std::vector<double>& r, const double* st, const trajectory::JointLimits& L) {
   double V = 0, A = 0, J = 0;
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    const auto e = trajectory::extrema(shape_segment(q, r, st, n, k));
-    if (e.q_min < L.lower || e.q_max > L.upper) return kInf;
+  for (std::size_t g = 0; g < lay.pieces(); ++g) {
+    const auto e = trajectory::peaks(lay.piece(q, r, st, g), L.lower, L.upper);
+    if (!e.in_range) return kInf;
     V = std::max(V, e.v_abs);
     A = std::max(A, e.a_abs);
     J = std::max(J, e.j_abs);
@@ -55,11 +64,11 @@ double joint_time(const double* q, const std::vector<double>& r, const double* s
 
 std::vector<double> fractions(const std::vector<double>& u) {  // softmax with u_0 = 0
   std::vector<double> r(u.size() + 1);
-  double m = 0;
-  for (double x : u) m = std::max(m, x);
-  double s = std::exp(-m);
-  r[0] = std::exp(-m);
-  for (std::size_t i = 0; i < u.size(); ++i) { r[i + 1] = std::exp(u[i] - m); s += r[i + 1]; }
+  double mx = 0;
+  for (double x : u) mx = std::max(mx, x);
+  r[0] = std::exp(-mx);
+  double s = r[0];
+  for (std::size_t i = 0; i < u.size(); ++i) { r[i + 1] = std::exp(u[i] - mx); s += r[i + 1]; }
   for (auto& x : r) x /= s;
   return r;
 }
@@ -68,6 +77,29 @@ std::vector<double> logits(const std::vector<double>& r) {
   std::vector<double> u;
   for (std::size_t i = 1; i < r.size(); ++i) u.push_back(std::log(r[i] / r[0]));
   return u;
+}
+
+/// The same trajectory with every piece split in two (the halves of a quintic are quintics with
+/// the midpoint state), so refinement starts exactly where the coarser family ended.
+std::vector<double> split_states(const Layout& from, const double* q, const std::vector<double>& r, const double* st) {
+  Layout to{from.n, 2 * from.m};
+  std::vector<double> out;
+  for (std::size_t g = 1; g < to.pieces(); ++g) {
+    if (g % 2 == 0) {  // an old knot
+      double p, w, a;
+      from.knot(q, st, g / 2, p, w, a);
+      if (g % to.m != 0) out.push_back(p);
+      out.push_back(w);
+      out.push_back(a);
+    } else {  // midpoint of old piece (g − 1)/2
+      const auto s = from.piece(q, r, st, (g - 1) / 2);
+      const double h = s.duration / 2;
+      out.push_back(s.position(h));
+      out.push_back(s.velocity(h));
+      out.push_back(s.acceleration(h));
+    }
+  }
+  return out;
 }
 }  // namespace
 
@@ -107,82 +139,88 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     if (std::isfinite(res.best_f)) { t_ref = res.best_x; reference = res.best_f; }
   }
 
-  // 2. Initial shape from the reference (or equal fractions at rest when none is feasible).
-  Shape sh;
-  sh.n = n;
+  // 2. Initial shape (one quintic per span) from the reference, or equal fractions at rest.
+  Layout lay{n, 1};
+  std::vector<double> r;
+  std::vector<std::vector<double>> S(nj);
   if (!t_ref.empty()) {
     double T0 = 0;
     for (double t : t_ref) T0 += t;
-    for (double t : t_ref) sh.r.push_back(t / T0);
-    for (std::size_t j = 0; j < nj; ++j) {
-      std::vector<double> st;
+    for (double t : t_ref) r.push_back(t / T0);
+    for (std::size_t j = 0; j < nj; ++j)
       for (std::size_t k = 1; k + 1 < n; ++k) {
         double v, a;
         trajectory::multipoint_junction_state(Q[j].data(), t_ref.data(), n, k, v, a);
-        st.push_back(v * T0);
-        st.push_back(a * T0 * T0);
+        S[j].push_back(v * T0);
+        S[j].push_back(a * T0 * T0);
       }
-      sh.s.push_back(st);
-    }
   } else {
-    sh.r.assign(n - 1, 1.0 / static_cast<double>(n - 1));
-    sh.s.assign(nj, std::vector<double>(2 * (n - 2), 0.0));
+    r.assign(n - 1, 1.0 / static_cast<double>(n - 1));
+    for (auto& s : S) s.assign(lay.size(), 0.0);
   }
 
-  auto cycle = [&](const std::vector<double>& r, const std::vector<std::vector<double>>& S) {
+  auto cycle = [&](const Layout& L, const std::vector<double>& rr, const std::vector<std::vector<double>>& SS) {
     double T = 0;
-    for (std::size_t j = 0; j < nj; ++j) T = std::max(T, joint_time(Q[j].data(), r, S[j].data(), n, limits[j]));
+    for (std::size_t j = 0; j < nj; ++j) T = std::max(T, joint_time(L, Q[j].data(), rr, SS[j].data(), limits[j]));
     return T;
   };
-  // Inner: refine each joint's states for fractions r, starting from S (updated in place).
-  auto refine_states = [&](const std::vector<double>& r, std::vector<std::vector<double>>& S, int budget) {
+  // Inner: refine each joint's states for fractions rr (in place); returns the cycle time.
+  auto refine_states = [&](const Layout& L, const std::vector<double>& rr, std::vector<std::vector<double>>& SS, int budget) {
     double T = 0;
     for (std::size_t j = 0; j < nj; ++j) {
-      if (S[j].empty()) { T = std::max(T, joint_time(Q[j].data(), r, nullptr, n, limits[j])); continue; }
+      if (SS[j].empty()) { T = std::max(T, joint_time(L, Q[j].data(), rr, nullptr, limits[j])); continue; }
       optim::NelderMeadOptions o;
       o.max_evaluations = budget;
       o.initial_step = 0.05 * (1 + std::abs(Q[j].back() - Q[j].front()));
-      const auto res = optim::nelder_mead([&](const std::vector<double>& x) { return joint_time(Q[j].data(), r, x.data(), n, limits[j]); }, S[j], o);
+      const auto res = optim::nelder_mead([&](const std::vector<double>& x) { return joint_time(L, Q[j].data(), rr, x.data(), limits[j]); }, SS[j], o);
       evaluations += static_cast<std::size_t>(res.evaluations);
-      S[j] = res.x;
+      SS[j] = res.x;
       T = std::max(T, res.f);
     }
     return T;
   };
-
-  double best = cycle(sh.r, sh.s);
-  for (int round = 0; round < opt.polish_rounds && n > 2; ++round) {
-    best = std::min(best, refine_states(sh.r, sh.s, opt.inner_evaluations));
-    if (n < 3) break;
-    // Outer: the fractions, each evaluation warm-starting the states from the best so far.
-    auto S_best = sh.s;
-    optim::NelderMeadOptions o;
-    o.max_evaluations = opt.outer_evaluations;
-    o.initial_step = 0.2;
-    const auto res = optim::nelder_mead(
-        [&](const std::vector<double>& u) {
-          auto S = S_best;
-          const double T = refine_states(fractions(u), S, opt.inner_evaluations / 4);
-          return T;
-        },
-        logits(sh.r), o);
-    auto S = S_best;
-    const auto r_new = fractions(res.x);
-    const double T_new = refine_states(r_new, S, opt.inner_evaluations);
-    if (T_new < best) {
-      best = T_new;
-      sh.r = r_new;
-      sh.s = S;
+  // Alternating refinement of the states (inner) and of the fractions (outer).
+  auto optimise = [&](const Layout& L, double best) {
+    for (int round = 0; round < opt.polish_rounds; ++round) {
+      best = std::min(best, refine_states(L, r, S, opt.inner_evaluations));
+      if (n < 3) break;
+      const auto S0 = S;
+      optim::NelderMeadOptions o;
+      o.max_evaluations = opt.outer_evaluations;
+      o.initial_step = 0.2;
+      const auto res = optim::nelder_mead(
+          [&](const std::vector<double>& u) {
+            auto SS = S0;
+            return refine_states(L, fractions(u), SS, opt.inner_evaluations / 4);
+          },
+          logits(r), o);
+      auto SS = S0;
+      const auto r_new = fractions(res.x);
+      const double T_new = refine_states(L, r_new, SS, opt.inner_evaluations);
+      if (T_new < best) {
+        best = T_new;
+        r = r_new;
+        S = SS;
+      }
     }
-  }
-  if (!std::isfinite(best))
-    throw io::InputError("limits: the smooth method found no trajectory within the position ranges");
+    return best;
+  };
 
-  // 3. Real time, exact verification, and tightening by a hair if rounding put a peak over a limit.
-  MethodResult r;
-  r.optimizer = "smooth";
-  r.method = to_string(Method::Smooth);
-  r.mode = Mode::Synchronized;
+  double best = cycle(lay, r, S);
+  if (n > 2) best = optimise(lay, best);
+  // 3. Richer family: two quintic pieces per span, starting from the same trajectory.
+  for (int level = 0; level < opt.refinements && n > 2; ++level) {
+    for (std::size_t j = 0; j < nj; ++j) S[j] = split_states(lay, Q[j].data(), r, S[j].data());
+    lay.m *= 2;
+    best = optimise(lay, cycle(lay, r, S));
+  }
+  if (!std::isfinite(best)) throw io::InputError("limits: the smooth method found no trajectory within the position ranges");
+
+  // 4. Real time, exact verification, and tightening by a hair if rounding put a peak over a limit.
+  MethodResult res;
+  res.optimizer = "smooth";
+  res.method = to_string(Method::Smooth);
+  res.mode = Mode::Synchronized;
   double T = best * (1 + 1e-12);
   std::vector<trajectory::JointTrack> tracks;
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -190,12 +228,11 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     bool ok = true;
     for (std::size_t j = 0; j < nj; ++j) {
       trajectory::JointTrack tr;
-      for (std::size_t k = 0; k + 1 < n; ++k) {
-        auto seg = shape_segment(Q[j].data(), sh.r, sh.s[j].data(), n, k);
-        // scale σ → t = σ·T: c_i ← c_i / T^i
-        double f = 1;
-        for (int i = 0; i < 6; ++i) { seg.c[static_cast<std::size_t>(i)] /= f; f *= T; }
-        seg.duration = sh.r[k] * T;
+      for (std::size_t g = 0; g < lay.pieces(); ++g) {
+        auto seg = lay.piece(Q[j].data(), r, S[j].data(), g);
+        double f = 1;  // σ → t = σ·T: c_i ← c_i / T^i
+        for (std::size_t i = 0; i < 6; ++i) { seg.c[i] /= f; f *= T; }
+        seg.duration *= T;
         ok = ok && trajectory::within_limits(seg, limits[j]);
         tr.segments.push_back(seg);
       }
@@ -204,10 +241,10 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     if (ok) break;
     T *= 1 + 1e-9;
   }
-  r.trajectory = trajectory::Trajectory(std::move(tracks));
-  const auto peaks = trajectory::exact_peaks(r.trajectory);
+  res.trajectory = trajectory::Trajectory(std::move(tracks));
+  const auto peaks = trajectory::exact_peaks(res.trajectory);
   std::vector<double> times;
-  for (double f : sh.r) times.push_back(f * T);
+  for (double f : r) times.push_back(f * T);
   for (std::size_t j = 0; j < nj; ++j) {
     JointReport jr;
     jr.segment_times = times;
@@ -215,22 +252,22 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     jr.peaks = peaks[j];
     jr.optimum = reference;
     jr.gap = jr.total_time - reference;
-    r.joints.push_back(jr);
+    res.joints.push_back(jr);
   }
-  r.total_time = r.trajectory.duration();
-  r.optimum = reference;
-  r.gap = r.total_time - reference;
-  r.within_limits = true;
+  res.total_time = res.trajectory.duration();
+  res.optimum = reference;
+  res.gap = res.total_time - reference;
+  res.within_limits = true;
   for (std::size_t j = 0; j < nj; ++j) {
     const auto& p = peaks[j];
     const auto& L = limits[j];
-    r.within_limits = r.within_limits && p.v_abs <= L.max_velocity && p.a_abs <= L.max_acceleration && p.j_abs <= L.max_jerk &&
-                      p.q_min >= L.lower && p.q_max <= L.upper;
+    res.within_limits = res.within_limits && p.v_abs <= L.max_velocity && p.a_abs <= L.max_acceleration && p.j_abs <= L.max_jerk &&
+                        p.q_min >= L.lower && p.q_max <= L.upper;
   }
-  if (!r.within_limits) throw std::runtime_error("internal: the smooth trajectory fails the exact limit check");
-  r.evaluations = evaluations;
-  r.runtime_ms = clock.ms();
-  return r;
+  if (!res.within_limits) throw std::runtime_error("internal: the smooth trajectory fails the exact limit check");
+  res.evaluations = evaluations;
+  res.runtime_ms = clock.ms();
+  return res;
 }
 
 }  // namespace armtraj::plan

@@ -281,6 +281,40 @@ Extrema extrema(const Segment& s) {
   return e;
 }
 
+Peaks peaks(const Segment& s, double lower, double upper) {
+  const double T = s.duration;
+  Peaks p;
+  p.j_abs = std::max(std::abs(s.jerk(0)), std::abs(s.jerk(T)));
+  if (s.c[5] != 0) {
+    const double ts = -s.c[4] / (5 * s.c[5]);
+    if (ts > 0 && ts < T) p.j_abs = std::max(p.j_abs, std::abs(s.jerk(ts)));
+  }
+  Chain ch;
+  make_polys(s, ch);
+  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
+  p.a_abs = std::max(std::abs(s.acceleration(0)), std::abs(s.acceleration(T)));
+  p.v_abs = std::max(std::abs(s.velocity(0)), std::abs(s.velocity(T)));
+  for (int i = 0; i < ch.njr; ++i) {
+    p.a_abs = std::max(p.a_abs, std::abs(s.acceleration(ch.jr[i])));
+    p.v_abs = std::max(p.v_abs, std::abs(s.velocity(ch.jr[i])));
+  }
+  ch.nar = cubic_roots(ch.acc, T, ch.ar);
+  for (int i = 0; i < ch.nar; ++i) p.v_abs = std::max(p.v_abs, std::abs(s.velocity(ch.ar[i])));
+  if (!std::isfinite(lower) && !std::isfinite(upper)) return p;
+  double a[6], f = 1, b[6];
+  for (std::size_t k = 0; k < 6; ++k) { a[k] = s.c[k] * f; f *= T; }
+  to_bernstein<5>(a, b);
+  const Hull h = hull_check<5>(b, lower, upper, 3);
+  if (h != Hull::Unknown) { p.in_range = h == Hull::Inside; return p; }
+  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
+  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
+  for (int i = 0; i < ch.nvr; ++i) {
+    const double q = s.position(ch.vr[i]);
+    if (q < lower || q > upper) { p.in_range = false; break; }
+  }
+  return p;
+}
+
 bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
   const double T = s.duration;
   const double amax = lim.max_acceleration * (1 + tol), vmax = lim.max_velocity * (1 + tol), jmax = lim.max_jerk * (1 + tol);

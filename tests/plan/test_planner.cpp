@@ -23,21 +23,28 @@ void expect_samples_within(const trajectory::Trajectory& tr, const std::vector<t
       ASSERT_LE(s.q[j], L[j].upper + 1e-12);
     }
 }
-void expect_c2_and_waypoints(const trajectory::Trajectory& tr, const std::vector<std::vector<double>>& W) {
+/// Rest at both ends, C2 at every segment junction, and every waypoint hit at its arrival time
+/// (the cumulative segment_times); a span may consist of several polynomial pieces.
+void expect_c2_and_waypoints(const trajectory::Trajectory& tr, const std::vector<std::vector<double>>& W,
+                             const std::vector<double>& segment_times) {
   for (std::size_t j = 0; j < tr.joints(); ++j) {
     const auto& segs = tr.joint(j).segments;
-    ASSERT_EQ(segs.size(), W.size() - 1);
+    ASSERT_GE(segs.size(), W.size() - 1);
     EXPECT_EQ(segs.front().velocity(0), 0.0);
     EXPECT_EQ(segs.front().acceleration(0), 0.0);
     EXPECT_NEAR(segs.back().velocity(segs.back().duration), 0.0, 1e-9);
     EXPECT_NEAR(segs.back().acceleration(segs.back().duration), 0.0, 1e-9);
-    for (std::size_t k = 0; k < segs.size(); ++k) {
-      EXPECT_NEAR(segs[k].position(0), W[k][j], 1e-12);
-      EXPECT_NEAR(segs[k].position(segs[k].duration), W[k + 1][j], 1e-9);
-      if (k + 1 < segs.size()) {
-        EXPECT_NEAR(segs[k].velocity(segs[k].duration), segs[k + 1].velocity(0), 1e-9);
-        EXPECT_NEAR(segs[k].acceleration(segs[k].duration), segs[k + 1].acceleration(0), 1e-9);
-      }
+    for (std::size_t k = 0; k + 1 < segs.size(); ++k) {
+      EXPECT_NEAR(segs[k].position(segs[k].duration), segs[k + 1].position(0), 1e-9);
+      EXPECT_NEAR(segs[k].velocity(segs[k].duration), segs[k + 1].velocity(0), 1e-9);
+      EXPECT_NEAR(segs[k].acceleration(segs[k].duration), segs[k + 1].acceleration(0), 1e-9);
+    }
+    double t = 0;
+    for (std::size_t k = 0; k < W.size(); ++k) {
+      double q, qd, qdd;
+      tr.joint(j).at(t, q, qd, qdd);
+      EXPECT_NEAR(q, W[k][j], 1e-9) << "joint " << j + 1 << " waypoint " << k;
+      if (k + 1 < W.size()) t += segment_times[k];
     }
   }
 }
@@ -84,7 +91,7 @@ TEST(Planner, SynchronizedPlansAreWithinTheirCertificates) {
     EXPECT_GE(r.total_time, out.certificates[0].lower - 1e-12);
     EXPECT_NEAR(r.gap, r.total_time - out.certificates[0].upper, 1e-12);
     expect_samples_within(r.trajectory, out.task.limits);
-    expect_c2_and_waypoints(r.trajectory, out.task.waypoints);
+    expect_c2_and_waypoints(r.trajectory, out.task.waypoints, r.joints[0].segment_times);
     EXPECT_GE(r.total_time, r.lower_bound);
   }
   EXPECT_FALSE(out.baseline.within_limits) << "3, 8, 3 s: joint 2's quintic overshoots its range";
@@ -126,10 +133,11 @@ TEST(Smooth, PaperTaskIsC2WithinAllLimitsAndBeats353) {
     EXPECT_LE(jr.peaks.a_abs, 2.0);
   }
   expect_samples_within(r.trajectory, L);
-  expect_c2_and_waypoints(r.trajectory, out.task.waypoints);
+  expect_c2_and_waypoints(r.trajectory, out.task.waypoints, r.joints[0].segment_times);
   EXPECT_LE(r.total_time, r.optimum) << "never slower than the optimal 3-5-3 of the same limits";
   EXPECT_GE(r.total_time, r.lower_bound);
-  EXPECT_LE(r.total_time, 1.3 * r.lower_bound);
+  EXPECT_LE(r.total_time, 3.45) << "issue target: ≤ 1.25 × the 2.77 s bound";
+  EXPECT_LE(r.total_time, 1.25 * r.lower_bound);
 }
 
 TEST(Smooth, RandomTasksNeverViolateAndNeverLoseTo353) {
@@ -138,13 +146,14 @@ TEST(Smooth, RandomTasksNeverViolateAndNeverLoseTo353) {
   fast.outer_evaluations = 40;
   fast.inner_evaluations = 150;
   fast.polish_rounds = 1;
+  fast.refinements = 0;
   for (int n = 0; n < armtraj::test::cases(15); ++n) {
     auto t = random_task(g);
     const auto r = plan::plan_smooth(t, fast);
     const auto L = plan::smooth_limits(t);
     ASSERT_TRUE(r.within_limits);
     expect_samples_within(r.trajectory, L);
-    expect_c2_and_waypoints(r.trajectory, t.waypoints);
+    expect_c2_and_waypoints(r.trajectory, t.waypoints, r.joints[0].segment_times);
     if (std::isfinite(r.optimum)) { ASSERT_LE(r.total_time, r.optimum * (1 + 1e-9)); }
     ASSERT_GE(r.total_time, plan::physical_lower_bound(t).cycle * (1 - 1e-12));
   }

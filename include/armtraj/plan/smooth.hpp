@@ -18,7 +18,8 @@ namespace armtraj::plan {
 struct SmoothOptions {
   int outer_evaluations = 160;   ///< Nelder–Mead evaluations over the segment fractions
   int inner_evaluations = 500;   ///< Nelder–Mead evaluations per joint per outer evaluation
-  int polish_rounds = 3;         ///< final alternations of inner and outer refinement
+  int polish_rounds = 3;         ///< alternations of inner and outer refinement per family
+  int refinements = 1;           ///< times every piece is split in two (richer C2 family) after the first pass
 };
 
 /// The task's limits with the smooth method's jerk default (task.smooth_jerk) applied.

@@ -41,6 +41,16 @@ struct Extrema {
 /// and found by safeguarded Newton → velocity extrema; likewise velocity roots → position extrema.
 Extrema extrema(const Segment& s);
 
+/// Peaks needed by time scaling: max |q̇|, |q̈|, |jerk| and whether q stays in [lower, upper].
+struct Peaks {
+  double v_abs = 0, a_abs = 0, j_abs = 0;
+  bool in_range = true;
+};
+/// Like extrema() but cheaper: the velocity peaks from the closed-form cubic roots of q̈ (plus q̇ at
+/// the jerk roots), the range from the Bernstein hull, falling back to the root chain only when the
+/// hull cannot decide.
+Peaks peaks(const Segment& s, double lower, double upper);
+
 /// Kinematic limits of one joint (rad, rad/s, rad/s², rad/s³).
 struct JointLimits {
   double lower = -std::numeric_limits<double>::infinity();
