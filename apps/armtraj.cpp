@@ -21,6 +21,7 @@
 #include "armtraj/io/task_file.hpp"
 #include "armtraj/plan/experiment.hpp"
 #include "armtraj/plan/planner.hpp"
+#include "armtraj/plan/smooth.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/robot/workspace.hpp"
 #include "armtraj/version.hpp"
@@ -269,6 +270,44 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
   return 0;
 }
 
+int cmd_study(std::size_t tasks, std::uint64_t seed, unsigned jobs, const std::string& out_arg, bool quiet) {
+  plan::SmoothStudyOptions o;
+  o.tasks = tasks;
+  o.seed = seed;
+  o.jobs = jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : jobs;
+  const fs::path out = fs::absolute(out_arg.empty() ? std::string("results/smooth_study") : out_arg);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) throw io::InputError(fmt::format("--out {}: cannot create the folder", out.string()));
+  const auto rows = plan::smooth_study(o, [&](const std::string& s) { if (!quiet) fmt::print(stderr, "[armtraj] {}\n", s); });
+  std::ofstream f(out / "smooth_study.csv");
+  f << "# random tasks of `armtraj study-smooth`: cycle [s] of the smooth method, reference = optimal 3-5-3 / N-waypoint timing under the same limits\n";
+  f << "task,waypoints,cycle,reference,bound,cycle_over_bound,cycle_over_reference,within_limits\n";
+  std::vector<double> rb, rr;
+  std::size_t violations = 0, slower = 0, with_ref = 0;
+  for (const auto& r : rows) {
+    f << fmt::format("{},{},{},{},{},{},{},{}\n", r.task, r.waypoints, r.cycle, r.reference, r.bound, r.cycle / r.bound, r.cycle / r.reference, r.within_limits);
+    rb.push_back(r.cycle / r.bound);
+    if (std::isfinite(r.reference)) { rr.push_back(r.cycle / r.reference); ++with_ref; slower += r.cycle > r.reference * (1 + 1e-9); }
+    violations += !r.within_limits;
+  }
+  auto q = [](std::vector<double> v, double p) {
+    if (v.empty()) return std::nan("");
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
+  };
+  nlohmann::json j = {{"tasks", tasks}, {"seed", seed}, {"violations", violations}, {"slower_than_reference", slower}, {"with_reference", with_ref},
+                      {"cycle_over_bound", {{"median", q(rb, 0.5)}, {"q1", q(rb, 0.25)}, {"q3", q(rb, 0.75)}, {"max", q(rb, 1.0)}}},
+                      {"cycle_over_reference", {{"median", q(rr, 0.5)}, {"max", q(rr, 1.0)}}}};
+  std::ofstream(out / "summary.json") << j.dump(2) << '\n';
+  if (!quiet)
+    fmt::print("smooth study: {} random tasks; limit violations: {}; slower than the 3-5-3/N-waypoint reference: {} of {}\n"
+               "cycle / physical bound: median {:.3f} (quartiles {:.3f}–{:.3f}, max {:.3f}); cycle / reference: median {:.3f}, max {:.3f}\n"
+               "wrote {}/smooth_study.csv and summary.json\n",
+               tasks, violations, slower, with_ref, q(rb, 0.5), q(rb, 0.25), q(rb, 0.75), q(rb, 1.0), q(rr, 0.5), q(rr, 1.0), out.string());
+  return violations == 0 && slower == 0 ? 0 : 1;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"armtraj — time-optimal smooth joint trajectories for industrial robot arms"};
   app.set_version_flag("--version", std::string(kVersion));
@@ -325,6 +364,18 @@ int run(int argc, char** argv) {
   merge->add_flag("--quiet", ea.quiet, "no progress on stderr");
   merge->add_flag("--no-plots", ea.no_plots, "skip the PNG figures");
 
+  std::size_t study_tasks = 1000;
+  std::uint64_t study_seed = 1;
+  unsigned study_jobs = 0;
+  std::string study_out;
+  bool study_quiet = false;
+  auto* st = app.add_subcommand("study-smooth", "the smooth method on random tasks: violations, cycle against the 3-5-3 reference and the physical bound");
+  st->add_option("--tasks", study_tasks, "number of random tasks")->check(CLI::PositiveNumber);
+  st->add_option("--seed", study_seed, "task i is drawn from seed + i");
+  st->add_option("--jobs", study_jobs, "worker threads (default: all cores)")->check(CLI::PositiveNumber);
+  st->add_option("--out", study_out, "output folder (default results/smooth_study)");
+  st->add_flag("--quiet", study_quiet, "no progress and no summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -344,6 +395,7 @@ int run(int argc, char** argv) {
   if (*ws) return cmd_workspace(robot_file, samples, seed, out, json, quiet);
   if (*pl) return cmd_plan(pa);
   if (*ex) return cmd_experiment(ea, static_cast<bool>(*merge));
+  if (*st) return cmd_study(study_tasks, study_seed, study_jobs, study_out, study_quiet);
   return 2;
 }
 

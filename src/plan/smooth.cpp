@@ -1,6 +1,10 @@
 #include "armtraj/plan/smooth.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <random>
+#include <thread>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -12,6 +16,7 @@
 #include "armtraj/optim/gkso.hpp"
 #include "armtraj/optim/nelder_mead.hpp"
 #include "armtraj/trajectory/multipoint.hpp"
+#include "armtraj/plan/bound.hpp"
 #include "../optim/detail.hpp"
 
 namespace armtraj::plan {
@@ -268,6 +273,58 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
   res.evaluations = evaluations;
   res.runtime_ms = clock.ms();
   return res;
+}
+
+Task random_smooth_task(std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  Task t = paper_task();
+  t.name = fmt::format("random_{}", seed);
+  const auto n = std::uniform_int_distribution<std::size_t>(4, 8)(g);
+  t.waypoints.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    std::vector<double> w;
+    for (const auto& j : t.robot.joints) w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
+    t.waypoints.push_back(w);
+  }
+  for (auto& l : t.limits) {
+    l.max_velocity = std::uniform_real_distribution<double>(0.5, 3)(g);
+    l.max_acceleration = std::uniform_real_distribution<double>(0.5, 4)(g);
+  }
+  t.smooth_jerk = std::uniform_real_distribution<double>(5, 40)(g);
+  t.baseline_durations.clear();
+  t.max_duration = 30;
+  t.method = Method::Smooth;
+  return t;
+}
+
+std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt, const std::function<void(const std::string&)>& progress) {
+  std::vector<SmoothStudyRow> rows(opt.tasks);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex mu;
+  std::exception_ptr error;
+  auto worker = [&]() {
+    try {
+      for (std::size_t i = next++; i < opt.tasks; i = next++) {
+        const Task t = random_smooth_task(opt.seed + i);
+        const auto r = plan_smooth(t, opt.smooth);
+        rows[i] = {i, t.waypoints.size(), r.total_time, r.optimum, physical_lower_bound(t).cycle, r.runtime_ms, r.within_limits};
+        const std::size_t d = ++done;
+        if (progress && (d % 50 == 0 || d == opt.tasks)) {
+          std::lock_guard<std::mutex> lk(mu);
+          progress(fmt::format("{} / {} tasks", d, opt.tasks));
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lk(mu);
+      if (!error) error = std::current_exception();
+      next = opt.tasks;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 0; k < std::max(1u, opt.jobs); ++k) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  return rows;
 }
 
 }  // namespace armtraj::plan

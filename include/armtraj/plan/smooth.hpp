@@ -29,4 +29,21 @@ std::vector<trajectory::JointLimits> smooth_limits(const Task& task);
 /// `optimum` holds the certified 3-5-3 optimum it started from (when available).
 MethodResult plan_smooth(const Task& task, const SmoothOptions& opt = {});
 
+/// The study of issue 7: random tasks (4–8 waypoints uniform in 80 % of each joint's range,
+/// |q̇| ≤ U(0.5, 3), |q̈| ≤ U(0.5, 4) per joint, jerk U(5, 40) rad/s³), task i drawn from seed + i.
+struct SmoothStudyOptions {
+  std::size_t tasks = 1000;
+  std::uint64_t seed = 1;
+  unsigned jobs = 1;
+  SmoothOptions smooth{80, 300, 2, 1};
+};
+struct SmoothStudyRow {
+  std::size_t task = 0, waypoints = 0;
+  double cycle = 0, reference = 0, bound = 0, runtime_ms = 0;
+  bool within_limits = false;
+};
+/// Task i of the study.
+Task random_smooth_task(std::uint64_t seed);
+std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt, const std::function<void(const std::string&)>& progress = {});
+
 }  // namespace armtraj::plan
