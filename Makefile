@@ -6,7 +6,7 @@ DEBS := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-d
         libfmt-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev gnuplot-nox
 WERROR ?= $(if $(CI),ON,OFF)
 
-.PHONY: deps build demo test test-asan bench clean
+.PHONY: deps build demo test test-asan bench docs clean
 
 deps:
 	@missing=""; for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -23,6 +23,7 @@ build: deps
 
 demo: build
 	./$(BUILD)/release/apps/armtraj plan
+	./$(BUILD)/release/apps/armtraj plan --method smooth --out results/paper_task_smooth
 
 test: build
 	ctest --preset release -j$(JOBS)
@@ -35,6 +36,19 @@ test-asan: deps
 
 bench: build
 	./$(BUILD)/release/bench/armtraj_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+# Regenerates the committed report and figures under docs/ (all produced by the program).
+docs: build
+	./$(BUILD)/release/apps/armtraj experiment --quiet --out docs/experiment
+	rm -f docs/experiment/runs.csv docs/experiment/figures.gp
+	./$(BUILD)/release/apps/armtraj plan --quiet --out $(BUILD)/docs-plan
+	./$(BUILD)/release/apps/armtraj plan --quiet --method smooth --out $(BUILD)/docs-smooth
+	mkdir -p docs/images
+	cp $(BUILD)/docs-plan/velocities.png docs/images/paper_task_velocities.png
+	cp $(BUILD)/docs-plan/path3d.png docs/images/paper_task_path3d.png
+	cp $(BUILD)/docs-smooth/accelerations.png docs/images/smooth_accelerations.png
+	./$(BUILD)/release/apps/armtraj workspace --quiet --out $(BUILD)/docs-ws
+	cp $(BUILD)/docs-ws/workspace.png docs/images/workspace.png
 
 clean:
 	rm -rf $(BUILD)

@@ -71,7 +71,8 @@ void print_table(const plan::PlanOutput& out) {
       for (std::size_t k = 0; k < nseg && k < 6; ++k) segs += fmt::format("{:>9}", fmt_num(jr.segment_times[k]));
       fmt::print("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}\n", j == 0 ? r.optimizer : "", shared ? "all" : t.robot.joints[j].name, segs,
                  fmt_num(jr.total_time), fmt_num(jr.optimum), std::isfinite(jr.gap) ? fmt::format("{:.2e}", jr.gap) : "—",
-                 j == 0 ? fmt::format("{}", r.evaluations) : "", j == 0 ? fmt::format("{:.1f} ms", r.runtime_ms) : "", r.within_limits ? "ok" : "VIOLATED");
+                 j == 0 && r.optimizer != "baseline" ? fmt::format("{}", r.evaluations) : "",
+                 j == 0 && r.optimizer != "baseline" ? fmt::format("{:.1f} ms", r.runtime_ms) : "", r.within_limits ? "ok" : "VIOLATED");
     }
     if (!shared) fmt::print("{:<9} {:<7}{} {:>9}   (cycle: last joint arrives)\n", "", "cycle", std::string(9 * std::min<std::size_t>(nseg, 6), ' '), fmt_num(r.total_time));
   };
@@ -79,6 +80,10 @@ void print_table(const plan::PlanOutput& out) {
   for (const auto& r : out.results) rows(r);
   if (!out.results.empty())
     fmt::print("physical lower bound of the cycle (bang-bang, per joint): {} s\n", fmt_num(out.results.front().lower_bound));
+  for (const auto& r : out.results)
+    if (r.method == "smooth")
+      fmt::print("smooth: cycle {} s = {:.3f} × the optimal 3-5-3 cycle under the same limits ({} s), {:.3f} × the physical bound\n",
+                 fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference), r.total_time / r.lower_bound);
 }
 
 int cmd_fk(const std::string& robot_file, const std::string& qtext, bool json) {

@@ -37,6 +37,7 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
   j["optimum"] = num(r.optimum);
   j["gap"] = num(r.gap);
   j["lower_bound"] = r.lower_bound;
+  if (r.method == "smooth") j["reference_353_optimum"] = num(r.reference);
   j["bound_ratio"] = r.lower_bound > 0 ? num(r.total_time / r.lower_bound) : nlohmann::json(nullptr);
   j["evaluations"] = r.evaluations;
   j["runtime_ms"] = r.runtime_ms;

@@ -255,13 +255,12 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     jr.segment_times = times;
     for (double x : times) jr.total_time += x;
     jr.peaks = peaks[j];
-    jr.optimum = reference;
-    jr.gap = jr.total_time - reference;
+    jr.optimum = jr.gap = std::numeric_limits<double>::quiet_NaN();  // no certificate for this family
     res.joints.push_back(jr);
   }
   res.total_time = res.trajectory.duration();
-  res.optimum = reference;
-  res.gap = res.total_time - reference;
+  res.optimum = res.gap = std::numeric_limits<double>::quiet_NaN();
+  res.reference = reference;
   res.within_limits = true;
   for (std::size_t j = 0; j < nj; ++j) {
     const auto& p = peaks[j];
@@ -307,7 +306,7 @@ std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt, const st
       for (std::size_t i = next++; i < opt.tasks; i = next++) {
         const Task t = random_smooth_task(opt.seed + i);
         const auto r = plan_smooth(t, opt.smooth);
-        rows[i] = {i, t.waypoints.size(), r.total_time, r.optimum, physical_lower_bound(t).cycle, r.runtime_ms, r.within_limits};
+        rows[i] = {i, t.waypoints.size(), r.total_time, r.reference, physical_lower_bound(t).cycle, r.runtime_ms, r.within_limits};
         const std::size_t d = ++done;
         if (progress && (d % 50 == 0 || d == opt.tasks)) {
           std::lock_guard<std::mutex> lk(mu);

@@ -134,7 +134,8 @@ TEST(Smooth, PaperTaskIsC2WithinAllLimitsAndBeats353) {
   }
   expect_samples_within(r.trajectory, L);
   expect_c2_and_waypoints(r.trajectory, out.task.waypoints, r.joints[0].segment_times);
-  EXPECT_LE(r.total_time, r.optimum) << "never slower than the optimal 3-5-3 of the same limits";
+  EXPECT_LE(r.total_time, r.reference) << "never slower than the optimal 3-5-3 of the same limits";
+  EXPECT_TRUE(std::isnan(r.optimum));
   EXPECT_GE(r.total_time, r.lower_bound);
   EXPECT_LE(r.total_time, 3.45) << "issue target: ≤ 1.25 × the 2.77 s bound";
   EXPECT_LE(r.total_time, 1.25 * r.lower_bound);
@@ -154,7 +155,7 @@ TEST(Smooth, RandomTasksNeverViolateAndNeverLoseTo353) {
     ASSERT_TRUE(r.within_limits);
     expect_samples_within(r.trajectory, L);
     expect_c2_and_waypoints(r.trajectory, t.waypoints, r.joints[0].segment_times);
-    if (std::isfinite(r.optimum)) { ASSERT_LE(r.total_time, r.optimum * (1 + 1e-9)); }
+    if (std::isfinite(r.reference)) { ASSERT_LE(r.total_time, r.reference * (1 + 1e-9)); }
     ASSERT_GE(r.total_time, plan::physical_lower_bound(t).cycle * (1 - 1e-12));
   }
 }

@@ -3,6 +3,7 @@
 /// The end-to-end planner: from a Task to optimized, exactly verified trajectories, each with the
 /// gap to the certified optimum (the algorithm; results are plain data).
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct MethodResult {
   double optimum = 0;      ///< certified optimum of the cycle time [s] (NaN when unsupported)
   double gap = 0;          ///< total_time − optimum [s]
   double lower_bound = 0;  ///< physical lower bound of the cycle (bang-bang, plan/bound.hpp) [s]
+  /// Smooth method: the optimal 3-5-3 / N-waypoint cycle under the same limits it started from [s]
+  /// (NaN for the other methods, whose own optimum is `optimum`).
+  double reference = std::numeric_limits<double>::quiet_NaN();
   std::size_t evaluations = 0;
   double runtime_ms = 0;   ///< optimizer wall time [ms] (the only non-deterministic figure)
   /// Convergence: best value per iteration (one curve in synchronized mode, one per joint otherwise).
