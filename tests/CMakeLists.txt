@@ -23,3 +23,11 @@ armtraj_test(test_optim optim/test_optimizers.cpp optim/test_certify.cpp optim/t
 armtraj_test(test_cli apps/test_cli.cpp)
 add_dependencies(test_cli armtraj_cli)
 armtraj_test(test_plan plan/test_experiment.cpp plan/test_planner.cpp)
+
+# find_package(armtraj) from an installed tree (release build only: a sanitized library needs sanitized consumers)
+if(NOT ARMTRAJ_SANITIZE)
+  add_test(NAME Install.FindPackageAndLink
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+  set_tests_properties(Install.FindPackageAndLink PROPERTIES TIMEOUT 300 DEPENDS "")
+endif()

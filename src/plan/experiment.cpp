@@ -22,6 +22,7 @@
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/planner.hpp"
+#include "armtraj/plan/smooth.hpp"
 #include "armtraj/paper_tables.hpp"
 #include "armtraj/version.hpp"
 
@@ -658,6 +659,25 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
       md += fmt::format(" {:.3f} | {:.2f} |", pp, median(t));
     }
     md += fmt::format(" {:.0f}× |\n", sp);
+  }
+  // the smooth method beside the 3-5-3 optima
+  {
+    Task st = task;
+    st.method = Method::Smooth;
+    const auto sm = plan_smooth(st);
+    const auto bound = physical_lower_bound(task).cycle;
+    std::ofstream f(out / "smooth_vs_353.csv");
+    f << "method,cycle,physical_bound,cycle_over_bound,jerk_limit\n";
+    f << fmt::format("spline353_synchronized_optimum,{},{},{},none\n", cert.at({-1, false}).upper, bound, cert.at({-1, false}).upper / bound);
+    f << fmt::format("spline353_per_joint_optimum,{},{},{},none\n", cert.at({5, false}).upper, bound, cert.at({5, false}).upper / bound);
+    f << fmt::format("smooth,{},{},{},{}\n", sm.total_time, bound, sm.total_time / bound, st.smooth_jerk ? fmt::format("{}", *st.smooth_jerk) : "none");
+    md += fmt::format("\n## Beyond 3-5-3: the smooth method (synchronized, |jerk| ≤ {} rad/s³)\n\n"
+                      "| trajectory | cycle [s] | × physical bound ({} s) |\n|---|---|---|\n"
+                      "| 3-5-3, synchronized, certified optimum | {} | {:.3f} |\n| 3-5-3, per-joint (the paper's mode), certified optimum | {} | {:.3f} |\n"
+                      "| smooth (C2 piecewise quintic, interior states free) | {} | {:.3f} |\n\n"
+                      "The smooth trajectory is deterministic (no seed). Data: `smooth_vs_353.csv`.\n",
+                      st.smooth_jerk ? fmt::format("{}", *st.smooth_jerk) : "∞", f4(bound), f4(cert.at({-1, false}).upper), cert.at({-1, false}).upper / bound,
+                      f4(cert.at({5, false}).upper), cert.at({5, false}).upper / bound, f4(sm.total_time), sm.total_time / bound);
   }
   // figures
   md += "\n## Figures\n\n";
