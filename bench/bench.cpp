@@ -28,6 +28,20 @@ trajectory::TimeObjective sync_objective() {
   for (std::size_t j = 0; j < 6; ++j) W.push_back(column(j));
   return trajectory::TimeObjective(W, paper().limits);
 }
+/// 1024 duration triples around joint j's certified optimum, scaled by U(lo, hi) per entry, keeping
+/// only feasible ones when asked.
+std::vector<double> durations_near_optimum(const trajectory::TimeObjective& obj, std::uint64_t seed, double lo, double hi, bool feasible_only) {
+  const auto box = optim::default_duration_box(obj);
+  const auto c = optim::certify_optimum(obj, box.lower, box.upper);
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(lo, hi);
+  std::vector<double> T;
+  while (T.size() < 3 * 1024) {
+    const double t[3] = {c.x[0] * u(g), c.x[1] * u(g), c.x[2] * u(g)};
+    if (!feasible_only || obj.feasible(t)) T.insert(T.end(), t, t + 3);
+  }
+  return T;
+}
 }  // namespace
 
 /// One objective evaluation for one joint: build the 3-5-3 from (t1, t2, t3) and check every limit
@@ -35,13 +49,7 @@ trajectory::TimeObjective sync_objective() {
 /// time in), cycling through 1024 precomputed triples.
 static void BM_Objective353(benchmark::State& st) {
   const auto obj = joint_objective(static_cast<std::size_t>(st.range(0)));
-  const auto box = optim::default_duration_box(obj);
-  const auto c = optim::certify_optimum(obj, box.lower, box.upper);
-  std::mt19937_64 g(1);
-  std::uniform_real_distribution<double> u(0.8, 1.2);
-  std::vector<double> T(3 * 1024);
-  for (std::size_t i = 0; i < 1024; ++i)
-    for (std::size_t k = 0; k < 3; ++k) T[3 * i + k] = c.x[k] * u(g);
+  const auto T = durations_near_optimum(obj, 1, 0.8, 1.2, false);
   std::size_t i = 0, feasible = 0;
   for (auto _ : st) {
     const double f = obj(&T[3 * (i++ & 1023)]);
@@ -55,15 +63,7 @@ BENCHMARK(BM_Objective353)->DenseRange(0, 5);
 /// The same at feasible points only: every check runs to the end (no early exit).
 static void BM_Objective353Feasible(benchmark::State& st) {
   const auto obj = joint_objective(static_cast<std::size_t>(st.range(0)));
-  const auto box = optim::default_duration_box(obj);
-  const auto c = optim::certify_optimum(obj, box.lower, box.upper);
-  std::mt19937_64 g(2);
-  std::uniform_real_distribution<double> u(1.0, 1.3);
-  std::vector<double> T;
-  while (T.size() < 3 * 1024) {
-    double t[3] = {c.x[0] * u(g), c.x[1] * u(g), c.x[2] * u(g)};
-    if (obj.feasible(t)) T.insert(T.end(), t, t + 3);
-  }
+  const auto T = durations_near_optimum(obj, 2, 1.0, 1.3, true);
   std::size_t i = 0;
   for (auto _ : st) benchmark::DoNotOptimize(obj(&T[3 * (i++ & 1023)]));
 }

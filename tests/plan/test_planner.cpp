@@ -48,25 +48,6 @@ void expect_c2_and_waypoints(const trajectory::Trajectory& tr, const std::vector
     }
   }
 }
-plan::Task random_task(std::mt19937_64& g) {
-  plan::Task t = plan::paper_task();
-  const std::size_t n = std::uniform_int_distribution<std::size_t>(4, 8)(g);
-  t.waypoints.clear();
-  for (std::size_t k = 0; k < n; ++k) {
-    std::vector<double> w;
-    for (const auto& j : t.robot.joints) w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
-    t.waypoints.push_back(w);
-  }
-  for (auto& l : t.limits) {
-    l.max_velocity = std::uniform_real_distribution<double>(0.5, 3)(g);
-    l.max_acceleration = std::uniform_real_distribution<double>(0.5, 4)(g);
-  }
-  t.smooth_jerk = std::uniform_real_distribution<double>(5, 40)(g);
-  t.baseline_durations.clear();
-  t.max_duration = 30;
-  t.method = plan::Method::Smooth;
-  return t;
-}
 }  // namespace
 
 TEST(Bound, RestToRestTimeIsBangBang) {
@@ -142,14 +123,13 @@ TEST(Smooth, PaperTaskIsC2WithinAllLimitsAndBeats353) {
 }
 
 TEST(Smooth, RandomTasksNeverViolateAndNeverLoseTo353) {
-  std::mt19937_64 g(77);
   plan::SmoothOptions fast;  // the guarantees hold at any effort; keep the test quick
   fast.outer_evaluations = 40;
   fast.inner_evaluations = 150;
   fast.polish_rounds = 1;
   fast.refinements = 0;
   for (int n = 0; n < armtraj::test::cases(15); ++n) {
-    auto t = random_task(g);
+    auto t = plan::random_smooth_task(1000 + static_cast<std::uint64_t>(n));  // the study's generator
     const auto r = plan::plan_smooth(t, fast);
     const auto L = plan::smooth_limits(t);
     ASSERT_TRUE(r.within_limits);
