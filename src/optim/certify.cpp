@@ -91,8 +91,7 @@ class Solver {
     }
   }
 
-  /// Exponents (t1, T, t3) and coefficient factor of term m for time-derivative order d.
-  /// Returns true when the box is proven infeasible.
+  /// True when box b is proven infeasible; otherwise raises b.lb to the first-order bound.
   bool infeasible(Box& b) const {
     const double m = opt_.rounding_margin;
     const double l1 = has_c1_ ? b.lo[0] : 1, u1 = has_c1_ ? b.hi[0] : 1;
@@ -230,7 +229,8 @@ class Solver {
       if (excess > 0) {
         // raise the coordinates with the most negative slopes first
         std::size_t order[3] = {0, 1, 2};
-        std::sort(order, order + dim_, [&](std::size_t x, std::size_t y) { return sl[x] < sl[y]; });
+        for (std::size_t i1 = 1; i1 < dim_; ++i1)  // insertion sort of ≤ 3 indices by slope
+          for (std::size_t i2 = i1; i2 > 0 && sl[order[i2]] < sl[order[i2 - 1]]; --i2) std::swap(order[i2], order[i2 - 1]);
         for (std::size_t oi = 0; oi < dim_ && excess > 0; ++oi) {
           const std::size_t k = order[oi];
           if (sl[k] >= 0) break;
@@ -260,11 +260,10 @@ class Solver {
       return false;
     };
     // Pull a feasible point down the diagonal −(1, …, 1) by bisection to a boundary point.
-    auto descend = [&](const std::array<double, 3>& x0, const Box& b) {
+    auto descend = [&](const std::array<double, 3>& x0) {
       std::array<double, 3> lo_pt{}, x = x0;
       double lam_ok = 0, lam_bad = kInf;
       for (std::size_t k = 0; k < dim_; ++k) lam_bad = std::min(lam_bad, x0[k] - lower[k]);
-      (void)b;
       for (int it = 0; it < 40; ++it) {
         const double lam = 0.5 * (lam_ok + lam_bad);
         for (std::size_t k = 0; k < dim_; ++k) lo_pt[k] = x0[k] - lam;
@@ -295,7 +294,7 @@ class Solver {
       for (std::size_t k = 0; k < dim_; ++k) c[k] = 0.5 * (b.lo[k] + b.hi[k]);
       double cs = 0;
       for (std::size_t k = 0; k < dim_; ++k) cs += c[k];
-      if (cs < ub && feasible(c.data())) descend(c, b);
+      if (cs < ub && feasible(c.data())) descend(c);
       std::size_t w = 0;
       for (std::size_t k = 1; k < dim_; ++k)
         if (b.hi[k] - b.lo[k] > b.hi[w] - b.lo[w]) w = k;

@@ -96,7 +96,7 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   } catch (const std::invalid_argument& e) {
     throw io::InputError(e.what());
   }
-  const std::size_t nj = task.joints(), nseg = task.waypoints.size() - 1;
+  const std::size_t nj = task.joints();
   const double cycle_bound = physical_lower_bound(task).cycle;
 
   // Baseline: the unoptimized durations (all joints share them).
@@ -199,7 +199,6 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     r.within_limits = check_limits(task, r);
     if (!r.within_limits) throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));
     r.path_length_mm = path_length(task.robot, r.trajectory, task.control_period);
-    (void)nseg;
     out.results.push_back(std::move(r));
   }
   out.task = std::move(task);

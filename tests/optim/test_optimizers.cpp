@@ -167,3 +167,17 @@ TEST(Optimizers, InvalidSettingsThrowNamingTheSetting) {
   EXPECT_THROW(FunctionProblem(f, {std::nan("")}, {1.0}), std::invalid_argument);
   EXPECT_THROW((void)make_optimizer("sa", Settings{}), std::invalid_argument);
 }
+
+TEST(Gkso, PaperTextVariantIsAValidDifferentAlgorithm) {
+  FunctionProblem p(Shifted{Sphere, 2}, std::vector<double>(2, -100), std::vector<double>(2, 100));
+  Settings s;
+  s.seed = 3;
+  GksoOptions paper;
+  paper.paper_text = true;
+  const auto a = Gkso(s).run(p), b = Gkso(s, paper).run(p);
+  EXPECT_NE(a.best_per_evaluation, b.best_per_evaluation);
+  EXPECT_LE(b.best_f, 1e-2);  // still converges on a shifted sphere
+  GksoOptions bad;
+  bad.m = 0;
+  EXPECT_THROW(Gkso(s, bad), std::invalid_argument);
+}
