@@ -1,6 +1,9 @@
 #pragma once
 // Shared fixtures for the tests: reference arms, the paper's task, seeded random draws.
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 #include <random>
 #include <string>
@@ -14,6 +17,14 @@
 namespace armtraj::test {
 
 constexpr double kPi = std::numbers::pi;
+
+/// The whole file as bytes.
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
 
 /// Case counts shrink under the sanitizer build, which runs ~10× slower; the release run uses the full counts.
 inline int cases(int n) { return ARMTRAJ_SANITIZED ? std::max(1, n / 10) : n; }

@@ -17,17 +17,12 @@ namespace fs = std::filesystem;
 using namespace armtraj;
 
 namespace {
+using test::slurp;
 struct CliRun {
   int code;
   std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 fs::path scratch() {
   const auto d = fs::temp_directory_path() / ("armtraj_cli_" + std::to_string(::getpid()));

@@ -16,12 +16,7 @@ namespace fs = std::filesystem;
 using namespace armtraj;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 fs::path base() {
   static const fs::path d = [] {
     const auto p = fs::temp_directory_path() / ("armtraj_exp_" + std::to_string(::getpid()));
