@@ -81,6 +81,10 @@ void print_table(const plan::PlanOutput& out) {
   if (!out.results.empty())
     fmt::print("physical lower bound of the cycle (bang-bang, per joint): {} s\n", fmt_num(out.results.front().lower_bound));
   for (const auto& r : out.results)
+    if (!std::isfinite(r.optimum) && std::isfinite(r.optimum_lower))
+      fmt::print("{}: certificate stopped at its time budget: optimal cycle ≥ {} s, so the gap is ≤ {} s\n", r.optimizer,
+                 fmt_num(r.optimum_lower), fmt_num(r.total_time - r.optimum_lower));
+  for (const auto& r : out.results)
     if (r.method == "smooth")
       fmt::print("smooth: cycle {} s = {:.3f} × the optimal 3-5-3 cycle under the same limits ({} s), {:.3f} × the physical bound\n",
                  fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference), r.total_time / r.lower_bound);

@@ -6,7 +6,7 @@ function(armtraj_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE armtraj::armtraj GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json yaml-cpp
                         ${orocos_kdl_LIBRARIES})
-  target_include_directories(${name} PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE ${ARMTRAJ_WARNINGS} -Wno-conversion)
   target_compile_definitions(${name} PRIVATE
     ARMTRAJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

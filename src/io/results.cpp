@@ -36,6 +36,7 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
   j["total_time"] = r.total_time;
   j["optimum"] = num(r.optimum);
   j["gap"] = num(r.gap);
+  j["optimum_lower_bound"] = num(r.optimum_lower);
   j["lower_bound"] = r.lower_bound;
   if (r.method == "smooth") j["reference_353_optimum"] = num(r.reference);
   j["bound_ratio"] = r.lower_bound > 0 ? num(r.total_time / r.lower_bound) : nlohmann::json(nullptr);

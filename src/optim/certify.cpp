@@ -8,9 +8,64 @@
 #include <stdexcept>
 
 #include "armtraj/trajectory/multipoint.hpp"
+#include "certify_detail.hpp"
 #include "detail.hpp"
 
 namespace armtraj::optim {
+
+namespace detail {
+std::array<double, 5> hermite_basis(double s, int d) {
+  const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+  switch (d) {
+    case 0: return {10 * s3 - 15 * s4 + 6 * s5, s - 6 * s3 + 8 * s4 - 3 * s5, 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5,
+                    -4 * s3 + 7 * s4 - 3 * s5, 0.5 * s3 - s4 + 0.5 * s5};
+    case 1: return {30 * s2 - 60 * s3 + 30 * s4, 1 - 18 * s2 + 32 * s3 - 15 * s4, s - 4.5 * s2 + 6 * s3 - 2.5 * s4,
+                    -12 * s2 + 28 * s3 - 15 * s4, 1.5 * s2 - 4 * s3 + 2.5 * s4};
+    case 2: return {60 * s - 180 * s2 + 120 * s3, -36 * s + 96 * s2 - 60 * s3, 1 - 9 * s + 18 * s2 - 10 * s3,
+                    -24 * s + 84 * s2 - 60 * s3, 3 * s - 12 * s2 + 10 * s3};
+    default: return {60 - 360 * s + 360 * s2, -36 + 192 * s - 180 * s2, -9 + 36 * s - 30 * s2,
+                     -24 + 168 * s - 180 * s2, 3 - 24 * s + 30 * s2};
+  }
+}
+
+
+double cell_knapsack_bound(std::size_t D, const double* lo_box, const double* hi_box, const double* c, const double* gl, const double* gh,
+                           double beta) {
+  double best = std::numeric_limits<double>::infinity();
+  const unsigned cells = 1u << D;
+  for (unsigned cell = 0; cell < cells; ++cell) {
+    double lo[8], hi[8], sl[8], sum = 0, lhs = 0;
+    for (std::size_t k = 0; k < D; ++k) {
+      const bool upper_half = (cell >> k) & 1u;
+      lo[k] = upper_half ? c[k] : lo_box[k];
+      hi[k] = upper_half ? hi_box[k] : c[k];
+      sl[k] = upper_half ? gl[k] : gh[k];
+      sum += lo[k];
+      lhs += sl[k] * (lo[k] - c[k]);
+    }
+    if (sum >= best) continue;
+    double excess = lhs - beta;
+    if (excess > 0) {
+      // raise the coordinates with the most negative slopes first (insertion sort of ≤ 8 indices)
+      std::size_t order[8];
+      for (std::size_t k = 0; k < D; ++k) order[k] = k;
+      for (std::size_t i1 = 1; i1 < D; ++i1)
+        for (std::size_t i2 = i1; i2 > 0 && sl[order[i2]] < sl[order[i2 - 1]]; --i2) std::swap(order[i2], order[i2 - 1]);
+      for (std::size_t oi = 0; oi < D && excess > 0; ++oi) {
+        const std::size_t k = order[oi];
+        if (sl[k] >= 0) break;
+        const double step = std::min(hi[k] - lo[k], excess / -sl[k]);
+        sum += step;
+        excess += sl[k] * step;
+      }
+      if (excess > 1e-15 * (1 + std::abs(beta))) continue;  // cell infeasible
+    }
+    best = std::min(best, sum);
+  }
+  return best;
+}
+
+}  // namespace detail
 
 const char* to_string(Certificate::Status s) {
   switch (s) {
@@ -25,21 +80,6 @@ const char* to_string(Certificate::Status s) {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// Derivative of order d (w.r.t. s) of the quintic Hermite basis functions H5, H1, H2, H4, H3.
-std::array<double, 5> hermite(double s, int d) {
-  const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
-  switch (d) {
-    case 0: return {10 * s3 - 15 * s4 + 6 * s5, s - 6 * s3 + 8 * s4 - 3 * s5, 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5,
-                    -4 * s3 + 7 * s4 - 3 * s5, 0.5 * s3 - s4 + 0.5 * s5};
-    case 1: return {30 * s2 - 60 * s3 + 30 * s4, 1 - 18 * s2 + 32 * s3 - 15 * s4, s - 4.5 * s2 + 6 * s3 - 2.5 * s4,
-                    -12 * s2 + 28 * s3 - 15 * s4, 1.5 * s2 - 4 * s3 + 2.5 * s4};
-    case 2: return {60 * s - 180 * s2 + 120 * s3, -36 * s + 96 * s2 - 60 * s3, 1 - 9 * s + 18 * s2 - 10 * s3,
-                    -24 * s + 84 * s2 - 60 * s3, 3 * s - 12 * s2 + 10 * s3};
-    default: return {60 - 360 * s + 360 * s2, -36 + 192 * s - 180 * s2, -9 + 36 * s - 30 * s2,
-                     -24 + 168 * s - 180 * s2, 3 - 24 * s + 30 * s2};
-  }
-}
 
 struct Interval { double lo, hi; };
 
@@ -164,7 +204,7 @@ class Solver {
       for (int w = 0; w < nw; ++w) {
         for (int d = 0; d < ord; ++d) {
           if (d == 0 && !std::isfinite(j.lim.lower) && !std::isfinite(j.lim.upper)) continue;
-          const auto H = hermite(ws[w], d);
+          const auto H = detail::hermite_basis(ws[w], d);
           double lo = d == 0 ? j.q1 : 0, hi = lo, gc = lo;
           Interval gr[3] = {{0, 0}, {0, 0}, {0, 0}};
           for (int t = 0; t < 5; ++t) {
@@ -204,46 +244,14 @@ class Solver {
     return false;
   }
 
-  /// min Σx over the box subject to Σ_k φ_k(x_k − c_k) ≤ β, φ_k(y) = gh_k·y (y < 0), gl_k·y (y ≥ 0):
-  /// on each of the 2^D cells around c the constraint is linear, and the cell LP is a fractional
-  /// knapsack solved greedily. +∞ when no cell is feasible.
+  /// The first-order bound of detail::cell_knapsack_bound, with the virtual variables (t1, T, t3)
+  /// mapped onto the box dimensions.
   double constrained_lower_bound(const Box& b, const std::array<double, 3>& c, const int* vdim, const double* gl,
                                  const double* gh, double beta) const {
-    double slope_of_dim[3] = {0, 0, 0}, slope_hi[3] = {0, 0, 0};
+    double l[3] = {0, 0, 0}, h[3] = {0, 0, 0};
     for (int g = 0; g < 3; ++g)
-      if (vdim[g] >= 0) { slope_hi[vdim[g]] = gh[g]; slope_of_dim[vdim[g]] = gl[g]; }
-    double best = kInf;
-    const unsigned cells = 1u << dim_;
-    for (unsigned cell = 0; cell < cells; ++cell) {
-      double lo[3], hi[3], sl[3], sum = 0, lhs = 0;
-      for (std::size_t k = 0; k < dim_; ++k) {
-        const bool upper_half = (cell >> k) & 1u;
-        lo[k] = upper_half ? c[k] : b.lo[k];
-        hi[k] = upper_half ? b.hi[k] : c[k];
-        sl[k] = upper_half ? slope_of_dim[k] : slope_hi[k];
-        sum += lo[k];
-        lhs += sl[k] * (lo[k] - c[k]);
-      }
-      if (sum >= best) continue;
-      double excess = lhs - beta;
-      if (excess > 0) {
-        // raise the coordinates with the most negative slopes first
-        std::size_t order[3] = {0, 1, 2};
-        for (std::size_t i1 = 1; i1 < dim_; ++i1)  // insertion sort of ≤ 3 indices by slope
-          for (std::size_t i2 = i1; i2 > 0 && sl[order[i2]] < sl[order[i2 - 1]]; --i2) std::swap(order[i2], order[i2 - 1]);
-        for (std::size_t oi = 0; oi < dim_ && excess > 0; ++oi) {
-          const std::size_t k = order[oi];
-          if (sl[k] >= 0) break;
-          const double room = hi[k] - lo[k], need = excess / -sl[k];
-          const double step = std::min(room, need);
-          sum += step;
-          excess += sl[k] * step;
-        }
-        if (excess > 1e-15 * (1 + std::abs(beta))) continue;  // cell infeasible
-      }
-      best = std::min(best, sum);
-    }
-    return best;
+      if (vdim[g] >= 0) { l[vdim[g]] = gl[g]; h[vdim[g]] = gh[g]; }
+    return detail::cell_knapsack_bound(dim_, b.lo.data(), b.hi.data(), c.data(), l, h, beta);
   }
 
   bool feasible(const double* x) const { return obj_.feasible(x); }
@@ -287,6 +295,7 @@ class Solver {
       if (b.lb >= ub - opt_.tolerance) break;
       q.pop();
       if (++cert.boxes > opt_.max_boxes) { cert.status = Certificate::Status::Budget; break; }
+      if ((cert.boxes & 255u) == 0 && clock.ms() > 1000 * opt_.max_seconds) { cert.status = Certificate::Status::Budget; break; }
       if (infeasible(b)) continue;
       if (b.lb >= ub - opt_.tolerance) { lower_bound_floor = std::min(lower_bound_floor, b.lb); continue; }
       if (offer(b.lo.data())) continue;  // the lowest corner is feasible: it is the box's minimum
@@ -329,6 +338,14 @@ class Solver {
 
 Certificate certify_optimum(const trajectory::TimeObjective& obj, const std::vector<double>& lower,
                             const std::vector<double>& upper, const CertifyOptions& opt, const std::vector<double>& hint) {
+  if (obj.waypoints() >= 5 && obj.waypoints() <= 9) {
+    if (lower.size() != obj.dimension() || upper.size() != obj.dimension())
+      throw std::invalid_argument("certify: bounds do not match the objective's dimension");
+    for (std::size_t k = 0; k < lower.size(); ++k)
+      if (!(lower[k] > 0) || !(upper[k] > lower[k]) || !std::isfinite(upper[k]))
+        throw std::invalid_argument("certify: bounds must satisfy 0 < lower < upper < inf");
+    return detail::certify_general(obj, lower, upper, opt, hint);
+  }
   if (obj.waypoints() < 2 || obj.waypoints() > 4) {
     Certificate c;
     c.status = Certificate::Status::Unsupported;

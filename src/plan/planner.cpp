@@ -147,6 +147,7 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     auto box = optim::default_duration_box(obj, task.min_duration, task.max_duration);
     optim::CertifyOptions co;
     co.tolerance = task.certify_tolerance;
+    co.max_seconds = task.waypoints.size() <= 4 ? 30.0 : 3.0;
     auto cert = optim::certify_optimum(obj, box.lower, box.upper, co);
     if (cert.status == optim::Certificate::Status::Infeasible) {
       const std::string who = groups.size() == 1 ? std::string("the synchronized problem") : fmt::format("joint {}", g + 1);
@@ -166,8 +167,8 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     r.lower_bound = cycle_bound;
     std::vector<std::vector<double>> durations(nj);
     std::vector<double> optimum_of(nj, kNaN);
-    double cycle_optimum = 0;
-    bool all_certified = true;
+    double cycle_optimum = 0, cycle_lower = 0;
+    bool all_certified = true, all_bounded = true;
     for (std::size_t g = 0; g < gs.size(); ++g) {
       optim::TimeProblem p(gs[g].obj, gs[g].box.lower, gs[g].box.upper);
       const auto res = optim::make_optimizer(name, task.settings)->run(p);
@@ -179,7 +180,8 @@ PlanOutput run_plan(Task task, const Progress& progress) {
       r.convergence.push_back(res.best_per_iteration);
       r.convergence_evaluations.push_back(res.evaluations_per_iteration);
       r.first_iteration_best.push_back(res.best_per_iteration.empty() ? res.best_f : res.best_per_iteration.front());
-      const bool cert = gs[g].cert.status == optim::Certificate::Status::Certified || gs[g].cert.status == optim::Certificate::Status::Budget;
+      // Only a closed certificate names the optimum; a budget-limited one keeps its bounds in certificates[].
+      const bool cert = gs[g].cert.status == optim::Certificate::Status::Certified;
       const double opt = cert ? gs[g].cert.upper : kNaN;
       all_certified &= cert;
       for (std::size_t j : groups[g]) {
@@ -187,6 +189,9 @@ PlanOutput run_plan(Task task, const Progress& progress) {
         optimum_of[j] = opt;
       }
       cycle_optimum = std::max(cycle_optimum, opt);
+      const bool bounded = cert || gs[g].cert.status == optim::Certificate::Status::Budget;
+      all_bounded &= bounded;
+      if (bounded) cycle_lower = std::max(cycle_lower, gs[g].cert.lower);
     }
     r.trajectory = build_trajectory(task, durations);
     fill_joint_reports(r, durations);
@@ -195,6 +200,7 @@ PlanOutput run_plan(Task task, const Progress& progress) {
       r.joints[j].gap = r.joints[j].total_time - optimum_of[j];
     }
     r.optimum = all_certified ? cycle_optimum : kNaN;
+    r.optimum_lower = all_bounded ? cycle_lower : kNaN;
     r.gap = r.total_time - r.optimum;
     r.within_limits = check_limits(task, r);
     if (!r.within_limits) throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));

@@ -129,11 +129,12 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
   const auto box = optim::default_duration_box(obj, task.min_duration, task.max_duration);
   optim::CertifyOptions co;
   co.tolerance = task.certify_tolerance;
-  const auto cert = optim::certify_optimum(obj, box.lower, box.upper, co);
+  // Certified for up to 4 waypoints; beyond, GKSO's best (the general certificate is too slow here).
+  const auto cert = n <= 4 ? optim::certify_optimum(obj, box.lower, box.upper, co) : optim::Certificate{};
   std::vector<double> t_ref;
   double reference = kInf;
   std::size_t evaluations = 0;
-  if (cert.status == optim::Certificate::Status::Certified || cert.status == optim::Certificate::Status::Budget) {
+  if ((cert.status == optim::Certificate::Status::Certified || cert.status == optim::Certificate::Status::Budget) && !cert.x.empty()) {
     t_ref = cert.x;
     reference = cert.upper;
   } else if (cert.status == optim::Certificate::Status::Unsupported) {

@@ -4,6 +4,7 @@
 
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/gkso.hpp"
+#include "optim/certify_detail.hpp"
 #include "support.hpp"
 
 using namespace armtraj;
@@ -95,8 +96,76 @@ TEST(Certify, InfeasibleBoxIsReported) {
   EXPECT_TRUE(c.x.empty());
 }
 
-TEST(Certify, FiveWaypointsAreUnsupported) {
+TEST(Certify, TenWaypointsAreUnsupported) {
   trajectory::JointLimits lim;
-  trajectory::TimeObjective obj({{0, 1, 2, 3, 4}}, {lim});
-  EXPECT_EQ(optim::certify_optimum(obj, {1, 1, 1, 1}, {2, 2, 2, 2}).status, optim::Certificate::Status::Unsupported);
+  trajectory::TimeObjective obj({{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}}, {lim});
+  EXPECT_EQ(optim::certify_optimum(obj, std::vector<double>(9, 1), std::vector<double>(9, 2)).status, optim::Certificate::Status::Unsupported);
+}
+
+TEST(Certify, GeneralCertifierEqualsTheMonomialOneOnFourWaypoints) {
+  // Two independent bounding schemes (monomials vs interval gradients) must certify the same optimum.
+  std::mt19937_64 g(43);
+  std::uniform_real_distribution<double> u(-2, 2), L(0.5, 3);
+  int compared = 0;
+  for (int n = 0; n < armtraj::test::cases(20); ++n) {
+    trajectory::JointLimits lim;
+    lim.lower = -2.5;
+    lim.upper = 2.5;
+    lim.max_velocity = L(g);
+    lim.max_acceleration = L(g);
+    trajectory::TimeObjective obj({{u(g), u(g), u(g), u(g)}}, {lim});
+    const auto box = optim::default_duration_box(obj, 0.05, 10);
+    optim::CertifyOptions o;
+    o.max_boxes = 300000;
+    const auto a = optim::certify_optimum(obj, box.lower, box.upper, o);
+    const auto b = optim::detail::certify_general(obj, box.lower, box.upper, o, {});
+    if (!a.certified() || !b.certified()) continue;
+    ++compared;
+    EXPECT_NEAR(a.upper, b.upper, 2e-6);
+    EXPECT_LE(b.lower, a.upper + 1e-12);
+    EXPECT_LE(a.lower, b.upper + 1e-12);
+  }
+  EXPECT_GE(compared, armtraj::test::cases(20) / 2);
+}
+
+TEST(Certify, FiveAndSixWaypointBoundsAreValid) {
+  std::mt19937_64 g(44);
+  std::uniform_real_distribution<double> u(-2, 2), L(0.8, 3);
+  int certified = 0, problems = 0;
+  for (int n = 0; n < armtraj::test::cases(8); ++n) {
+    const std::size_t N = 5 + static_cast<std::size_t>(n % 2);
+    std::vector<double> q(N);
+    for (auto& x : q) x = u(g);
+    trajectory::JointLimits lim;
+    lim.lower = -3;
+    lim.upper = 3;
+    lim.max_velocity = L(g);
+    lim.max_acceleration = L(g);
+    trajectory::TimeObjective obj({q}, {lim});
+    const auto box = optim::default_duration_box(obj, 0.05, 8);
+    optim::CertifyOptions o;
+    o.tolerance = 1e-4;
+    o.max_seconds = ARMTRAJ_SANITIZED ? 4 : 2;
+    const auto c = optim::certify_optimum(obj, box.lower, box.upper, o);
+    ++problems;
+    certified += c.certified();
+    if (!c.x.empty()) { ASSERT_TRUE(obj.feasible(c.x.data())); }
+    if (c.certified()) { ASSERT_LE(c.gap(), 1e-4 + 1e-12); }
+    // no feasible point of a random sample of the box lies below the bound
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int s = 0; s < (ARMTRAJ_SANITIZED ? 2000 : 20000); ++s) {
+      std::vector<double> t(N - 1);
+      for (std::size_t k = 0; k + 1 < N; ++k) t[k] = box.lower[k] + unit(g) * (box.upper[k] - box.lower[k]);
+      if (obj.feasible(t.data())) {
+        double sum = 0;
+        for (double x : t) sum += x;
+        ASSERT_GE(sum, c.lower - 1e-12);
+      }
+    }
+    optim::Settings st;
+    st.iterations = 100;
+    const auto r = optim::Gkso(st).run(optim::TimeProblem(obj, box.lower, box.upper));
+    if (std::isfinite(r.best_f)) { ASSERT_GE(r.best_f, c.lower - 1e-12); }
+  }
+  EXPECT_GE(certified, 1);
 }

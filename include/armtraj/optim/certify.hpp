@@ -22,6 +22,7 @@ namespace armtraj::optim {
 struct CertifyOptions {
   double tolerance = 1e-6;          ///< certified gap [s]
   std::size_t max_boxes = 2'000'000; ///< stop (status "budget", bounds still valid) after this many boxes
+  double max_seconds = 5.0;          ///< …or after this wall-clock time [s]
   /// Relative slack on limits when proving infeasibility, covering floating-point rounding.
   double rounding_margin = 1e-9;
 };
@@ -39,8 +40,10 @@ struct Certificate {
 
 const char* to_string(Certificate::Status s);
 
-/// Global minimum of obj over the box [lower, upper]. Supports objectives with 2, 3 or 4 waypoints
-/// (status Unsupported otherwise). `hint`, when feasible, seeds the upper bound.
+/// Global minimum of obj over the box [lower, upper]. 2–4 waypoints: monomial witness bounds (fast);
+/// 5–9 waypoints: the same branch-and-bound with interval-gradient bounds (slower; hard problems end
+/// with status Budget and valid bounds). Status Unsupported otherwise. `hint`, when feasible, seeds
+/// the upper bound.
 Certificate certify_optimum(const trajectory::TimeObjective& obj, const std::vector<double>& lower,
                             const std::vector<double>& upper, const CertifyOptions& opt = {},
                             const std::vector<double>& hint = {});

@@ -29,6 +29,9 @@ struct MethodResult {
   double total_time = 0;   ///< cycle time: when the last joint arrives [s]
   double optimum = 0;      ///< certified optimum of the cycle time [s] (NaN when unsupported)
   double gap = 0;          ///< total_time − optimum [s]
+  /// Certified lower bound on the optimal cycle [s]: equals `optimum` (within the tolerance) when the
+  /// certificate closed, and still bounds the gap (gap ≤ total_time − optimum_lower) when it hit its budget.
+  double optimum_lower = std::numeric_limits<double>::quiet_NaN();
   double lower_bound = 0;  ///< physical lower bound of the cycle (bang-bang, plan/bound.hpp) [s]
   /// Smooth method: the optimal 3-5-3 / N-waypoint cycle under the same limits it started from [s]
   /// (NaN for the other methods, whose own optimum is `optimum`).
