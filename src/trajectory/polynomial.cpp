@@ -226,19 +226,6 @@ Hull hull_check(const double* b, double lo, double hi, int depth) {
 
 }  // namespace
 
-int derivative_roots(const Segment& s, int order, std::array<double, 4>& out) {
-  Chain ch;
-  make_polys(s, ch);
-  const double T = s.duration;
-  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
-  if (order == 3) { std::copy_n(ch.jr, ch.njr, out.begin()); return ch.njr; }
-  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
-  if (order == 2) { std::copy_n(ch.ar, ch.nar, out.begin()); return ch.nar; }
-  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
-  std::copy_n(ch.vr, ch.nvr, out.begin());
-  return ch.nvr;
-}
-
 int critical_times(const Segment& s, double* out) {
   Chain ch;
   make_polys(s, ch);

@@ -65,10 +65,6 @@ struct JointLimits {
 /// True when the segment stays within every limit (exact, early exit; relative slack `tol`).
 bool within_limits(const Segment& s, const JointLimits& lim, double tol = 0.0);
 
-/// Roots of the segment's derivative of order `order` (1 = velocity roots, …) in (0, T), sorted.
-/// Returns the count written into `out` (at most 4).
-int derivative_roots(const Segment& s, int order, std::array<double, 4>& out);
-
 /// All critical times in (0, T) in one pass of the root chain: the roots of jerk, acceleration and
 /// velocity (in that order, each group sorted), at most 9. Returns the count.
 int critical_times(const Segment& s, double* out);
