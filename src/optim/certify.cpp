@@ -104,11 +104,7 @@ struct JointData {
   bool has_c1, has_c3;
 };
 
-struct Box {
-  std::array<double, 3> lo, hi;
-  double lb;
-  bool operator<(const Box& o) const { return lb > o.lb; }  // min-heap on lb
-};
+using Box = detail::SearchBox;
 
 class Solver {
  public:
@@ -254,76 +250,8 @@ class Solver {
     return detail::cell_knapsack_bound(dim_, b.lo.data(), b.hi.data(), c.data(), l, h, beta);
   }
 
-  bool feasible(const double* x) const { return obj_.feasible(x); }
-
   Certificate run(const std::vector<double>& lower, const std::vector<double>& upper, const std::vector<double>& hint) {
-    detail::Stopwatch clock;
-    Certificate cert;
-    double ub = kInf;
-    std::vector<double> best(dim_);
-    auto offer = [&](const double* x) {
-      double s = 0;
-      for (std::size_t k = 0; k < dim_; ++k) s += x[k];
-      if (s < ub && feasible(x)) { ub = s; std::copy_n(x, dim_, best.begin()); return true; }
-      return false;
-    };
-    // Pull a feasible point down the diagonal −(1, …, 1) by bisection to a boundary point.
-    auto descend = [&](const std::array<double, 3>& x0) {
-      std::array<double, 3> lo_pt{}, x = x0;
-      double lam_ok = 0, lam_bad = kInf;
-      for (std::size_t k = 0; k < dim_; ++k) lam_bad = std::min(lam_bad, x0[k] - lower[k]);
-      for (int it = 0; it < 40; ++it) {
-        const double lam = 0.5 * (lam_ok + lam_bad);
-        for (std::size_t k = 0; k < dim_; ++k) lo_pt[k] = x0[k] - lam;
-        if (feasible(lo_pt.data())) lam_ok = lam; else lam_bad = lam;
-      }
-      for (std::size_t k = 0; k < dim_; ++k) x[k] = x0[k] - lam_ok;
-      offer(x.data());
-    };
-    if (hint.size() == dim_) offer(hint.data());
-
-    std::priority_queue<Box> q;
-    Box root{};
-    root.lb = 0;
-    for (std::size_t k = 0; k < dim_; ++k) { root.lo[k] = lower[k]; root.hi[k] = upper[k]; root.lb += lower[k]; }
-    q.push(root);
-    double lower_bound = root.lb;
-    double lower_bound_floor = kInf;  // lowest improved bound of boxes closed by their bound
-    while (!q.empty()) {
-      Box b = q.top();
-      lower_bound = b.lb;
-      if (b.lb >= ub - opt_.tolerance) break;
-      q.pop();
-      if (++cert.boxes > opt_.max_boxes) { cert.status = Certificate::Status::Budget; break; }
-      if ((cert.boxes & 255u) == 0 && clock.ms() > 1000 * opt_.max_seconds) { cert.status = Certificate::Status::Budget; break; }
-      if (infeasible(b)) continue;
-      if (b.lb >= ub - opt_.tolerance) { lower_bound_floor = std::min(lower_bound_floor, b.lb); continue; }
-      if (offer(b.lo.data())) continue;  // the lowest corner is feasible: it is the box's minimum
-      std::array<double, 3> c{};
-      for (std::size_t k = 0; k < dim_; ++k) c[k] = 0.5 * (b.lo[k] + b.hi[k]);
-      double cs = 0;
-      for (std::size_t k = 0; k < dim_; ++k) cs += c[k];
-      if (cs < ub && feasible(c.data())) descend(c);
-      std::size_t w = 0;
-      for (std::size_t k = 1; k < dim_; ++k)
-        if (b.hi[k] - b.lo[k] > b.hi[w] - b.lo[w]) w = k;
-      const double mid = 0.5 * (b.lo[w] + b.hi[w]);
-      Box a = b, z = b;
-      a.hi[w] = mid;
-      z.lo[w] = mid;
-      z.lb = std::max(b.lb, z.lo[0] + (dim_ > 1 ? z.lo[1] : 0) + (dim_ > 2 ? z.lo[2] : 0));
-      q.push(a);
-      q.push(z);
-    }
-    if (q.empty()) lower_bound = ub;  // every box resolved
-    lower_bound = std::min(lower_bound, lower_bound_floor);
-    if (cert.status != Certificate::Status::Budget)
-      cert.status = std::isfinite(ub) ? Certificate::Status::Certified : Certificate::Status::Infeasible;
-    cert.x = std::isfinite(ub) ? best : std::vector<double>{};
-    cert.upper = ub;
-    cert.lower = std::min(lower_bound, ub);
-    cert.wall_ms = clock.ms();
-    return cert;
+    return detail::branch_and_bound(obj_, lower, upper, opt_, hint, [this](Box& b) { return infeasible(b); });
   }
 
  private:

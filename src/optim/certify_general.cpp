@@ -125,31 +125,14 @@ N witness(const double* q, const N* t, std::size_t n, std::size_t k, double s, i
   return pos * p + (v0 * H[1] + v1 * H[3]) * (T * p) + (a0 * H[2] + a1 * H[4]) * (T * T * p);
 }
 
-struct GBox {
-  std::array<double, kMaxDim> lo{}, hi{};
-  double lb = 0;
-  bool operator<(const GBox& o) const { return lb > o.lb; }
-};
-
 }  // namespace
 
 Certificate certify_general(const trajectory::TimeObjective& obj, const std::vector<double>& lower, const std::vector<double>& upper,
                             const CertifyOptions& opt, const std::vector<double>& hint) {
-  Stopwatch clock;
   const std::size_t n = obj.waypoints(), D = obj.dimension();
-  Certificate cert;
-  double ub = kInf;
-  std::vector<double> best(D);
-  auto offer = [&](const double* x) {
-    double s = 0;
-    for (std::size_t k = 0; k < D; ++k) s += x[k];
-    if (s < ub && obj.feasible(x)) { ub = s; std::copy_n(x, D, best.begin()); return true; }
-    return false;
-  };
-  if (hint.size() == D) offer(hint.data());
   const double m = opt.rounding_margin;
 
-  auto infeasible = [&](GBox& b) {
+  auto infeasible = [&](SearchBox& b) {
     for (std::size_t j = 0; j < obj.joints(); ++j) {
       const auto& L = obj.limits()[j];
       const double* q = obj.joint_waypoints(j);
@@ -214,57 +197,7 @@ Certificate certify_general(const trajectory::TimeObjective& obj, const std::vec
     return false;
   };
 
-  std::priority_queue<GBox> pq;
-  GBox root;
-  for (std::size_t k = 0; k < D; ++k) { root.lo[k] = lower[k]; root.hi[k] = upper[k]; root.lb += lower[k]; }
-  pq.push(root);
-  double lower_bound = root.lb, floor = kInf;
-  while (!pq.empty()) {
-    GBox b = pq.top();
-    lower_bound = b.lb;
-    if (b.lb >= ub - opt.tolerance) break;
-    pq.pop();
-    if (++cert.boxes > opt.max_boxes) { cert.status = Certificate::Status::Budget; break; }
-      if ((cert.boxes & 255u) == 0 && clock.ms() > 1000 * opt.max_seconds) { cert.status = Certificate::Status::Budget; break; }
-    if (infeasible(b)) continue;
-    if (b.lb >= ub - opt.tolerance) { floor = std::min(floor, b.lb); continue; }
-    if (offer(b.lo.data())) continue;
-    std::array<double, kMaxDim> c{};
-    double cs = 0;
-    for (std::size_t k = 0; k < D; ++k) { c[k] = 0.5 * (b.lo[k] + b.hi[k]); cs += c[k]; }
-    if (cs < ub && obj.feasible(c.data())) {  // pull down the diagonal to the boundary
-      double ok = 0, bad = kInf;
-      for (std::size_t k = 0; k < D; ++k) bad = std::min(bad, c[k] - lower[k]);
-      std::array<double, kMaxDim> x{};
-      for (int it = 0; it < 40; ++it) {
-        const double lam = 0.5 * (ok + bad);
-        for (std::size_t k = 0; k < D; ++k) x[k] = c[k] - lam;
-        if (obj.feasible(x.data())) ok = lam; else bad = lam;
-      }
-      for (std::size_t k = 0; k < D; ++k) x[k] = c[k] - ok;
-      offer(x.data());
-    }
-    std::size_t w = 0;
-    for (std::size_t k = 1; k < D; ++k)
-      if (b.hi[k] - b.lo[k] > b.hi[w] - b.lo[w]) w = k;
-    const double mid = 0.5 * (b.lo[w] + b.hi[w]);
-    GBox a = b, z = b;
-    a.hi[w] = mid;
-    z.lo[w] = mid;
-    double zs = 0;
-    for (std::size_t k = 0; k < D; ++k) zs += z.lo[k];
-    z.lb = std::max(b.lb, zs);
-    pq.push(a);
-    pq.push(z);
-  }
-  if (pq.empty()) lower_bound = ub;
-  lower_bound = std::min(lower_bound, floor);
-  if (cert.status != Certificate::Status::Budget) cert.status = std::isfinite(ub) ? Certificate::Status::Certified : Certificate::Status::Infeasible;
-  cert.x = std::isfinite(ub) ? best : std::vector<double>{};
-  cert.upper = ub;
-  cert.lower = std::min(lower_bound, ub);
-  cert.wall_ms = clock.ms();
-  return cert;
+  return branch_and_bound(obj, lower, upper, opt, hint, infeasible);
 }
 
 }  // namespace armtraj::optim::detail
