@@ -17,17 +17,8 @@ const plan::Task& paper() {
   static const plan::Task t = plan::paper_task();
   return t;
 }
-std::vector<double> column(std::size_t j) {
-  std::vector<double> q;
-  for (const auto& w : paper().waypoints) q.push_back(w[j]);
-  return q;
-}
-trajectory::TimeObjective joint_objective(std::size_t j) { return trajectory::TimeObjective({column(j)}, {paper().limits[j]}); }
-trajectory::TimeObjective sync_objective() {
-  std::vector<std::vector<double>> W;
-  for (std::size_t j = 0; j < 6; ++j) W.push_back(column(j));
-  return trajectory::TimeObjective(W, paper().limits);
-}
+trajectory::TimeObjective joint_objective(std::size_t j) { return plan::time_objective(paper(), {j}, paper().limits); }
+trajectory::TimeObjective sync_objective() { return plan::time_objective(paper(), {}, paper().limits); }
 /// 1024 duration triples around joint j's certified optimum, scaled by U(lo, hi) per entry, keeping
 /// only feasible ones when asked.
 std::vector<double> durations_near_optimum(const trajectory::TimeObjective& obj, std::uint64_t seed, double lo, double hi, bool feasible_only) {

@@ -68,18 +68,9 @@ std::vector<trajectory::JointLimits> limits_for(const Task& t, bool safe) {
   return L;
 }
 
-std::vector<double> column(const Task& t, std::size_t j) {
-  std::vector<double> q;
-  for (const auto& w : t.waypoints) q.push_back(w[j]);
-  return q;
-}
-
 trajectory::TimeObjective make_objective(const Task& t, int group, bool safe) {
-  const auto L = limits_for(t, safe);
-  if (group >= 0) return trajectory::TimeObjective({column(t, static_cast<std::size_t>(group))}, {L[static_cast<std::size_t>(group)]});
-  std::vector<std::vector<double>> W;
-  for (std::size_t j = 0; j < t.joints(); ++j) W.push_back(column(t, j));
-  return trajectory::TimeObjective(W, L);
+  return time_objective(t, group >= 0 ? std::vector<std::size_t>{static_cast<std::size_t>(group)} : std::vector<std::size_t>{},
+                        limits_for(t, safe));
 }
 
 struct Work {

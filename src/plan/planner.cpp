@@ -1,5 +1,6 @@
 #include "armtraj/plan/planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -17,22 +18,6 @@ namespace armtraj::plan {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::vector<double> column(const Task& t, std::size_t j) {
-  std::vector<double> q;
-  for (const auto& w : t.waypoints) q.push_back(w[j]);
-  return q;
-}
-
-trajectory::TimeObjective objective_for(const Task& t, const std::vector<std::size_t>& joints) {
-  std::vector<std::vector<double>> W;
-  std::vector<trajectory::JointLimits> L;
-  for (std::size_t j : joints) {
-    W.push_back(column(t, j));
-    L.push_back(t.limits[j]);
-  }
-  return trajectory::TimeObjective(std::move(W), std::move(L));
-}
-
 void fill_joint_reports(MethodResult& r, const std::vector<std::vector<double>>& durations) {
   const auto peaks = trajectory::exact_peaks(r.trajectory);
   r.joints.clear();
@@ -47,23 +32,46 @@ void fill_joint_reports(MethodResult& r, const std::vector<std::vector<double>>&
 }
 
 bool check_limits(const Task& t, const MethodResult& r) {
-  for (std::size_t j = 0; j < r.joints.size(); ++j) {
-    const auto& p = r.joints[j].peaks;
-    const auto& L = t.limits[j];
-    const double tol = 1e-9;
+  std::vector<trajectory::Extrema> peaks;
+  for (const auto& j : r.joints) peaks.push_back(j.peaks);
+  return peaks_within(peaks, t.limits, 1e-9);
+}
+}  // namespace
+
+std::vector<double> joint_path(const Task& task, std::size_t j) {
+  std::vector<double> q;
+  for (const auto& w : task.waypoints) q.push_back(w[j]);
+  return q;
+}
+
+trajectory::TimeObjective time_objective(const Task& task, const std::vector<std::size_t>& joints,
+                                         const std::vector<trajectory::JointLimits>& limits) {
+  std::vector<std::vector<double>> W;
+  std::vector<trajectory::JointLimits> L;
+  for (std::size_t j = 0; j < task.joints(); ++j)
+    if (joints.empty() || std::find(joints.begin(), joints.end(), j) != joints.end()) {
+      W.push_back(joint_path(task, j));
+      L.push_back(limits[j]);
+    }
+  return trajectory::TimeObjective(std::move(W), std::move(L));
+}
+
+bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vector<trajectory::JointLimits>& limits, double tol) {
+  for (std::size_t j = 0; j < peaks.size(); ++j) {
+    const auto& p = peaks[j];
+    const auto& L = limits[j];
     if (p.v_abs > L.max_velocity * (1 + tol) || p.a_abs > L.max_acceleration * (1 + tol) || p.j_abs > L.max_jerk * (1 + tol) ||
         p.q_min < L.lower - tol || p.q_max > L.upper + tol)
       return false;
   }
   return true;
 }
-}  // namespace
 
 trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std::vector<double>>& durations) {
   std::vector<trajectory::JointTrack> tracks;
   const std::size_t n = task.waypoints.size();
   for (std::size_t j = 0; j < task.joints(); ++j) {
-    const auto q = column(task, j);
+    const auto q = joint_path(task, j);
     trajectory::JointTrack tr;
     for (std::size_t k = 0; k + 1 < n; ++k) tr.segments.push_back(trajectory::multipoint_segment(q.data(), durations[j].data(), n, k));
     tracks.push_back(std::move(tr));
@@ -143,7 +151,7 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   };
   std::vector<Group> gs;
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    auto obj = objective_for(task, groups[g]);
+    auto obj = time_objective(task, groups[g], task.limits);
     auto box = optim::default_duration_box(obj, task.min_duration, task.max_duration);
     optim::CertifyOptions co;
     co.tolerance = task.certify_tolerance;

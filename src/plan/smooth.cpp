@@ -120,12 +120,11 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
   optim::detail::Stopwatch clock;
   const std::size_t n = task.waypoints.size(), nj = task.joints();
   const auto limits = smooth_limits(task);
-  std::vector<std::vector<double>> Q(nj);
-  for (std::size_t j = 0; j < nj; ++j)
-    for (std::size_t k = 0; k < n; ++k) Q[j].push_back(task.waypoints[k][j]);
+  std::vector<std::vector<double>> Q;
+  for (std::size_t j = 0; j < nj; ++j) Q.push_back(joint_path(task, j));
 
   // 1. Reference: the optimal timing of the N-waypoint scheme under the same limits.
-  trajectory::TimeObjective obj(Q, limits);
+  const auto obj = time_objective(task, {}, limits);
   const auto box = optim::default_duration_box(obj, task.min_duration, task.max_duration);
   optim::CertifyOptions co;
   co.tolerance = task.certify_tolerance;
@@ -262,13 +261,7 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
   res.total_time = res.trajectory.duration();
   res.optimum = res.gap = std::numeric_limits<double>::quiet_NaN();
   res.reference = reference;
-  res.within_limits = true;
-  for (std::size_t j = 0; j < nj; ++j) {
-    const auto& p = peaks[j];
-    const auto& L = limits[j];
-    res.within_limits = res.within_limits && p.v_abs <= L.max_velocity && p.a_abs <= L.max_acceleration && p.j_abs <= L.max_jerk &&
-                        p.q_min >= L.lower && p.q_max <= L.upper;
-  }
+  res.within_limits = peaks_within(peaks, limits, 0.0);
   if (!res.within_limits) throw std::runtime_error("internal: the smooth trajectory fails the exact limit check");
   res.evaluations = evaluations;
   res.runtime_ms = clock.ms();

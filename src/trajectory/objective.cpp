@@ -52,6 +52,10 @@ std::vector<double> TimeObjective::duration_lower_bounds() const {
 bool TimeObjective::feasible(const double* t, double tol) const {
   for (std::size_t k = 0; k + 1 < n_; ++k)
     if (!(t[k] > 0) || !std::isfinite(t[k])) return false;
+  return limits_hold(t, tol);
+}
+
+bool TimeObjective::limits_hold(const double* t, double tol) const {
   for (std::size_t j = 0; j < joints(); ++j) {
     const double* q = joint_waypoints(j);
     const JointLimits& L = limits_[j];
@@ -94,7 +98,7 @@ double TimeObjective::operator()(const double* t) const {
     if (!(t[k] > 0) || !std::isfinite(t[k])) return std::numeric_limits<double>::infinity();
     total += t[k];
   }
-  if (feasible(t)) return total;
+  if (limits_hold(t, 0.0)) return total;
   if (mode_ == Infeasible::Infinity) return std::numeric_limits<double>::infinity();
   return total + rho_ * violation(t);
 }

@@ -9,6 +9,21 @@
 
 using namespace armtraj;
 
+namespace {
+/// One joint through N random waypoints in ±2 rad, range ±range, |q̇| and |q̈| limits drawn from [lo, hi).
+trajectory::TimeObjective random_joint(std::mt19937_64& g, std::size_t N, double range, double lo, double hi) {
+  std::uniform_real_distribution<double> u(-2, 2), L(lo, hi);
+  std::vector<double> q(N);
+  for (auto& x : q) x = u(g);
+  trajectory::JointLimits lim;
+  lim.lower = -range;
+  lim.upper = range;
+  lim.max_velocity = L(g);
+  lim.max_acceleration = L(g);
+  return trajectory::TimeObjective({q}, {lim});
+}
+}  // namespace
+
 TEST(Certify, TwoWaypointsMatchesTheClosedForm) {
   // Rest-to-rest quintic: max|q̇| = 15|Δ|/(8T), max|q̈| = (10/√3)|Δ|/T².
   std::mt19937_64 g(40);
@@ -32,16 +47,9 @@ TEST(Certify, NoGridPointBeatsTheLowerBound) {
   // Random 3-5-3 problems. Whatever the status, `lower` must be a valid bound: no feasible grid point
   // lies below it, and a returned x is feasible with total `upper`. Most must certify outright.
   std::mt19937_64 g(41);
-  std::uniform_real_distribution<double> u(-2, 2), L(0.5, 3);
   int certified = 0, problems = 0;
   for (int n = 0; n < armtraj::test::cases(20); ++n) {
-    std::vector<double> q = {u(g), u(g), u(g), u(g)};
-    trajectory::JointLimits lim;
-    lim.lower = -2.5;
-    lim.upper = 2.5;
-    lim.max_velocity = L(g);
-    lim.max_acceleration = L(g);
-    trajectory::TimeObjective obj({q}, {lim});
+    const auto obj = random_joint(g, 4, 2.5, 0.5, 3);
     auto lo = obj.duration_lower_bounds();
     for (auto& x : lo) x = std::max(x, 0.05);
     const std::vector<double> hi = {lo[0] + 8, 8.0, lo[2] + 8};
@@ -130,18 +138,10 @@ TEST(Certify, GeneralCertifierEqualsTheMonomialOneOnFourWaypoints) {
 
 TEST(Certify, FiveAndSixWaypointBoundsAreValid) {
   std::mt19937_64 g(44);
-  std::uniform_real_distribution<double> u(-2, 2), L(0.8, 3);
   int closed = 0, problems = 0;
   for (int n = 0; n < (ARMTRAJ_SANITIZED ? 3 : 8); ++n) {
     const std::size_t N = 5 + static_cast<std::size_t>(n % 2);
-    std::vector<double> q(N);
-    for (auto& x : q) x = u(g);
-    trajectory::JointLimits lim;
-    lim.lower = -3;
-    lim.upper = 3;
-    lim.max_velocity = L(g);
-    lim.max_acceleration = L(g);
-    trajectory::TimeObjective obj({q}, {lim});
+    const auto obj = random_joint(g, N, 3, 0.8, 3);
     const auto box = optim::default_duration_box(obj, 0.05, 8);
     optim::CertifyOptions o;
     o.tolerance = 1e-4;

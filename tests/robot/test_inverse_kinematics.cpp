@@ -50,7 +50,6 @@ TEST_P(AnalyticIk, AllSolutionsSatisfyFkAndContainTheGenerator) {
     ASSERT_TRUE(found) << arm.name << ": the generating configuration is not among " << sols.size() << " solutions";
   }
   EXPECT_EQ(max_solutions, 8) << "a generic 6R arm with spherical wrist has 8 solutions somewhere";
-  EXPECT_GT(poses, 0);
   EXPECT_LT(near_singular, poses / 50);
 }
 

@@ -33,7 +33,7 @@ TEST(TimeObjective, ExactCheckAgreesWithDenseSamplingOnThePaperTask) {
   const auto L = armtraj::test::paper_limits();
   std::mt19937_64 g(30);
   std::uniform_real_distribution<double> T(0.3, 6);
-  int agree = 0, decided = 0, feasible = 0;
+  int decided = 0, feasible = 0;
   for (int j = 0; j < 6; ++j) {
     TimeObjective obj({W[j]}, {L[j]});
     for (int n = 0; n < armtraj::test::cases(2000); ++n) {
@@ -42,13 +42,11 @@ TEST(TimeObjective, ExactCheckAgreesWithDenseSamplingOnThePaperTask) {
       if (v < 0) continue;
       ++decided;
       const bool f = obj.feasible(t);
-      agree += (f == (v == 1));
       feasible += f;
       ASSERT_EQ(f, v == 1) << "joint " << j + 1 << " t = " << t[0] << ", " << t[1] << ", " << t[2];
       ASSERT_EQ(obj(t), f ? t[0] + t[1] + t[2] : std::numeric_limits<double>::infinity());
     }
   }
-  EXPECT_EQ(agree, decided);
   EXPECT_GT(feasible, 100);
   EXPECT_LT(feasible, decided - 100);
 }

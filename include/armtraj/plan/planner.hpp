@@ -61,6 +61,14 @@ using Progress = std::function<void(const std::string&)>;
 /// invalid or when no durations inside the search box satisfy the limits.
 PlanOutput run_plan(Task task, const Progress& progress = {});
 
+/// Joint j's positions at the waypoints, q_0..q_{N−1} [rad].
+std::vector<double> joint_path(const Task& task, std::size_t j);
+/// The time objective of the listed joints (all when empty) under the given per-joint limits.
+trajectory::TimeObjective time_objective(const Task& task, const std::vector<std::size_t>& joints,
+                                         const std::vector<trajectory::JointLimits>& limits);
+/// True when every joint's exact peaks respect its limits (relative slack tol).
+bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vector<trajectory::JointLimits>& limits, double tol);
+
 /// Builds the trajectory of the N-waypoint scheme; durations[j] are joint j's segment durations.
 trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std::vector<double>>& durations);
 

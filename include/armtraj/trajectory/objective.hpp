@@ -42,6 +42,8 @@ class TimeObjective {
 
  private:
   [[nodiscard]] double violation(const double* t) const;
+  /// The limit checks of feasible(), for durations already known to be finite and > 0.
+  [[nodiscard]] bool limits_hold(const double* t, double tol) const;
   std::vector<double> q_;  // joint-major, n_ per joint
   std::vector<JointLimits> limits_;
   std::size_t n_;
