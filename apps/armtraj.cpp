@@ -1,6 +1,9 @@
 // armtraj — command-line program over the library: fk, ik, workspace, plan, experiment.
 // Errors in the user's input: one line on stderr, exit code 2. Internal errors: exit code 1.
+#include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <thread>
 #include <cstdio>
@@ -16,6 +19,8 @@
 #include <nlohmann/json.hpp>
 
 #include "armtraj/io/error.hpp"
+#include "armtraj/io/gnuplot.hpp"
+#include "armtraj/io/output_folder.hpp"
 #include "armtraj/io/results.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
@@ -31,15 +36,58 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Text safe to print on one line: control characters shown as escapes.
+std::string one_line(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') o += "\\n";
+    else if (c == '\r') o += "\\r";
+    else if (c == '\t') o += "\\t";
+    else if (u < 0x20 || u == 0x7f) o += fmt::format("\\x{:02x}", u);
+    else o += c;
+  }
+  return o;
+}
+
+/// JSON text; invalid UTF-8 (e.g. in a path) is replaced, never an exception.
+std::string dump(const nlohmann::json& j) { return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace); }
+
+/// A decimal integer in [lo, hi]: no sign, no spaces, no trailing characters, no overflow.
+std::uint64_t parse_count(const std::string& flag, const std::string& text, std::uint64_t lo, std::uint64_t hi,
+                          const std::string& how_to_raise = {}) {
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  std::uint64_t v = 0;
+  bool overflow = false;
+  if (digits)
+    for (char c : text) {
+      const std::uint64_t d = static_cast<std::uint64_t>(c - '0');
+      if (v > (UINT64_MAX - d) / 10) overflow = true;
+      v = v * 10 + d;
+    }
+  if (!digits || overflow)
+    throw io::InputError(fmt::format("{} '{}': expected a whole number in {}..{}", flag, text, lo, hi));
+  if (v < lo || v > hi)
+    throw io::InputError(fmt::format("{} {}: out of range, expected {}..{}{}", flag, v, lo, hi, how_to_raise));
+  return v;
+}
+
 std::vector<double> parse_list(const std::string& flag, const std::string& text, std::size_t expected) {
   std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  std::vector<std::string> items;
+  for (std::size_t start = 0;;) {  // every comma separates two items: "1,2," has an empty third item
+    const auto c = text.find(',', start);
+    items.push_back(text.substr(start, c == std::string::npos ? std::string::npos : c - start));
+    if (c == std::string::npos) break;
+    start = c + 1;
+  }
+  for (const auto& item : items) {
     try {
       std::size_t used = 0;
       const double x = std::stod(item, &used);
-      if (used != item.size() || !std::isfinite(x)) throw std::invalid_argument(item);
+      if (item.empty() || used != item.size() || !std::isfinite(x) || std::isspace(static_cast<unsigned char>(item[0])))
+        throw std::invalid_argument(item);
       v.push_back(x);
     } catch (...) {
       throw io::InputError(fmt::format("{} '{}': '{}' is not a finite number, expected {} comma-separated numbers", flag, text, item, expected));
@@ -102,7 +150,7 @@ int cmd_fk(const std::string& robot_file, const std::string& qtext, bool json) {
   j["matrix"] = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) j["matrix"].push_back({T.matrix()(r, 0), T.matrix()(r, 1), T.matrix()(r, 2), T.matrix()(r, 3)});
   if (json) {
-    std::cout << j.dump(2) << '\n';
+    std::cout << dump(j) << '\n';
   } else {
     fmt::print("position [mm]: {:.6f} {:.6f} {:.6f}\nrpy [rad]:     {:.9f} {:.9f} {:.9f}\n", p.x(), p.y(), p.z(), rpy.x(), rpy.y(), rpy.z());
   }
@@ -129,10 +177,11 @@ int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::str
   for (const auto& s : sols) j["solutions"].push_back({{"q", std::vector<double>(s.q.data(), s.q.data() + s.q.size())}, {"within_limits", s.within_limits}});
   j["selected"] = pick ? nlohmann::json(std::vector<double>(pick->data(), pick->data() + pick->size())) : nlohmann::json(nullptr);
   if (json) {
-    std::cout << j.dump(2) << '\n';
+    std::cout << dump(j) << '\n';
   } else {
     for (std::size_t i = 0; i < sols.size(); ++i)
-      fmt::print("solution {}: [{:.6f}]{}\n", i + 1, fmt::join(std::vector<double>(sols[i].q.data(), sols[i].q.data() + 6), ", "),
+      fmt::print("solution {}: [{:.6f}]{}\n", i + 1,
+                 fmt::join(std::vector<double>(sols[i].q.data(), sols[i].q.data() + sols[i].q.size()), ", "),
                  sols[i].within_limits ? "" : "  (outside the joint ranges)");
     if (pick) fmt::print("selected (inside the ranges, closest to --from): [{:.6f}]\n", fmt::join(std::vector<double>(pick->data(), pick->data() + pick->size()), ", "));
     else fmt::print("selected: none inside the joint ranges\n");
@@ -140,42 +189,54 @@ int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::str
   return 0;
 }
 
-int cmd_workspace(const std::string& robot_file, std::size_t samples, std::uint64_t seed, const std::string& out, bool json, bool quiet) {
+constexpr std::uint64_t kMaxWorkspaceSamples = 10'000'000;
+constexpr std::uint64_t kMaxSeeds = 10'000;
+constexpr std::uint64_t kMaxStudyTasks = 10'000'000;
+
+/// Worker threads: 0 = all cores; more than the machine has are capped (results do not depend on it).
+unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (jobs == 0) return cores;
+  if (jobs > cores) {
+    if (!quiet) fmt::print(stderr, "armtraj: {} {}: this machine runs {} threads at once; using {}\n", flag, jobs, cores, cores);
+    return cores;
+  }
+  return static_cast<unsigned>(jobs);
+}
+
+/// The default results folder for a task: results/<name> with the name reduced to a safe file name.
+std::string default_out(const std::string& name) {
+  std::string n;
+  for (char c : name) n += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  if (n.empty() || n == "." || n == "..") n = "task";
+  return "results/" + n;
+}
+
+int cmd_workspace(const std::string& robot_file, std::uint64_t samples, std::uint64_t seed, const std::string& out, bool json,
+                  bool quiet) {
   robot::Kinematics kin(load_robot_opt(robot_file));
-  if (samples == 0) throw io::InputError("--samples 0: expected at least 1");
+  io::OutputFolder folder(out, "--out " + out);
   robot::WorkspaceOptions o;
   o.samples = samples;
   o.seed = seed;
   const auto ws = robot::sample_workspace(kin, o);
-  const fs::path dir = fs::absolute(out);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw io::InputError(fmt::format("--out {}: cannot create the folder ({})", out, ec ? ec.message() : "not a folder"));
-  const auto csv = (dir / "workspace.csv").string(), tmp = csv + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw io::InputError(fmt::format("--out {}: cannot write {}", out, csv));
-    f << "# Monte Carlo workspace: end-effector origin [mm]\nx,y,z\n";
-    for (const auto& p : ws.points) f << fmt::format("{},{},{}\n", p.x(), p.y(), p.z());
-  }
-  fs::rename(tmp, csv);
-  std::vector<std::string> files = {"workspace.csv"};
-  std::string note;
+  std::string csv = "# Monte Carlo workspace: end-effector origin [mm]\nx,y,z\n";
+  for (const auto& p : ws.points) csv += fmt::format("{},{},{}\n", p.x(), p.y(), p.z());
+  folder.write("workspace.csv", csv);
   if (io::have_gnuplot()) {
-    const auto gp = (dir / "workspace.gp").string();
-    {
-      std::ofstream f(gp);
-      f << "set datafile separator ','\nset terminal pngcairo size 1200,1000 noenhanced\nset output 'workspace.png'\n"
-        << fmt::format("set title '{} workspace: {} random configurations (seed {})'\n", kin.robot().name, samples, seed)
-        << "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset zlabel 'z [mm]'\nset view 60,30\nset ticslevel 0\n"
-        << "splot 'workspace.csv' using 1:2:3 with dots lc rgb '#1f77b4' notitle\n";
-    }
-    if (io::run_gnuplot(gp)) files.push_back("workspace.png");
-    fs::remove(gp);
-  } else {
-    note = "gnuplot not found: workspace.png not drawn (install gnuplot-nox); the CSV is written";
-    if (!quiet) fmt::print(stderr, "armtraj: {}\n", note);
+    const std::string gp =
+        "set datafile separator ','\nset terminal pngcairo size 1200,1000 noenhanced\nset output 'workspace.png'\n" +
+        fmt::format("set title {}\n", io::gnuplot_string(fmt::format("{} workspace: {} random configurations (seed {})",
+                                                                      kin.robot().name, samples, seed))) +
+        "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset zlabel 'z [mm]'\nset view 60,30\nset ticslevel 0\n"
+        "splot 'workspace.csv' using 1:2:3 with dots lc rgb '#1f77b4' notitle\n";
+    if (!io::render_gnuplot(folder, "workspace.gp", gp, {"workspace.png"}, false) && !quiet)
+      fmt::print(stderr, "armtraj: gnuplot failed: workspace.png not drawn; the CSV is written\n");
+  } else if (!quiet) {
+    fmt::print(stderr, "armtraj: gnuplot not found: workspace.png not drawn (install gnuplot-nox); the CSV is written\n");
   }
+  folder.commit();
+  const fs::path dir = folder.path();
   nlohmann::json j;
   j["samples"] = samples;
   j["seed"] = seed;
@@ -183,21 +244,20 @@ int cmd_workspace(const std::string& robot_file, std::size_t samples, std::uint6
   j["volume_mm3"] = ws.volume_mm3;
   j["volume_method"] = fmt::format("occupied {} mm voxels", o.voxel);
   j["directory"] = dir.string();
-  j["files"] = files;
+  j["files"] = folder.files();
   if (json) {
-    std::cout << j.dump(2) << '\n';
+    std::cout << dump(j) << '\n';
   } else {
     fmt::print("workspace of '{}': {} samples, seed {}\n", kin.robot().name, samples, seed);
     fmt::print("  x [{:.1f}, {:.1f}] mm, y [{:.1f}, {:.1f}] mm, z [{:.1f}, {:.1f}] mm\n", ws.min.x(), ws.max.x(), ws.min.y(), ws.max.y(), ws.min.z(), ws.max.z());
     fmt::print("  volume ≈ {:.4g} mm³ ({} occupied {} mm voxels)\n", ws.volume_mm3, ws.voxels, o.voxel);
-    for (const auto& f : files) fmt::print("  wrote {}\n", (dir / f).string());
+    for (const auto& f : folder.files()) fmt::print("  wrote {}\n", (dir / f).string());
   }
   return 0;
 }
 
 struct PlanArgs {
-  std::string task, optimizer = "all", mode, method, out;
-  std::optional<std::uint64_t> seed;
+  std::string task, optimizer = "all", mode, method, out, seed;
   bool json = false, quiet = false, no_plots = false;
 };
 
@@ -209,8 +269,9 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.mode.empty()) t.mode = a.mode == "synchronized" ? plan::Mode::Synchronized : plan::Mode::PerJoint;
   if (!a.method.empty()) t.method = a.method == "smooth" ? plan::Method::Smooth : plan::Method::Spline353;
   if (t.method == plan::Method::Smooth) t.mode = plan::Mode::Synchronized;
-  if (a.seed) t.settings.seed = *a.seed;
-  const std::string out = a.out.empty() ? fmt::format("results/{}", t.name) : a.out;
+  if (!a.seed.empty()) t.settings.seed = parse_count("--seed", a.seed, 0, std::uint64_t{1} << 62);
+  const std::string out = a.out.empty() ? default_out(t.name) : a.out;
+  io::OutputFolder folder(out, a.out.empty() ? fmt::format("results folder {}", out) : "--out " + out);
   auto progress = [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); };
   plan::PlanOutput po;
   try {
@@ -219,26 +280,27 @@ int cmd_plan(const PlanArgs& a) {
     if (!a.task.empty() && std::string(e.what()).rfind(a.task, 0) != 0) throw io::InputError(fmt::format("{}: {}", a.task, e.what()));
     throw;
   }
-  progress(fmt::format("writing results to {}", out));
-  const auto rep = io::write_plan(po, out);
-  for (const auto& n : rep.notes) fmt::print(stderr, "armtraj: {}\n", n);
+  progress(fmt::format("writing results to {}", folder.path().string()));
+  io::WriteOptions wo;
+  wo.plots = !a.no_plots;
+  const auto rep = io::write_plan(po, folder, wo);
+  folder.commit();
+  if (!a.quiet)
+    for (const auto& n : rep.notes) fmt::print(stderr, "armtraj: {}\n", n);
   if (a.json) {
-    std::ifstream f(fs::path(out) / "summary.json");
-    std::cout << f.rdbuf();
+    std::cout << rep.summary;
     return 0;
   }
   if (!a.quiet) {
     print_table(po);
-    fmt::print("\nwrote {} files to {}/\n", rep.files.size(), fs::absolute(out).lexically_normal().string());
+    fmt::print("\nwrote {} files to {}/\n", rep.files.size(), folder.path().string());
     for (const auto& f : rep.files) fmt::print("  {}\n", f);
   }
   return 0;
 }
 
 struct ExperimentArgs {
-  std::string task, shard = "1/1", out;
-  std::size_t seeds = 30;
-  unsigned jobs = 0;
+  std::string task, shard = "1/1", out, seeds = "30", jobs = "0";
   bool quiet = false, no_plots = false;
   std::vector<std::string> merge_dirs;
 };
@@ -246,56 +308,51 @@ struct ExperimentArgs {
 int cmd_experiment(const ExperimentArgs& a, bool merge) {
   auto progress = [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); };
   const std::string out = a.out.empty() ? std::string("results/experiment") : a.out;
+  io::OutputFolder folder(out, a.out.empty() ? fmt::format("results folder {}", out) : "--out " + out);
   if (merge) {
-    plan::merge_experiment(a.merge_dirs, out, !a.no_plots, progress);
-    if (!a.quiet) fmt::print("merged {} shards into {}/report.md\n", a.merge_dirs.size(), fs::absolute(out).lexically_normal().string());
+    plan::merge_experiment(a.merge_dirs, folder, !a.no_plots, progress);
+    folder.commit();
+    if (!a.quiet) fmt::print("merged {} shards into {}/report.md\n", a.merge_dirs.size(), folder.path().string());
     return 0;
   }
   plan::ExperimentOptions o;
-  o.seeds = a.seeds;
-  o.jobs = a.jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : a.jobs;
-  o.out = out;
+  o.seeds = parse_count("--seeds", a.seeds, 1, kMaxSeeds, " (each seed runs every optimizer in every configuration)");
+  o.jobs = effective_jobs("--jobs", parse_count("--jobs", a.jobs, 0, 1'000'000), a.quiet);
   o.plots = !a.no_plots;
   o.task_file = a.task.empty() ? std::string() : fs::absolute(a.task).string();
   const auto slash = a.shard.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    std::size_t u1 = 0, u2 = 0;
-    const std::string k = a.shard.substr(0, slash), n = a.shard.substr(slash + 1);
-    o.shard_index = std::stoul(k, &u1);
-    o.shard_count = std::stoul(n, &u2);
-    if (u1 != k.size() || u2 != n.size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw io::InputError(fmt::format("--shard '{}': expected k/n, e.g. 1/4", a.shard));
-  }
+  if (slash == std::string::npos) throw io::InputError(fmt::format("--shard '{}': expected k/n, e.g. 1/4", a.shard));
+  o.shard_count = parse_count("--shard", a.shard.substr(slash + 1), 1, kMaxSeeds);
+  o.shard_index = parse_count("--shard", a.shard.substr(0, slash), 1, o.shard_count);
   const plan::Task t = task_from(a.task);
   const auto start = std::chrono::steady_clock::now();
-  const auto recs = plan::run_experiment(t, o, progress);
+  const auto recs = plan::run_experiment(t, o, folder, progress);
+  folder.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.quiet) {
-    if (o.shard_count == 1) fmt::print("experiment: {} optimizer runs in {:.1f} s; report: {}/report.md\n", recs.size(), secs, fs::absolute(out).lexically_normal().string());
+    if (o.shard_count == 1) fmt::print("experiment: {} optimizer runs in {:.1f} s; report: {}/report.md\n", recs.size(), secs, folder.path().string());
     else fmt::print("experiment shard {}/{}: {} optimizer runs in {:.1f} s; merge the shards with `armtraj experiment merge DIR...`\n", o.shard_index, o.shard_count, recs.size(), secs);
   }
   return 0;
 }
 
-int cmd_study(std::size_t tasks, std::uint64_t seed, unsigned jobs, const std::string& out_arg, bool quiet) {
+int cmd_study(const std::string& tasks_text, const std::string& seed_text, const std::string& jobs_text, const std::string& out_arg,
+              bool quiet) {
   plan::SmoothStudyOptions o;
-  o.tasks = tasks;
-  o.seed = seed;
-  o.jobs = jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : jobs;
-  const fs::path out = fs::absolute(out_arg.empty() ? std::string("results/smooth_study") : out_arg);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out)) throw io::InputError(fmt::format("--out {}: cannot create the folder", out.string()));
+  o.tasks = parse_count("--tasks", tasks_text, 1, kMaxStudyTasks);
+  o.seed = parse_count("--seed", seed_text, 0, std::uint64_t{1} << 62);
+  o.jobs = effective_jobs("--jobs", parse_count("--jobs", jobs_text, 0, 1'000'000), quiet);
+  const std::string out = out_arg.empty() ? std::string("results/smooth_study") : out_arg;
+  io::OutputFolder folder(out, out_arg.empty() ? fmt::format("results folder {}", out) : "--out " + out);
+  const std::size_t tasks = o.tasks;
+  const std::uint64_t seed = o.seed;
   const auto rows = plan::smooth_study(o, [&](const std::string& s) { if (!quiet) fmt::print(stderr, "[armtraj] {}\n", s); });
-  std::ofstream f(out / "smooth_study.csv");
-  f << "# random tasks of `armtraj study-smooth`: cycle [s] of the smooth method, reference = optimal 3-5-3 / N-waypoint timing under the same limits\n";
-  f << "task,waypoints,cycle,reference,bound,cycle_over_bound,cycle_over_reference,within_limits\n";
+  std::string f = "# random tasks of `armtraj study-smooth`: cycle [s] of the smooth method, reference = optimal 3-5-3 / N-waypoint timing under the same limits\n";
+  f += "task,waypoints,cycle,reference,bound,cycle_over_bound,cycle_over_reference,within_limits\n";
   std::vector<double> rb, rr;
   std::size_t violations = 0, slower = 0, with_ref = 0;
   for (const auto& r : rows) {
-    f << fmt::format("{},{},{},{},{},{},{},{}\n", r.task, r.waypoints, r.cycle, r.reference, r.bound, r.cycle / r.bound, r.cycle / r.reference, r.within_limits);
+    f += fmt::format("{},{},{},{},{},{},{},{}\n", r.task, r.waypoints, r.cycle, r.reference, r.bound, r.cycle / r.bound, r.cycle / r.reference, r.within_limits);
     rb.push_back(r.cycle / r.bound);
     if (std::isfinite(r.reference)) { rr.push_back(r.cycle / r.reference); ++with_ref; slower += r.cycle > r.reference * (1 + 1e-9); }
     violations += !r.within_limits;
@@ -305,15 +362,18 @@ int cmd_study(std::size_t tasks, std::uint64_t seed, unsigned jobs, const std::s
     std::sort(v.begin(), v.end());
     return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
   };
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   nlohmann::json j = {{"tasks", tasks}, {"seed", seed}, {"violations", violations}, {"slower_than_reference", slower}, {"with_reference", with_ref},
-                      {"cycle_over_bound", {{"median", q(rb, 0.5)}, {"q1", q(rb, 0.25)}, {"q3", q(rb, 0.75)}, {"max", q(rb, 1.0)}}},
-                      {"cycle_over_reference", {{"median", q(rr, 0.5)}, {"max", q(rr, 1.0)}}}};
-  std::ofstream(out / "summary.json") << j.dump(2) << '\n';
+                      {"cycle_over_bound", {{"median", num(q(rb, 0.5))}, {"q1", num(q(rb, 0.25))}, {"q3", num(q(rb, 0.75))}, {"max", num(q(rb, 1.0))}}},
+                      {"cycle_over_reference", {{"median", num(q(rr, 0.5))}, {"max", num(q(rr, 1.0))}}}};
+  folder.write("smooth_study.csv", f);
+  folder.write("summary.json", dump(j) + "\n");
+  folder.commit();
   if (!quiet)
     fmt::print("smooth study: {} random tasks; limit violations: {}; slower than the 3-5-3/N-waypoint reference: {} of {}\n"
                "cycle / physical bound: median {:.3f} (quartiles {:.3f}–{:.3f}, max {:.3f}); cycle / reference: median {:.3f}, max {:.3f}\n"
                "wrote {}/smooth_study.csv and summary.json\n",
-               tasks, violations, slower, with_ref, q(rb, 0.5), q(rb, 0.25), q(rb, 0.75), q(rb, 1.0), q(rr, 0.5), q(rr, 1.0), out.string());
+               tasks, violations, slower, with_ref, q(rb, 0.5), q(rb, 0.25), q(rb, 0.75), q(rb, 1.0), q(rr, 0.5), q(rr, 1.0), folder.path().string());
   return violations == 0 && slower == 0 ? 0 : 1;
 }
 
@@ -336,10 +396,9 @@ int run(int argc, char** argv) {
   ik->add_option("--from", from, "previous configuration for the selection (default zeros)");
   ik->add_flag("--json", json, "machine-readable output on stdout");
 
-  std::size_t samples = 30000;
-  std::uint64_t seed = 1;
+  std::string samples = "30000", seed = "1";
   auto* ws = app.add_subcommand("workspace", "Monte Carlo workspace: point cloud CSV, bounds, volume, 3-D plot");
-  ws->add_option("--samples", samples, "number of random configurations")->check(CLI::PositiveNumber);
+  ws->add_option("--samples", samples, fmt::format("number of random configurations (1..{})", kMaxWorkspaceSamples));
   ws->add_option("--seed", seed, "random seed");
   ws->add_option("--robot", robot_file, "robot file (default: the built-in paper arm)");
   ws->add_option("--out", out, "output folder")->default_val("results/workspace");
@@ -356,13 +415,14 @@ int run(int argc, char** argv) {
   pl->add_option("--out", pa.out, "output folder (default results/<task name>/)");
   pl->add_flag("--json", pa.json, "print summary.json on stdout");
   pl->add_flag("--quiet", pa.quiet, "no progress and no table");
+  pl->add_flag("--no-plots", pa.no_plots, "skip the PNG figures (gnuplot)");
 
 
   ExperimentArgs ea;
   auto* ex = app.add_subcommand("experiment", "reproduce the paper's Tables 4-7 and Figures 9 and 11 with many seeds");
   ex->add_option("--task", ea.task, "task file (default: the built-in paper task)");
-  ex->add_option("--seeds", ea.seeds, "seeds 1..N per cell")->check(CLI::PositiveNumber);
-  ex->add_option("--jobs", ea.jobs, "worker threads (default: all cores); results do not depend on it")->check(CLI::PositiveNumber);
+  ex->add_option("--seeds", ea.seeds, fmt::format("seeds 1..N per cell (N <= {})", kMaxSeeds));
+  ex->add_option("--jobs", ea.jobs, "worker threads (default 0: all cores; capped to the cores); results do not depend on it");
   ex->add_option("--shard", ea.shard, "run slice k of n of the seeds (k/n), for spreading over machines");
   ex->add_option("--out", ea.out, "output folder (default results/experiment)");
   ex->add_flag("--quiet", ea.quiet, "no progress on stderr");
@@ -373,15 +433,12 @@ int run(int argc, char** argv) {
   merge->add_flag("--quiet", ea.quiet, "no progress on stderr");
   merge->add_flag("--no-plots", ea.no_plots, "skip the PNG figures");
 
-  std::size_t study_tasks = 1000;
-  std::uint64_t study_seed = 1;
-  unsigned study_jobs = 0;
-  std::string study_out;
+  std::string study_tasks = "1000", study_seed = "1", study_jobs = "0", study_out;
   bool study_quiet = false;
   auto* st = app.add_subcommand("study-smooth", "the smooth method on random tasks: violations, cycle against the 3-5-3 reference and the physical bound");
-  st->add_option("--tasks", study_tasks, "number of random tasks")->check(CLI::PositiveNumber);
+  st->add_option("--tasks", study_tasks, "number of random tasks");
   st->add_option("--seed", study_seed, "task i is drawn from seed + i");
-  st->add_option("--jobs", study_jobs, "worker threads (default: all cores)")->check(CLI::PositiveNumber);
+  st->add_option("--jobs", study_jobs, "worker threads (default 0: all cores; capped to the cores)");
   st->add_option("--out", study_out, "output folder (default results/smooth_study)");
   st->add_flag("--quiet", study_quiet, "no progress and no summary");
 
@@ -394,14 +451,14 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::string msg = e.what();
-    for (auto& c : msg) if (c == '\n') c = ' ';
-    fmt::print(stderr, "armtraj: error: {} (see --help)\n", msg);
+    fmt::print(stderr, "armtraj: error: {} (see --help)\n", one_line(e.what()));
     return 2;
   }
   if (*fk) return cmd_fk(robot_file, qtext, json);
   if (*ik) return cmd_ik(robot_file, xyz, rpy, from, json);
-  if (*ws) return cmd_workspace(robot_file, samples, seed, out, json, quiet);
+  if (*ws)
+    return cmd_workspace(robot_file, parse_count("--samples", samples, 1, kMaxWorkspaceSamples), parse_count("--seed", seed, 0, UINT64_MAX),
+                         out, json, quiet);
   if (*pl) return cmd_plan(pa);
   if (*ex) return cmd_experiment(ea, static_cast<bool>(*merge));
   if (*st) return cmd_study(study_tasks, study_seed, study_jobs, study_out, study_quiet);
@@ -411,14 +468,24 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  io::install_signal_cleanup();
   try {
     return run(argc, argv);
   } catch (const io::InputError& e) {
-    fmt::print(stderr, "armtraj: error: {}\n", e.what());
+    fmt::print(stderr, "armtraj: error: {}\n", one_line(e.what()));
   } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "armtraj: error: {}\n", e.what());
+    fmt::print(stderr, "armtraj: error: {}\n", one_line(e.what()));
+  } catch (const io::OutputError& e) {
+    fmt::print(stderr, "armtraj: error: {}; the previous results are unchanged\n", one_line(e.what()));
+    return 1;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "armtraj: error: out of memory\n");
+    return 1;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "armtraj: internal error: {}\n", e.what());
+    fmt::print(stderr, "armtraj: internal error: {}\n", one_line(e.what()));
+    return 1;
+  } catch (...) {
+    fmt::print(stderr, "armtraj: internal error: unknown exception\n");
     return 1;
   }
   return 2;

@@ -8,8 +8,10 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <yaml-cpp/yaml.h>
 
 #include "armtraj/io/error.hpp"
+#include "armtraj/io/gnuplot.hpp"
 #include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/smooth.hpp"
 #include "armtraj/robot/kinematics.hpp"
@@ -20,12 +22,6 @@ namespace fs = std::filesystem;
 namespace armtraj::io {
 
 namespace {
-std::ofstream open_out(const std::string& path) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error(fmt::format("cannot write {}", path));
-  return f;
-}
-
 nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
@@ -68,13 +64,16 @@ std::vector<std::string> joint_names(const plan::Task& t) {
   return n;
 }
 
-std::string unique_suffix() {
-  std::random_device rd;
-  return fmt::format("{:08x}", rd());
+/// A CSV field: quoted (with doubled quotes) when it holds a comma, quote or line break.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
 }
 
 /// gnuplot script for the three quantity figures, the convergence figure and the 3-D path.
-void write_plot_script(const plan::PlanOutput& out, const std::vector<std::string>& names, const std::string& dir) {
+std::string plot_script(const plan::PlanOutput& out, const std::vector<std::string>& names) {
   const auto& t = out.task;
   const std::size_t n = t.joints();
   std::vector<const plan::MethodResult*> all;
@@ -88,8 +87,8 @@ void write_plot_script(const plan::PlanOutput& out, const std::vector<std::strin
   const char* file[3] = {"positions.png", "velocities.png", "accelerations.png"};
   const std::size_t cols = all.size() <= 2 ? all.size() : 2, rows = (all.size() + cols - 1) / cols;
   for (int qk = 0; qk < 3; ++qk) {
-    s += fmt::format("set output '{}'\nset multiplot layout {},{} title 'joint {} ({}, {} mode)'\n", file[qk], rows, cols,
-                     quantity[qk], t.name, plan::to_string(t.mode));
+    s += fmt::format("set output '{}'\nset multiplot layout {},{} title {}\n", file[qk], rows, cols,
+                     gnuplot_string(fmt::format("joint {} ({}, {} mode)", quantity[qk], t.name, plan::to_string(t.mode))));
     for (const auto* r : all) {
       s += fmt::format("set title '{} — cycle {:.4f} s'\nset xlabel 'time [s]'\nset ylabel '{}'\n", r->optimizer, r->total_time, quantity[qk]);
       if (qk > 0) {
@@ -101,7 +100,7 @@ void write_plot_script(const plan::PlanOutput& out, const std::vector<std::strin
       }
       std::string plot = "plot ";
       for (std::size_t j = 0; j < n; ++j)
-        plot += fmt::format("'trajectory_{}.csv' using 1:{} with lines lw 2 title '{}', ", r->optimizer, 2 + j + n * static_cast<std::size_t>(qk), names[j]);
+        plot += fmt::format("'trajectory_{}.csv' using 1:{} with lines lw 2 title {}, ", r->optimizer, 2 + j + n * static_cast<std::size_t>(qk), gnuplot_string(names[j]));
       if (qk > 0) {  // the limits, dashed
         double lim = qk == 1 ? limits[0].max_velocity : limits[0].max_acceleration;
         bool uniform = true;
@@ -111,7 +110,7 @@ void write_plot_script(const plan::PlanOutput& out, const std::vector<std::strin
         } else {
           for (std::size_t j = 0; j < n; ++j) {
             const double l = qk == 1 ? limits[j].max_velocity : limits[j].max_acceleration;
-            plot += fmt::format("{} with lines dt 2 lc {} title '{} limit', {} with lines dt 2 lc {} notitle, ", l, j + 1, names[j], -l, j + 1);
+            plot += fmt::format("{} with lines dt 2 lc {} title {}, {} with lines dt 2 lc {} notitle, ", l, j + 1, gnuplot_string(names[j] + " limit"), -l, j + 1);
           }
           plot.erase(plot.size() - 2);
         }
@@ -131,7 +130,7 @@ void write_plot_script(const plan::PlanOutput& out, const std::vector<std::strin
     s += "set key inside top right\n";
     s += fmt::format("set output 'convergence.png'\nset multiplot layout {},{} title 'convergence: best total time per iteration'\n", cr, cc);
     for (std::size_t c = 0; c < curves; ++c) {
-      s += fmt::format("set title '{}'\nset xlabel 'iteration'\nset ylabel 'best total time [s]'\n", curves == 1 ? std::string("synchronized") : names[c]);
+      s += fmt::format("set title {}\nset xlabel 'iteration'\nset ylabel 'best total time [s]'\n", gnuplot_string(curves == 1 ? std::string("synchronized") : names[c]));
       std::string plot = "plot ";
       std::size_t col = 2 + c;
       for (std::size_t k = 0; k < out.results.size(); ++k, col += curves)
@@ -149,43 +148,85 @@ void write_plot_script(const plan::PlanOutput& out, const std::vector<std::strin
   for (const auto* r : all) sp += fmt::format("'ee_path_{}.csv' using 2:3:4 with lines lw 2 title '{} ({:.0f} mm)', ", r->optimizer, r->optimizer, r->path_length_mm);
   sp += "'ee_waypoints.csv' using 2:3:4 with points pt 7 ps 2 lc 'black' title 'waypoints'";
   s += sp + "\n";
-  auto f = open_out(dir + "/plots.gp");
-  f << s;
+  return s;
 }
 }  // namespace
 
-void write_trajectory_csv(const std::string& path, const std::vector<trajectory::Sample>& samples) {
-  auto f = open_out(path);
+std::string limit_violation(const plan::MethodResult& r, const std::vector<trajectory::JointLimits>& limits,
+                            const std::vector<std::string>& names) {
+  constexpr double tol = 1e-9;
+  std::vector<std::string> what;
+  for (std::size_t j = 0; j < r.joints.size() && j < limits.size(); ++j) {
+    const auto& p = r.joints[j].peaks;
+    const auto& L = limits[j];
+    const std::string& n = names[j];
+    if (!std::isfinite(p.q_min) || !std::isfinite(p.q_max) || !std::isfinite(p.v_abs) || !std::isfinite(p.a_abs))
+      what.push_back(fmt::format("joint {} has non-finite values", n));
+    if (p.q_min < L.lower - tol) what.push_back(fmt::format("joint {} position {:.6g} rad < range lower end {:.6g}", n, p.q_min, L.lower));
+    if (p.q_max > L.upper + tol) what.push_back(fmt::format("joint {} position {:.6g} rad > range upper end {:.6g}", n, p.q_max, L.upper));
+    if (p.v_abs > L.max_velocity * (1 + tol)) what.push_back(fmt::format("joint {} |velocity| {:.6g} rad/s > limit {:.6g}", n, p.v_abs, L.max_velocity));
+    if (p.a_abs > L.max_acceleration * (1 + tol))
+      what.push_back(fmt::format("joint {} |acceleration| {:.6g} rad/s^2 > limit {:.6g}", n, p.a_abs, L.max_acceleration));
+    if (p.j_abs > L.max_jerk * (1 + tol)) what.push_back(fmt::format("joint {} |jerk| {:.6g} rad/s^3 > limit {:.6g}", n, p.j_abs, L.max_jerk));
+  }
+  if (what.empty() && !r.within_limits) what.push_back("the exact limit check failed");
+  if (what.empty()) return {};
+  std::string s = "WARNING: this trajectory violates a limit: ";
+  for (std::size_t k = 0; k < what.size(); ++k) s += (k ? "; " : "") + what[k];
+  return s;
+}
+
+std::string trajectory_csv(const std::vector<trajectory::Sample>& samples, const std::string& warning) {
+  std::string out;
+  if (!warning.empty()) out += "# " + warning + "\n";
   const std::size_t n = samples.empty() ? 0 : samples.front().q.size();
-  f << "# units: t [s], q [rad], qd [rad/s], qdd [rad/s^2]\n";
+  out += "# units: t [s], q [rad], qd [rad/s], qdd [rad/s^2]\n";
   std::string h = "t";
   for (const char* p : {"q", "qd", "qdd"})
     for (std::size_t j = 0; j < n; ++j) h += fmt::format(",{}{}", p, j + 1);
-  f << h << '\n';
+  out += h + '\n';
   fmt::memory_buffer b;
   for (const auto& s : samples) {
-    b.clear();
     fmt::format_to(std::back_inserter(b), "{}", s.t);
     for (double x : s.q) fmt::format_to(std::back_inserter(b), ",{}", x);
     for (double x : s.qd) fmt::format_to(std::back_inserter(b), ",{}", x);
     for (double x : s.qdd) fmt::format_to(std::back_inserter(b), ",{}", x);
     b.push_back('\n');
-    f.write(b.data(), static_cast<std::streamsize>(b.size()));
   }
+  out.append(b.data(), b.size());
+  return out;
 }
 
-void write_ros_trajectory(const std::string& path, const std::vector<std::string>& names, const std::vector<trajectory::Sample>& samples) {
-  auto f = open_out(path);
-  f << "# trajectory_msgs/JointTrajectory (ROS 2 layout); positions rad, velocities rad/s, accelerations rad/s^2\n";
-  f << "header:\n  frame_id: base_link\n";
-  f << fmt::format("joint_names: [{}]\n", fmt::join(names, ", "));
-  f << "points:\n";
+std::string ros_trajectory_yaml(const std::vector<std::string>& names, const std::vector<trajectory::Sample>& samples,
+                                const std::string& warning) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e.SetOutputCharset(YAML::EscapeNonAscii);
+  e << YAML::BeginMap;
+  e << YAML::Key << "header" << YAML::Value << YAML::BeginMap << YAML::Key << "frame_id" << YAML::Value << "base_link"
+    << YAML::EndMap;
+  e << YAML::Key << "joint_names" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& n : names) e << YAML::DoubleQuoted << n;
+  e << YAML::EndSeq;
+  e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
   for (const auto& s : samples) {
     const auto ns_total = static_cast<long long>(std::llround(s.t * 1e9));
-    f << fmt::format("  - positions: [{}]\n    velocities: [{}]\n    accelerations: [{}]\n    effort: []\n"
-                     "    time_from_start: {{sec: {}, nanosec: {}}}\n",
-                     fmt::join(s.q, ", "), fmt::join(s.qd, ", "), fmt::join(s.qdd, ", "), ns_total / 1000000000LL, ns_total % 1000000000LL);
+    e << YAML::BeginMap;
+    e << YAML::Key << "positions" << YAML::Value << YAML::Flow << s.q;
+    e << YAML::Key << "velocities" << YAML::Value << YAML::Flow << s.qd;
+    e << YAML::Key << "accelerations" << YAML::Value << YAML::Flow << s.qdd;
+    e << YAML::Key << "effort" << YAML::Value << YAML::Flow << YAML::BeginSeq << YAML::EndSeq;
+    e << YAML::Key << "time_from_start" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "sec"
+      << YAML::Value << ns_total / 1000000000LL << YAML::Key << "nanosec" << YAML::Value << ns_total % 1000000000LL
+      << YAML::EndMap;
+    e << YAML::EndMap;
   }
+  e << YAML::EndSeq << YAML::EndMap;
+  if (!e.good()) throw std::runtime_error(fmt::format("ROS trajectory YAML: {}", e.GetLastError()));
+  std::string out;
+  if (!warning.empty()) out += "# " + warning + "\n";
+  out += "# trajectory_msgs/JointTrajectory (ROS 2 layout); positions rad, velocities rad/s, accelerations rad/s^2\n";
+  return out + e.c_str() + "\n";
 }
 
 nlohmann::json summary_json(const plan::PlanOutput& out) {
@@ -234,118 +275,92 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
   return j;
 }
 
-bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
-bool run_gnuplot(const std::string& script) {
-  const fs::path p(script);
-  const std::string cmd = fmt::format("cd '{}' && gnuplot '{}' >/dev/null 2>&1", p.parent_path().string(), p.filename().string());
-  return std::system(cmd.c_str()) == 0;
-}
-
-WriteReport write_plan(const plan::PlanOutput& out, const std::string& dir, const WriteOptions& opt) {
+WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const WriteOptions& opt) {
   WriteReport rep;
-  const fs::path dest = fs::absolute(dir).lexically_normal();
-  const fs::path parent = dest.parent_path();
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent)) throw InputError(fmt::format("--out {}: cannot create folder {} ({})", dir, parent.string(), ec ? ec.message() : "not a folder"));
-  if (fs::exists(dest) && !fs::is_directory(dest)) throw InputError(fmt::format("--out {}: exists and is not a folder", dir));
-  const fs::path tmp = parent / fmt::format(".{}.tmp-{}", dest.filename().string(), unique_suffix());
-  fs::create_directory(tmp, ec);
-  if (ec) throw InputError(fmt::format("--out {}: cannot create a folder in {} ({})", dir, parent.string(), ec.message()));
-  try {
-    const auto& t = out.task;
-    const auto names = joint_names(t);
-    robot::Kinematics kin(t.robot);
-    std::vector<const plan::MethodResult*> all;
-    if (!t.baseline_durations.empty()) all.push_back(&out.baseline);
-    for (const auto& r : out.results) all.push_back(&r);
-    auto add = [&](const std::string& f) { rep.files.push_back(f); return (tmp / f).string(); };
-    for (const auto* r : all) {
-      const auto samples = r->trajectory.sample(t.control_period);
-      write_trajectory_csv(add(fmt::format("trajectory_{}.csv", r->optimizer)), samples);
-      write_ros_trajectory(add(fmt::format("ros_joint_trajectory_{}.yaml", r->optimizer)), names, samples);
-      // end-effector path and waypoint arrival times (plots, path length)
-      {
-        auto f = open_out(add(fmt::format("ee_path_{}.csv", r->optimizer)));
-        f << "# end-effector origin from FK at the control samples: t [s], x, y, z [mm]\nt,x,y,z\n";
-        for (const auto& s : samples) {
-          const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(s.q.data(), static_cast<Eigen::Index>(s.q.size()));
-          const Eigen::Vector3d p = kin.forward(q).translation();
-          f << fmt::format("{},{},{},{}\n", s.t, p.x(), p.y(), p.z());
-        }
+  const auto& t = out.task;
+  const auto names = joint_names(t);
+  const auto limits = t.method == plan::Method::Smooth ? plan::smooth_limits(t) : t.limits;
+  robot::Kinematics kin(t.robot);
+  std::vector<const plan::MethodResult*> all;
+  if (!t.baseline_durations.empty()) all.push_back(&out.baseline);
+  for (const auto& r : out.results) all.push_back(&r);
+  auto comment = [](const std::string& w) { return w.empty() ? std::string() : "# " + w + "\n"; };
+  for (const auto* r : all) {
+    const auto warning = limit_violation(*r, limits, names);
+    if (!warning.empty()) rep.notes.push_back(fmt::format("{}: {}", r->optimizer, warning));
+    const auto samples = r->trajectory.sample(t.control_period);
+    folder.write(fmt::format("trajectory_{}.csv", r->optimizer), trajectory_csv(samples, warning));
+    folder.write(fmt::format("ros_joint_trajectory_{}.yaml", r->optimizer), ros_trajectory_yaml(names, samples, warning));
+    // end-effector path and waypoint arrival times (plots, path length)
+    std::string ee = comment(warning) + "# end-effector origin from FK at the control samples: t [s], x, y, z [mm]\nt,x,y,z\n";
+    for (const auto& s : samples) {
+      const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(s.q.data(), static_cast<Eigen::Index>(s.q.size()));
+      const Eigen::Vector3d p = kin.forward(q).translation();
+      ee += fmt::format("{},{},{},{}\n", s.t, p.x(), p.y(), p.z());
+    }
+    folder.write(fmt::format("ee_path_{}.csv", r->optimizer), ee);
+    std::string wp = comment(warning) + "# arrival time of each joint at each waypoint: t_j [s], q_j [rad] pairs per joint\n";
+    for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
+      std::string line;
+      for (std::size_t j = 0; j < t.joints(); ++j) {
+        double tk = 0;
+        for (std::size_t m = 0; m < k; ++m) tk += r->joints[j].segment_times[m];
+        line += fmt::format("{}{},{}", j == 0 ? "" : ",", tk, t.waypoints[k][j]);
       }
-      {
-        auto f = open_out(add(fmt::format("waypoints_{}.csv", r->optimizer)));
-        f << "# arrival time of each joint at each waypoint: t_j [s], q_j [rad] pairs per joint\n";
-        for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
-          std::string line;
-          for (std::size_t j = 0; j < t.joints(); ++j) {
-            double tk = 0;
-            for (std::size_t m = 0; m < k; ++m) tk += r->joints[j].segment_times[m];
-            line += fmt::format("{}{},{}", j == 0 ? "" : ",", tk, t.waypoints[k][j]);
-          }
-          f << line << '\n';
-        }
-      }
+      wp += line + '\n';
     }
-    {
-      auto f = open_out(add("ee_waypoints.csv"));
-      f << "# waypoints in Cartesian space: k, x, y, z [mm]\n";
-      for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
-        const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(t.waypoints[k].data(), static_cast<Eigen::Index>(t.joints()));
-        const Eigen::Vector3d p = kin.forward(q).translation();
-        f << fmt::format("{},{},{},{}\n", k, p.x(), p.y(), p.z());
-      }
-    }
-    if (!out.results.empty() && !out.results.front().convergence.empty() && out.results.front().optimizer != "smooth") {
-      auto f = open_out(add("convergence.csv"));
-      std::string h = "iteration";
-      const std::size_t curves = out.results.front().convergence.size();
-      for (const auto& r : out.results)
-        for (std::size_t c = 0; c < curves; ++c) h += curves == 1 ? fmt::format(",{}", r.optimizer) : fmt::format(",{}_{}", r.optimizer, names[c]);
-      f << "# best total time [s] after each iteration\n" << h << '\n';
-      std::size_t iters = 0;
-      for (const auto& r : out.results)
-        for (const auto& c : r.convergence) iters = std::max(iters, c.size());
-      for (std::size_t i = 0; i < iters; ++i) {
-        std::string line = fmt::format("{}", i + 1);
-        for (const auto& r : out.results)
-          for (const auto& c : r.convergence) line += i < c.size() ? fmt::format(",{}", c[i]) : std::string(",");
-        f << line << '\n';
-      }
-    }
-    if (opt.plots) {
-      if (have_gnuplot()) {
-        write_plot_script(out, names, tmp.string());
-        rep.files.push_back("plots.gp");
-        if (!run_gnuplot((tmp / "plots.gp").string())) rep.notes.push_back("gnuplot failed: plots incomplete");
-        for (const char* p : {"positions.png", "velocities.png", "accelerations.png", "convergence.png", "path3d.png"})
-          if (fs::exists(tmp / p)) rep.files.push_back(p);
-      } else {
-        rep.notes.push_back("gnuplot not found: no plots written (install gnuplot-nox)");
-      }
-    }
-    {
-      rep.files.push_back("summary.json");
-      auto j = summary_json(out);
-      j["files"] = rep.files;
-      auto f = open_out((tmp / "summary.json").string());
-      f << j.dump(2) << '\n';
-    }
-    // Move into place: the old folder is replaced only by a complete new one.
-    if (fs::exists(dest)) {
-      const fs::path old = parent / fmt::format(".{}.old-{}", dest.filename().string(), unique_suffix());
-      fs::rename(dest, old);
-      fs::rename(tmp, dest);
-      fs::remove_all(old);
-    } else {
-      fs::rename(tmp, dest);
-    }
-  } catch (...) {
-    fs::remove_all(tmp, ec);
-    throw;
+    folder.write(fmt::format("waypoints_{}.csv", r->optimizer), wp);
   }
+  {
+    std::string ew = "# waypoints in Cartesian space: k, x, y, z [mm]\n";
+    for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
+      const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(t.waypoints[k].data(), static_cast<Eigen::Index>(t.joints()));
+      const Eigen::Vector3d p = kin.forward(q).translation();
+      ew += fmt::format("{},{},{},{}\n", k, p.x(), p.y(), p.z());
+    }
+    folder.write("ee_waypoints.csv", ew);
+  }
+  if (!out.results.empty() && !out.results.front().convergence.empty() && out.results.front().optimizer != "smooth") {
+    std::string h = "iteration";
+    const std::size_t curves = out.results.front().convergence.size();
+    for (const auto& r : out.results)
+      for (std::size_t c = 0; c < curves; ++c) h += "," + csv_field(curves == 1 ? r.optimizer : fmt::format("{}_{}", r.optimizer, names[c]));
+    std::string f = "# best total time [s] after each iteration\n" + h + '\n';
+    std::size_t iters = 0;
+    for (const auto& r : out.results)
+      for (const auto& c : r.convergence) iters = std::max(iters, c.size());
+    for (std::size_t i = 0; i < iters; ++i) {
+      std::string line = fmt::format("{}", i + 1);
+      for (const auto& r : out.results)
+        for (const auto& c : r.convergence) line += i < c.size() ? fmt::format(",{}", c[i]) : std::string(",");
+      f += line + '\n';
+    }
+    folder.write("convergence.csv", f);
+  }
+  if (opt.plots) {
+    if (have_gnuplot()) {
+      std::vector<std::string> produced;
+      if (!render_gnuplot(folder, "plots.gp", plot_script(out, names), {"positions.png", "velocities.png", "accelerations.png",
+                          "convergence.png", "path3d.png"}, true, &produced))
+        rep.notes.push_back("gnuplot failed: plots incomplete");
+    } else {
+      rep.notes.push_back("gnuplot not found: no plots written (install gnuplot-nox)");
+    }
+  }
+  rep.files = folder.files();
+  rep.files.push_back("summary.json");
+  auto j = summary_json(out);
+  j["files"] = rep.files;
+  nlohmann::ordered_json top;
+  std::vector<std::string> warnings;
+  for (const auto* r : all) {
+    const auto w = limit_violation(*r, limits, names);
+    if (!w.empty()) warnings.push_back(fmt::format("{}: {}", r->optimizer, w));
+  }
+  if (!warnings.empty()) top["warnings"] = warnings;
+  for (auto& [k, v] : j.items()) top[k] = v;
+  rep.summary = top.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  folder.write("summary.json", rep.summary);
   return rep;
 }
 

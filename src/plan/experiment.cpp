@@ -1,3 +1,4 @@
+#include "armtraj/util/parallel.hpp"
 #include "armtraj/plan/experiment.hpp"
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "armtraj/io/error.hpp"
+#include "armtraj/io/gnuplot.hpp"
 #include "armtraj/io/results.hpp"
 #include "armtraj/io/task_file.hpp"
 #include "armtraj/optim/certify.hpp"
@@ -140,16 +142,22 @@ std::vector<double> split_doubles(const std::string& s) {
   std::stringstream ss(s);
   std::string item;
   while (std::getline(ss, item, ';'))
-    if (!item.empty()) v.push_back(std::stod(item));
+    if (!item.empty()) {
+      std::size_t used = 0;
+      const double x = std::stod(item, &used);
+      if (used != item.size() || !std::isfinite(x)) throw std::invalid_argument(item);
+      v.push_back(x);
+    }
   return v;
 }
 
-void write_records(const std::vector<RunRecord>& recs, const fs::path& path) {
-  std::ofstream f(path);
+std::string records_csv(const std::vector<RunRecord>& recs) {
+  std::ostringstream f;
   f << "mode,config,algorithm,seed,group,final_time,first_iteration,evaluations,runtime_ms,x,curve\n";
   for (const auto& r : recs)
     f << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", r.mode, r.config, r.algorithm, r.seed, r.group, r.final_time, r.first_iteration,
                      r.evaluations, r.runtime_ms, join_doubles(r.x), join_doubles(r.curve));
+  return f.str();
 }
 
 std::vector<RunRecord> read_records(const fs::path& path) {
@@ -162,6 +170,7 @@ std::vector<RunRecord> read_records(const fs::path& path) {
   std::size_t n = 1;
   while (std::getline(f, line)) {
     ++n;
+    if (line.empty()) throw io::InputError(fmt::format("{}:{}: empty line, expected a record (truncated or edited file?)", path.string(), n));
     std::vector<std::string> c;
     std::stringstream ss(line);
     std::string item;
@@ -169,7 +178,21 @@ std::vector<RunRecord> read_records(const fs::path& path) {
     if (line.back() == ',') c.push_back("");
     if (c.size() != 11) throw io::InputError(fmt::format("{}:{}: expected 11 columns, found {}", path.string(), n, c.size()));
     try {
-      RunRecord r{c[0], c[1], c[2], std::stoull(c[3]), std::stoi(c[4]), std::stod(c[5]), std::stod(c[6]), std::stoull(c[7]), std::stod(c[8]),
+      auto whole = [](const std::string& x, auto parse) {
+        std::size_t used = 0;
+        const auto v = parse(x, &used);
+        if (used != x.size() || x.empty() || x[0] == '-' || x[0] == '+' || x[0] == ' ') throw std::invalid_argument(x);
+        return v;
+      };
+      auto real = [](const std::string& x) {
+        std::size_t used = 0;
+        const double v = std::stod(x, &used);
+        if (used != x.size() || !std::isfinite(v)) throw std::invalid_argument(x);
+        return v;
+      };
+      auto ull = [](const std::string& x, std::size_t* u) { return std::stoull(x, u); };
+      const int group = std::stoi(c[4]);
+      RunRecord r{c[0], c[1], c[2], whole(c[3], ull), group, real(c[5]), real(c[6]), whole(c[7], ull), real(c[8]),
                   split_doubles(c[9]), split_doubles(c[10])};
       out.push_back(std::move(r));
     } catch (const std::exception&) {
@@ -231,7 +254,8 @@ RankSum wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<double
   return r;
 }
 
-std::vector<RunRecord> run_experiment(const Task& task, const ExperimentOptions& opt, const ExperimentProgress& progress) {
+std::vector<RunRecord> run_experiment(const Task& task, const ExperimentOptions& opt, io::OutputFolder& folder,
+                                      const ExperimentProgress& progress) {
   if (opt.seeds == 0) throw io::InputError("--seeds 0: expected at least 1");
   if (opt.shard_count == 0 || opt.shard_index == 0 || opt.shard_index > opt.shard_count)
     throw io::InputError(fmt::format("--shard {}/{}: expected k/n with 1 <= k <= n", opt.shard_index, opt.shard_count));
@@ -257,27 +281,21 @@ std::vector<RunRecord> run_experiment(const Task& task, const ExperimentOptions&
       next = work.size();
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned k = 0; k < std::max(1u, opt.jobs); ++k) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
+  util::run_workers(opt.jobs, worker);
   if (error) std::rethrow_exception(error);
   std::sort(recs.begin(), recs.end(), key_less);
 
-  const fs::path out = fs::absolute(opt.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out)) throw io::InputError(fmt::format("--out {}: cannot create the folder ({})", opt.out, ec ? ec.message() : "not a folder"));
-  write_records(recs, out / "runs.csv");
+  if (opt.shard_count != 1) folder.write("runs.csv", records_csv(recs));
   {
     nlohmann::json meta = {{"program", "armtraj"}, {"version", kVersion}, {"task", task.name}, {"task_file", opt.task_file}, {"seeds", opt.seeds},
                            {"shard", {opt.shard_index, opt.shard_count}}, {"records", recs.size()}};
-    std::ofstream(out / "shard.json") << meta.dump(2) << '\n';
+    folder.write("shard.json", meta.dump(2) + "\n");
   }
-  if (opt.shard_count == 1) write_experiment_report(task, recs, opt.seeds, opt.out, opt.plots, progress);
+  if (opt.shard_count == 1) write_experiment_report(task, recs, opt.seeds, folder, opt.plots, progress);
   return recs;
 }
 
-void merge_experiment(const std::vector<std::string>& dirs, const std::string& out, bool plots, const ExperimentProgress& progress) {
+void merge_experiment(const std::vector<std::string>& dirs, io::OutputFolder& folder, bool plots, const ExperimentProgress& progress) {
   if (dirs.empty()) throw io::InputError("experiment merge: no shard folders given");
   std::vector<RunRecord> all;
   std::size_t seeds = 0, count = 0;
@@ -305,17 +323,26 @@ void merge_experiment(const std::vector<std::string>& dirs, const std::string& o
   }
   if (shards.size() != count) throw io::InputError(fmt::format("experiment merge: {} of {} shards given", shards.size(), count));
   std::sort(all.begin(), all.end(), key_less);
-  write_experiment_report(task_file.empty() ? paper_task() : io::load_task(task_file), all, seeds, out, plots, progress);
+  write_experiment_report(task_file.empty() ? paper_task() : io::load_task(task_file), all, seeds, folder, plots, progress);
 }
 
-void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std::size_t seeds, const std::string& out_dir, bool plots,
+std::vector<RunRecord> run_experiment(const Task& task, const ExperimentOptions& opt, const ExperimentProgress& progress) {
+  io::OutputFolder folder(opt.out, opt.out);
+  auto recs = run_experiment(task, opt, folder, progress);
+  folder.commit();
+  return recs;
+}
+
+void merge_experiment(const std::vector<std::string>& dirs, const std::string& out, bool plots, const ExperimentProgress& progress) {
+  io::OutputFolder folder(out, out);
+  merge_experiment(dirs, folder, plots, progress);
+  folder.commit();
+}
+
+void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std::size_t seeds, io::OutputFolder& folder, bool plots,
                              const ExperimentProgress& progress) {
-  const fs::path out = fs::absolute(out_dir);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw io::InputError(fmt::format("--out {}: cannot create the folder ({})", out_dir, ec.message()));
   std::sort(recs.begin(), recs.end(), key_less);
-  write_records(recs, out / "runs.csv");
+  folder.write("runs.csv", records_csv(recs));
   if (progress) progress("writing tables, figures and report.md");
   const std::size_t nj = task.joints();
   const auto algs = optim::optimizer_names();
@@ -355,16 +382,17 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
 
   // ---- Table 4: best after the first iteration ----
   {
-    std::ofstream f(out / "table4_first_iteration.csv");
+    std::ostringstream f;
     f << "mode,algorithm,group,seed,first_iteration_best\n";
     for (const auto& m : modes)
       for (const auto& a : algs)
         for (int g : groups_of(m))
           for (const auto* r : by.at({m, "50x50", a, g})) f << fmt::format("{},{},{},{},{}\n", m, a, gname(g), r->seed, r->first_iteration);
+    folder.write("table4_first_iteration.csv", f.str());
   }
   // ---- Table 5: final times ----
   {
-    std::ofstream f(out / "table5_final_times.csv");
+    std::ostringstream f;
     f << "mode,config,algorithm,group,median,q1,q3,min,max,optimum,median_gap_pct,worst_gap_pct,feasible_runs\n";
     for (const auto& m : modes)
       for (const char* cfg : {"50x50", "50x100", "70x50", "budget"})
@@ -378,6 +406,7 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
                              *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()), opt,
                              100 * (median(v) - opt) / opt, 100 * (*std::max_element(v.begin(), v.end()) - opt) / opt, feas);
           }
+    folder.write("table5_final_times.csv", f.str());
   }
   // ---- Table 6 / Fig. 11: cycle time and path length after k iterations ----
   struct Row6 { std::string mode, alg, limits; std::size_t iters; double cycle_med, cycle_q1, cycle_q3, len_med, len_q1, len_q3; };
@@ -416,14 +445,15 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
       rows6.push_back({"per-joint", a, "30pct", it, median(c), quantile(c, 0.25), quantile(c, 0.75), median(l), quantile(l, 0.25), quantile(l, 0.75)});
     }
   {
-    std::ofstream f(out / "table6_cycle_and_path.csv");
+    std::ostringstream f;
     f << "mode,algorithm,limits,iterations,cycle_median,cycle_q1,cycle_q3,path_mm_median,path_mm_q1,path_mm_q3\n";
     for (const auto& r : rows6)
       f << fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.mode, r.alg, r.limits, r.iters, r.cycle_med, r.cycle_q1, r.cycle_q3, r.len_med, r.len_q1, r.len_q3);
+    folder.write("table6_cycle_and_path.csv", f.str());
   }
   // ---- Table 7: runtime (wall time: varies between runs) ----
   {
-    std::ofstream f(out / "table7_runtime.csv");
+    std::ostringstream f;
     f << "# wall-clock times: the only figures that change from run to run\nmode,algorithm,group,runtime_ms_median,evaluations_median\n";
     for (const auto& m : modes)
       for (const auto& a : algs)
@@ -432,10 +462,11 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
           for (const auto* r : by.at({m, "50x50", a, g})) { t.push_back(r->runtime_ms); e.push_back(static_cast<double>(r->evaluations)); }
           f << fmt::format("{},{},{},{},{}\n", m, a, gname(g), median(t), median(e));
         }
+    folder.write("table7_runtime.csv", f.str());
   }
   // ---- Fig. 9: convergence bands ----
   {
-    std::ofstream fi(out / "fig9_convergence_iterations.csv"), fe(out / "fig9_convergence_evaluations.csv");
+    std::ostringstream fi, fe;
     fi << "mode,algorithm,group,iteration,median,q1,q3\n";
     fe << "mode,algorithm,group,evaluations,median,q1,q3\n";
     for (const auto& m : modes)
@@ -454,6 +485,8 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
             fe << fmt::format("{},{},{},{},{},{},{}\n", m, a, gname(g), (i + 1) * kBudgetStep, median(v), quantile(v, 0.25), quantile(v, 0.75));
           }
         }
+    folder.write("fig9_convergence_iterations.csv", fi.str());
+    folder.write("fig9_convergence_evaluations.csv", fe.str());
   }
   // ---- significance ----
   struct Sig { std::string mode, cfg, group, a, b; RankSum r; double med_a, med_b; };
@@ -467,9 +500,10 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
             sigs.push_back({m, cfg, gname(g), algs[i], algs[k], wilcoxon_rank_sum(va, vb), median(va), median(vb)});
           }
   {
-    std::ofstream f(out / "significance.csv");
+    std::ostringstream f;
     f << "mode,config,group,algorithm_a,algorithm_b,median_a,median_b,U,z,p_two_sided\n";
     for (const auto& s : sigs) f << fmt::format("{},{},{},{},{},{},{},{},{},{}\n", s.mode, s.cfg, s.group, s.a, s.b, s.med_a, s.med_b, s.r.u, s.r.z, s.r.p);
+    folder.write("significance.csv", f.str());
   }
 
   // ---- plots ----
@@ -515,8 +549,8 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
     p.erase(p.size() - 2);
     gp += p + "\nunset multiplot\n";
     pngs.push_back("fig11_path_length.png");
-    std::ofstream(out / "figures.gp") << gp;
-    if (!io::run_gnuplot((out / "figures.gp").string())) pngs.clear();
+    std::vector<std::string> produced;
+    if (!io::render_gnuplot(folder, "figures.gp", gp, pngs, true, &produced)) pngs = produced;
   }
 
   // ---- report.md ----
@@ -657,7 +691,7 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
     st.method = Method::Smooth;
     const auto sm = plan_smooth(st);
     const auto bound = physical_lower_bound(task).cycle;
-    std::ofstream f(out / "smooth_vs_353.csv");
+    std::ostringstream f;
     f << "method,cycle,physical_bound,cycle_over_bound,jerk_limit\n";
     f << fmt::format("spline353_synchronized_optimum,{},{},{},none\n", cert.at({-1, false}).upper, bound, cert.at({-1, false}).upper / bound);
     f << fmt::format("spline353_per_joint_optimum,{},{},{},none\n", cert.at({5, false}).upper, bound, cert.at({5, false}).upper / bound);
@@ -669,6 +703,7 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
                       "The smooth trajectory is deterministic (no seed). Data: `smooth_vs_353.csv`.\n",
                       st.smooth_jerk ? fmt::format("{}", *st.smooth_jerk) : "∞", f4(bound), f4(cert.at({-1, false}).upper), cert.at({-1, false}).upper / bound,
                       f4(cert.at({5, false}).upper), cert.at({5, false}).upper / bound, f4(sm.total_time), sm.total_time / bound);
+    folder.write("smooth_vs_353.csv", f.str());
   }
   // figures
   md += "\n## Figures\n\n";
@@ -694,7 +729,7 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
   md += "7. **Baseline.** The paper's unoptimized durations 3, 8, 3 s sum to 14 s, not 18 s (errata item 10), and with them the "
         "quintic of joint 2 leaves its range (overshoot to about −2.63 rad against −1.75 rad): `armtraj plan` reports the baseline as "
         "violating.\n";
-  std::ofstream(out / "report.md") << md;
+  folder.write("report.md", md);
 }
 
 }  // namespace armtraj::plan

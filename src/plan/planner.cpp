@@ -60,8 +60,10 @@ bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vect
   for (std::size_t j = 0; j < peaks.size(); ++j) {
     const auto& p = peaks[j];
     const auto& L = limits[j];
-    if (p.v_abs > L.max_velocity * (1 + tol) || p.a_abs > L.max_acceleration * (1 + tol) || p.j_abs > L.max_jerk * (1 + tol) ||
-        p.q_min < L.lower - tol || p.q_max > L.upper + tol)
+    // Written as "not within" so that a NaN peak fails the check.
+    if (!(p.v_abs <= L.max_velocity * (1 + tol)) || !(p.a_abs <= L.max_acceleration * (1 + tol)) ||
+        !(p.j_abs <= L.max_jerk * (1 + tol)) || !(p.q_min >= L.lower - tol) || !(p.q_max <= L.upper + tol) ||
+        !std::isfinite(p.v_abs) || !std::isfinite(p.a_abs) || !std::isfinite(p.q_min) || !std::isfinite(p.q_max))
       return false;
   }
   return true;

@@ -1,3 +1,4 @@
+#include "armtraj/util/parallel.hpp"
 #include "armtraj/plan/smooth.hpp"
 
 #include <algorithm>
@@ -313,9 +314,7 @@ std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt, const st
       next = opt.tasks;
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned k = 0; k < std::max(1u, opt.jobs); ++k) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
+  util::run_workers(opt.jobs, worker);
   if (error) std::rethrow_exception(error);
   return rows;
 }

@@ -123,12 +123,14 @@ void check_json_fields(const nlohmann::json& s) {
   }
 }
 
-/// Runs a failing command against an existing output folder and checks the contract.
+/// Runs a failing command against an existing armtraj results folder (a previous run's file and marker)
+/// and checks the contract: exit 2, one line naming the problem, the folder untouched.
 void expect_input_error(const std::string& args, const std::string& needle) {
   const auto dir = scratch() / "keep";
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "sentinel.txt") << "old result";
+  std::ofstream(dir / ".armtraj-results") << R"({"program": "armtraj", "files": ["sentinel.txt"]})";
   const CliRun r = run(args + " --out " + dir.string());
   EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
   EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
@@ -136,7 +138,8 @@ void expect_input_error(const std::string& args, const std::string& needle) {
   EXPECT_EQ(r.err.find("terminate"), std::string::npos);
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(dir)) { (void)e; ++entries; }
-  EXPECT_EQ(entries, 1u) << "output folder changed";
+  EXPECT_EQ(entries, 2u) << "output folder changed";
+  EXPECT_EQ(slurp(dir / "sentinel.txt"), "old result");
   for (const auto& e : fs::directory_iterator(dir.parent_path()))
     EXPECT_EQ(e.path().filename().string().find(".keep.tmp"), std::string::npos) << "left behind: " << e.path();
 }

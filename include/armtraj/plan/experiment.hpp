@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "armtraj/io/output_folder.hpp"
 #include "armtraj/plan/task.hpp"
 
 namespace armtraj::plan {
@@ -16,7 +17,7 @@ struct ExperimentOptions {
   unsigned jobs = 1;              ///< worker threads (results do not depend on it)
   std::size_t shard_index = 1;    ///< k of k/n: this shard runs the seeds s with (s − 1) mod n = k − 1
   std::size_t shard_count = 1;    ///< n of k/n
-  std::string out = "results/experiment";
+  std::string out = "results/experiment";  ///< used by the overloads that open the folder themselves
   bool plots = true;
   std::string task_file;          ///< recorded in shard.json so that a merge can reload the task ("" = built-in)
 };
@@ -38,17 +39,25 @@ struct RunRecord {
 
 using ExperimentProgress = std::function<void(const std::string&)>;
 
-/// Runs this shard's part of the experiment and writes raw records (runs.csv) into options.out;
+/// Runs this shard's part of the experiment and stages raw records (runs.csv) in `folder` (the caller commits);
 /// an unsharded run (1/1) also writes the report. Returns the records.
+std::vector<RunRecord> run_experiment(const Task& task, const ExperimentOptions& opt, io::OutputFolder& folder,
+                                      const ExperimentProgress& progress = {});
+
+/// The same, into the armtraj results folder options.out (opened, written and committed here).
 std::vector<RunRecord> run_experiment(const Task& task, const ExperimentOptions& opt, const ExperimentProgress& progress = {});
 
 /// Reads the raw records of shard folders and writes the same report an unsharded run writes.
 /// Throws io::InputError when a folder is not a shard output or the shards do not cover the seeds.
+void merge_experiment(const std::vector<std::string>& shard_dirs, io::OutputFolder& folder, bool plots = true,
+                      const ExperimentProgress& progress = {});
+
+/// The same, into the armtraj results folder `out` (opened, written and committed here).
 void merge_experiment(const std::vector<std::string>& shard_dirs, const std::string& out, bool plots = true,
                       const ExperimentProgress& progress = {});
 
 /// Writes the tables (CSV), figures (PNG) and report.md for a complete set of records.
-void write_experiment_report(const Task& task, std::vector<RunRecord> records, std::size_t seeds, const std::string& out,
+void write_experiment_report(const Task& task, std::vector<RunRecord> records, std::size_t seeds, io::OutputFolder& folder,
                              bool plots, const ExperimentProgress& progress = {});
 
 /// Two-sided Wilcoxon rank-sum (Mann–Whitney) test, normal approximation with tie correction.

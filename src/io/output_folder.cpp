@@ -1,0 +1,325 @@
+#include "armtraj/io/output_folder.hpp"
+
+#include <fcntl.h>
+#include <pthread.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "armtraj/io/error.hpp"
+#include "armtraj/io/process.hpp"
+
+namespace fs = std::filesystem;
+
+namespace armtraj::io {
+
+namespace {
+constexpr const char* kMarker = ".armtraj-results";
+constexpr const char* kStagingPrefix = ".armtraj-staging-";
+constexpr const char* kStagingTag = ".armtraj-staging";
+
+/// Live staging folders and the folders their runs created; guarded by registry_mutex().
+struct Registry {
+  std::set<fs::path> staging;
+};
+std::mutex& registry_mutex() {
+  static std::mutex m;
+  return m;
+}
+Registry& registry() {
+  static Registry r;
+  return r;
+}
+
+std::string errno_text(int e) { return std::strerror(e); }
+
+void fsync_dir(const fs::path& d) {
+  const int fd = ::open(d.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+bool is_ancestor_or_self(const fs::path& a, const fs::path& b) {  // a is b or one of b's ancestors
+  auto ia = a.begin(), ib = b.begin();
+  for (; ia != a.end(); ++ia, ++ib)
+    if (ib == b.end() || *ia != *ib) return false;
+  return true;
+}
+
+fs::path canonical_or_empty(const char* p) {
+  if (!p || !*p) return {};
+  std::error_code ec;
+  auto c = fs::canonical(p, ec);
+  return ec ? fs::path() : c;
+}
+
+/// The pid encoded in a staging folder's name, or 0.
+pid_t staging_pid(const std::string& name) {
+  if (name.rfind(kStagingPrefix, 0) != 0) return 0;
+  const std::string rest = name.substr(std::strlen(kStagingPrefix));
+  const auto dash = rest.find('-');
+  try {
+    std::size_t used = 0;
+    const long v = std::stol(rest.substr(0, dash), &used);
+    return used == dash && v > 0 ? static_cast<pid_t>(v) : 0;
+  } catch (...) {
+    return 0;
+  }
+}
+
+void remove_stale_staging(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const auto name = it->path().filename().string();
+    const pid_t pid = staging_pid(name);
+    if (pid == 0 || pid == ::getpid()) continue;
+    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;                    // its run is still alive
+    if (!fs::is_regular_file(it->path() / kStagingTag, ec)) continue;  // not one of ours
+    std::error_code rm;
+    fs::remove_all(it->path(), rm);
+  }
+}
+
+std::vector<std::string> read_marker(const fs::path& marker, const std::string& origin) {
+  std::ifstream f(marker);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  try {
+    const auto j = nlohmann::json::parse(ss.str());
+    std::vector<std::string> files;
+    for (const auto& x : j.at("files")) {
+      const auto s = x.get<std::string>();
+      if (s.empty() || s.find('/') != std::string::npos || s == "." || s == "..") throw std::invalid_argument(s);
+      files.push_back(s);
+    }
+    return files;
+  } catch (const std::exception&) {
+    throw InputError(fmt::format("{}: its marker {} is not armtraj's (unreadable file list); choose another folder",
+                                 origin, marker.string()));
+  }
+}
+}  // namespace
+
+void write_file_durable(const fs::path& path, std::string_view bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw OutputError(fmt::format("cannot write {}: {}", path.string(), errno_text(errno)));
+  const char* p = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t w = ::write(fd, p, left);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const int e = w < 0 ? errno : EIO;
+      ::close(fd);
+      throw OutputError(fmt::format("cannot write {}: {}", path.string(), errno_text(e)));
+    }
+    p += w;
+    left -= static_cast<std::size_t>(w);
+  }
+  if (::fsync(fd) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw OutputError(fmt::format("cannot write {}: {}", path.string(), errno_text(e)));
+  }
+  if (::close(fd) != 0) throw OutputError(fmt::format("cannot write {}: {}", path.string(), errno_text(errno)));
+}
+
+OutputFolder::OutputFolder(const std::string& dest, std::string origin) : origin_(std::move(origin)) {
+  if (dest.empty()) throw InputError(fmt::format("{}: empty path, expected a folder", origin_));
+  if (dest.find('\0') != std::string::npos) throw InputError(fmt::format("{}: contains a NUL byte", origin_));
+  std::error_code ec;
+  fs::path abs = fs::absolute(dest, ec).lexically_normal();
+  if (ec) throw InputError(fmt::format("{}: {}", origin_, ec.message()));
+  if (abs.has_relative_path() && abs.filename().empty()) abs = abs.parent_path();  // "res/" → "res"
+  const auto st = fs::symlink_status(abs, ec);
+  if (!ec && fs::is_symlink(st)) {
+    std::error_code e2;
+    (void)fs::canonical(abs, e2);
+    if (e2)
+      throw InputError(fmt::format("{}: is a symbolic link that cannot be followed ({}), expected a folder", origin_,
+                                   e2.message()));
+  }
+  dest_ = fs::weakly_canonical(abs, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot resolve the path ({})", origin_, ec.message()));
+  const auto cwd = canonical_or_empty(".");
+  const auto home = canonical_or_empty(std::getenv("HOME"));
+  if (dest_ == dest_.root_path())
+    throw InputError(fmt::format("{}: refusing to write into the root folder, expected a results folder", origin_));
+  if (!cwd.empty() && is_ancestor_or_self(dest_, cwd))
+    throw InputError(fmt::format("{}: is the current folder or one of its parents ({}); name a results folder "
+                                 "inside it, e.g. results/run1", origin_, dest_.string()));
+  if (!home.empty() && is_ancestor_or_self(dest_, home))
+    throw InputError(fmt::format("{}: is the home folder or one of its parents ({}); name a results folder inside it",
+                                 origin_, dest_.string()));
+  const auto s = fs::status(dest_, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(fmt::format("{}: cannot inspect {} ({})", origin_, dest_.string(), ec.message()));
+  if (!fs::exists(s)) return;
+  if (!fs::is_directory(s)) throw InputError(fmt::format("{}: {} exists and is not a folder", origin_, dest_.string()));
+  if (fs::exists(dest_ / kMarker)) {
+    previous_ = read_marker(dest_ / kMarker, origin_);
+    return;
+  }
+  for (fs::directory_iterator it(dest_, ec), end; !ec && it != end; it.increment(ec)) {
+    const auto name = it->path().filename().string();
+    if (staging_pid(name) != 0 && fs::is_regular_file(it->path() / kStagingTag)) continue;  // a dead run of ours
+    throw InputError(fmt::format("{}: {} is not empty and is not an armtraj results folder (no {} marker); "
+                                 "choose a new or empty folder",
+                                 origin_, dest_.string(), kMarker));
+  }
+  if (ec) throw InputError(fmt::format("{}: cannot read {} ({})", origin_, dest_.string(), ec.message()));
+}
+
+OutputFolder::~OutputFolder() {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  std::error_code ec;
+  if (!staging_.empty()) {
+    if (!committed_) fs::remove_all(staging_, ec);
+    registry().staging.erase(staging_);
+  }
+  if (!committed_)
+    for (auto it = created_.rbegin(); it != created_.rend(); ++it) fs::remove(*it, ec);  // only if empty
+}
+
+const fs::path& OutputFolder::staging() {
+  if (!staging_.empty()) return staging_;
+  // Create the destination (and missing parents), remembering which folders are new.
+  std::vector<fs::path> missing;
+  for (fs::path p = dest_; !p.empty() && !fs::exists(p); p = p.parent_path()) {
+    missing.push_back(p);
+    if (p == p.parent_path()) break;
+  }
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (::mkdir(it->c_str(), 0755) != 0 && errno != EEXIST)
+      throw InputError(fmt::format("{}: cannot create folder {} ({})", origin_, it->string(), errno_text(errno)));
+    created_.push_back(*it);
+  }
+  if (!fs::is_directory(dest_)) throw InputError(fmt::format("{}: {} is not a folder", origin_, dest_.string()));
+  remove_stale_staging(dest_);
+  std::random_device rd;
+  const fs::path s = dest_ / fmt::format("{}{}-{:08x}", kStagingPrefix, ::getpid(), rd());
+  {
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    if (::mkdir(s.c_str(), 0755) != 0)
+      throw OutputError(fmt::format("cannot create a staging folder in {}: {}", dest_.string(), errno_text(errno)));
+    staging_ = s;
+    registry().staging.insert(s);
+  }
+  write_file_durable(staging_ / kStagingTag, "armtraj staging folder; removed when its run ends\n");
+  return staging_;
+}
+
+void OutputFolder::check_name(const std::string& name) const {
+  if (name.empty() || name.find('/') != std::string::npos || name[0] == '.')
+    throw std::logic_error(fmt::format("output file name '{}' is not a plain file name", name));
+  std::error_code ec;
+  const bool exists = fs::exists(fs::symlink_status(dest_ / name, ec));
+  if (exists && std::find(previous_.begin(), previous_.end(), name) == previous_.end())
+    throw InputError(fmt::format("{}: {} exists and was not written by armtraj; move it away or choose another folder",
+                                 origin_, (dest_ / name).string()));
+  if (std::find(files_.begin(), files_.end(), name) != files_.end())
+    throw std::logic_error(fmt::format("output file {} staged twice", name));
+}
+
+void OutputFolder::write(const std::string& name, std::string_view bytes) {
+  check_name(name);
+  write_file_durable(staging() / name, bytes);
+  files_.push_back(name);
+}
+
+bool OutputFolder::adopt(const std::string& name) {
+  check_name(name);
+  const fs::path p = staging() / name;
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(p, ec))) return false;
+  const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int e = errno;
+    if (fd >= 0) ::close(fd);
+    throw OutputError(fmt::format("cannot write {}: {}", p.string(), errno_text(e)));
+  }
+  ::close(fd);
+  files_.push_back(name);
+  return true;
+}
+
+void OutputFolder::discard(const std::string& name) {
+  std::error_code ec;
+  if (!staging_.empty()) fs::remove(staging_ / name, ec);
+  files_.erase(std::remove(files_.begin(), files_.end(), name), files_.end());
+}
+
+void OutputFolder::write_marker(const std::vector<std::string>& files) {
+  nlohmann::json j = {{"program", "armtraj"}, {"note", "files written by armtraj's last run into this folder"},
+                      {"files", files}};
+  const fs::path tmp = staging_ / (std::string(kMarker) + ".new");
+  std::error_code ec;
+  fs::remove(tmp, ec);
+  write_file_durable(tmp, j.dump(2) + "\n");
+  if (::rename(tmp.c_str(), (dest_ / kMarker).c_str()) != 0)
+    throw OutputError(fmt::format("cannot write {}: {}", (dest_ / kMarker).string(), errno_text(errno)));
+  fsync_dir(dest_);
+}
+
+void OutputFolder::commit() {
+  (void)staging();
+  std::lock_guard<std::mutex> lock(registry_mutex());  // the signal cleanup waits until the files are in place
+  fsync_dir(staging_);
+  std::vector<std::string> all = previous_;  // while moving, the marker covers both runs' files
+  for (const auto& f : files_)
+    if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(f);
+  write_marker(all);
+  for (const auto& f : files_)
+    if (::rename((staging_ / f).c_str(), (dest_ / f).c_str()) != 0)
+      throw OutputError(fmt::format("cannot move {} into place: {}", (dest_ / f).string(), errno_text(errno)));
+  for (const auto& f : previous_) {
+    if (std::find(files_.begin(), files_.end(), f) != files_.end()) continue;
+    std::error_code ec;
+    if (fs::is_regular_file(fs::symlink_status(dest_ / f, ec))) fs::remove(dest_ / f, ec);
+  }
+  write_marker(files_);
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  registry().staging.erase(staging_);
+  fsync_dir(dest_);
+  committed_ = true;
+}
+
+void install_signal_cleanup() {
+  std::signal(SIGXFSZ, SIG_IGN);
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread([set] {
+    int sig = 0;
+    while (sigwait(&set, &sig) != 0) {
+    }
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    for (int pid : running_children()) ::kill(pid, SIGKILL);
+    for (const auto& s : registry().staging) {
+      std::error_code ec;
+      fs::remove_all(s, ec);
+      fs::remove(s, ec);
+    }
+    ::_exit(128 + sig);
+  }).detach();
+}
+
+}  // namespace armtraj::io
