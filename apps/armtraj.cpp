@@ -130,8 +130,9 @@ void print_table(const plan::PlanOutput& out) {
     fmt::print("physical lower bound of the cycle (bang-bang, per joint): {} s\n", fmt_num(out.results.front().lower_bound));
   for (const auto& r : out.results)
     if (!std::isfinite(r.optimum) && std::isfinite(r.optimum_lower))
-      fmt::print("{}: certificate stopped at its time budget: optimal cycle ≥ {} s, so the gap is ≤ {} s\n", r.optimizer,
-                 fmt_num(r.optimum_lower), fmt_num(r.total_time - r.optimum_lower));
+      fmt::print("{}: the optimal cycle is certified to lie in [{}, {}] s (wider than the tolerance, so no optimum is named); "
+                 "gap to the lower end ≤ {} s\n",
+                 r.optimizer, fmt_num(r.optimum_lower), fmt_num(r.optimum_upper), fmt_num(r.gap));
   for (const auto& r : out.results)
     if (r.method == "smooth")
       fmt::print("smooth: cycle {} s = {:.3f} × the optimal 3-5-3 cycle under the same limits ({} s), {:.3f} × the physical bound\n",

@@ -33,6 +33,7 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
   j["optimum"] = num(r.optimum);
   j["gap"] = num(r.gap);
   j["optimum_lower_bound"] = num(r.optimum_lower);
+  j["optimum_interval"] = {num(r.optimum_lower), num(r.optimum_upper)};
   j["lower_bound"] = r.lower_bound;
   if (r.method == "smooth") j["reference_353_optimum"] = num(r.reference);
   j["bound_ratio"] = r.lower_bound > 0 ? num(r.total_time / r.lower_bound) : nlohmann::json(nullptr);
@@ -49,6 +50,7 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
     x["total_time"] = jr.total_time;
     x["optimum"] = num(jr.optimum);
     x["gap"] = num(jr.gap);
+    x["optimum_interval"] = {num(jr.optimum_lower), num(jr.optimum_upper)};
     x["peaks"] = {{"velocity", jr.peaks.v_abs}, {"acceleration", jr.peaks.a_abs}, {"jerk", jr.peaks.j_abs},
                   {"position_min", jr.peaks.q_min}, {"position_max", jr.peaks.q_max}};
     j["joints"].push_back(x);

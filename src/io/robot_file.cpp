@@ -1,6 +1,7 @@
 #include "armtraj/io/robot_file.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 namespace armtraj::io {
 
@@ -8,7 +9,7 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
   r.check_keys(n, path, {"name", "convention", "joints"});
   const auto p = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
   robot::Robot rb;
-  if (n["name"]) rb.name = r.string(n["name"], p("name"));
+  if (n["name"]) rb.name = r.name(n["name"], p("name"));
   const auto conv = r.string(r.required(n, path, "convention"), p("convention"));
   if (conv == "standard") rb.convention = robot::DhConvention::Standard;
   else if (conv == "modified") rb.convention = robot::DhConvention::Modified;
@@ -21,7 +22,7 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
     const std::string jp = fmt::format("{}[{}]", p("joints"), i);
     r.check_keys(j, jp, {"name", "type", "alpha", "a", "d", "offset", "range", "max_velocity", "max_acceleration", "max_jerk"});
     robot::Joint jt;
-    jt.name = j["name"] ? r.string(j["name"], jp + ".name") : fmt::format("joint{}", i + 1);
+    jt.name = j["name"] ? r.name(j["name"], jp + ".name") : fmt::format("joint{}", i + 1);
     if (j["type"]) {
       const auto t = r.string(j["type"], jp + ".type");
       if (t == "revolute") jt.type = robot::JointType::Revolute;
@@ -55,15 +56,24 @@ robot::Robot load_robot(const std::string& path) {
 }
 
 std::string robot_to_yaml(const robot::Robot& rb) {
-  std::string s = fmt::format("name: {}\nconvention: {}\njoints:\n", rb.name, robot::to_string(rb.convention));
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << rb.name;
+  e << YAML::Key << "convention" << YAML::Value << robot::to_string(rb.convention);
+  e << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
   for (const auto& j : rb.joints) {
-    s += fmt::format("  - name: {}\n    type: {}\n    alpha: {}\n    a: {}\n    d: {}\n    offset: {}\n    range: [{}, {}]\n"
-                     "    max_velocity: {}\n    max_acceleration: {}\n",
-                     j.name, j.type == robot::JointType::Revolute ? "revolute" : "prismatic", j.alpha, j.a, j.d, j.offset,
-                     j.lower, j.upper, j.max_velocity, j.max_acceleration);
-    if (j.max_jerk) s += fmt::format("    max_jerk: {}\n", *j.max_jerk);
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << j.name;
+    e << YAML::Key << "type" << YAML::Value << (j.type == robot::JointType::Revolute ? "revolute" : "prismatic");
+    e << YAML::Key << "alpha" << YAML::Value << j.alpha << YAML::Key << "a" << YAML::Value << j.a;
+    e << YAML::Key << "d" << YAML::Value << j.d << YAML::Key << "offset" << YAML::Value << j.offset;
+    e << YAML::Key << "range" << YAML::Value << YAML::Flow << YAML::BeginSeq << j.lower << j.upper << YAML::EndSeq;
+    e << YAML::Key << "max_velocity" << YAML::Value << j.max_velocity;
+    e << YAML::Key << "max_acceleration" << YAML::Value << j.max_acceleration;
+    if (j.max_jerk) e << YAML::Key << "max_jerk" << YAML::Value << *j.max_jerk;
+    e << YAML::EndMap;
   }
-  return s;
+  e << YAML::EndSeq << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
 }
 
 }  // namespace armtraj::io

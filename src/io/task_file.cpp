@@ -28,10 +28,11 @@ plan::Task load_task(const std::string& path) {
   const auto r = YamlReader::from_file(path);
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
-                          "control_period", "baseline_durations", "search", "certify_tolerance"});
+                          "control_period", "baseline_durations", "search", "certify_tolerance", "max_samples"});
   plan::Task t;
-  t.name = root["name"] ? r.string(root["name"], "name") : std::filesystem::path(path).stem().string();
-  if (t.name.empty() || t.name.find('/') != std::string::npos) r.fail(root["name"], "name", fmt::format("'{}' is not a valid task name (used as a folder name)", t.name));
+  t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
+  if (t.name.empty() || t.name == "." || t.name == ".." || t.name.find('/') != std::string::npos)
+    r.fail(root["name"], "name", fmt::format("'{}' is not a valid task name (it names the default results folder)", t.name));
 
   // robot: "paper" | path | inline mapping
   const YAML::Node rb = r.required(root, "", "robot");
@@ -81,7 +82,7 @@ plan::Task load_task(const std::string& path) {
 
   const YAML::Node lim = r.required(root, "", "limits");
   r.check_keys(lim, "limits", {"velocity", "acceleration", "jerk", "smooth_jerk", "from_robot"});
-  const bool from_robot = lim["from_robot"] && lim["from_robot"].as<std::string>() == "true";
+  const bool from_robot = lim["from_robot"] && r.boolean(lim["from_robot"], "limits.from_robot");
   std::vector<double> v(nj), a(nj), jk(nj, std::numeric_limits<double>::infinity());
   for (std::size_t j = 0; j < nj; ++j) {
     v[j] = t.robot.joints[j].max_velocity;
@@ -162,6 +163,8 @@ plan::Task load_task(const std::string& path) {
     if (t.max_duration <= t.min_duration)
       r.fail(s, "search", fmt::format("max_duration {} <= min_duration {}, expected max > min", t.max_duration, t.min_duration));
   }
+  if (root["max_samples"])
+    t.max_samples = static_cast<std::size_t>(r.integer(root["max_samples"], "max_samples", 2, static_cast<long long>(plan::kMaxSamplesCeiling)));
   if (root["certify_tolerance"]) t.certify_tolerance = r.positive(root["certify_tolerance"], "certify_tolerance");
   return t;
 }

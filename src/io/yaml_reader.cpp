@@ -4,7 +4,11 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <numbers>
+#include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -22,13 +26,123 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-YamlReader YamlReader::from_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(fmt::format("{}: cannot open file (no such regular file)", path));
-  try {
-    return YamlReader(YAML::LoadFile(path), path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}:{}: malformed YAML: {}", path, e.mark.line + 1, e.mark.column + 1, e.msg));
+namespace {
+constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
+
+/// Line and column (1-based) of byte `pos` in `text`.
+std::pair<std::size_t, std::size_t> line_col(const std::string& text, std::size_t pos) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < pos && i < text.size(); ++i) {
+    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
   }
+  return {line, col};
+}
+
+/// Position of the first byte that is not part of well-formed UTF-8, or npos.
+std::size_t invalid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) { ++i; continue; }
+    if ((c & 0xE0) == 0xC0) { n = 1; cp = c & 0x1F; }
+    else if ((c & 0xF0) == 0xE0) { n = 2; cp = c & 0x0F; }
+    else if ((c & 0xF8) == 0xF0) { n = 3; cp = c & 0x07; }
+    else return i;
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return i;
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return i;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    const bool overlong = (n == 1 && cp < 0x80) || (n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000);
+    if (overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
+    i += n + 1;
+  }
+  return std::string::npos;
+}
+
+/// Rejects non-scalar keys and duplicate keys anywhere in the tree (aliases are visited once).
+void check_tree(const YamlReader& r, const YAML::Node& n, const std::string& path, std::set<std::size_t>& seen, int depth) {
+  if (depth > 64) r.fail(n, path, "nested deeper than 64 levels");
+  if (!n.IsMap() && !n.IsSequence()) return;
+  if (!seen.insert(static_cast<std::size_t>(n.Mark().pos)).second) return;
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) check_tree(r, n[i], fmt::format("{}[{}]", path, i), seen, depth + 1);
+    return;
+  }
+  std::map<std::string, YAML::Mark> keys;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar())
+      r.fail(kv.first, path.empty() ? "(key)" : path + ".(key)", "a key must be a plain string, not a list or mapping");
+    const std::string key = kv.first.Scalar();
+    const std::string p = path.empty() ? key : path + "." + key;
+    const auto [it, fresh] = keys.emplace(key, kv.first.Mark());
+    if (!fresh)
+      r.fail(kv.first, p, fmt::format("duplicate key '{}' (first given at line {}); give each key once", key, it->second.line + 1));
+    check_tree(r, kv.second, p, seen, depth + 1);
+  }
+}
+}  // namespace
+
+YamlReader YamlReader::from_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(fmt::format("{}: cannot open file (no such regular file)", path));
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot read ({})", path, ec.message()));
+  if (size > kMaxFileBytes) throw InputError(fmt::format("{}: {} bytes, expected at most {} for a robot or task file", path, size, kMaxFileBytes));
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  if (!f.good() && !f.eof()) throw InputError(fmt::format("{}: cannot read", path));
+  return from_text(ss.str(), path);
+}
+
+YamlReader YamlReader::from_text(const std::string& text, const std::string& file) {
+  if (const auto bad = invalid_utf8(text); bad != std::string::npos) {
+    const auto [l, c] = line_col(text, bad);
+    throw InputError(fmt::format("{}:{}:{}: not UTF-8 text (byte 0x{:02x}); save the file as UTF-8", file, l, c,
+                                 static_cast<unsigned char>(text[bad])));
+  }
+  if (text.find('\0') != std::string::npos) {
+    const auto [l, c] = line_col(text, text.find('\0'));
+    throw InputError(fmt::format("{}:{}:{}: NUL byte in the text, expected YAML", file, l, c));
+  }
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}:{}: malformed YAML: {}", file, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  if (docs.empty()) throw InputError(fmt::format("{}: empty file, expected a YAML mapping", file));
+  if (docs.size() > 1) {
+    const auto m = docs[1].Mark();
+    throw InputError(fmt::format("{}:{}:{}: a second YAML document ('---'), expected exactly one", file, m.line + 1, m.column + 1));
+  }
+  YamlReader r(docs.front(), file);
+  std::set<std::size_t> seen;
+  check_tree(r, r.root(), "", seen, 0);
+  return r;
+}
+
+std::string YamlReader::name(const YAML::Node& n, const std::string& path) const {
+  const std::string s = string(n, path);
+  if (s.empty()) fail(n, path, "empty name, expected 1 to 200 characters");
+  if (s.size() > 200) fail(n, path, fmt::format("name of {} bytes, expected at most 200", s.size()));
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) fail(n, path, fmt::format("name contains the control character 0x{:02x}, expected printable text", u));
+  }
+  return s;
+}
+
+bool YamlReader::boolean(const YAML::Node& n, const std::string& path) const {
+  if (!n.IsScalar()) fail(n, path, "expected true or false");
+  const std::string& s = n.Scalar();
+  if (s == "true") return true;
+  if (s == "false") return false;
+  fail(n, path, fmt::format("value '{}' is not a boolean, expected true or false", s));
 }
 
 void YamlReader::fail(const YAML::Node& n, const std::string& path, const std::string& message) const {
@@ -47,7 +161,8 @@ void YamlReader::require_sequence(const YAML::Node& n, const std::string& path) 
 void YamlReader::check_keys(const YAML::Node& n, const std::string& path, std::initializer_list<const char*> allowed) const {
   require_map(n, path);
   for (const auto& kv : n) {
-    const auto key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail(kv.first, path, "a key must be a plain string");
+    const auto key = kv.first.Scalar();
     bool ok = false;
     std::string nearest;
     std::size_t best = 1000;

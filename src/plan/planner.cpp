@@ -31,6 +31,47 @@ void fill_joint_reports(MethodResult& r, const std::vector<std::vector<double>>&
   r.total_time = r.trajectory.duration();
 }
 
+/// The certified interval [lower, upper] of one problem: the branch-and-bound's lower bound and the best
+/// feasible total known (its own incumbent or any optimizer's result, whichever is smaller).
+struct Interval {
+  double lower = kNaN, upper = kNaN;
+};
+
+/// Fills optimum, optimum_lower/upper and gaps of every result from the certificates of its problems
+/// (`groups[g]` lists the joints of problem g). The gap is measured to the lower end, so it is never
+/// negative; "optimum" is named only when the interval is no wider than `tolerance`.
+void attach_certificates(std::vector<MethodResult>& results, const std::vector<std::vector<std::size_t>>& groups,
+                         const std::vector<optim::Certificate>& certs, double tolerance) {
+  std::vector<Interval> iv(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto& c = certs[g];
+    if (c.status != optim::Certificate::Status::Certified && c.status != optim::Certificate::Status::Budget) continue;
+    iv[g] = {c.lower, c.upper};
+    for (const auto& r : results) iv[g].upper = std::min(iv[g].upper, r.joints[groups[g].front()].total_time);
+    iv[g].lower = std::min(iv[g].lower, iv[g].upper);
+  }
+  for (auto& r : results) {
+    Interval cycle{0, 0};
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const bool closed = iv[g].upper - iv[g].lower <= tolerance;
+      for (std::size_t j : groups[g]) {
+        auto& jr = r.joints[j];
+        jr.optimum_lower = iv[g].lower;
+        jr.optimum_upper = iv[g].upper;
+        jr.optimum = closed ? iv[g].upper : kNaN;
+        jr.gap = std::isfinite(iv[g].lower) ? std::max(0.0, jr.total_time - iv[g].lower) : kNaN;
+      }
+      cycle.lower = std::max(cycle.lower, iv[g].lower);  // NaN stays NaN: no bound for the cycle
+      cycle.upper = std::max(cycle.upper, iv[g].upper);
+      if (!std::isfinite(iv[g].lower)) cycle = {kNaN, kNaN};
+    }
+    r.optimum_lower = cycle.lower;
+    r.optimum_upper = cycle.upper;
+    r.optimum = std::isfinite(cycle.lower) && cycle.upper - cycle.lower <= tolerance ? cycle.upper : kNaN;
+    r.gap = std::isfinite(cycle.lower) ? std::max(0.0, r.total_time - cycle.lower) : kNaN;
+  }
+}
+
 bool check_limits(const Task& t, const MethodResult& r) {
   std::vector<trajectory::Extrema> peaks;
   for (const auto& j : r.joints) peaks.push_back(j.peaks);
@@ -81,6 +122,14 @@ trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std:
   return trajectory::Trajectory(std::move(tracks));
 }
 
+void check_sample_count(const Task& task, const trajectory::Trajectory& traj, const std::string& who) {
+  const double n = std::floor(traj.duration() / task.control_period) + 2;
+  if (!std::isfinite(traj.duration()) || n > static_cast<double>(task.max_samples))
+    throw io::InputError(fmt::format("control_period: the {:.6g} s trajectory of {} at {} s per sample needs {:.3g} samples, more than "
+                                     "max_samples {} (raise the task key max_samples or the control_period)",
+                                     traj.duration(), who, task.control_period, n, task.max_samples));
+}
+
 double path_length(const robot::Robot& robot, const trajectory::Trajectory& traj, double period) {
   robot::Kinematics kin(robot);
   const auto samples = traj.sample(period);
@@ -122,6 +171,10 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     b.optimum = b.gap = kNaN;
     b.lower_bound = cycle_bound;
     for (auto& j : b.joints) j.optimum = j.gap = kNaN;
+    for (const auto& j : b.joints)
+      if (!std::isfinite(j.peaks.v_abs) || !std::isfinite(j.peaks.a_abs) || !std::isfinite(j.peaks.j_abs))
+        throw io::InputError("baseline_durations: the baseline trajectory is not finite; give longer durations");
+    check_sample_count(task, b.trajectory, "baseline");
     b.path_length_mm = path_length(task.robot, b.trajectory, task.control_period);
     out.baseline = std::move(b);
   }
@@ -130,6 +183,9 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     say("planning with the smooth method");
     auto r = plan_smooth(task);
     r.lower_bound = cycle_bound;
+    if (!r.within_limits)
+      throw std::runtime_error("internal: the smooth method returned a trajectory that fails the exact limit check");
+    check_sample_count(task, r.trajectory, "smooth");
     r.path_length_mm = path_length(task.robot, r.trajectory, task.control_period);
     out.results.push_back(std::move(r));
     out.task = std::move(task);
@@ -176,9 +232,6 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     r.mode = task.mode;
     r.lower_bound = cycle_bound;
     std::vector<std::vector<double>> durations(nj);
-    std::vector<double> optimum_of(nj, kNaN);
-    double cycle_optimum = 0, cycle_lower = 0;
-    bool all_certified = true, all_bounded = true;
     for (std::size_t g = 0; g < gs.size(); ++g) {
       optim::TimeProblem p(gs[g].obj, gs[g].box.lower, gs[g].box.upper);
       const auto res = optim::make_optimizer(name, task.settings)->run(p);
@@ -190,33 +243,17 @@ PlanOutput run_plan(Task task, const Progress& progress) {
       r.convergence.push_back(res.best_per_iteration);
       r.convergence_evaluations.push_back(res.evaluations_per_iteration);
       r.first_iteration_best.push_back(res.best_per_iteration.empty() ? res.best_f : res.best_per_iteration.front());
-      // Only a closed certificate names the optimum; a budget-limited one keeps its bounds in certificates[].
-      const bool cert = gs[g].cert.status == optim::Certificate::Status::Certified;
-      const double opt = cert ? gs[g].cert.upper : kNaN;
-      all_certified &= cert;
-      for (std::size_t j : groups[g]) {
-        durations[j] = res.best_x;
-        optimum_of[j] = opt;
-      }
-      cycle_optimum = std::max(cycle_optimum, opt);
-      const bool bounded = cert || gs[g].cert.status == optim::Certificate::Status::Budget;
-      all_bounded &= bounded;
-      if (bounded) cycle_lower = std::max(cycle_lower, gs[g].cert.lower);
+      for (std::size_t j : groups[g]) durations[j] = res.best_x;
     }
     r.trajectory = build_trajectory(task, durations);
     fill_joint_reports(r, durations);
-    for (std::size_t j = 0; j < nj; ++j) {
-      r.joints[j].optimum = optimum_of[j];
-      r.joints[j].gap = r.joints[j].total_time - optimum_of[j];
-    }
-    r.optimum = all_certified ? cycle_optimum : kNaN;
-    r.optimum_lower = all_bounded ? cycle_lower : kNaN;
-    r.gap = r.total_time - r.optimum;
     r.within_limits = check_limits(task, r);
     if (!r.within_limits) throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));
+    check_sample_count(task, r.trajectory, name);
     r.path_length_mm = path_length(task.robot, r.trajectory, task.control_period);
     out.results.push_back(std::move(r));
   }
+  attach_certificates(out.results, groups, out.certificates, task.certify_tolerance);
   out.task = std::move(task);
   return out;
 }

@@ -1,5 +1,6 @@
 #include "armtraj/plan/task.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -28,6 +29,11 @@ void Task::validate() const {
         throw std::invalid_argument(fmt::format("waypoints[{}] joint {} is {} rad, outside its range [{}, {}]", k, j + 1, q, J.lower, J.upper));
     }
   }
+  if (n > kMaxJoints) throw std::invalid_argument(fmt::format("robot: {} joints, expected at most {}", n, kMaxJoints));
+  if (waypoints.size() > kMaxWaypoints)
+    throw std::invalid_argument(fmt::format("waypoints: {} given, expected at most {}", waypoints.size(), kMaxWaypoints));
+  if (std::all_of(waypoints.begin(), waypoints.end(), [&](const auto& w) { return w == waypoints.front(); }))
+    throw std::invalid_argument("waypoints: every waypoint is the same configuration, expected at least one joint to move");
   if (limits.size() != n) throw std::invalid_argument(fmt::format("limits: {} joints, expected {}", limits.size(), n));
   for (std::size_t j = 0; j < n; ++j) {
     try {
@@ -43,15 +49,21 @@ void Task::validate() const {
     if (!known) throw std::invalid_argument(fmt::format("optimizers: unknown optimizer '{}', expected gkso, pso or ipso", o));
   }
   settings.validate();
-  if (!std::isfinite(control_period) || control_period <= 0)
-    throw std::invalid_argument(fmt::format("control_period is {}, expected a number > 0 [s]", control_period));
-  if (!(min_duration > 0) || !(max_duration > min_duration) || !std::isfinite(max_duration))
-    throw std::invalid_argument(fmt::format("search durations [{}, {}]: expected 0 < min_duration < max_duration", min_duration, max_duration));
+  if (!(control_period >= kMinPeriod && control_period <= kMaxDuration))
+    throw std::invalid_argument(fmt::format("control_period is {} s, expected {} to {} s", control_period, kMinPeriod, kMaxDuration));
+  if (!(min_duration >= kMinDuration) || !(max_duration > min_duration) || !(max_duration <= kMaxDuration))
+    throw std::invalid_argument(fmt::format("search durations [{}, {}] s: expected {} <= min_duration < max_duration <= {}", min_duration,
+                                            max_duration, kMinDuration, kMaxDuration));
+  if (!(certify_tolerance > 0 && certify_tolerance <= 1))
+    throw std::invalid_argument(fmt::format("certify_tolerance is {} s, expected a number in (0, 1]", certify_tolerance));
+  if (max_samples < 2 || max_samples > kMaxSamplesCeiling)
+    throw std::invalid_argument(fmt::format("max_samples is {}, expected 2 to {}", max_samples, kMaxSamplesCeiling));
   if (!baseline_durations.empty()) {
     if (baseline_durations.size() != waypoints.size() - 1)
       throw std::invalid_argument(fmt::format("baseline_durations has {} values, expected {} (one per segment)", baseline_durations.size(), waypoints.size() - 1));
     for (double t : baseline_durations)
-      if (!std::isfinite(t) || t <= 0) throw std::invalid_argument(fmt::format("baseline_durations contains {}, expected numbers > 0", t));
+      if (!(t >= kMinDuration && t <= kMaxDuration))
+        throw std::invalid_argument(fmt::format("baseline_durations contains {} s, expected {} to {} s", t, kMinDuration, kMaxDuration));
   }
 }
 

@@ -116,8 +116,9 @@ void check_json_fields(const nlohmann::json& s) {
       for (const char* k : {"segment_times", "total_time", "optimum", "gap"}) ASSERT_TRUE(j.contains(k)) << k;
       ASSERT_EQ(j["segment_times"].size(), s["waypoints"].size() - 1);
       if (!j["optimum"].is_null()) {
-        EXPECT_GE(j["gap"].get<double>(), -1e-6);
-        EXPECT_NEAR(j["gap"].get<double>(), j["total_time"].get<double>() - j["optimum"].get<double>(), 1e-12);
+        EXPECT_GE(j["gap"].get<double>(), 0.0);
+        EXPECT_NEAR(j["gap"].get<double>(), j["total_time"].get<double>() - j["optimum_interval"][0].get<double>(), 1e-12);
+        EXPECT_LE(j["optimum_interval"][0].get<double>(), j["optimum"].get<double>());
       }
     }
   }

@@ -70,7 +70,10 @@ TEST(Planner, SynchronizedPlansAreWithinTheirCertificates) {
   for (const auto& r : out.results) {
     EXPECT_TRUE(r.within_limits);
     EXPECT_GE(r.total_time, out.certificates[0].lower - 1e-12);
-    EXPECT_NEAR(r.gap, r.total_time - out.certificates[0].upper, 1e-12);
+    EXPECT_NEAR(r.gap, r.total_time - out.certificates[0].lower, 1e-12) << "the gap is measured to the certified lower end";
+    EXPECT_GE(r.gap, 0.0);
+    EXPECT_LE(r.optimum_upper, out.certificates[0].upper);
+    EXPECT_LE(r.optimum_upper - r.optimum_lower, out.task.certify_tolerance);
     expect_samples_within(r.trajectory, out.task.limits);
     expect_c2_and_waypoints(r.trajectory, out.task.waypoints, r.joints[0].segment_times);
     EXPECT_GE(r.total_time, r.lower_bound);

@@ -16,8 +16,12 @@ namespace armtraj::plan {
 struct JointReport {
   std::vector<double> segment_times;  ///< [s], full precision
   double total_time = 0;              ///< Σ segment_times [s]
-  double optimum = 0;                 ///< certified optimum of this joint's problem (per-joint) or of the shared one [s]; NaN if none
-  double gap = 0;                     ///< total_time − optimum [s]; NaN if no certificate
+  /// Optimum of this joint's problem (per-joint) or of the shared one [s]: the upper end of the certified
+  /// interval when it is no wider than the task's certify_tolerance; NaN otherwise.
+  double optimum = std::numeric_limits<double>::quiet_NaN();
+  double optimum_lower = std::numeric_limits<double>::quiet_NaN();  ///< certified: no feasible total below [s]
+  double optimum_upper = std::numeric_limits<double>::quiet_NaN();  ///< best feasible total known [s]
+  double gap = std::numeric_limits<double>::quiet_NaN();            ///< total_time − optimum_lower ≥ 0 [s]; NaN if unbounded
   trajectory::Extrema peaks;          ///< exact peaks of the joint's trajectory
 };
 
@@ -27,11 +31,12 @@ struct MethodResult {
   Mode mode = Mode::Synchronized;
   std::vector<JointReport> joints;
   double total_time = 0;   ///< cycle time: when the last joint arrives [s]
-  double optimum = 0;      ///< certified optimum of the cycle time [s] (NaN when unsupported)
-  double gap = 0;          ///< total_time − optimum [s]
-  /// Certified lower bound on the optimal cycle [s]: equals `optimum` (within the tolerance) when the
-  /// certificate closed, and still bounds the gap (gap ≤ total_time − optimum_lower) when it hit its budget.
+  /// The optimal cycle is certified to lie in [optimum_lower, optimum_upper] [s] (NaN when no certificate
+  /// applies). `optimum` is named (= optimum_upper) only when that interval is within certify_tolerance.
+  double optimum = std::numeric_limits<double>::quiet_NaN();
   double optimum_lower = std::numeric_limits<double>::quiet_NaN();
+  double optimum_upper = std::numeric_limits<double>::quiet_NaN();
+  double gap = std::numeric_limits<double>::quiet_NaN();  ///< total_time − optimum_lower ≥ 0 [s]
   double lower_bound = 0;  ///< physical lower bound of the cycle (bang-bang, plan/bound.hpp) [s]
   /// Smooth method: the optimal 3-5-3 / N-waypoint cycle under the same limits it started from [s]
   /// (NaN for the other methods, whose own optimum is `optimum`).
@@ -71,6 +76,9 @@ bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vect
 
 /// Builds the trajectory of the N-waypoint scheme; durations[j] are joint j's segment durations.
 trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std::vector<double>>& durations);
+
+/// Throws io::InputError when sampling `traj` at the task's control period exceeds task.max_samples.
+void check_sample_count(const Task& task, const trajectory::Trajectory& traj, const std::string& who);
 
 /// End-effector path length [mm] from FK at the trajectory's control samples.
 double path_length(const robot::Robot& robot, const trajectory::Trajectory& traj, double period);

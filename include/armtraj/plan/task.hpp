@@ -33,6 +33,14 @@ struct CartesianPose {
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
 };
 
+/// Resource guards (bad input beyond them is an input error naming the limit).
+inline constexpr std::size_t kMaxJoints = 32;
+inline constexpr std::size_t kMaxWaypoints = 200;
+inline constexpr double kMinDuration = 1e-6;   ///< shortest segment duration or search-box end [s]
+inline constexpr double kMaxDuration = 1e4;    ///< longest segment duration or search-box end [s]
+inline constexpr double kMinPeriod = 1e-6;     ///< shortest control period [s]
+inline constexpr std::size_t kMaxSamplesCeiling = 100'000'000;
+
 struct Task {
   std::string name = "task";
   robot::Robot robot;
@@ -53,6 +61,8 @@ struct Task {
   double min_duration = 0.05;                    ///< search box lower end where no bound follows [s]
   double max_duration = 10.0;                    ///< search box upper end [s]
   double certify_tolerance = 1e-6;               ///< [s]
+  /// Resource guard: at most this many control samples per written trajectory (task key max_samples).
+  std::size_t max_samples = 1'000'000;
   /// Jerk limit [rad/s³] the smooth method applies to joints without one (built-in task: 20).
   std::optional<double> smooth_jerk;
 
