@@ -310,7 +310,18 @@ void merge_experiment(const std::vector<std::string>& dirs, io::OutputFolder& fo
     } catch (const std::exception&) {
       throw io::InputError(fmt::format("{}/shard.json: malformed JSON", d));
     }
-    const std::size_t s = meta["seeds"], k = meta["shard"][0], n = meta["shard"][1];
+    std::size_t s = 0, k = 0, n = 0, records = 0;
+    try {
+      s = meta.at("seeds").get<std::size_t>();
+      k = meta.at("shard").at(0).get<std::size_t>();
+      n = meta.at("shard").at(1).get<std::size_t>();
+      records = meta.at("records").get<std::size_t>();
+      (void)meta.at("task").get<std::string>();
+      if (meta.contains("task_file")) (void)meta.at("task_file").get<std::string>();
+    } catch (const nlohmann::json::exception&) {
+      throw io::InputError(fmt::format("{}/shard.json: expected seeds, shard [k, n], records and task as written by armtraj experiment", d));
+    }
+    if (s == 0 || n == 0 || k == 0 || k > n) throw io::InputError(fmt::format("{}/shard.json: shard {}/{} of {} seeds is not valid", d, k, n, s));
     if (count && (n != count || s != seeds || meta["task"] != task_name))
       throw io::InputError(fmt::format("{}: shard {}/{} of task '{}' with {} seeds does not match the others", d, k, n, meta["task"].get<std::string>(), s));
     seeds = s;
@@ -319,6 +330,8 @@ void merge_experiment(const std::vector<std::string>& dirs, io::OutputFolder& fo
     task_file = meta.value("task_file", std::string());
     if (!shards.insert(k).second) throw io::InputError(fmt::format("{}: shard {}/{} given twice", d, k, n));
     auto r = read_records(fs::path(d) / "runs.csv");
+    if (r.size() != records)
+      throw io::InputError(fmt::format("{}/runs.csv: {} records, shard.json says {} (truncated or edited file?)", d, r.size(), records));
     all.insert(all.end(), r.begin(), r.end());
   }
   if (shards.size() != count) throw io::InputError(fmt::format("experiment merge: {} of {} shards given", shards.size(), count));
