@@ -3,10 +3,12 @@ SHELL := /bin/bash
 BUILD ?= build
 JOBS ?= 2
 DEBS := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
-        libfmt-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev gnuplot-nox
+        libfmt-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev gnuplot-nox clang libfuzzer-14-dev
 WERROR ?= $(if $(CI),ON,OFF)
 
-.PHONY: deps build demo test test-asan bench docs clean
+FUZZ_SECONDS ?= 60
+
+.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke bench docs clean
 
 deps:
 	@missing=""; for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -28,11 +30,25 @@ demo: build
 test: build
 	ctest --preset release -j$(JOBS)
 	$(MAKE) --no-print-directory test-asan
+	$(MAKE) --no-print-directory fuzz-smoke
 
 test-asan: deps
 	cmake --preset asan -DARMTRAJ_WERROR=$(WERROR) >/dev/null
 	cmake --build --preset asan -j$(JOBS)
 	ctest --preset asan -j$(JOBS)
+
+# libFuzzer harnesses (task files, robot files, command line) under ASan+UBSan, built with clang.
+fuzz-build: deps
+	cmake --preset fuzz >/dev/null
+	cmake --build --preset fuzz -j$(JOBS)
+
+# Each harness for FUZZ_SECONDS (default 60) on a temporary copy of fuzz/corpus.
+fuzz: fuzz-build
+	fuzz/run.sh $(FUZZ_SECONDS)
+
+# The smoke run of `make test`: 20 s per harness.
+fuzz-smoke: fuzz-build
+	fuzz/run.sh 20
 
 bench: build
 	./$(BUILD)/release/bench/armtraj_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

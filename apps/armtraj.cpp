@@ -18,6 +18,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "cli.hpp"
 #include "armtraj/io/error.hpp"
 #include "armtraj/io/gnuplot.hpp"
 #include "armtraj/io/output_folder.hpp"
@@ -32,70 +33,15 @@
 #include "armtraj/version.hpp"
 
 using namespace armtraj;
+using cli::dump;
+using cli::one_line;
+using cli::parse_count;
+using cli::parse_list;
+using cli::PlanArgs;
+using cli::ExperimentArgs;
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Text safe to print on one line: control characters shown as escapes.
-std::string one_line(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') o += "\\n";
-    else if (c == '\r') o += "\\r";
-    else if (c == '\t') o += "\\t";
-    else if (u < 0x20 || u == 0x7f) o += fmt::format("\\x{:02x}", u);
-    else o += c;
-  }
-  return o;
-}
-
-/// JSON text; invalid UTF-8 (e.g. in a path) is replaced, never an exception.
-std::string dump(const nlohmann::json& j) { return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace); }
-
-/// A decimal integer in [lo, hi]: no sign, no spaces, no trailing characters, no overflow.
-std::uint64_t parse_count(const std::string& flag, const std::string& text, std::uint64_t lo, std::uint64_t hi,
-                          const std::string& how_to_raise = {}) {
-  const bool digits = !text.empty() && text.size() <= 20 &&
-                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-  std::uint64_t v = 0;
-  bool overflow = false;
-  if (digits)
-    for (char c : text) {
-      const std::uint64_t d = static_cast<std::uint64_t>(c - '0');
-      if (v > (UINT64_MAX - d) / 10) overflow = true;
-      v = v * 10 + d;
-    }
-  if (!digits || overflow)
-    throw io::InputError(fmt::format("{} '{}': expected a whole number in {}..{}", flag, text, lo, hi));
-  if (v < lo || v > hi)
-    throw io::InputError(fmt::format("{} {}: out of range, expected {}..{}{}", flag, v, lo, hi, how_to_raise));
-  return v;
-}
-
-std::vector<double> parse_list(const std::string& flag, const std::string& text, std::size_t expected) {
-  std::vector<double> v;
-  std::vector<std::string> items;
-  for (std::size_t start = 0;;) {  // every comma separates two items: "1,2," has an empty third item
-    const auto c = text.find(',', start);
-    items.push_back(text.substr(start, c == std::string::npos ? std::string::npos : c - start));
-    if (c == std::string::npos) break;
-    start = c + 1;
-  }
-  for (const auto& item : items) {
-    try {
-      std::size_t used = 0;
-      const double x = std::stod(item, &used);
-      if (item.empty() || used != item.size() || !std::isfinite(x) || std::isspace(static_cast<unsigned char>(item[0])))
-        throw std::invalid_argument(item);
-      v.push_back(x);
-    } catch (...) {
-      throw io::InputError(fmt::format("{} '{}': '{}' is not a finite number, expected {} comma-separated numbers", flag, text, item, expected));
-    }
-  }
-  if (v.size() != expected) throw io::InputError(fmt::format("{} '{}': {} values, expected {}", flag, text, v.size(), expected));
-  return v;
-}
 
 robot::Robot load_robot_opt(const std::string& path) { return path.empty() ? robot::paper_robot() : io::load_robot(path); }
 
@@ -190,29 +136,6 @@ int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::str
   return 0;
 }
 
-constexpr std::uint64_t kMaxWorkspaceSamples = 10'000'000;
-constexpr std::uint64_t kMaxSeeds = 10'000;
-constexpr std::uint64_t kMaxStudyTasks = 10'000'000;
-
-/// Worker threads: 0 = all cores; more than the machine has are capped (results do not depend on it).
-unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet) {
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  if (jobs == 0) return cores;
-  if (jobs > cores) {
-    if (!quiet) fmt::print(stderr, "armtraj: {} {}: this machine runs {} threads at once; using {}\n", flag, jobs, cores, cores);
-    return cores;
-  }
-  return static_cast<unsigned>(jobs);
-}
-
-/// The default results folder for a task: results/<name> with the name reduced to a safe file name.
-std::string default_out(const std::string& name) {
-  std::string n;
-  for (char c : name) n += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
-  if (n.empty() || n == "." || n == "..") n = "task";
-  return "results/" + n;
-}
-
 int cmd_workspace(const std::string& robot_file, std::uint64_t samples, std::uint64_t seed, const std::string& out, bool json,
                   bool quiet) {
   robot::Kinematics kin(load_robot_opt(robot_file));
@@ -257,10 +180,6 @@ int cmd_workspace(const std::string& robot_file, std::uint64_t samples, std::uin
   return 0;
 }
 
-struct PlanArgs {
-  std::string task, optimizer = "all", mode, method, out, seed;
-  bool json = false, quiet = false, no_plots = false;
-};
 
 plan::Task task_from(const std::string& file) { return file.empty() ? plan::paper_task() : io::load_task(file); }
 
@@ -271,7 +190,7 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.method.empty()) t.method = a.method == "smooth" ? plan::Method::Smooth : plan::Method::Spline353;
   if (t.method == plan::Method::Smooth) t.mode = plan::Mode::Synchronized;
   if (!a.seed.empty()) t.settings.seed = parse_count("--seed", a.seed, 0, std::uint64_t{1} << 62);
-  const std::string out = a.out.empty() ? default_out(t.name) : a.out;
+  const std::string out = a.out.empty() ? cli::default_out(t.name) : a.out;
   io::OutputFolder folder(out, a.out.empty() ? fmt::format("results folder {}", out) : "--out " + out);
   auto progress = [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); };
   plan::PlanOutput po;
@@ -300,11 +219,6 @@ int cmd_plan(const PlanArgs& a) {
   return 0;
 }
 
-struct ExperimentArgs {
-  std::string task, shard = "1/1", out, seeds = "30", jobs = "0";
-  bool quiet = false, no_plots = false;
-  std::vector<std::string> merge_dirs;
-};
 
 int cmd_experiment(const ExperimentArgs& a, bool merge) {
   auto progress = [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); };
@@ -317,13 +231,13 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
     return 0;
   }
   plan::ExperimentOptions o;
-  o.seeds = parse_count("--seeds", a.seeds, 1, kMaxSeeds, " (each seed runs every optimizer in every configuration)");
-  o.jobs = effective_jobs("--jobs", parse_count("--jobs", a.jobs, 0, 1'000'000), a.quiet);
+  o.seeds = parse_count("--seeds", a.seeds, 1, cli::kMaxSeeds, " (each seed runs every optimizer in every configuration)");
+  o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", a.jobs, 0, 1'000'000), a.quiet);
   o.plots = !a.no_plots;
   o.task_file = a.task.empty() ? std::string() : fs::absolute(a.task).string();
   const auto slash = a.shard.find('/');
   if (slash == std::string::npos) throw io::InputError(fmt::format("--shard '{}': expected k/n, e.g. 1/4", a.shard));
-  o.shard_count = parse_count("--shard", a.shard.substr(slash + 1), 1, kMaxSeeds);
+  o.shard_count = parse_count("--shard", a.shard.substr(slash + 1), 1, cli::kMaxSeeds);
   o.shard_index = parse_count("--shard", a.shard.substr(0, slash), 1, o.shard_count);
   const plan::Task t = task_from(a.task);
   const auto start = std::chrono::steady_clock::now();
@@ -340,9 +254,9 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
 int cmd_study(const std::string& tasks_text, const std::string& seed_text, const std::string& jobs_text, const std::string& out_arg,
               bool quiet) {
   plan::SmoothStudyOptions o;
-  o.tasks = parse_count("--tasks", tasks_text, 1, kMaxStudyTasks);
+  o.tasks = parse_count("--tasks", tasks_text, 1, cli::kMaxStudyTasks);
   o.seed = parse_count("--seed", seed_text, 0, std::uint64_t{1} << 62);
-  o.jobs = effective_jobs("--jobs", parse_count("--jobs", jobs_text, 0, 1'000'000), quiet);
+  o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", jobs_text, 0, 1'000'000), quiet);
   const std::string out = out_arg.empty() ? std::string("results/smooth_study") : out_arg;
   io::OutputFolder folder(out, out_arg.empty() ? fmt::format("results folder {}", out) : "--out " + out);
   const std::size_t tasks = o.tasks;
@@ -380,69 +294,8 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
 
 int run(int argc, char** argv) {
   CLI::App app{"armtraj — time-optimal smooth joint trajectories for industrial robot arms"};
-  app.set_version_flag("--version", std::string(kVersion));
-  app.require_subcommand(1);
-
-  std::string robot_file, qtext, xyz, rpy, from, out;
-  bool json = false, quiet = false;
-  auto* fk = app.add_subcommand("fk", "forward kinematics of one configuration");
-  fk->add_option("--q", qtext, "joint values q1,...,qn [rad]")->required();
-  fk->add_option("--robot", robot_file, "robot file (default: the built-in paper arm)");
-  fk->add_flag("--json", json, "machine-readable output on stdout");
-
-  auto* ik = app.add_subcommand("ik", "all inverse-kinematics solutions of a pose");
-  ik->add_option("--xyz", xyz, "position x,y,z [mm]")->required();
-  ik->add_option("--rpy", rpy, "fixed-axis roll,pitch,yaw [rad]")->required();
-  ik->add_option("--robot", robot_file, "robot file (default: the built-in paper arm)");
-  ik->add_option("--from", from, "previous configuration for the selection (default zeros)");
-  ik->add_flag("--json", json, "machine-readable output on stdout");
-
-  std::string samples = "30000", seed = "1";
-  auto* ws = app.add_subcommand("workspace", "Monte Carlo workspace: point cloud CSV, bounds, volume, 3-D plot");
-  ws->add_option("--samples", samples, fmt::format("number of random configurations (1..{})", kMaxWorkspaceSamples));
-  ws->add_option("--seed", seed, "random seed");
-  ws->add_option("--robot", robot_file, "robot file (default: the built-in paper arm)");
-  ws->add_option("--out", out, "output folder")->default_val("results/workspace");
-  ws->add_flag("--json", json, "machine-readable output on stdout");
-  ws->add_flag("--quiet", quiet, "no progress or notes on stderr");
-
-  PlanArgs pa;
-  auto* pl = app.add_subcommand("plan", "plan the task (default: the built-in paper task)");
-  pl->add_option("--task", pa.task, "task file (YAML)");
-  pl->add_option("--optimizer", pa.optimizer, "gkso | pso | ipso | all")->check(CLI::IsMember({"gkso", "pso", "ipso", "all"}));
-  pl->add_option("--mode", pa.mode, "synchronized | per-joint")->check(CLI::IsMember({"synchronized", "per-joint"}));
-  pl->add_option("--method", pa.method, "spline353 | smooth")->check(CLI::IsMember({"spline353", "smooth"}));
-  pl->add_option("--seed", pa.seed, "seed of every optimizer (overrides the task's)");
-  pl->add_option("--out", pa.out, "output folder (default results/<task name>/)");
-  pl->add_flag("--json", pa.json, "print summary.json on stdout");
-  pl->add_flag("--quiet", pa.quiet, "no progress and no table");
-  pl->add_flag("--no-plots", pa.no_plots, "skip the PNG figures (gnuplot)");
-
-
-  ExperimentArgs ea;
-  auto* ex = app.add_subcommand("experiment", "reproduce the paper's Tables 4-7 and Figures 9 and 11 with many seeds");
-  ex->add_option("--task", ea.task, "task file (default: the built-in paper task)");
-  ex->add_option("--seeds", ea.seeds, fmt::format("seeds 1..N per cell (N <= {})", kMaxSeeds));
-  ex->add_option("--jobs", ea.jobs, "worker threads (default 0: all cores; capped to the cores); results do not depend on it");
-  ex->add_option("--shard", ea.shard, "run slice k of n of the seeds (k/n), for spreading over machines");
-  ex->add_option("--out", ea.out, "output folder (default results/experiment)");
-  ex->add_flag("--quiet", ea.quiet, "no progress on stderr");
-  ex->add_flag("--no-plots", ea.no_plots, "skip the PNG figures");
-  auto* merge = ex->add_subcommand("merge", "combine shard folders into the report a single run writes");
-  merge->add_option("dirs", ea.merge_dirs, "shard output folders")->required();
-  merge->add_option("--out", ea.out, "output folder (default results/experiment)");
-  merge->add_flag("--quiet", ea.quiet, "no progress on stderr");
-  merge->add_flag("--no-plots", ea.no_plots, "skip the PNG figures");
-
-  std::string study_tasks = "1000", study_seed = "1", study_jobs = "0", study_out;
-  bool study_quiet = false;
-  auto* st = app.add_subcommand("study-smooth", "the smooth method on random tasks: violations, cycle against the 3-5-3 reference and the physical bound");
-  st->add_option("--tasks", study_tasks, "number of random tasks");
-  st->add_option("--seed", study_seed, "task i is drawn from seed + i");
-  st->add_option("--jobs", study_jobs, "worker threads (default 0: all cores; capped to the cores)");
-  st->add_option("--out", study_out, "output folder (default results/smooth_study)");
-  st->add_flag("--quiet", study_quiet, "no progress and no summary");
-
+  cli::Args args;
+  const cli::Commands c = cli::define(app, args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -455,14 +308,16 @@ int run(int argc, char** argv) {
     fmt::print(stderr, "armtraj: error: {} (see --help)\n", one_line(e.what()));
     return 2;
   }
-  if (*fk) return cmd_fk(robot_file, qtext, json);
-  if (*ik) return cmd_ik(robot_file, xyz, rpy, from, json);
-  if (*ws)
-    return cmd_workspace(robot_file, parse_count("--samples", samples, 1, kMaxWorkspaceSamples), parse_count("--seed", seed, 0, UINT64_MAX),
-                         out, json, quiet);
-  if (*pl) return cmd_plan(pa);
-  if (*ex) return cmd_experiment(ea, static_cast<bool>(*merge));
-  if (*st) return cmd_study(study_tasks, study_seed, study_jobs, study_out, study_quiet);
+  cli::check_values(args, c);
+  const auto& a = args;
+  if (*c.fk) return cmd_fk(a.robot_file, a.qtext, a.json);
+  if (*c.ik) return cmd_ik(a.robot_file, a.xyz, a.rpy, a.from, a.json);
+  if (*c.workspace)
+    return cmd_workspace(a.robot_file, cli::parse_count("--samples", a.samples, 1, cli::kMaxWorkspaceSamples),
+                         cli::parse_count("--seed", a.seed, 0, UINT64_MAX), a.out, a.json, a.quiet);
+  if (*c.plan) return cmd_plan(a.plan);
+  if (*c.experiment) return cmd_experiment(a.experiment, static_cast<bool>(*c.merge));
+  if (*c.study) return cmd_study(a.study_tasks, a.study_seed, a.study_jobs, a.study_out, a.study_quiet);
   return 2;
 }
 

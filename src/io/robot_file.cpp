@@ -55,6 +55,11 @@ robot::Robot load_robot(const std::string& path) {
   return parse_robot(r, r.root(), "");
 }
 
+robot::Robot load_robot_text(const std::string& text, const std::string& path) {
+  const auto r = YamlReader::from_text(text, path);
+  return parse_robot(r, r.root(), "");
+}
+
 std::string robot_to_yaml(const robot::Robot& rb) {
   YAML::Emitter e;
   e.SetDoublePrecision(17);

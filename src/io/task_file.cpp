@@ -24,8 +24,11 @@ std::vector<double> per_joint(const YamlReader& r, const YAML::Node& n, const st
 }
 }  // namespace
 
-plan::Task load_task(const std::string& path) {
-  const auto r = YamlReader::from_file(path);
+plan::Task load_task(const std::string& path) { return parse_task(YamlReader::from_file(path), path); }
+
+plan::Task load_task_text(const std::string& text, const std::string& path) { return parse_task(YamlReader::from_text(text, path), path); }
+
+plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
                           "control_period", "baseline_durations", "search", "certify_tolerance", "max_samples"});

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 
 namespace armtraj::io {
 
@@ -63,6 +64,43 @@ std::size_t invalid_utf8(const std::string& s) {
   return std::string::npos;
 }
 
+/// Counts the documents of a stream (at most 2). yaml-cpp 0.7's LoadAll loops forever on some malformed
+/// streams (e.g. a lone ','), restarting a document at the same place: that is reported as `stuck`.
+struct DocumentCount {
+  std::size_t count = 0;
+  bool stuck = false;
+  YAML::Mark first, second;
+};
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  explicit DocumentCounter(DocumentCount& c) : c_(c) {}
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (++c_.count == 1) c_.first = m;
+    else if (c_.count == 2) c_.second = m;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  DocumentCount& c_;
+};
+DocumentCount count_documents(const std::string& text) {
+  DocumentCount c;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter h(c);
+  while (c.count < 2 && parser.HandleNextDocument(h)) {
+  }
+  c.stuck = c.count == 2 && c.second.pos <= c.first.pos;
+  return c;
+}
+
 /// Rejects non-scalar keys and duplicate keys anywhere in the tree (aliases are visited once).
 void check_tree(const YamlReader& r, const YAML::Node& n, const std::string& path, std::set<std::size_t>& seen, int depth) {
   if (depth > 64) r.fail(n, path, "nested deeper than 64 levels");
@@ -109,18 +147,21 @@ YamlReader YamlReader::from_text(const std::string& text, const std::string& fil
     const auto [l, c] = line_col(text, text.find('\0'));
     throw InputError(fmt::format("{}:{}:{}: NUL byte in the text, expected YAML", file, l, c));
   }
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    const DocumentCount docs = count_documents(text);
+    if (docs.stuck)
+      throw InputError(fmt::format("{}:{}:{}: malformed YAML: the parser cannot continue here", file, docs.second.line + 1,
+                                   docs.second.column + 1));
+    if (docs.count == 0) throw InputError(fmt::format("{}: empty file, expected a YAML mapping", file));
+    if (docs.count > 1)
+      throw InputError(fmt::format("{}:{}:{}: a second YAML document ('---'), expected exactly one", file, docs.second.line + 1,
+                                   docs.second.column + 1));
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}:{}: malformed YAML: {}", file, e.mark.line + 1, e.mark.column + 1, e.msg));
   }
-  if (docs.empty()) throw InputError(fmt::format("{}: empty file, expected a YAML mapping", file));
-  if (docs.size() > 1) {
-    const auto m = docs[1].Mark();
-    throw InputError(fmt::format("{}:{}:{}: a second YAML document ('---'), expected exactly one", file, m.line + 1, m.column + 1));
-  }
-  YamlReader r(docs.front(), file);
+  YamlReader r(root, file);
   std::set<std::size_t> seen;
   check_tree(r, r.root(), "", seen, 0);
   return r;

@@ -79,7 +79,6 @@ const char* to_string(Certificate::Status s) {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Interval { double lo, hi; };
 

@@ -10,6 +10,8 @@ namespace armtraj::io {
 
 /// Reads and validates a robot file; throws InputError naming file, line, field and problem.
 robot::Robot load_robot(const std::string& path);
+/// The same for text already read (`path` names it in messages).
+robot::Robot load_robot_text(const std::string& text, const std::string& path);
 /// Reads a robot from a YAML mapping (also used for robots written inline in task files).
 robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::string& path);
 /// Writes the schema back (used to ship examples/paper_robot.yaml and to test the round trip).

@@ -1,0 +1,176 @@
+#include "cli.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "armtraj/io/error.hpp"
+#include "armtraj/version.hpp"
+
+namespace armtraj::cli {
+
+std::string one_line(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') o += "\\n";
+    else if (c == '\r') o += "\\r";
+    else if (c == '\t') o += "\\t";
+    else if (u < 0x20 || u == 0x7f) o += fmt::format("\\x{:02x}", u);
+    else o += c;
+  }
+  return o;
+}
+
+std::string dump(const nlohmann::json& j) { return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace); }
+
+std::uint64_t parse_count(const std::string& flag, const std::string& text, std::uint64_t lo, std::uint64_t hi,
+                          const std::string& how_to_raise) {
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  std::uint64_t v = 0;
+  bool overflow = false;
+  if (digits)
+    for (char c : text) {
+      const std::uint64_t d = static_cast<std::uint64_t>(c - '0');
+      if (v > (UINT64_MAX - d) / 10) overflow = true;
+      v = v * 10 + d;
+    }
+  if (!digits || overflow)
+    throw io::InputError(fmt::format("{} '{}': expected a whole number in {}..{}", flag, text, lo, hi));
+  if (v < lo || v > hi)
+    throw io::InputError(fmt::format("{} {}: out of range, expected {}..{}{}", flag, v, lo, hi, how_to_raise));
+  return v;
+}
+
+std::vector<double> parse_list(const std::string& flag, const std::string& text, std::size_t expected) {
+  std::vector<double> v;
+  std::vector<std::string> items;
+  for (std::size_t start = 0;;) {  // every comma separates two items: "1,2," has an empty third item
+    const auto c = text.find(',', start);
+    items.push_back(text.substr(start, c == std::string::npos ? std::string::npos : c - start));
+    if (c == std::string::npos) break;
+    start = c + 1;
+  }
+  for (const auto& item : items) {
+    try {
+      std::size_t used = 0;
+      const double x = std::stod(item, &used);
+      if (item.empty() || used != item.size() || !std::isfinite(x) || std::isspace(static_cast<unsigned char>(item[0])))
+        throw std::invalid_argument(item);
+      v.push_back(x);
+    } catch (...) {
+      throw io::InputError(fmt::format("{} '{}': '{}' is not a finite number, expected {} comma-separated numbers", flag, text, item, expected));
+    }
+  }
+  if (v.size() != expected) throw io::InputError(fmt::format("{} '{}': {} values, expected {}", flag, text, v.size(), expected));
+  return v;
+}
+
+
+/// Worker threads: 0 = all cores; more than the machine has are capped (results do not depend on it).
+unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (jobs == 0) return cores;
+  if (jobs > cores) {
+    if (!quiet) fmt::print(stderr, "armtraj: {} {}: this machine runs {} threads at once; using {}\n", flag, jobs, cores, cores);
+    return cores;
+  }
+  return static_cast<unsigned>(jobs);
+}
+
+/// The default results folder for a task: results/<name> with the name reduced to a safe file name.
+std::string default_out(const std::string& name) {
+  std::string n;
+  for (char c : name) n += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  if (n.empty() || n == "." || n == "..") n = "task";
+  return "results/" + n;
+}
+
+Commands define(CLI::App& app, Args& a) {
+  Commands c;
+  app.set_version_flag("--version", std::string(kVersion));
+  app.require_subcommand(1);
+
+  c.fk = app.add_subcommand("fk", "forward kinematics of one configuration");
+  c.fk->add_option("--q", a.qtext, "joint values q1,...,qn [rad]")->required();
+  c.fk->add_option("--robot", a.robot_file, "robot file (default: the built-in paper arm)");
+  c.fk->add_flag("--json", a.json, "machine-readable output on stdout");
+
+  c.ik = app.add_subcommand("ik", "all inverse-kinematics solutions of a pose");
+  c.ik->add_option("--xyz", a.xyz, "position x,y,z [mm]")->required();
+  c.ik->add_option("--rpy", a.rpy, "fixed-axis roll,pitch,yaw [rad]")->required();
+  c.ik->add_option("--robot", a.robot_file, "robot file (default: the built-in paper arm)");
+  c.ik->add_option("--from", a.from, "previous configuration for the selection (default zeros)");
+  c.ik->add_flag("--json", a.json, "machine-readable output on stdout");
+
+  c.workspace = app.add_subcommand("workspace", "Monte Carlo workspace: point cloud CSV, bounds, volume, 3-D plot");
+  c.workspace->add_option("--samples", a.samples, fmt::format("number of random configurations (1..{})", kMaxWorkspaceSamples));
+  c.workspace->add_option("--seed", a.seed, "random seed");
+  c.workspace->add_option("--robot", a.robot_file, "robot file (default: the built-in paper arm)");
+  c.workspace->add_option("--out", a.out, "output folder")->default_val("results/workspace");
+  c.workspace->add_flag("--json", a.json, "machine-readable output on stdout");
+  c.workspace->add_flag("--quiet", a.quiet, "no progress or notes on stderr");
+
+  c.plan = app.add_subcommand("plan", "plan the task (default: the built-in paper task)");
+  c.plan->add_option("--task", a.plan.task, "task file (YAML)");
+  c.plan->add_option("--optimizer", a.plan.optimizer, "gkso | pso | ipso | all")->check(CLI::IsMember({"gkso", "pso", "ipso", "all"}));
+  c.plan->add_option("--mode", a.plan.mode, "synchronized | per-joint")->check(CLI::IsMember({"synchronized", "per-joint"}));
+  c.plan->add_option("--method", a.plan.method, "spline353 | smooth")->check(CLI::IsMember({"spline353", "smooth"}));
+  c.plan->add_option("--seed", a.plan.seed, "seed of every optimizer (overrides the task's)");
+  c.plan->add_option("--out", a.plan.out, "output folder (default results/<task name>/)");
+  c.plan->add_flag("--json", a.plan.json, "print summary.json on stdout");
+  c.plan->add_flag("--quiet", a.plan.quiet, "no progress and no table");
+  c.plan->add_flag("--no-plots", a.plan.no_plots, "skip the PNG figures (gnuplot)");
+
+
+  c.experiment = app.add_subcommand("experiment", "reproduce the paper's Tables 4-7 and Figures 9 and 11 with many seeds");
+  c.experiment->add_option("--task", a.experiment.task, "task file (default: the built-in paper task)");
+  c.experiment->add_option("--seeds", a.experiment.seeds, fmt::format("seeds 1..N per cell (N <= {})", kMaxSeeds));
+  c.experiment->add_option("--jobs", a.experiment.jobs, "worker threads (default 0: all cores; capped to the cores); results do not depend on it");
+  c.experiment->add_option("--shard", a.experiment.shard, "run slice k of n of the seeds (k/n), for spreading over machines");
+  c.experiment->add_option("--out", a.experiment.out, "output folder (default results/experiment)");
+  c.experiment->add_flag("--quiet", a.experiment.quiet, "no progress on stderr");
+  c.experiment->add_flag("--no-plots", a.experiment.no_plots, "skip the PNG figures");
+  c.merge = c.experiment->add_subcommand("merge", "combine shard folders into the report a single run writes");
+  c.merge->add_option("dirs", a.experiment.merge_dirs, "shard output folders")->required();
+  c.merge->add_option("--out", a.experiment.out, "output folder (default results/experiment)");
+  c.merge->add_flag("--quiet", a.experiment.quiet, "no progress on stderr");
+  c.merge->add_flag("--no-plots", a.experiment.no_plots, "skip the PNG figures");
+
+  c.study = app.add_subcommand("study-smooth", "the smooth method on random tasks: violations, cycle against the 3-5-3 reference and the physical bound");
+  c.study->add_option("--tasks", a.study_tasks, "number of random tasks");
+  c.study->add_option("--seed", a.study_seed, "task i is drawn from seed + i");
+  c.study->add_option("--jobs", a.study_jobs, "worker threads (default 0: all cores; capped to the cores)");
+  c.study->add_option("--out", a.study_out, "output folder (default results/smooth_study)");
+  c.study->add_flag("--quiet", a.study_quiet, "no progress and no summary");
+
+  return c;
+}
+
+void check_values(const Args& a, const Commands& c) {
+  if (*c.fk) (void)parse_list("--q", a.qtext, std::count(a.qtext.begin(), a.qtext.end(), ',') + 1);
+  if (*c.ik) {
+    (void)parse_list("--xyz", a.xyz, 3);
+    (void)parse_list("--rpy", a.rpy, 3);
+  }
+  if (*c.workspace) {
+    (void)parse_count("--samples", a.samples, 1, kMaxWorkspaceSamples);
+    (void)parse_count("--seed", a.seed, 0, UINT64_MAX);
+  }
+  if (*c.plan && !a.plan.seed.empty()) (void)parse_count("--seed", a.plan.seed, 0, std::uint64_t{1} << 62);
+  if (*c.experiment && !*c.merge) {
+    (void)parse_count("--seeds", a.experiment.seeds, 1, kMaxSeeds, " (each seed runs every optimizer in every configuration)");
+    (void)parse_count("--jobs", a.experiment.jobs, 0, 1'000'000);
+  }
+  if (*c.study) {
+    (void)parse_count("--tasks", a.study_tasks, 1, kMaxStudyTasks);
+    (void)parse_count("--seed", a.study_seed, 0, std::uint64_t{1} << 62);
+    (void)parse_count("--jobs", a.study_jobs, 0, 1'000'000);
+  }
+}
+
+}  // namespace armtraj::cli

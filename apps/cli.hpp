@@ -1,0 +1,61 @@
+#pragma once
+// The command line of `armtraj`: flags and their values, parsed without doing anything (so the fuzzer can
+// drive it), and the strict value parsers every command uses.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+namespace armtraj::cli {
+
+inline constexpr std::uint64_t kMaxWorkspaceSamples = 10'000'000;
+inline constexpr std::uint64_t kMaxSeeds = 10'000;
+inline constexpr std::uint64_t kMaxStudyTasks = 10'000'000;
+
+/// Text safe to print on one line: control characters shown as escapes.
+std::string one_line(const std::string& s);
+/// JSON text (2-space indent); invalid UTF-8 (e.g. in a path) is replaced, never an exception.
+std::string dump(const nlohmann::json& j);
+/// A decimal integer in [lo, hi]: no sign, no spaces, no trailing characters, no overflow (InputError).
+std::uint64_t parse_count(const std::string& flag, const std::string& text, std::uint64_t lo, std::uint64_t hi,
+                          const std::string& how_to_raise = {});
+/// Exactly `expected` finite numbers separated by commas (InputError naming the flag).
+std::vector<double> parse_list(const std::string& flag, const std::string& text, std::size_t expected);
+/// Worker threads: 0 = all cores; more than the machine has are capped, with a note unless quiet.
+unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet);
+/// The default results folder of a task: results/<name> reduced to a safe file name.
+std::string default_out(const std::string& name);
+
+struct PlanArgs {
+  std::string task, optimizer = "all", mode, method, out, seed;
+  bool json = false, quiet = false, no_plots = false;
+};
+struct ExperimentArgs {
+  std::string task, shard = "1/1", out, seeds = "30", jobs = "0";
+  bool quiet = false, no_plots = false;
+  std::vector<std::string> merge_dirs;
+};
+struct Args {
+  std::string robot_file, qtext, xyz, rpy, from, out;
+  bool json = false, quiet = false;
+  std::string samples = "30000", seed = "1";
+  PlanArgs plan;
+  ExperimentArgs experiment;
+  std::string study_tasks = "1000", study_seed = "1", study_jobs = "0", study_out;
+  bool study_quiet = false;
+};
+
+struct Commands {
+  CLI::App *fk = nullptr, *ik = nullptr, *workspace = nullptr, *plan = nullptr, *experiment = nullptr, *merge = nullptr,
+           *study = nullptr;
+};
+
+/// Adds every subcommand and flag to `app`, bound to `a`.
+Commands define(CLI::App& app, Args& a);
+
+/// Checks the values of the given flags that CLI11 stores as text (counts, seeds, lists): InputError.
+void check_values(const Args& a, const Commands& c);
+
+}  // namespace armtraj::cli
