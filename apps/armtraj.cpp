@@ -11,7 +11,10 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <map>
+#include <set>
 #include <sstream>
+#include <tuple>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -27,6 +30,7 @@
 #include "armtraj/io/task_file.hpp"
 #include "armtraj/plan/experiment.hpp"
 #include "armtraj/plan/planner.hpp"
+#include "armtraj/plan/reliability.hpp"
 #include "armtraj/plan/smooth.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/robot/workspace.hpp"
@@ -292,6 +296,91 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
   return violations == 0 && slower == 0 ? 0 : 1;
 }
 
+nlohmann::json counts_json(const plan::ReliabilityCounts& c) {
+  return {{"tasks", c.tasks}, {"planned", c.planned}, {"input_errors", c.input_errors}, {"input_error_kinds", c.input_error_kinds},
+          {"internal_errors", c.internal_errors}, {"non_finite", c.non_finite}, {"violations", c.violations},
+          {"samples_checked", c.samples_checked}, {"smooth_tasks", c.smooth_tasks}, {"per_joint_tasks", c.per_joint_tasks},
+          {"defects", c.defects}};
+}
+
+plan::ReliabilityCounts counts_from(const nlohmann::json& j) {
+  plan::ReliabilityCounts c;
+  c.tasks = j.at("tasks").get<std::size_t>();
+  c.planned = j.at("planned").get<std::size_t>();
+  c.input_errors = j.at("input_errors").get<std::size_t>();
+  c.input_error_kinds = j.at("input_error_kinds").get<std::map<std::string, std::size_t>>();
+  c.internal_errors = j.at("internal_errors").get<std::size_t>();
+  c.non_finite = j.at("non_finite").get<std::size_t>();
+  c.violations = j.at("violations").get<std::size_t>();
+  c.samples_checked = j.at("samples_checked").get<std::size_t>();
+  c.smooth_tasks = j.at("smooth_tasks").get<std::size_t>();
+  c.per_joint_tasks = j.at("per_joint_tasks").get<std::size_t>();
+  c.defects = j.at("defects").get<std::vector<std::string>>();
+  return c;
+}
+
+int report_counts(const plan::ReliabilityCounts& c, const std::string& what, const io::OutputFolder& folder, bool quiet) {
+  const std::size_t defects = c.internal_errors + c.non_finite + c.violations;
+  if (!quiet) {
+    fmt::print("{}: {} random tasks, {} planned, {} rejected as input errors; {} internal errors, {} non-finite results, "
+               "{} limit violations ({} control samples checked)\nwrote {}/study.json\n",
+               what, c.tasks, c.planned, c.input_errors, c.internal_errors, c.non_finite, c.violations, c.samples_checked,
+               folder.path().string());
+    for (const auto& d : c.defects) fmt::print("  defect: {}\n", d);
+  }
+  return defects == 0 ? 0 : 1;
+}
+
+int cmd_reliability(const cli::StudyArgs& a, bool merge) {
+  const std::string out = a.out.empty() ? std::string("results/study") : a.out;
+  io::OutputFolder folder(out, a.out.empty() ? fmt::format("results folder {}", out) : "--out " + out);
+  if (merge) {
+    plan::ReliabilityCounts total;
+    std::set<std::size_t> shards;
+    std::size_t count = 0, tasks = 0;
+    std::string seed;
+    for (const auto& d : a.merge_dirs) {
+      const auto path = fs::path(d) / "study.json";
+      std::ifstream f(path);
+      if (!f) throw io::InputError(fmt::format("{}: no study.json (not a study shard folder)", d));
+      try {
+        const auto j = nlohmann::json::parse(f);
+        const auto k = j.at("shard").at(0).get<std::size_t>(), n = j.at("shard").at(1).get<std::size_t>();
+        const auto t = j.at("options").at("tasks").get<std::size_t>();
+        const auto s = j.at("options").at("seed").dump() + j.at("options").at("smooth_share").dump();
+        if (count && (n != count || t != tasks || s != seed))
+          throw io::InputError(fmt::format("{}: shard {}/{} of another study (tasks, seed or smooth share differ)", path.string(), k, n));
+        if (!shards.insert(k).second) throw io::InputError(fmt::format("{}: shard {}/{} given twice", path.string(), k, n));
+        count = n;
+        tasks = t;
+        seed = s;
+        total.add(counts_from(j.at("counts")));
+      } catch (const nlohmann::json::exception& e) {
+        throw io::InputError(fmt::format("{}: not a study.json written by armtraj study ({})", path.string(), e.what()));
+      }
+    }
+    if (shards.size() != count) throw io::InputError(fmt::format("study merge: {} of {} shards given", shards.size(), count));
+    folder.write("study.json", dump({{"program", "armtraj"}, {"version", kVersion}, {"shard", {1, 1}}, {"merged_shards", count},
+                                     {"options", {{"tasks", tasks}}}, {"counts", counts_json(total)}}) + "\n");
+    folder.commit();
+    return report_counts(total, fmt::format("study (merged {} shards)", count), folder, a.quiet);
+  }
+  plan::ReliabilityOptions o;
+  o.tasks = parse_count("--tasks", a.tasks, 1, cli::kMaxStudyTasks);
+  o.seed = parse_count("--seed", a.seed, 0, std::uint64_t{1} << 62);
+  std::tie(o.shard_index, o.shard_count) = cli::parse_shard("--shard", a.shard, cli::kMaxStudyTasks);
+  o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", a.jobs, 0, 1'000'000), a.quiet);
+  o.smooth_share = cli::parse_number("--smooth-share", a.smooth_share, 0, 1);
+  const auto start = std::chrono::steady_clock::now();
+  const auto c = plan::reliability_study(o, [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); });
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  folder.write("study.json", dump({{"program", "armtraj"}, {"version", kVersion}, {"shard", {o.shard_index, o.shard_count}},
+                                   {"options", {{"tasks", o.tasks}, {"seed", o.seed}, {"smooth_share", o.smooth_share}}},
+                                   {"wall_seconds", secs}, {"counts", counts_json(c)}}) + "\n");
+  folder.commit();
+  return report_counts(c, fmt::format("study shard {}/{} ({:.0f} s)", o.shard_index, o.shard_count, secs), folder, a.quiet);
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"armtraj — time-optimal smooth joint trajectories for industrial robot arms"};
   cli::Args args;
@@ -317,6 +406,7 @@ int run(int argc, char** argv) {
                          cli::parse_count("--seed", a.seed, 0, UINT64_MAX), a.out, a.json, a.quiet);
   if (*c.plan) return cmd_plan(a.plan);
   if (*c.experiment) return cmd_experiment(a.experiment, static_cast<bool>(*c.merge));
+  if (*c.reliability) return cmd_reliability(a.reliability, static_cast<bool>(*c.reliability_merge));
   if (*c.study) return cmd_study(a.study_tasks, a.study_seed, a.study_jobs, a.study_out, a.study_quiet);
   return 2;
 }

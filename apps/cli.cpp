@@ -90,6 +90,20 @@ std::string default_out(const std::string& name) {
   return "results/" + n;
 }
 
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& flag, const std::string& text, std::uint64_t max) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw io::InputError(fmt::format("{} '{}': expected k/n, e.g. 1/4", flag, text));
+  const auto n = parse_count(flag, text.substr(slash + 1), 1, max);
+  const auto k = parse_count(flag, text.substr(0, slash), 1, n);
+  return {static_cast<std::size_t>(k), static_cast<std::size_t>(n)};
+}
+
+double parse_number(const std::string& flag, const std::string& text, double lo, double hi) {
+  const auto v = parse_list(flag, text, 1).front();
+  if (!(v >= lo && v <= hi)) throw io::InputError(fmt::format("{} {}: out of range, expected {} to {}", flag, v, lo, hi));
+  return v;
+}
+
 Commands define(CLI::App& app, Args& a) {
   Commands c;
   app.set_version_flag("--version", std::string(kVersion));
@@ -148,6 +162,19 @@ Commands define(CLI::App& app, Args& a) {
   c.study->add_option("--out", a.study_out, "output folder (default results/smooth_study)");
   c.study->add_flag("--quiet", a.study_quiet, "no progress and no summary");
 
+  auto& r = a.reliability;
+  c.reliability = app.add_subcommand("study", "property run: random tasks planned end to end, every result checked (sharded)");
+  c.reliability->add_option("--tasks", r.tasks, "number of random tasks (task i is drawn from seed + i)");
+  c.reliability->add_option("--seed", r.seed, "seed of task 0");
+  c.reliability->add_option("--shard", r.shard, "run tasks i with i mod n = k - 1 (k/n), for spreading over machines");
+  c.reliability->add_option("--jobs", r.jobs, "worker threads (default 0: all cores; capped to the cores)");
+  c.reliability->add_option("--smooth-share", r.smooth_share, "fraction of tasks planned with the smooth method (0..1)");
+  c.reliability->add_option("--out", r.out, "output folder (default results/study)");
+  c.reliability->add_flag("--quiet", r.quiet, "no progress and no summary");
+  c.reliability_merge = c.reliability->add_subcommand("merge", "add up the counts of shard folders");
+  c.reliability_merge->add_option("dirs", r.merge_dirs, "shard output folders")->required();
+  c.reliability_merge->add_option("--out", r.out, "output folder (default results/study)");
+  c.reliability_merge->add_flag("--quiet", r.quiet, "no summary");
   return c;
 }
 
@@ -165,6 +192,13 @@ void check_values(const Args& a, const Commands& c) {
   if (*c.experiment && !*c.merge) {
     (void)parse_count("--seeds", a.experiment.seeds, 1, kMaxSeeds, " (each seed runs every optimizer in every configuration)");
     (void)parse_count("--jobs", a.experiment.jobs, 0, 1'000'000);
+  }
+  if (*c.reliability && !*c.reliability_merge) {
+    (void)parse_count("--tasks", a.reliability.tasks, 1, kMaxStudyTasks);
+    (void)parse_count("--seed", a.reliability.seed, 0, std::uint64_t{1} << 62);
+    (void)parse_shard("--shard", a.reliability.shard, kMaxStudyTasks);
+    (void)parse_count("--jobs", a.reliability.jobs, 0, 1'000'000);
+    (void)parse_number("--smooth-share", a.reliability.smooth_share, 0, 1);
   }
   if (*c.study) {
     (void)parse_count("--tasks", a.study_tasks, 1, kMaxStudyTasks);

@@ -37,6 +37,12 @@ struct ExperimentArgs {
   bool quiet = false, no_plots = false;
   std::vector<std::string> merge_dirs;
 };
+struct StudyArgs {
+  std::string tasks = "1000", seed = "1", shard = "1/1", jobs = "0", smooth_share = "0", out;
+  bool quiet = false;
+  std::vector<std::string> merge_dirs;
+};
+
 struct Args {
   std::string robot_file, qtext, xyz, rpy, from, out;
   bool json = false, quiet = false;
@@ -45,12 +51,18 @@ struct Args {
   ExperimentArgs experiment;
   std::string study_tasks = "1000", study_seed = "1", study_jobs = "0", study_out;
   bool study_quiet = false;
+  StudyArgs reliability;
 };
 
 struct Commands {
   CLI::App *fk = nullptr, *ik = nullptr, *workspace = nullptr, *plan = nullptr, *experiment = nullptr, *merge = nullptr,
-           *study = nullptr;
+           *study = nullptr, *reliability = nullptr, *reliability_merge = nullptr;
 };
+
+/// "k/n" with 1 <= k <= n <= max (InputError naming the flag).
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& flag, const std::string& text, std::uint64_t max);
+/// A number in [lo, hi] (InputError naming the flag).
+double parse_number(const std::string& flag, const std::string& text, double lo, double hi);
 
 /// Adds every subcommand and flag to `app`, bound to `a`.
 Commands define(CLI::App& app, Args& a);

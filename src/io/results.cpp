@@ -326,7 +326,10 @@ WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const 
     std::string h = "iteration";
     const std::size_t curves = out.results.front().convergence.size();
     for (const auto& r : out.results)
-      for (std::size_t c = 0; c < curves; ++c) h += "," + csv_field(curves == 1 ? r.optimizer : fmt::format("{}_{}", r.optimizer, names[c]));
+      for (std::size_t c = 0; c < curves; ++c) {
+        h.push_back(',');
+        h.append(csv_field(curves == 1 ? r.optimizer : fmt::format("{}_{}", r.optimizer, names[c])));
+      }
     std::string f = "# best total time [s] after each iteration\n" + h + '\n';
     std::size_t iters = 0;
     for (const auto& r : out.results)

@@ -31,7 +31,7 @@ plan::Task load_task_text(const std::string& text, const std::string& path) { re
 plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
-                          "control_period", "baseline_durations", "search", "certify_tolerance", "max_samples"});
+                          "control_period", "baseline_durations", "search", "certify_tolerance", "certify", "max_samples"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (t.name.empty() || t.name == "." || t.name == ".." || t.name.find('/') != std::string::npos)
@@ -168,6 +168,7 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   }
   if (root["max_samples"])
     t.max_samples = static_cast<std::size_t>(r.integer(root["max_samples"], "max_samples", 2, static_cast<long long>(plan::kMaxSamplesCeiling)));
+  if (root["certify"]) t.certify = r.boolean(root["certify"], "certify");
   if (root["certify_tolerance"]) t.certify_tolerance = r.positive(root["certify_tolerance"], "certify_tolerance");
   return t;
 }

@@ -214,7 +214,8 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     optim::CertifyOptions co;
     co.tolerance = task.certify_tolerance;
     co.max_seconds = task.waypoints.size() <= 4 ? 30.0 : 3.0;
-    auto cert = optim::certify_optimum(obj, box.lower, box.upper, co);
+    optim::Certificate cert;
+    if (task.certify) cert = optim::certify_optimum(obj, box.lower, box.upper, co);
     if (cert.status == optim::Certificate::Status::Infeasible) {
       const std::string who = groups.size() == 1 ? std::string("the synchronized problem") : fmt::format("joint {}", g + 1);
       throw io::InputError(fmt::format("limits: no segment durations within [{}, {}] s satisfy the velocity, acceleration, jerk and range limits of {}",

@@ -581,3 +581,23 @@ TEST(OutputFolder, WriteCommitAndRewriteKeepUnknownFiles) {
   for (const auto& e : fs::directory_iterator(dest)) { (void)e; ++entries; }
   EXPECT_EQ(entries, 3u) << "a.txt, user.txt, marker";
 }
+
+// ---- the property run ----
+TEST(PropertyRun, ShardsAddUpToTheSingleRunAndFindNoDefect) {
+  Sandbox sb;
+  const std::string n = ARMTRAJ_SANITIZED ? "40" : "200";
+  ASSERT_EQ(run(sb, {"study", "--tasks", n, "--seed", "11", "--quiet", "--out", "one"}).code, 0);
+  for (const std::string k : {"1", "2"})
+    ASSERT_EQ(run(sb, {"study", "--tasks", n, "--seed", "11", "--shard", k + "/2", "--jobs", "1", "--quiet", "--out", "s" + k}).code, 0);
+  const CliResult m = run(sb, {"study", "merge", "s1", "s2", "--quiet", "--out", "merged"});
+  ASSERT_EQ(m.code, 0) << m.err;
+  const auto one = nlohmann::json::parse(slurp(sb.work() / "one" / "study.json"))["counts"];
+  const auto merged = nlohmann::json::parse(slurp(sb.work() / "merged" / "study.json"))["counts"];
+  EXPECT_EQ(one, merged);
+  EXPECT_EQ(one["tasks"].get<int>(), std::stoi(n));
+  EXPECT_GT(one["planned"].get<int>(), std::stoi(n) / 2);
+  EXPECT_GT(one["samples_checked"].get<long>(), 1000);
+  EXPECT_EQ(one["internal_errors"].get<int>() + one["non_finite"].get<int>() + one["violations"].get<int>(), 0) << one.dump();
+  expect_input_error(run(sb, {"study", "merge", "s1", "--quiet", "--out", "m2"}), "1 of 2 shards");
+  expect_input_error(run(sb, {"study", "merge", "s1", "s1", "--quiet", "--out", "m3"}), "given twice");
+}

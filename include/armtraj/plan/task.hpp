@@ -61,6 +61,8 @@ struct Task {
   double min_duration = 0.05;                    ///< search box lower end where no bound follows [s]
   double max_duration = 10.0;                    ///< search box upper end [s]
   double certify_tolerance = 1e-6;               ///< [s]
+  /// Run the branch-and-bound certificate (task key certify); false skips it (no optimum, no gap).
+  bool certify = true;
   /// Resource guard: at most this many control samples per written trajectory (task key max_samples).
   std::size_t max_samples = 1'000'000;
   /// Jerk limit [rad/s³] the smooth method applies to joints without one (built-in task: 20).
