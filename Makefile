@@ -55,8 +55,9 @@ bench: build
 
 # Regenerates the committed report and figures under docs/ (all produced by the program).
 docs: build
-	./$(BUILD)/release/apps/armtraj experiment --quiet --out docs/experiment
-	rm -f docs/experiment/runs.csv docs/experiment/figures.gp
+	./$(BUILD)/release/apps/armtraj experiment --quiet --out $(BUILD)/docs-experiment
+	cd $(BUILD)/docs-experiment && cp report.md *.csv *.png $(CURDIR)/docs/experiment/
+	rm -f docs/experiment/runs.csv
 	./$(BUILD)/release/apps/armtraj plan --quiet --out $(BUILD)/docs-plan
 	./$(BUILD)/release/apps/armtraj plan --quiet --method smooth --out $(BUILD)/docs-smooth
 	mkdir -p docs/images
