@@ -20,7 +20,7 @@ armtraj_test(test_robot robot/test_robot_file.cpp robot/test_kinematics.cpp robo
 armtraj_test(test_trajectory trajectory/test_polynomial.cpp trajectory/test_spline353.cpp trajectory/test_multipoint.cpp
              trajectory/test_objective.cpp trajectory/test_trajectory.cpp)
 armtraj_test(test_optim optim/test_optimizers.cpp optim/test_certify.cpp optim/test_paper_task.cpp)
-armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp)
+armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp apps/test_golden.cpp)
 add_dependencies(test_cli armtraj_cli)
 armtraj_test(test_plan plan/test_experiment.cpp plan/test_planner.cpp)
 armtraj_test(test_io io/test_parsers.cpp)

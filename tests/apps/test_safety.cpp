@@ -20,91 +20,20 @@
 
 #include "armtraj/io/gnuplot.hpp"
 #include "armtraj/io/output_folder.hpp"
+#include "apps/cli_runner.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
 using namespace armtraj;
 using test::slurp;
+using test::Sandbox;
+using test::CliResult;
+using test::RunOptions;
+using test::spawn;
+using test::finish;
+using test::run;
 
 namespace {
-
-/// A fresh temporary folder for one test, removed at the end.
-class Sandbox {
- public:
-  Sandbox() {
-    std::string t = (fs::temp_directory_path() / "armtraj_safety_XXXXXX").string();
-    if (!::mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
-    root_ = t;
-    fs::create_directories(root_ / "home");
-    fs::create_directories(root_ / "work");
-  }
-  ~Sandbox() {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-  [[nodiscard]] const fs::path& root() const { return root_; }
-  [[nodiscard]] fs::path work() const { return root_ / "work"; }
-  [[nodiscard]] fs::path home() const { return root_ / "home"; }
-  fs::path write(const std::string& name, const std::string& text) const {
-    const auto p = work() / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-
- private:
-  fs::path root_;
-};
-
-struct CliResult {
-  int code = -1;
-  int signal = 0;
-  std::string out, err;
-};
-
-struct RunOptions {
-  fs::path cwd;                 ///< default: the sandbox's work folder
-  rlim_t max_file_bytes = 0;    ///< RLIMIT_FSIZE in the child (0: unlimited)
-};
-
-pid_t spawn(const Sandbox& sb, const std::vector<std::string>& args, const RunOptions& o, const fs::path& out, const fs::path& err) {
-  std::vector<std::string> v = {ARMTRAJ_CLI};
-  v.insert(v.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& s : v) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const std::string cwd = (o.cwd.empty() ? sb.work() : o.cwd).string(), home = sb.home().string();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fo = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), fe = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fo, 1);
-    ::dup2(fe, 2);
-    if (::chdir(cwd.c_str()) != 0) ::_exit(120);
-    ::setenv("HOME", home.c_str(), 1);
-    if (o.max_file_bytes) {
-      rlimit rl{o.max_file_bytes, o.max_file_bytes};
-      ::setrlimit(RLIMIT_FSIZE, &rl);
-    }
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-CliResult finish(pid_t pid, const fs::path& out, const fs::path& err) {
-  int st = 0;
-  ::waitpid(pid, &st, 0);
-  CliResult r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.signal = WIFSIGNALED(st) ? WTERMSIG(st) : 0;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-CliResult run(const Sandbox& sb, const std::vector<std::string>& args, const RunOptions& o = {}) {
-  const auto out = sb.root() / "stdout.txt", err = sb.root() / "stderr.txt";
-  return finish(spawn(sb, args, o, out, err), out, err);
-}
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
