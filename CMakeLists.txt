@@ -26,7 +26,8 @@ if(ARMTRAJ_WERROR)
   list(APPEND ARMTRAJ_WARNINGS -Werror)
 endif()
 if(ARMTRAJ_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 elseif(ARMTRAJ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -46,7 +47,8 @@ target_include_directories(armtraj PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(armtraj PUBLIC Eigen3::Eigen PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(armtraj PUBLIC Eigen3::Eigen
+                      PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 target_compile_definitions(armtraj PRIVATE ARMTRAJ_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

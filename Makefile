@@ -3,12 +3,13 @@ SHELL := /bin/bash
 BUILD ?= build
 JOBS ?= 2
 DEBS := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
-        libfmt-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev gnuplot-nox clang libfuzzer-14-dev
+        libfmt-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev gnuplot-nox clang libfuzzer-14-dev \
+        clang-format python3 git
 WERROR ?= $(if $(CI),ON,OFF)
 
 FUZZ_SECONDS ?= 60
 
-.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke bench docs clean
+.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke style format bench docs clean
 
 deps:
 	@missing=""; for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -28,6 +29,7 @@ demo: build
 	./$(BUILD)/release/apps/armtraj plan --method smooth --out results/paper_task_smooth
 
 test: build
+	$(MAKE) --no-print-directory style
 	ctest --preset release -j$(JOBS)
 	$(MAKE) --no-print-directory test-asan
 	$(MAKE) --no-print-directory fuzz-smoke
@@ -36,6 +38,13 @@ test-asan: deps
 	cmake --preset asan -DARMTRAJ_WERROR=$(WERROR) >/dev/null
 	cmake --build --preset asan -j$(JOBS)
 	ctest --preset asan -j$(JOBS)
+
+# clang-format (.clang-format) and at most 120 characters per line: checked by `make test`, applied by `make format`.
+style: deps
+	python3 tests/check_style.py
+
+format: deps
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
 
 # libFuzzer harnesses (task files, robot files, command line) under ASan+UBSan, built with clang.
 fuzz-build: deps

@@ -3,25 +3,24 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
-#include <cstdint>
 #include <cmath>
-#include <thread>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <optional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "cli.hpp"
 #include "armtraj/io/error.hpp"
 #include "armtraj/io/gnuplot.hpp"
 #include "armtraj/io/output_folder.hpp"
@@ -35,31 +34,36 @@
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/robot/workspace.hpp"
 #include "armtraj/version.hpp"
+#include "cli.hpp"
 
 using namespace armtraj;
 using cli::dump;
+using cli::ExperimentArgs;
 using cli::one_line;
 using cli::parse_count;
 using cli::parse_list;
 using cli::PlanArgs;
-using cli::ExperimentArgs;
 namespace fs = std::filesystem;
 
 namespace {
 
-robot::Robot load_robot_opt(const std::string& path) { return path.empty() ? robot::paper_robot() : io::load_robot(path); }
+robot::Robot load_robot_opt(const std::string& path) {
+  return path.empty() ? robot::paper_robot() : io::load_robot(path);
+}
 
-std::string fmt_num(double x, int prec = 4) { return std::isfinite(x) ? fmt::format("{:.{}f}", x, prec) : std::string("—"); }
+std::string fmt_num(double x, int prec = 4) {
+  return std::isfinite(x) ? fmt::format("{:.{}f}", x, prec) : std::string("—");
+}
 
 void print_table(const plan::PlanOutput& out) {
   const auto& t = out.task;
   const std::size_t nseg = t.waypoints.size() - 1;
   std::string seg_head;
   for (std::size_t k = 0; k < nseg && k < 6; ++k) seg_head += fmt::format("{:>9}", fmt::format("t{}", k + 1));
-  fmt::print("\narmtraj plan — task '{}', {} waypoints, {} mode, method {}, seed {}\n", t.name, t.waypoints.size(), plan::to_string(t.mode),
-             plan::to_string(t.method), t.settings.seed);
-  const std::string head = fmt::format("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}", "optimizer", "joint", seg_head, "total[s]", "optimum",
-                                       "gap[s]", "evals", "runtime", "limits");
+  fmt::print("\narmtraj plan — task '{}', {} waypoints, {} mode, method {}, seed {}\n", t.name, t.waypoints.size(),
+             plan::to_string(t.mode), plan::to_string(t.method), t.settings.seed);
+  const std::string head = fmt::format("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}", "optimizer", "joint",
+                                       seg_head, "total[s]", "optimum", "gap[s]", "evals", "runtime", "limits");
   fmt::print("{}\n{}\n", head, std::string(head.size(), '-'));
   auto rows = [&](const plan::MethodResult& r) {
     const bool shared = r.mode == plan::Mode::Synchronized;
@@ -67,26 +71,34 @@ void print_table(const plan::PlanOutput& out) {
       const auto& jr = r.joints[j];
       std::string segs;
       for (std::size_t k = 0; k < nseg && k < 6; ++k) segs += fmt::format("{:>9}", fmt_num(jr.segment_times[k]));
-      fmt::print("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}\n", j == 0 ? r.optimizer : "", shared ? "all" : t.robot.joints[j].name, segs,
-                 fmt_num(jr.total_time), fmt_num(jr.optimum), std::isfinite(jr.gap) ? fmt::format("{:.2e}", jr.gap) : "—",
+      fmt::print("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}\n", j == 0 ? r.optimizer : "",
+                 shared ? "all" : t.robot.joints[j].name, segs, fmt_num(jr.total_time), fmt_num(jr.optimum),
+                 std::isfinite(jr.gap) ? fmt::format("{:.2e}", jr.gap) : "—",
                  j == 0 && r.optimizer != "baseline" ? fmt::format("{}", r.evaluations) : "",
-                 j == 0 && r.optimizer != "baseline" ? fmt::format("{:.1f} ms", r.runtime_ms) : "", r.within_limits ? "ok" : "VIOLATED");
+                 j == 0 && r.optimizer != "baseline" ? fmt::format("{:.1f} ms", r.runtime_ms) : "",
+                 r.within_limits ? "ok" : "VIOLATED");
     }
-    if (!shared) fmt::print("{:<9} {:<7}{} {:>9}   (cycle: last joint arrives)\n", "", "cycle", std::string(9 * std::min<std::size_t>(nseg, 6), ' '), fmt_num(r.total_time));
+    if (!shared)
+      fmt::print("{:<9} {:<7}{} {:>9}   (cycle: last joint arrives)\n", "", "cycle",
+                 std::string(9 * std::min<std::size_t>(nseg, 6), ' '), fmt_num(r.total_time));
   };
   if (!t.baseline_durations.empty()) rows(out.baseline);
   for (const auto& r : out.results) rows(r);
   if (!out.results.empty())
-    fmt::print("physical lower bound of the cycle (bang-bang, per joint): {} s\n", fmt_num(out.results.front().lower_bound));
+    fmt::print("physical lower bound of the cycle (bang-bang, per joint): {} s\n",
+               fmt_num(out.results.front().lower_bound));
   for (const auto& r : out.results)
     if (!std::isfinite(r.optimum) && std::isfinite(r.optimum_lower))
-      fmt::print("{}: the optimal cycle is certified to lie in [{}, {}] s (wider than the tolerance, so no optimum is named); "
-                 "gap to the lower end ≤ {} s\n",
-                 r.optimizer, fmt_num(r.optimum_lower), fmt_num(r.optimum_upper), fmt_num(r.gap));
+      fmt::print(
+          "{}: the optimal cycle is certified to lie in [{}, {}] s (wider than the tolerance, so no optimum is named); "
+          "gap to the lower end ≤ {} s\n",
+          r.optimizer, fmt_num(r.optimum_lower), fmt_num(r.optimum_upper), fmt_num(r.gap));
   for (const auto& r : out.results)
     if (r.method == "smooth")
-      fmt::print("smooth: cycle {} s = {:.3f} × the optimal 3-5-3 cycle under the same limits ({} s), {:.3f} × the physical bound\n",
-                 fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference), r.total_time / r.lower_bound);
+      fmt::print(
+          "smooth: cycle {} s = {:.3f} × the optimal 3-5-3 cycle under the same limits ({} s), {:.3f} × the physical "
+          "bound\n",
+          fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference), r.total_time / r.lower_bound);
 }
 
 int cmd_fk(const std::string& robot_file, const std::string& qtext, bool json) {
@@ -99,16 +111,19 @@ int cmd_fk(const std::string& robot_file, const std::string& qtext, bool json) {
   j["position"] = {p.x(), p.y(), p.z()};
   j["rpy"] = {rpy.x(), rpy.y(), rpy.z()};
   j["matrix"] = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) j["matrix"].push_back({T.matrix()(r, 0), T.matrix()(r, 1), T.matrix()(r, 2), T.matrix()(r, 3)});
+  for (int r = 0; r < 4; ++r)
+    j["matrix"].push_back({T.matrix()(r, 0), T.matrix()(r, 1), T.matrix()(r, 2), T.matrix()(r, 3)});
   if (json) {
     std::cout << dump(j) << '\n';
   } else {
-    fmt::print("position [mm]: {:.6f} {:.6f} {:.6f}\nrpy [rad]:     {:.9f} {:.9f} {:.9f}\n", p.x(), p.y(), p.z(), rpy.x(), rpy.y(), rpy.z());
+    fmt::print("position [mm]: {:.6f} {:.6f} {:.6f}\nrpy [rad]:     {:.9f} {:.9f} {:.9f}\n", p.x(), p.y(), p.z(),
+               rpy.x(), rpy.y(), rpy.z());
   }
   return 0;
 }
 
-int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::string& rpy, const std::string& from, bool json) {
+int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::string& rpy, const std::string& from,
+           bool json) {
   robot::Kinematics kin(load_robot_opt(robot_file));
   const auto p = parse_list("--xyz", xyz, 3), r = parse_list("--rpy", rpy, 3);
   robot::JointVector prev = robot::JointVector::Zero(static_cast<Eigen::Index>(kin.dof()));
@@ -118,15 +133,20 @@ int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::str
   }
   const auto pose = robot::pose_from_xyz_rpy({p[0], p[1], p[2]}, {r[0], r[1], r[2]});
   std::vector<robot::IkSolution> sols;
-  if (robot::has_spherical_wrist(kin)) sols = robot::analytic_ik(kin, pose);
-  else if (auto s = robot::numeric_ik(kin, pose, prev)) sols.push_back(*s);
+  if (robot::has_spherical_wrist(kin))
+    sols = robot::analytic_ik(kin, pose);
+  else if (auto s = robot::numeric_ik(kin, pose, prev))
+    sols.push_back(*s);
   if (sols.empty())
     throw io::InputError(fmt::format("--xyz {} --rpy {}: unreachable pose: no inverse-kinematics solution", xyz, rpy));
   const auto pick = robot::select_solution(sols, prev);
   nlohmann::json j;
   j["solutions"] = nlohmann::json::array();
-  for (const auto& s : sols) j["solutions"].push_back({{"q", std::vector<double>(s.q.data(), s.q.data() + s.q.size())}, {"within_limits", s.within_limits}});
-  j["selected"] = pick ? nlohmann::json(std::vector<double>(pick->data(), pick->data() + pick->size())) : nlohmann::json(nullptr);
+  for (const auto& s : sols)
+    j["solutions"].push_back(
+        {{"q", std::vector<double>(s.q.data(), s.q.data() + s.q.size())}, {"within_limits", s.within_limits}});
+  j["selected"] =
+      pick ? nlohmann::json(std::vector<double>(pick->data(), pick->data() + pick->size())) : nlohmann::json(nullptr);
   if (json) {
     std::cout << dump(j) << '\n';
   } else {
@@ -134,14 +154,17 @@ int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::str
       fmt::print("solution {}: [{:.6f}]{}\n", i + 1,
                  fmt::join(std::vector<double>(sols[i].q.data(), sols[i].q.data() + sols[i].q.size()), ", "),
                  sols[i].within_limits ? "" : "  (outside the joint ranges)");
-    if (pick) fmt::print("selected (inside the ranges, closest to --from): [{:.6f}]\n", fmt::join(std::vector<double>(pick->data(), pick->data() + pick->size()), ", "));
-    else fmt::print("selected: none inside the joint ranges\n");
+    if (pick)
+      fmt::print("selected (inside the ranges, closest to --from): [{:.6f}]\n",
+                 fmt::join(std::vector<double>(pick->data(), pick->data() + pick->size()), ", "));
+    else
+      fmt::print("selected: none inside the joint ranges\n");
   }
   return 0;
 }
 
-int cmd_workspace(const std::string& robot_file, std::uint64_t samples, std::uint64_t seed, const std::string& out, bool json,
-                  bool quiet) {
+int cmd_workspace(const std::string& robot_file, std::uint64_t samples, std::uint64_t seed, const std::string& out,
+                  bool json, bool quiet) {
   robot::Kinematics kin(load_robot_opt(robot_file));
   io::OutputFolder folder(out, "--out " + out);
   robot::WorkspaceOptions o;
@@ -155,13 +178,14 @@ int cmd_workspace(const std::string& robot_file, std::uint64_t samples, std::uin
     const std::string gp =
         "set datafile separator ','\nset terminal pngcairo size 1200,1000 noenhanced\nset output 'workspace.png'\n" +
         fmt::format("set title {}\n", io::gnuplot_string(fmt::format("{} workspace: {} random configurations (seed {})",
-                                                                      kin.robot().name, samples, seed))) +
+                                                                     kin.robot().name, samples, seed))) +
         "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset zlabel 'z [mm]'\nset view 60,30\nset ticslevel 0\n"
         "splot 'workspace.csv' using 1:2:3 with dots lc rgb '#1f77b4' notitle\n";
     if (!io::render_gnuplot(folder, "workspace.gp", gp, {"workspace.png"}, false) && !quiet)
       fmt::print(stderr, "armtraj: gnuplot failed: workspace.png not drawn; the CSV is written\n");
   } else if (!quiet) {
-    fmt::print(stderr, "armtraj: gnuplot not found: workspace.png not drawn (install gnuplot-nox); the CSV is written\n");
+    fmt::print(stderr,
+               "armtraj: gnuplot not found: workspace.png not drawn (install gnuplot-nox); the CSV is written\n");
   }
   folder.commit();
   const fs::path dir = folder.path();
@@ -177,15 +201,17 @@ int cmd_workspace(const std::string& robot_file, std::uint64_t samples, std::uin
     std::cout << dump(j) << '\n';
   } else {
     fmt::print("workspace of '{}': {} samples, seed {}\n", kin.robot().name, samples, seed);
-    fmt::print("  x [{:.1f}, {:.1f}] mm, y [{:.1f}, {:.1f}] mm, z [{:.1f}, {:.1f}] mm\n", ws.min.x(), ws.max.x(), ws.min.y(), ws.max.y(), ws.min.z(), ws.max.z());
+    fmt::print("  x [{:.1f}, {:.1f}] mm, y [{:.1f}, {:.1f}] mm, z [{:.1f}, {:.1f}] mm\n", ws.min.x(), ws.max.x(),
+               ws.min.y(), ws.max.y(), ws.min.z(), ws.max.z());
     fmt::print("  volume ≈ {:.4g} mm³ ({} occupied {} mm voxels)\n", ws.volume_mm3, ws.voxels, o.voxel);
     for (const auto& f : folder.files()) fmt::print("  wrote {}\n", (dir / f).string());
   }
   return 0;
 }
 
-
-plan::Task task_from(const std::string& file) { return file.empty() ? plan::paper_task() : io::load_task(file); }
+plan::Task task_from(const std::string& file) {
+  return file.empty() ? plan::paper_task() : io::load_task(file);
+}
 
 int cmd_plan(const PlanArgs& a) {
   plan::Task t = task_from(a.task);
@@ -196,12 +222,15 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.seed.empty()) t.settings.seed = parse_count("--seed", a.seed, 0, std::uint64_t{1} << 62);
   const std::string out = a.out.empty() ? cli::default_out(t.name) : a.out;
   io::OutputFolder folder(out, a.out.empty() ? fmt::format("results folder {}", out) : "--out " + out);
-  auto progress = [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); };
+  auto progress = [&](const std::string& s) {
+    if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s);
+  };
   plan::PlanOutput po;
   try {
     po = plan::run_plan(t, progress);
   } catch (const io::InputError& e) {
-    if (!a.task.empty() && std::string(e.what()).rfind(a.task, 0) != 0) throw io::InputError(fmt::format("{}: {}", a.task, e.what()));
+    if (!a.task.empty() && std::string(e.what()).rfind(a.task, 0) != 0)
+      throw io::InputError(fmt::format("{}: {}", a.task, e.what()));
     throw;
   }
   progress(fmt::format("writing results to {}", folder.path().string()));
@@ -223,9 +252,10 @@ int cmd_plan(const PlanArgs& a) {
   return 0;
 }
 
-
 int cmd_experiment(const ExperimentArgs& a, bool merge) {
-  auto progress = [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); };
+  auto progress = [&](const std::string& s) {
+    if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s);
+  };
   const std::string out = a.out.empty() ? std::string("results/experiment") : a.out;
   io::OutputFolder folder(out, a.out.empty() ? fmt::format("results folder {}", out) : "--out " + out);
   if (merge) {
@@ -235,7 +265,8 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
     return 0;
   }
   plan::ExperimentOptions o;
-  o.seeds = parse_count("--seeds", a.seeds, 1, cli::kMaxSeeds, " (each seed runs every optimizer in every configuration)");
+  o.seeds =
+      parse_count("--seeds", a.seeds, 1, cli::kMaxSeeds, " (each seed runs every optimizer in every configuration)");
   o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", a.jobs, 0, 1'000'000), a.quiet);
   o.plots = !a.no_plots;
   o.task_file = a.task.empty() ? std::string() : fs::absolute(a.task).string();
@@ -249,14 +280,20 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
   folder.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.quiet) {
-    if (o.shard_count == 1) fmt::print("experiment: {} optimizer runs in {:.1f} s; report: {}/report.md\n", recs.size(), secs, folder.path().string());
-    else fmt::print("experiment shard {}/{}: {} optimizer runs in {:.1f} s; merge the shards with `armtraj experiment merge DIR...`\n", o.shard_index, o.shard_count, recs.size(), secs);
+    if (o.shard_count == 1)
+      fmt::print("experiment: {} optimizer runs in {:.1f} s; report: {}/report.md\n", recs.size(), secs,
+                 folder.path().string());
+    else
+      fmt::print(
+          "experiment shard {}/{}: {} optimizer runs in {:.1f} s; merge the shards with `armtraj experiment merge "
+          "DIR...`\n",
+          o.shard_index, o.shard_count, recs.size(), secs);
   }
   return 0;
 }
 
-int cmd_study(const std::string& tasks_text, const std::string& seed_text, const std::string& jobs_text, const std::string& out_arg,
-              bool quiet) {
+int cmd_study(const std::string& tasks_text, const std::string& seed_text, const std::string& jobs_text,
+              const std::string& out_arg, bool quiet) {
   plan::SmoothStudyOptions o;
   o.tasks = parse_count("--tasks", tasks_text, 1, cli::kMaxStudyTasks);
   o.seed = parse_count("--seed", seed_text, 0, std::uint64_t{1} << 62);
@@ -265,15 +302,24 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
   io::OutputFolder folder(out, out_arg.empty() ? fmt::format("results folder {}", out) : "--out " + out);
   const std::size_t tasks = o.tasks;
   const std::uint64_t seed = o.seed;
-  const auto rows = plan::smooth_study(o, [&](const std::string& s) { if (!quiet) fmt::print(stderr, "[armtraj] {}\n", s); });
-  std::string f = "# random tasks of `armtraj study-smooth`: cycle [s] of the smooth method, reference = optimal 3-5-3 / N-waypoint timing under the same limits\n";
+  const auto rows = plan::smooth_study(o, [&](const std::string& s) {
+    if (!quiet) fmt::print(stderr, "[armtraj] {}\n", s);
+  });
+  std::string f =
+      "# random tasks of `armtraj study-smooth`: cycle [s] of the smooth method, reference = optimal 3-5-3 / "
+      "N-waypoint timing under the same limits\n";
   f += "task,waypoints,cycle,reference,bound,cycle_over_bound,cycle_over_reference,within_limits\n";
   std::vector<double> rb, rr;
   std::size_t violations = 0, slower = 0, with_ref = 0;
   for (const auto& r : rows) {
-    f += fmt::format("{},{},{},{},{},{},{},{}\n", r.task, r.waypoints, r.cycle, r.reference, r.bound, r.cycle / r.bound, r.cycle / r.reference, r.within_limits);
+    f += fmt::format("{},{},{},{},{},{},{},{}\n", r.task, r.waypoints, r.cycle, r.reference, r.bound, r.cycle / r.bound,
+                     r.cycle / r.reference, r.within_limits);
     rb.push_back(r.cycle / r.bound);
-    if (std::isfinite(r.reference)) { rr.push_back(r.cycle / r.reference); ++with_ref; slower += r.cycle > r.reference * (1 + 1e-9); }
+    if (std::isfinite(r.reference)) {
+      rr.push_back(r.cycle / r.reference);
+      ++with_ref;
+      slower += r.cycle > r.reference * (1 + 1e-9);
+    }
     violations += !r.within_limits;
   }
   auto q = [](std::vector<double> v, double p) {
@@ -282,24 +328,40 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
     return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
   };
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-  nlohmann::json j = {{"tasks", tasks}, {"seed", seed}, {"violations", violations}, {"slower_than_reference", slower}, {"with_reference", with_ref},
-                      {"cycle_over_bound", {{"median", num(q(rb, 0.5))}, {"q1", num(q(rb, 0.25))}, {"q3", num(q(rb, 0.75))}, {"max", num(q(rb, 1.0))}}},
-                      {"cycle_over_reference", {{"median", num(q(rr, 0.5))}, {"max", num(q(rr, 1.0))}}}};
+  nlohmann::json j = {
+      {"tasks", tasks},
+      {"seed", seed},
+      {"violations", violations},
+      {"slower_than_reference", slower},
+      {"with_reference", with_ref},
+      {"cycle_over_bound",
+       {{"median", num(q(rb, 0.5))}, {"q1", num(q(rb, 0.25))}, {"q3", num(q(rb, 0.75))}, {"max", num(q(rb, 1.0))}}},
+      {"cycle_over_reference", {{"median", num(q(rr, 0.5))}, {"max", num(q(rr, 1.0))}}}};
   folder.write("smooth_study.csv", f);
   folder.write("summary.json", dump(j) + "\n");
   folder.commit();
   if (!quiet)
-    fmt::print("smooth study: {} random tasks; limit violations: {}; slower than the 3-5-3/N-waypoint reference: {} of {}\n"
-               "cycle / physical bound: median {:.3f} (quartiles {:.3f}–{:.3f}, max {:.3f}); cycle / reference: median {:.3f}, max {:.3f}\n"
-               "wrote {}/smooth_study.csv and summary.json\n",
-               tasks, violations, slower, with_ref, q(rb, 0.5), q(rb, 0.25), q(rb, 0.75), q(rb, 1.0), q(rr, 0.5), q(rr, 1.0), folder.path().string());
+    fmt::print(
+        "smooth study: {} random tasks; limit violations: {}; slower than the 3-5-3/N-waypoint reference: {} of {}\n"
+        "cycle / physical bound: median {:.3f} (quartiles {:.3f}–{:.3f}, max {:.3f}); cycle / reference: median "
+        "{:.3f}, max {:.3f}\n"
+        "wrote {}/smooth_study.csv and summary.json\n",
+        tasks, violations, slower, with_ref, q(rb, 0.5), q(rb, 0.25), q(rb, 0.75), q(rb, 1.0), q(rr, 0.5), q(rr, 1.0),
+        folder.path().string());
   return violations == 0 && slower == 0 ? 0 : 1;
 }
 
 nlohmann::json counts_json(const plan::ReliabilityCounts& c) {
-  return {{"tasks", c.tasks}, {"planned", c.planned}, {"input_errors", c.input_errors}, {"input_error_kinds", c.input_error_kinds},
-          {"internal_errors", c.internal_errors}, {"non_finite", c.non_finite}, {"violations", c.violations},
-          {"samples_checked", c.samples_checked}, {"smooth_tasks", c.smooth_tasks}, {"per_joint_tasks", c.per_joint_tasks},
+  return {{"tasks", c.tasks},
+          {"planned", c.planned},
+          {"input_errors", c.input_errors},
+          {"input_error_kinds", c.input_error_kinds},
+          {"internal_errors", c.internal_errors},
+          {"non_finite", c.non_finite},
+          {"violations", c.violations},
+          {"samples_checked", c.samples_checked},
+          {"smooth_tasks", c.smooth_tasks},
+          {"per_joint_tasks", c.per_joint_tasks},
           {"defects", c.defects}};
 }
 
@@ -319,13 +381,15 @@ plan::ReliabilityCounts counts_from(const nlohmann::json& j) {
   return c;
 }
 
-int report_counts(const plan::ReliabilityCounts& c, const std::string& what, const io::OutputFolder& folder, bool quiet) {
+int report_counts(const plan::ReliabilityCounts& c, const std::string& what, const io::OutputFolder& folder,
+                  bool quiet) {
   const std::size_t defects = c.internal_errors + c.non_finite + c.violations;
   if (!quiet) {
-    fmt::print("{}: {} random tasks, {} planned, {} rejected as input errors; {} internal errors, {} non-finite results, "
-               "{} limit violations ({} control samples checked)\nwrote {}/study.json\n",
-               what, c.tasks, c.planned, c.input_errors, c.internal_errors, c.non_finite, c.violations, c.samples_checked,
-               folder.path().string());
+    fmt::print(
+        "{}: {} random tasks, {} planned, {} rejected as input errors; {} internal errors, {} non-finite results, "
+        "{} limit violations ({} control samples checked)\nwrote {}/study.json\n",
+        what, c.tasks, c.planned, c.input_errors, c.internal_errors, c.non_finite, c.violations, c.samples_checked,
+        folder.path().string());
     for (const auto& d : c.defects) fmt::print("  defect: {}\n", d);
   }
   return defects == 0 ? 0 : 1;
@@ -349,19 +413,28 @@ int cmd_reliability(const cli::StudyArgs& a, bool merge) {
         const auto t = j.at("options").at("tasks").get<std::size_t>();
         const auto s = j.at("options").at("seed").dump() + j.at("options").at("smooth_share").dump();
         if (count && (n != count || t != tasks || s != seed))
-          throw io::InputError(fmt::format("{}: shard {}/{} of another study (tasks, seed or smooth share differ)", path.string(), k, n));
-        if (!shards.insert(k).second) throw io::InputError(fmt::format("{}: shard {}/{} given twice", path.string(), k, n));
+          throw io::InputError(fmt::format("{}: shard {}/{} of another study (tasks, seed or smooth share differ)",
+                                           path.string(), k, n));
+        if (!shards.insert(k).second)
+          throw io::InputError(fmt::format("{}: shard {}/{} given twice", path.string(), k, n));
         count = n;
         tasks = t;
         seed = s;
         total.add(counts_from(j.at("counts")));
       } catch (const nlohmann::json::exception& e) {
-        throw io::InputError(fmt::format("{}: not a study.json written by armtraj study ({})", path.string(), e.what()));
+        throw io::InputError(
+            fmt::format("{}: not a study.json written by armtraj study ({})", path.string(), e.what()));
       }
     }
-    if (shards.size() != count) throw io::InputError(fmt::format("study merge: {} of {} shards given", shards.size(), count));
-    folder.write("study.json", dump({{"program", "armtraj"}, {"version", kVersion}, {"shard", {1, 1}}, {"merged_shards", count},
-                                     {"options", {{"tasks", tasks}}}, {"counts", counts_json(total)}}) + "\n");
+    if (shards.size() != count)
+      throw io::InputError(fmt::format("study merge: {} of {} shards given", shards.size(), count));
+    folder.write("study.json", dump({{"program", "armtraj"},
+                                     {"version", kVersion},
+                                     {"shard", {1, 1}},
+                                     {"merged_shards", count},
+                                     {"options", {{"tasks", tasks}}},
+                                     {"counts", counts_json(total)}}) +
+                                   "\n");
     folder.commit();
     return report_counts(total, fmt::format("study (merged {} shards)", count), folder, a.quiet);
   }
@@ -372,13 +445,21 @@ int cmd_reliability(const cli::StudyArgs& a, bool merge) {
   o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", a.jobs, 0, 1'000'000), a.quiet);
   o.smooth_share = cli::parse_number("--smooth-share", a.smooth_share, 0, 1);
   const auto start = std::chrono::steady_clock::now();
-  const auto c = plan::reliability_study(o, [&](const std::string& s) { if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s); });
+  const auto c = plan::reliability_study(o, [&](const std::string& s) {
+    if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s);
+  });
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  folder.write("study.json", dump({{"program", "armtraj"}, {"version", kVersion}, {"shard", {o.shard_index, o.shard_count}},
-                                   {"options", {{"tasks", o.tasks}, {"seed", o.seed}, {"smooth_share", o.smooth_share}}},
-                                   {"wall_seconds", secs}, {"counts", counts_json(c)}}) + "\n");
+  folder.write("study.json",
+               dump({{"program", "armtraj"},
+                     {"version", kVersion},
+                     {"shard", {o.shard_index, o.shard_count}},
+                     {"options", {{"tasks", o.tasks}, {"seed", o.seed}, {"smooth_share", o.smooth_share}}},
+                     {"wall_seconds", secs},
+                     {"counts", counts_json(c)}}) +
+                   "\n");
   folder.commit();
-  return report_counts(c, fmt::format("study shard {}/{} ({:.0f} s)", o.shard_index, o.shard_count, secs), folder, a.quiet);
+  return report_counts(c, fmt::format("study shard {}/{} ({:.0f} s)", o.shard_index, o.shard_count, secs), folder,
+                       a.quiet);
 }
 
 int run(int argc, char** argv) {

@@ -16,16 +16,23 @@ std::string one_line(const std::string& s) {
   std::string o;
   for (char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') o += "\\n";
-    else if (c == '\r') o += "\\r";
-    else if (c == '\t') o += "\\t";
-    else if (u < 0x20 || u == 0x7f) o += fmt::format("\\x{:02x}", u);
-    else o += c;
+    if (c == '\n')
+      o += "\\n";
+    else if (c == '\r')
+      o += "\\r";
+    else if (c == '\t')
+      o += "\\t";
+    else if (u < 0x20 || u == 0x7f)
+      o += fmt::format("\\x{:02x}", u);
+    else
+      o += c;
   }
   return o;
 }
 
-std::string dump(const nlohmann::json& j) { return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace); }
+std::string dump(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 std::uint64_t parse_count(const std::string& flag, const std::string& text, std::uint64_t lo, std::uint64_t hi,
                           const std::string& how_to_raise) {
@@ -63,20 +70,22 @@ std::vector<double> parse_list(const std::string& flag, const std::string& text,
         throw std::invalid_argument(item);
       v.push_back(x);
     } catch (...) {
-      throw io::InputError(fmt::format("{} '{}': '{}' is not a finite number, expected {} comma-separated numbers", flag, text, item, expected));
+      throw io::InputError(fmt::format("{} '{}': '{}' is not a finite number, expected {} comma-separated numbers",
+                                       flag, text, item, expected));
     }
   }
-  if (v.size() != expected) throw io::InputError(fmt::format("{} '{}': {} values, expected {}", flag, text, v.size(), expected));
+  if (v.size() != expected)
+    throw io::InputError(fmt::format("{} '{}': {} values, expected {}", flag, text, v.size(), expected));
   return v;
 }
-
 
 /// Worker threads: 0 = all cores; more than the machine has are capped (results do not depend on it).
 unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   if (jobs == 0) return cores;
   if (jobs > cores) {
-    if (!quiet) fmt::print(stderr, "armtraj: {} {}: this machine runs {} threads at once; using {}\n", flag, jobs, cores, cores);
+    if (!quiet)
+      fmt::print(stderr, "armtraj: {} {}: this machine runs {} threads at once; using {}\n", flag, jobs, cores, cores);
     return cores;
   }
   return static_cast<unsigned>(jobs);
@@ -100,7 +109,8 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& flag, const s
 
 double parse_number(const std::string& flag, const std::string& text, double lo, double hi) {
   const auto v = parse_list(flag, text, 1).front();
-  if (!(v >= lo && v <= hi)) throw io::InputError(fmt::format("{} {}: out of range, expected {} to {}", flag, v, lo, hi));
+  if (!(v >= lo && v <= hi))
+    throw io::InputError(fmt::format("{} {}: out of range, expected {} to {}", flag, v, lo, hi));
   return v;
 }
 
@@ -122,7 +132,8 @@ Commands define(CLI::App& app, Args& a) {
   c.ik->add_flag("--json", a.json, "machine-readable output on stdout");
 
   c.workspace = app.add_subcommand("workspace", "Monte Carlo workspace: point cloud CSV, bounds, volume, 3-D plot");
-  c.workspace->add_option("--samples", a.samples, fmt::format("number of random configurations (1..{})", kMaxWorkspaceSamples));
+  c.workspace->add_option("--samples", a.samples,
+                          fmt::format("number of random configurations (1..{})", kMaxWorkspaceSamples));
   c.workspace->add_option("--seed", a.seed, "random seed");
   c.workspace->add_option("--robot", a.robot_file, "robot file (default: the built-in paper arm)");
   c.workspace->add_option("--out", a.out, "output folder")->default_val("results/workspace");
@@ -131,8 +142,10 @@ Commands define(CLI::App& app, Args& a) {
 
   c.plan = app.add_subcommand("plan", "plan the task (default: the built-in paper task)");
   c.plan->add_option("--task", a.plan.task, "task file (YAML)");
-  c.plan->add_option("--optimizer", a.plan.optimizer, "gkso | pso | ipso | all")->check(CLI::IsMember({"gkso", "pso", "ipso", "all"}));
-  c.plan->add_option("--mode", a.plan.mode, "synchronized | per-joint")->check(CLI::IsMember({"synchronized", "per-joint"}));
+  c.plan->add_option("--optimizer", a.plan.optimizer, "gkso | pso | ipso | all")
+      ->check(CLI::IsMember({"gkso", "pso", "ipso", "all"}));
+  c.plan->add_option("--mode", a.plan.mode, "synchronized | per-joint")
+      ->check(CLI::IsMember({"synchronized", "per-joint"}));
   c.plan->add_option("--method", a.plan.method, "spline353 | smooth")->check(CLI::IsMember({"spline353", "smooth"}));
   c.plan->add_option("--seed", a.plan.seed, "seed of every optimizer (overrides the task's)");
   c.plan->add_option("--out", a.plan.out, "output folder (default results/<task name>/)");
@@ -140,12 +153,14 @@ Commands define(CLI::App& app, Args& a) {
   c.plan->add_flag("--quiet", a.plan.quiet, "no progress and no table");
   c.plan->add_flag("--no-plots", a.plan.no_plots, "skip the PNG figures (gnuplot)");
 
-
-  c.experiment = app.add_subcommand("experiment", "reproduce the paper's Tables 4-7 and Figures 9 and 11 with many seeds");
+  c.experiment =
+      app.add_subcommand("experiment", "reproduce the paper's Tables 4-7 and Figures 9 and 11 with many seeds");
   c.experiment->add_option("--task", a.experiment.task, "task file (default: the built-in paper task)");
   c.experiment->add_option("--seeds", a.experiment.seeds, fmt::format("seeds 1..N per cell (N <= {})", kMaxSeeds));
-  c.experiment->add_option("--jobs", a.experiment.jobs, "worker threads (default 0: all cores; capped to the cores); results do not depend on it");
-  c.experiment->add_option("--shard", a.experiment.shard, "run slice k of n of the seeds (k/n), for spreading over machines");
+  c.experiment->add_option("--jobs", a.experiment.jobs,
+                           "worker threads (default 0: all cores; capped to the cores); results do not depend on it");
+  c.experiment->add_option("--shard", a.experiment.shard,
+                           "run slice k of n of the seeds (k/n), for spreading over machines");
   c.experiment->add_option("--out", a.experiment.out, "output folder (default results/experiment)");
   c.experiment->add_flag("--quiet", a.experiment.quiet, "no progress on stderr");
   c.experiment->add_flag("--no-plots", a.experiment.no_plots, "skip the PNG figures");
@@ -155,7 +170,9 @@ Commands define(CLI::App& app, Args& a) {
   c.merge->add_flag("--quiet", a.experiment.quiet, "no progress on stderr");
   c.merge->add_flag("--no-plots", a.experiment.no_plots, "skip the PNG figures");
 
-  c.study = app.add_subcommand("study-smooth", "the smooth method on random tasks: violations, cycle against the 3-5-3 reference and the physical bound");
+  c.study = app.add_subcommand(
+      "study-smooth",
+      "the smooth method on random tasks: violations, cycle against the 3-5-3 reference and the physical bound");
   c.study->add_option("--tasks", a.study_tasks, "number of random tasks");
   c.study->add_option("--seed", a.study_seed, "task i is drawn from seed + i");
   c.study->add_option("--jobs", a.study_jobs, "worker threads (default 0: all cores; capped to the cores)");
@@ -163,12 +180,14 @@ Commands define(CLI::App& app, Args& a) {
   c.study->add_flag("--quiet", a.study_quiet, "no progress and no summary");
 
   auto& r = a.reliability;
-  c.reliability = app.add_subcommand("study", "property run: random tasks planned end to end, every result checked (sharded)");
+  c.reliability =
+      app.add_subcommand("study", "property run: random tasks planned end to end, every result checked (sharded)");
   c.reliability->add_option("--tasks", r.tasks, "number of random tasks (task i is drawn from seed + i)");
   c.reliability->add_option("--seed", r.seed, "seed of task 0");
   c.reliability->add_option("--shard", r.shard, "run tasks i with i mod n = k - 1 (k/n), for spreading over machines");
   c.reliability->add_option("--jobs", r.jobs, "worker threads (default 0: all cores; capped to the cores)");
-  c.reliability->add_option("--smooth-share", r.smooth_share, "fraction of tasks planned with the smooth method (0..1)");
+  c.reliability->add_option("--smooth-share", r.smooth_share,
+                            "fraction of tasks planned with the smooth method (0..1)");
   c.reliability->add_option("--out", r.out, "output folder (default results/study)");
   c.reliability->add_flag("--quiet", r.quiet, "no progress and no summary");
   c.reliability_merge = c.reliability->add_subcommand("merge", "add up the counts of shard folders");
@@ -190,7 +209,8 @@ void check_values(const Args& a, const Commands& c) {
   }
   if (*c.plan && !a.plan.seed.empty()) (void)parse_count("--seed", a.plan.seed, 0, std::uint64_t{1} << 62);
   if (*c.experiment && !*c.merge) {
-    (void)parse_count("--seeds", a.experiment.seeds, 1, kMaxSeeds, " (each seed runs every optimizer in every configuration)");
+    (void)parse_count("--seeds", a.experiment.seeds, 1, kMaxSeeds,
+                      " (each seed runs every optimizer in every configuration)");
     (void)parse_count("--jobs", a.experiment.jobs, 0, 1'000'000);
   }
   if (*c.reliability && !*c.reliability_merge) {

@@ -17,11 +17,16 @@ const plan::Task& paper() {
   static const plan::Task t = plan::paper_task();
   return t;
 }
-trajectory::TimeObjective joint_objective(std::size_t j) { return plan::time_objective(paper(), {j}, paper().limits); }
-trajectory::TimeObjective sync_objective() { return plan::time_objective(paper(), {}, paper().limits); }
+trajectory::TimeObjective joint_objective(std::size_t j) {
+  return plan::time_objective(paper(), {j}, paper().limits);
+}
+trajectory::TimeObjective sync_objective() {
+  return plan::time_objective(paper(), {}, paper().limits);
+}
 /// 1024 duration triples around joint j's certified optimum, scaled by U(lo, hi) per entry, keeping
 /// only feasible ones when asked.
-std::vector<double> durations_near_optimum(const trajectory::TimeObjective& obj, std::uint64_t seed, double lo, double hi, bool feasible_only) {
+std::vector<double> durations_near_optimum(const trajectory::TimeObjective& obj, std::uint64_t seed, double lo,
+                                           double hi, bool feasible_only) {
   const auto box = optim::default_duration_box(obj);
   const auto c = optim::certify_optimum(obj, box.lower, box.upper);
   std::mt19937_64 g(seed);

@@ -16,11 +16,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     robot.validate();
     bool moderate = robot.dof() <= 64;
     for (const auto& j : robot.joints)
-      moderate = moderate && std::abs(j.a) < 1e100 && std::abs(j.d) < 1e100 && std::abs(j.lower) < 1e100 && std::abs(j.upper) < 1e100;
+      moderate = moderate && std::abs(j.a) < 1e100 && std::abs(j.d) < 1e100 && std::abs(j.lower) < 1e100 &&
+                 std::abs(j.upper) < 1e100;
     if (moderate) {  // finite, moderate parameters must give a finite pose
       armtraj::robot::Kinematics kin(robot);
       armtraj::robot::JointVector q = armtraj::robot::JointVector::Zero(static_cast<Eigen::Index>(robot.dof()));
-      for (std::size_t j = 0; j < robot.dof(); ++j) q[static_cast<Eigen::Index>(j)] = 0.5 * (robot.joints[j].lower + robot.joints[j].upper);
+      for (std::size_t j = 0; j < robot.dof(); ++j)
+        q[static_cast<Eigen::Index>(j)] = 0.5 * (robot.joints[j].lower + robot.joints[j].upper);
       if (!kin.forward(q).matrix().allFinite()) std::abort();
     }
   } catch (const armtraj::io::InputError&) {

@@ -4,9 +4,11 @@ find_package(orocos_kdl REQUIRED)
 # One executable per module; each test case registered with ctest.
 function(armtraj_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE armtraj::armtraj GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json yaml-cpp
+  target_link_libraries(${name} PRIVATE armtraj::armtraj GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json
+                        yaml-cpp
                         ${orocos_kdl_LIBRARIES})
-  target_include_directories(${name} PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${name} PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE ${ARMTRAJ_WARNINGS} -Wno-conversion)
   target_compile_definitions(${name} PRIVATE
     ARMTRAJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -16,7 +18,8 @@ function(armtraj_test name)
 endfunction()
 
 include(GoogleTest)
-armtraj_test(test_robot robot/test_robot_file.cpp robot/test_kinematics.cpp robot/test_inverse_kinematics.cpp robot/test_workspace.cpp)
+armtraj_test(test_robot robot/test_robot_file.cpp robot/test_kinematics.cpp robot/test_inverse_kinematics.cpp
+             robot/test_workspace.cpp)
 armtraj_test(test_trajectory trajectory/test_polynomial.cpp trajectory/test_spline353.cpp trajectory/test_multipoint.cpp
              trajectory/test_objective.cpp trajectory/test_trajectory.cpp)
 armtraj_test(test_optim optim/test_optimizers.cpp optim/test_certify.cpp optim/test_paper_task.cpp)

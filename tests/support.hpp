@@ -3,9 +3,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <numbers>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,10 +27,12 @@ inline std::string slurp(const std::filesystem::path& p) {
 }
 
 /// Case counts shrink under the sanitizer build, which runs ~10× slower; the release run uses the full counts.
-inline int cases(int n) { return ARMTRAJ_SANITIZED ? std::max(1, n / 10) : n; }
+inline int cases(int n) {
+  return ARMTRAJ_SANITIZED ? std::max(1, n / 10) : n;
+}
 
-inline robot::Robot make_arm(const std::string& name, robot::DhConvention c, const double (&alpha)[6], const double (&a)[6],
-                             const double (&d)[6], const double (&offset)[6]) {
+inline robot::Robot make_arm(const std::string& name, robot::DhConvention c, const double (&alpha)[6],
+                             const double (&a)[6], const double (&d)[6], const double (&offset)[6]) {
   robot::Robot r;
   r.name = name;
   r.convention = c;
@@ -65,7 +67,8 @@ inline robot::Robot ur5_standard() {
 }
 /// The same numbers read in the other convention.
 inline robot::Robot reread(robot::Robot r) {
-  r.convention = r.convention == robot::DhConvention::Standard ? robot::DhConvention::Modified : robot::DhConvention::Standard;
+  r.convention =
+      r.convention == robot::DhConvention::Standard ? robot::DhConvention::Modified : robot::DhConvention::Standard;
   r.name += "_reread";
   return r;
 }

@@ -8,14 +8,19 @@ std::string gnuplot_string(std::string_view s) {
   std::string out = "'";
   for (char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    if (c == '\'') out += "''";
-    else if (u < 0x20 || u == 0x7f) out += ' ';
-    else out += c;
+    if (c == '\'')
+      out += "''";
+    else if (u < 0x20 || u == 0x7f)
+      out += ' ';
+    else
+      out += c;
   }
   return out + "'";
 }
 
-bool have_gnuplot() { return find_program("gnuplot").has_value(); }
+bool have_gnuplot() {
+  return find_program("gnuplot").has_value();
+}
 
 bool render_gnuplot(OutputFolder& folder, const std::string& script_name, const std::string& script,
                     const std::vector<std::string>& outputs, bool keep_script, std::vector<std::string>* produced) {

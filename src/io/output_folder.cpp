@@ -44,7 +44,9 @@ Registry& registry() {
   return r;
 }
 
-std::string errno_text(int e) { return std::strerror(e); }
+std::string errno_text(int e) {
+  return std::strerror(e);
+}
 
 void fsync_dir(const fs::path& d) {
   const int fd = ::open(d.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -87,7 +89,7 @@ void remove_stale_staging(const fs::path& dir) {
     const auto name = it->path().filename().string();
     const pid_t pid = staging_pid(name);
     if (pid == 0 || pid == ::getpid()) continue;
-    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;                    // its run is still alive
+    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;               // its run is still alive
     if (!fs::is_regular_file(it->path() / kStagingTag, ec)) continue;  // not one of ours
     std::error_code rm;
     fs::remove_all(it->path(), rm);
@@ -150,8 +152,8 @@ OutputFolder::OutputFolder(const std::string& dest, std::string origin) : origin
     std::error_code e2;
     (void)fs::canonical(abs, e2);
     if (e2)
-      throw InputError(fmt::format("{}: is a symbolic link that cannot be followed ({}), expected a folder", origin_,
-                                   e2.message()));
+      throw InputError(
+          fmt::format("{}: is a symbolic link that cannot be followed ({}), expected a folder", origin_, e2.message()));
   }
   dest_ = fs::weakly_canonical(abs, ec);
   if (ec) throw InputError(fmt::format("{}: cannot resolve the path ({})", origin_, ec.message()));
@@ -160,8 +162,10 @@ OutputFolder::OutputFolder(const std::string& dest, std::string origin) : origin
   if (dest_ == dest_.root_path())
     throw InputError(fmt::format("{}: refusing to write into the root folder, expected a results folder", origin_));
   if (!cwd.empty() && is_ancestor_or_self(dest_, cwd))
-    throw InputError(fmt::format("{}: is the current folder or one of its parents ({}); name a results folder "
-                                 "inside it, e.g. results/run1", origin_, dest_.string()));
+    throw InputError(
+        fmt::format("{}: is the current folder or one of its parents ({}); name a results folder "
+                    "inside it, e.g. results/run1",
+                    origin_, dest_.string()));
   if (!home.empty() && is_ancestor_or_self(dest_, home))
     throw InputError(fmt::format("{}: is the home folder or one of its parents ({}); name a results folder inside it",
                                  origin_, dest_.string()));
@@ -177,9 +181,10 @@ OutputFolder::OutputFolder(const std::string& dest, std::string origin) : origin
   for (fs::directory_iterator it(dest_, ec), end; !ec && it != end; it.increment(ec)) {
     const auto name = it->path().filename().string();
     if (staging_pid(name) != 0 && fs::is_regular_file(it->path() / kStagingTag)) continue;  // a dead run of ours
-    throw InputError(fmt::format("{}: {} is not empty and is not an armtraj results folder (no {} marker); "
-                                 "choose a new or empty folder",
-                                 origin_, dest_.string(), kMarker));
+    throw InputError(
+        fmt::format("{}: {} is not empty and is not an armtraj results folder (no {} marker); "
+                    "choose a new or empty folder",
+                    origin_, dest_.string(), kMarker));
   }
   if (ec) throw InputError(fmt::format("{}: cannot read {} ({})", origin_, dest_.string(), ec.message()));
 }
@@ -264,8 +269,8 @@ void OutputFolder::discard(const std::string& name) {
 }
 
 void OutputFolder::write_marker(const std::vector<std::string>& files) {
-  nlohmann::json j = {{"program", "armtraj"}, {"note", "files written by armtraj's last run into this folder"},
-                      {"files", files}};
+  nlohmann::json j = {
+      {"program", "armtraj"}, {"note", "files written by armtraj's last run into this folder"}, {"files", files}};
   const fs::path tmp = staging_ / (std::string(kMarker) + ".new");
   std::error_code ec;
   fs::remove(tmp, ec);

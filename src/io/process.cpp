@@ -92,7 +92,10 @@ ProcessResult run_program(const fs::path& program, const std::vector<std::string
   for (;;) {
     const pid_t w = ::waitpid(pid, &status, WNOHANG);
     if (w == pid) break;
-    if (w < 0 && errno != EINTR) { status = -1; break; }
+    if (w < 0 && errno != EINTR) {
+      status = -1;
+      break;
+    }
     if (std::chrono::steady_clock::now() > deadline) {
       ::kill(pid, SIGKILL);
       ::waitpid(pid, &status, 0);

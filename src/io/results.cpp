@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 namespace armtraj::io {
 
 namespace {
-nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+nlohmann::json num(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
 
 nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
   nlohmann::json j;
@@ -51,8 +53,11 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
     x["optimum"] = num(jr.optimum);
     x["gap"] = num(jr.gap);
     x["optimum_interval"] = {num(jr.optimum_lower), num(jr.optimum_upper)};
-    x["peaks"] = {{"velocity", jr.peaks.v_abs}, {"acceleration", jr.peaks.a_abs}, {"jerk", jr.peaks.j_abs},
-                  {"position_min", jr.peaks.q_min}, {"position_max", jr.peaks.q_max}};
+    x["peaks"] = {{"velocity", jr.peaks.v_abs},
+                  {"acceleration", jr.peaks.a_abs},
+                  {"jerk", jr.peaks.j_abs},
+                  {"position_min", jr.peaks.q_min},
+                  {"position_max", jr.peaks.q_max}};
     j["joints"].push_back(x);
   }
   j["convergence"] = r.convergence;
@@ -89,10 +94,12 @@ std::string plot_script(const plan::PlanOutput& out, const std::vector<std::stri
   const char* file[3] = {"positions.png", "velocities.png", "accelerations.png"};
   const std::size_t cols = all.size() <= 2 ? all.size() : 2, rows = (all.size() + cols - 1) / cols;
   for (int qk = 0; qk < 3; ++qk) {
-    s += fmt::format("set output '{}'\nset multiplot layout {},{} title {}\n", file[qk], rows, cols,
-                     gnuplot_string(fmt::format("joint {} ({}, {} mode)", quantity[qk], t.name, plan::to_string(t.mode))));
+    s += fmt::format(
+        "set output '{}'\nset multiplot layout {},{} title {}\n", file[qk], rows, cols,
+        gnuplot_string(fmt::format("joint {} ({}, {} mode)", quantity[qk], t.name, plan::to_string(t.mode))));
     for (const auto* r : all) {
-      s += fmt::format("set title '{} — cycle {:.4f} s'\nset xlabel 'time [s]'\nset ylabel '{}'\n", r->optimizer, r->total_time, quantity[qk]);
+      s += fmt::format("set title '{} — cycle {:.4f} s'\nset xlabel 'time [s]'\nset ylabel '{}'\n", r->optimizer,
+                       r->total_time, quantity[qk]);
       if (qk > 0) {
         double L = 0;
         for (const auto& l : limits) L = std::max(L, qk == 1 ? l.max_velocity : l.max_acceleration);
@@ -102,24 +109,29 @@ std::string plot_script(const plan::PlanOutput& out, const std::vector<std::stri
       }
       std::string plot = "plot ";
       for (std::size_t j = 0; j < n; ++j)
-        plot += fmt::format("'trajectory_{}.csv' using 1:{} with lines lw 2 title {}, ", r->optimizer, 2 + j + n * static_cast<std::size_t>(qk), gnuplot_string(names[j]));
+        plot += fmt::format("'trajectory_{}.csv' using 1:{} with lines lw 2 title {}, ", r->optimizer,
+                            2 + j + n * static_cast<std::size_t>(qk), gnuplot_string(names[j]));
       if (qk > 0) {  // the limits, dashed
         double lim = qk == 1 ? limits[0].max_velocity : limits[0].max_acceleration;
         bool uniform = true;
         for (const auto& l : limits) uniform &= (qk == 1 ? l.max_velocity : l.max_acceleration) == lim;
         if (uniform) {
-          plot += fmt::format("{} with lines dt 2 lc 'black' title 'limit', {} with lines dt 2 lc 'black' notitle", lim, -lim);
+          plot += fmt::format("{} with lines dt 2 lc 'black' title 'limit', {} with lines dt 2 lc 'black' notitle", lim,
+                              -lim);
         } else {
           for (std::size_t j = 0; j < n; ++j) {
             const double l = qk == 1 ? limits[j].max_velocity : limits[j].max_acceleration;
-            plot += fmt::format("{} with lines dt 2 lc {} title {}, {} with lines dt 2 lc {} notitle, ", l, j + 1, gnuplot_string(names[j] + " limit"), -l, j + 1);
+            plot += fmt::format("{} with lines dt 2 lc {} title {}, {} with lines dt 2 lc {} notitle, ", l, j + 1,
+                                gnuplot_string(names[j] + " limit"), -l, j + 1);
           }
           plot.erase(plot.size() - 2);
         }
       } else {
-        plot += fmt::format("'waypoints_{}.csv' using 1:2 with points pt 7 ps 1.2 lc 'black' title 'waypoints'", r->optimizer);
+        plot += fmt::format("'waypoints_{}.csv' using 1:2 with points pt 7 ps 1.2 lc 'black' title 'waypoints'",
+                            r->optimizer);
         for (std::size_t j = 1; j < n; ++j)
-          plot += fmt::format(", 'waypoints_{}.csv' using {}:{} with points pt 7 ps 1.2 lc 'black' notitle", r->optimizer, 2 * j + 1, 2 * j + 2);
+          plot += fmt::format(", 'waypoints_{}.csv' using {}:{} with points pt 7 ps 1.2 lc 'black' notitle",
+                              r->optimizer, 2 * j + 1, 2 * j + 2);
       }
       s += plot + "\n";
     }
@@ -130,24 +142,31 @@ std::string plot_script(const plan::PlanOutput& out, const std::vector<std::stri
     const std::size_t curves = out.results.front().convergence.size();
     const std::size_t cc = curves == 1 ? 1 : 3, cr = (curves + cc - 1) / cc;
     s += "set key inside top right\n";
-    s += fmt::format("set output 'convergence.png'\nset multiplot layout {},{} title 'convergence: best total time per iteration'\n", cr, cc);
+    s += fmt::format(
+        "set output 'convergence.png'\nset multiplot layout {},{} title 'convergence: best total time per iteration'\n",
+        cr, cc);
     for (std::size_t c = 0; c < curves; ++c) {
-      s += fmt::format("set title {}\nset xlabel 'iteration'\nset ylabel 'best total time [s]'\n", gnuplot_string(curves == 1 ? std::string("synchronized") : names[c]));
+      s += fmt::format("set title {}\nset xlabel 'iteration'\nset ylabel 'best total time [s]'\n",
+                       gnuplot_string(curves == 1 ? std::string("synchronized") : names[c]));
       std::string plot = "plot ";
       std::size_t col = 2 + c;
       for (std::size_t k = 0; k < out.results.size(); ++k, col += curves)
         plot += fmt::format("'convergence.csv' using 1:{} with lines lw 2 title '{}', ", col, out.results[k].optimizer);
       if (out.results.front().joints.size() > c && std::isfinite(out.results.front().joints[c].optimum))
-        plot += fmt::format("{} with lines dt 2 lc 'black' title 'certified optimum', ", out.results.front().joints[c].optimum);
+        plot += fmt::format("{} with lines dt 2 lc 'black' title 'certified optimum', ",
+                            out.results.front().joints[c].optimum);
       plot.erase(plot.size() - 2);
       s += plot + "\n";
     }
     s += "unset multiplot\n";
   }
   // end-effector path (paper Fig. 10)
-  s += "set key outside right top\nset output 'path3d.png'\nset title 'end-effector path [mm]'\nset xlabel 'x'\nset ylabel 'y'\nset zlabel 'z'\nset view 60,30\nset ticslevel 0\n";
+  s += "set key outside right top\nset output 'path3d.png'\nset title 'end-effector path [mm]'\nset xlabel 'x'\nset "
+       "ylabel 'y'\nset zlabel 'z'\nset view 60,30\nset ticslevel 0\n";
   std::string sp = "splot ";
-  for (const auto* r : all) sp += fmt::format("'ee_path_{}.csv' using 2:3:4 with lines lw 2 title '{} ({:.0f} mm)', ", r->optimizer, r->optimizer, r->path_length_mm);
+  for (const auto* r : all)
+    sp += fmt::format("'ee_path_{}.csv' using 2:3:4 with lines lw 2 title '{} ({:.0f} mm)', ", r->optimizer,
+                      r->optimizer, r->path_length_mm);
   sp += "'ee_waypoints.csv' using 2:3:4 with points pt 7 ps 2 lc 'black' title 'waypoints'";
   s += sp + "\n";
   return s;
@@ -164,12 +183,16 @@ std::string limit_violation(const plan::MethodResult& r, const std::vector<traje
     const std::string& n = names[j];
     if (!std::isfinite(p.q_min) || !std::isfinite(p.q_max) || !std::isfinite(p.v_abs) || !std::isfinite(p.a_abs))
       what.push_back(fmt::format("{} has non-finite values", n));
-    if (p.q_min < L.lower - tol) what.push_back(fmt::format("{} position {:.6g} rad < range lower end {:.6g}", n, p.q_min, L.lower));
-    if (p.q_max > L.upper + tol) what.push_back(fmt::format("{} position {:.6g} rad > range upper end {:.6g}", n, p.q_max, L.upper));
-    if (p.v_abs > L.max_velocity * (1 + tol)) what.push_back(fmt::format("{} |velocity| {:.6g} rad/s > limit {:.6g}", n, p.v_abs, L.max_velocity));
+    if (p.q_min < L.lower - tol)
+      what.push_back(fmt::format("{} position {:.6g} rad < range lower end {:.6g}", n, p.q_min, L.lower));
+    if (p.q_max > L.upper + tol)
+      what.push_back(fmt::format("{} position {:.6g} rad > range upper end {:.6g}", n, p.q_max, L.upper));
+    if (p.v_abs > L.max_velocity * (1 + tol))
+      what.push_back(fmt::format("{} |velocity| {:.6g} rad/s > limit {:.6g}", n, p.v_abs, L.max_velocity));
     if (p.a_abs > L.max_acceleration * (1 + tol))
       what.push_back(fmt::format("{} |acceleration| {:.6g} rad/s^2 > limit {:.6g}", n, p.a_abs, L.max_acceleration));
-    if (p.j_abs > L.max_jerk * (1 + tol)) what.push_back(fmt::format("{} |jerk| {:.6g} rad/s^3 > limit {:.6g}", n, p.j_abs, L.max_jerk));
+    if (p.j_abs > L.max_jerk * (1 + tol))
+      what.push_back(fmt::format("{} |jerk| {:.6g} rad/s^3 > limit {:.6g}", n, p.j_abs, L.max_jerk));
   }
   if (what.empty() && !r.within_limits) what.push_back("the exact limit check failed");
   if (what.empty()) return {};
@@ -242,13 +265,15 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
   j["method"] = plan::to_string(t.method);
   j["settings"] = {{"population", t.settings.population},
                    {"iterations", t.settings.iterations},
-                   {"max_evaluations", t.settings.max_evaluations ? nlohmann::json(*t.settings.max_evaluations) : nlohmann::json(nullptr)},
+                   {"max_evaluations",
+                    t.settings.max_evaluations ? nlohmann::json(*t.settings.max_evaluations) : nlohmann::json(nullptr)},
                    {"init", t.settings.init == optim::Initialisation::Uniform ? "uniform" : "chaotic"},
                    {"optimizers", t.optimizers},
                    {"control_period", t.control_period},
                    {"search_box", {t.min_duration, t.max_duration}},
                    {"certify_tolerance", t.certify_tolerance}};
-  j["robot"] = {{"name", t.robot.name}, {"convention", robot::to_string(t.robot.convention)}, {"joints", joint_names(t)}};
+  j["robot"] = {
+      {"name", t.robot.name}, {"convention", robot::to_string(t.robot.convention)}, {"joints", joint_names(t)}};
   j["waypoints"] = t.waypoints;
   if (!t.cartesian.empty()) {
     nlohmann::json c = nlohmann::json::array();
@@ -262,8 +287,11 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
   const auto limits = t.method == plan::Method::Smooth ? plan::smooth_limits(t) : t.limits;
   nlohmann::json lim = nlohmann::json::array();
   for (std::size_t k = 0; k < limits.size(); ++k)
-    lim.push_back({{"joint", t.robot.joints[k].name}, {"range", {limits[k].lower, limits[k].upper}}, {"velocity", limits[k].max_velocity},
-                   {"acceleration", limits[k].max_acceleration}, {"jerk", num(limits[k].max_jerk)}});
+    lim.push_back({{"joint", t.robot.joints[k].name},
+                   {"range", {limits[k].lower, limits[k].upper}},
+                   {"velocity", limits[k].max_velocity},
+                   {"acceleration", limits[k].max_acceleration},
+                   {"jerk", num(limits[k].max_jerk)}});
   j["limits"] = lim;
   const auto lb = plan::physical_lower_bound(t);
   j["physical_lower_bound"] = {{"cycle", lb.cycle}, {"joints", lb.joint}};
@@ -272,7 +300,12 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
   for (const auto& r : out.results) j["results"].push_back(result_json(r, t));
   nlohmann::json certs = nlohmann::json::array();
   for (const auto& c : out.certificates)
-    certs.push_back({{"status", optim::to_string(c.status)}, {"x", c.x}, {"upper", num(c.upper)}, {"lower", num(c.lower)}, {"boxes", c.boxes}, {"runtime_ms", c.wall_ms}});
+    certs.push_back({{"status", optim::to_string(c.status)},
+                     {"x", c.x},
+                     {"upper", num(c.upper)},
+                     {"lower", num(c.lower)},
+                     {"boxes", c.boxes},
+                     {"runtime_ms", c.wall_ms}});
   j["certificates"] = certs;
   return j;
 }
@@ -292,16 +325,19 @@ WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const 
     if (!warning.empty()) rep.notes.push_back(fmt::format("{}: {}", r->optimizer, warning));
     const auto samples = r->trajectory.sample(t.control_period);
     folder.write(fmt::format("trajectory_{}.csv", r->optimizer), trajectory_csv(samples, warning));
-    folder.write(fmt::format("ros_joint_trajectory_{}.yaml", r->optimizer), ros_trajectory_yaml(names, samples, warning));
+    folder.write(fmt::format("ros_joint_trajectory_{}.yaml", r->optimizer),
+                 ros_trajectory_yaml(names, samples, warning));
     // end-effector path and waypoint arrival times (plots, path length)
-    std::string ee = comment(warning) + "# end-effector origin from FK at the control samples: t [s], x, y, z [mm]\nt,x,y,z\n";
+    std::string ee =
+        comment(warning) + "# end-effector origin from FK at the control samples: t [s], x, y, z [mm]\nt,x,y,z\n";
     for (const auto& s : samples) {
       const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(s.q.data(), static_cast<Eigen::Index>(s.q.size()));
       const Eigen::Vector3d p = kin.forward(q).translation();
       ee += fmt::format("{},{},{},{}\n", s.t, p.x(), p.y(), p.z());
     }
     folder.write(fmt::format("ee_path_{}.csv", r->optimizer), ee);
-    std::string wp = comment(warning) + "# arrival time of each joint at each waypoint: t_j [s], q_j [rad] pairs per joint\n";
+    std::string wp =
+        comment(warning) + "# arrival time of each joint at each waypoint: t_j [s], q_j [rad] pairs per joint\n";
     for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
       std::string line;
       for (std::size_t j = 0; j < t.joints(); ++j) {
@@ -316,7 +352,8 @@ WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const 
   {
     std::string ew = "# waypoints in Cartesian space: k, x, y, z [mm]\n";
     for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
-      const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(t.waypoints[k].data(), static_cast<Eigen::Index>(t.joints()));
+      const robot::JointVector q =
+          Eigen::Map<const Eigen::VectorXd>(t.waypoints[k].data(), static_cast<Eigen::Index>(t.joints()));
       const Eigen::Vector3d p = kin.forward(q).translation();
       ew += fmt::format("{},{},{},{}\n", k, p.x(), p.y(), p.z());
     }
@@ -345,8 +382,9 @@ WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const 
   if (opt.plots) {
     if (have_gnuplot()) {
       std::vector<std::string> produced;
-      if (!render_gnuplot(folder, "plots.gp", plot_script(out, names), {"positions.png", "velocities.png", "accelerations.png",
-                          "convergence.png", "path3d.png"}, true, &produced))
+      if (!render_gnuplot(folder, "plots.gp", plot_script(out, names),
+                          {"positions.png", "velocities.png", "accelerations.png", "convergence.png", "path3d.png"},
+                          true, &produced))
         rep.notes.push_back("gnuplot failed: plots incomplete");
     } else {
       rep.notes.push_back("gnuplot not found: no plots written (install gnuplot-nox)");

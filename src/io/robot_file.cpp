@@ -11,30 +11,41 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
   robot::Robot rb;
   if (n["name"]) rb.name = r.name(n["name"], p("name"));
   const auto conv = r.string(r.required(n, path, "convention"), p("convention"));
-  if (conv == "standard") rb.convention = robot::DhConvention::Standard;
-  else if (conv == "modified") rb.convention = robot::DhConvention::Modified;
-  else r.fail(n["convention"], p("convention"), fmt::format("value '{}' is not a DH convention, expected 'standard' or 'modified'", conv));
+  if (conv == "standard")
+    rb.convention = robot::DhConvention::Standard;
+  else if (conv == "modified")
+    rb.convention = robot::DhConvention::Modified;
+  else
+    r.fail(n["convention"], p("convention"),
+           fmt::format("value '{}' is not a DH convention, expected 'standard' or 'modified'", conv));
   const YAML::Node joints = r.required(n, path, "joints");
   r.require_sequence(joints, p("joints"));
   if (joints.size() == 0) r.fail(joints, p("joints"), "no joints, expected at least 1");
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const YAML::Node j = joints[i];
     const std::string jp = fmt::format("{}[{}]", p("joints"), i);
-    r.check_keys(j, jp, {"name", "type", "alpha", "a", "d", "offset", "range", "max_velocity", "max_acceleration", "max_jerk"});
+    r.check_keys(
+        j, jp, {"name", "type", "alpha", "a", "d", "offset", "range", "max_velocity", "max_acceleration", "max_jerk"});
     robot::Joint jt;
     jt.name = j["name"] ? r.name(j["name"], jp + ".name") : fmt::format("joint{}", i + 1);
     if (j["type"]) {
       const auto t = r.string(j["type"], jp + ".type");
-      if (t == "revolute") jt.type = robot::JointType::Revolute;
-      else if (t == "prismatic") jt.type = robot::JointType::Prismatic;
-      else r.fail(j["type"], jp + ".type", fmt::format("value '{}' is not a joint type, expected 'revolute' or 'prismatic'", t));
+      if (t == "revolute")
+        jt.type = robot::JointType::Revolute;
+      else if (t == "prismatic")
+        jt.type = robot::JointType::Prismatic;
+      else
+        r.fail(j["type"], jp + ".type",
+               fmt::format("value '{}' is not a joint type, expected 'revolute' or 'prismatic'", t));
     }
     jt.alpha = r.number(r.required(j, jp, "alpha"), jp + ".alpha");
     jt.a = r.number(r.required(j, jp, "a"), jp + ".a");
     jt.d = r.number(r.required(j, jp, "d"), jp + ".d");
     if (j["offset"]) jt.offset = r.number(j["offset"], jp + ".offset");
     const auto range = r.numbers(r.required(j, jp, "range"), jp + ".range", 2);
-    if (range[0] > range[1]) r.fail(j["range"], jp + ".range", fmt::format("lower {} > upper {}, expected lower <= upper", range[0], range[1]));
+    if (range[0] > range[1])
+      r.fail(j["range"], jp + ".range",
+             fmt::format("lower {} > upper {}, expected lower <= upper", range[0], range[1]));
     jt.lower = range[0];
     jt.upper = range[1];
     jt.max_velocity = r.positive(r.required(j, jp, "max_velocity"), jp + ".max_velocity");

@@ -11,7 +11,8 @@
 namespace armtraj::io {
 
 namespace {
-std::vector<double> per_joint(const YamlReader& r, const YAML::Node& n, const std::string& path, std::size_t joints, bool positive) {
+std::vector<double> per_joint(const YamlReader& r, const YAML::Node& n, const std::string& path, std::size_t joints,
+                              bool positive) {
   if (n.IsSequence()) {
     auto v = r.numbers(n, path, joints);
     if (positive)
@@ -24,18 +25,24 @@ std::vector<double> per_joint(const YamlReader& r, const YAML::Node& n, const st
 }
 }  // namespace
 
-plan::Task load_task(const std::string& path) { return parse_task(YamlReader::from_file(path), path); }
+plan::Task load_task(const std::string& path) {
+  return parse_task(YamlReader::from_file(path), path);
+}
 
-plan::Task load_task_text(const std::string& text, const std::string& path) { return parse_task(YamlReader::from_text(text, path), path); }
+plan::Task load_task_text(const std::string& text, const std::string& path) {
+  return parse_task(YamlReader::from_text(text, path), path);
+}
 
 plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
-  r.check_keys(root, "", {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
-                          "control_period", "baseline_durations", "search", "certify_tolerance", "certify", "max_samples"});
+  r.check_keys(root, "",
+               {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
+                "control_period", "baseline_durations", "search", "certify_tolerance", "certify", "max_samples"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (t.name.empty() || t.name == "." || t.name == ".." || t.name.find('/') != std::string::npos)
-    r.fail(root["name"], "name", fmt::format("'{}' is not a valid task name (it names the default results folder)", t.name));
+    r.fail(root["name"], "name",
+           fmt::format("'{}' is not a valid task name (it names the default results folder)", t.name));
 
   // robot: "paper" | path | inline mapping
   const YAML::Node rb = r.required(root, "", "robot");
@@ -63,10 +70,12 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
       for (std::size_t j = 0; j < nj; ++j)
         if (row[j] < t.robot.joints[j].lower || row[j] > t.robot.joints[j].upper)
           r.fail(wp["joint"][k][j], fmt::format("waypoints.joint[{}][{}]", k, j),
-                 fmt::format("joint {} value {} rad is outside its range [{}, {}]", j + 1, row[j], t.robot.joints[j].lower, t.robot.joints[j].upper));
+                 fmt::format("joint {} value {} rad is outside its range [{}, {}]", j + 1, row[j],
+                             t.robot.joints[j].lower, t.robot.joints[j].upper));
       t.waypoints.push_back(row);
     }
-    if (t.waypoints.size() < 2) r.fail(wp["joint"], "waypoints.joint", fmt::format("{} waypoints, expected at least 2", t.waypoints.size()));
+    if (t.waypoints.size() < 2)
+      r.fail(wp["joint"], "waypoints.joint", fmt::format("{} waypoints, expected at least 2", t.waypoints.size()));
   } else if (wp["cartesian"]) {
     r.require_sequence(wp["cartesian"], "waypoints.cartesian");
     for (std::size_t k = 0; k < wp["cartesian"].size(); ++k) {
@@ -77,7 +86,9 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
       const auto rpy = r.numbers(r.required(c, p, "rpy"), p + ".rpy", 3);
       t.cartesian.push_back({Eigen::Vector3d(xyz[0], xyz[1], xyz[2]), Eigen::Vector3d(rpy[0], rpy[1], rpy[2])});
     }
-    if (t.cartesian.size() < 2) r.fail(wp["cartesian"], "waypoints.cartesian", fmt::format("{} waypoints, expected at least 2", t.cartesian.size()));
+    if (t.cartesian.size() < 2)
+      r.fail(wp["cartesian"], "waypoints.cartesian",
+             fmt::format("{} waypoints, expected at least 2", t.cartesian.size()));
     if (wp["start"]) t.ik_start = r.numbers(wp["start"], "waypoints.start", nj);
   } else {
     r.fail(wp, "waypoints", "missing 'joint' or 'cartesian'");
@@ -116,35 +127,51 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
       const auto name = r.string(o[i], fmt::format("optimizers[{}]", i));
       bool known = false;
       for (const auto& k : optim::optimizer_names()) known |= k == name;
-      if (!known) r.fail(o[i], fmt::format("optimizers[{}]", i), fmt::format("unknown optimizer '{}', expected gkso, pso or ipso", name));
+      if (!known)
+        r.fail(o[i], fmt::format("optimizers[{}]", i),
+               fmt::format("unknown optimizer '{}', expected gkso, pso or ipso", name));
       t.optimizers.push_back(name);
     }
   }
   if (root["settings"]) {
     const YAML::Node s = root["settings"];
     r.check_keys(s, "settings", {"population", "iterations", "max_evaluations", "init"});
-    if (s["population"]) t.settings.population = static_cast<std::size_t>(r.integer(s["population"], "settings.population", 2, 100000));
-    if (s["iterations"]) t.settings.iterations = static_cast<std::size_t>(r.integer(s["iterations"], "settings.iterations", 1, 1000000));
-    if (s["max_evaluations"]) t.settings.max_evaluations = static_cast<std::size_t>(r.integer(s["max_evaluations"], "settings.max_evaluations", 2, 1000000000));
+    if (s["population"])
+      t.settings.population = static_cast<std::size_t>(r.integer(s["population"], "settings.population", 2, 100000));
+    if (s["iterations"])
+      t.settings.iterations = static_cast<std::size_t>(r.integer(s["iterations"], "settings.iterations", 1, 1000000));
+    if (s["max_evaluations"])
+      t.settings.max_evaluations =
+          static_cast<std::size_t>(r.integer(s["max_evaluations"], "settings.max_evaluations", 2, 1000000000));
     if (s["init"]) {
       const auto i = r.string(s["init"], "settings.init");
-      if (i == "uniform") t.settings.init = optim::Initialisation::Uniform;
-      else if (i == "chaotic") t.settings.init = optim::Initialisation::Chaotic;
-      else r.fail(s["init"], "settings.init", fmt::format("value '{}' is not an initialisation, expected 'uniform' or 'chaotic'", i));
+      if (i == "uniform")
+        t.settings.init = optim::Initialisation::Uniform;
+      else if (i == "chaotic")
+        t.settings.init = optim::Initialisation::Chaotic;
+      else
+        r.fail(s["init"], "settings.init",
+               fmt::format("value '{}' is not an initialisation, expected 'uniform' or 'chaotic'", i));
     }
   }
   if (root["seed"]) t.settings.seed = static_cast<std::uint64_t>(r.integer(root["seed"], "seed", 0, (1LL << 62)));
   if (root["mode"]) {
     const auto m = r.string(root["mode"], "mode");
-    if (m == "synchronized") t.mode = plan::Mode::Synchronized;
-    else if (m == "per-joint") t.mode = plan::Mode::PerJoint;
-    else r.fail(root["mode"], "mode", fmt::format("value '{}' is not a mode, expected 'synchronized' or 'per-joint'", m));
+    if (m == "synchronized")
+      t.mode = plan::Mode::Synchronized;
+    else if (m == "per-joint")
+      t.mode = plan::Mode::PerJoint;
+    else
+      r.fail(root["mode"], "mode", fmt::format("value '{}' is not a mode, expected 'synchronized' or 'per-joint'", m));
   }
   if (root["method"]) {
     const auto m = r.string(root["method"], "method");
-    if (m == "spline353") t.method = plan::Method::Spline353;
-    else if (m == "smooth") t.method = plan::Method::Smooth;
-    else r.fail(root["method"], "method", fmt::format("value '{}' is not a method, expected 'spline353' or 'smooth'", m));
+    if (m == "spline353")
+      t.method = plan::Method::Spline353;
+    else if (m == "smooth")
+      t.method = plan::Method::Smooth;
+    else
+      r.fail(root["method"], "method", fmt::format("value '{}' is not a method, expected 'spline353' or 'smooth'", m));
   }
   if (root["control_period"]) t.control_period = r.positive(root["control_period"], "control_period");
   const std::size_t nw = t.cartesian.empty() ? t.waypoints.size() : t.cartesian.size();
@@ -152,7 +179,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     t.baseline_durations = r.numbers(root["baseline_durations"], "baseline_durations", nw - 1);
     for (std::size_t i = 0; i < t.baseline_durations.size(); ++i)
       if (t.baseline_durations[i] <= 0)
-        r.fail(root["baseline_durations"][i], fmt::format("baseline_durations[{}]", i), fmt::format("value {} must be > 0", t.baseline_durations[i]));
+        r.fail(root["baseline_durations"][i], fmt::format("baseline_durations[{}]", i),
+               fmt::format("value {} must be > 0", t.baseline_durations[i]));
   } else if (nw == 4) {
     t.baseline_durations = {3, 8, 3};
   } else {
@@ -164,10 +192,12 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     if (s["min_duration"]) t.min_duration = r.positive(s["min_duration"], "search.min_duration");
     if (s["max_duration"]) t.max_duration = r.positive(s["max_duration"], "search.max_duration");
     if (t.max_duration <= t.min_duration)
-      r.fail(s, "search", fmt::format("max_duration {} <= min_duration {}, expected max > min", t.max_duration, t.min_duration));
+      r.fail(s, "search",
+             fmt::format("max_duration {} <= min_duration {}, expected max > min", t.max_duration, t.min_duration));
   }
   if (root["max_samples"])
-    t.max_samples = static_cast<std::size_t>(r.integer(root["max_samples"], "max_samples", 2, static_cast<long long>(plan::kMaxSamplesCeiling)));
+    t.max_samples = static_cast<std::size_t>(
+        r.integer(root["max_samples"], "max_samples", 2, static_cast<long long>(plan::kMaxSamplesCeiling)));
   if (root["certify"]) t.certify = r.boolean(root["certify"], "certify");
   if (root["certify_tolerance"]) t.certify_tolerance = r.positive(root["certify_tolerance"], "certify_tolerance");
   return t;

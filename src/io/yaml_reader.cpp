@@ -34,7 +34,12 @@ constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
 std::pair<std::size_t, std::size_t> line_col(const std::string& text, std::size_t pos) {
   std::size_t line = 1, col = 1;
   for (std::size_t i = 0; i < pos && i < text.size(); ++i) {
-    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
   }
   return {line, col};
 }
@@ -46,11 +51,21 @@ std::size_t invalid_utf8(const std::string& s) {
     const auto c = static_cast<unsigned char>(s[i]);
     std::size_t n = 0;
     std::uint32_t cp = 0;
-    if (c < 0x80) { ++i; continue; }
-    if ((c & 0xE0) == 0xC0) { n = 1; cp = c & 0x1F; }
-    else if ((c & 0xF0) == 0xE0) { n = 2; cp = c & 0x0F; }
-    else if ((c & 0xF8) == 0xF0) { n = 3; cp = c & 0x07; }
-    else return i;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    if ((c & 0xE0) == 0xC0) {
+      n = 1;
+      cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      n = 2;
+      cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      n = 3;
+      cp = c & 0x07;
+    } else
+      return i;
     for (std::size_t k = 1; k <= n; ++k) {
       if (i + k >= s.size()) return i;
       const auto d = static_cast<unsigned char>(s[i + k]);
@@ -75,8 +90,10 @@ class DocumentCounter : public YAML::EventHandler {
  public:
   explicit DocumentCounter(DocumentCount& c) : c_(c) {}
   void OnDocumentStart(const YAML::Mark& m) override {
-    if (++c_.count == 1) c_.first = m;
-    else if (c_.count == 2) c_.second = m;
+    if (++c_.count == 1)
+      c_.first = m;
+    else if (c_.count == 2)
+      c_.second = m;
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
@@ -102,7 +119,8 @@ DocumentCount count_documents(const std::string& text) {
 }
 
 /// Rejects non-scalar keys and duplicate keys anywhere in the tree (aliases are visited once).
-void check_tree(const YamlReader& r, const YAML::Node& n, const std::string& path, std::set<std::size_t>& seen, int depth) {
+void check_tree(const YamlReader& r, const YAML::Node& n, const std::string& path, std::set<std::size_t>& seen,
+                int depth) {
   if (depth > 64) r.fail(n, path, "nested deeper than 64 levels");
   if (!n.IsMap() && !n.IsSequence()) return;
   if (!seen.insert(static_cast<std::size_t>(n.Mark().pos)).second) return;
@@ -118,7 +136,8 @@ void check_tree(const YamlReader& r, const YAML::Node& n, const std::string& pat
     const std::string p = path.empty() ? key : path + "." + key;
     const auto [it, fresh] = keys.emplace(key, kv.first.Mark());
     if (!fresh)
-      r.fail(kv.first, p, fmt::format("duplicate key '{}' (first given at line {}); give each key once", key, it->second.line + 1));
+      r.fail(kv.first, p,
+             fmt::format("duplicate key '{}' (first given at line {}); give each key once", key, it->second.line + 1));
     check_tree(r, kv.second, p, seen, depth + 1);
   }
 }
@@ -126,10 +145,13 @@ void check_tree(const YamlReader& r, const YAML::Node& n, const std::string& pat
 
 YamlReader YamlReader::from_file(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(fmt::format("{}: cannot open file (no such regular file)", path));
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(fmt::format("{}: cannot open file (no such regular file)", path));
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(fmt::format("{}: cannot read ({})", path, ec.message()));
-  if (size > kMaxFileBytes) throw InputError(fmt::format("{}: {} bytes, expected at most {} for a robot or task file", path, size, kMaxFileBytes));
+  if (size > kMaxFileBytes)
+    throw InputError(
+        fmt::format("{}: {} bytes, expected at most {} for a robot or task file", path, size, kMaxFileBytes));
   std::ifstream f(path, std::ios::binary);
   std::stringstream ss;
   ss << f.rdbuf();
@@ -151,12 +173,12 @@ YamlReader YamlReader::from_text(const std::string& text, const std::string& fil
   try {
     const DocumentCount docs = count_documents(text);
     if (docs.stuck)
-      throw InputError(fmt::format("{}:{}:{}: malformed YAML: the parser cannot continue here", file, docs.second.line + 1,
-                                   docs.second.column + 1));
+      throw InputError(fmt::format("{}:{}:{}: malformed YAML: the parser cannot continue here", file,
+                                   docs.second.line + 1, docs.second.column + 1));
     if (docs.count == 0) throw InputError(fmt::format("{}: empty file, expected a YAML mapping", file));
     if (docs.count > 1)
-      throw InputError(fmt::format("{}:{}:{}: a second YAML document ('---'), expected exactly one", file, docs.second.line + 1,
-                                   docs.second.column + 1));
+      throw InputError(fmt::format("{}:{}:{}: a second YAML document ('---'), expected exactly one", file,
+                                   docs.second.line + 1, docs.second.column + 1));
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}:{}: malformed YAML: {}", file, e.mark.line + 1, e.mark.column + 1, e.msg));
@@ -173,7 +195,8 @@ std::string YamlReader::name(const YAML::Node& n, const std::string& path) const
   if (s.size() > 200) fail(n, path, fmt::format("name of {} bytes, expected at most 200", s.size()));
   for (char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) fail(n, path, fmt::format("name contains the control character 0x{:02x}, expected printable text", u));
+    if (u < 0x20 || u == 0x7f)
+      fail(n, path, fmt::format("name contains the control character 0x{:02x}, expected printable text", u));
   }
   return s;
 }
@@ -199,7 +222,8 @@ void YamlReader::require_sequence(const YAML::Node& n, const std::string& path) 
   if (!n.IsSequence()) fail(n, path, "expected a list");
 }
 
-void YamlReader::check_keys(const YAML::Node& n, const std::string& path, std::initializer_list<const char*> allowed) const {
+void YamlReader::check_keys(const YAML::Node& n, const std::string& path,
+                            std::initializer_list<const char*> allowed) const {
   require_map(n, path);
   for (const auto& kv : n) {
     if (!kv.first.IsScalar()) fail(kv.first, path, "a key must be a plain string");
@@ -210,11 +234,16 @@ void YamlReader::check_keys(const YAML::Node& n, const std::string& path, std::i
     for (const char* a : allowed) {
       if (key == a) ok = true;
       const auto d = edit_distance(key, a);
-      if (d < best) { best = d; nearest = a; }
+      if (d < best) {
+        best = d;
+        nearest = a;
+      }
     }
     if (!ok) {
       const std::string p = path.empty() ? key : path + "." + key;
-      fail(kv.first, p, fmt::format("unknown key '{}'{}", key, nearest.empty() ? "" : fmt::format(" (did you mean '{}'?)", nearest)));
+      fail(
+          kv.first, p,
+          fmt::format("unknown key '{}'{}", key, nearest.empty() ? "" : fmt::format(" (did you mean '{}'?)", nearest)));
     }
   }
 }
@@ -230,7 +259,10 @@ YAML::Node YamlReader::required(const YAML::Node& n, const std::string& path, co
 static bool parse_pi_expr(std::string s, double& out) {
   s.erase(std::remove(s.begin(), s.end(), ' '), s.end());
   double sign = 1;
-  if (!s.empty() && (s[0] == '-' || s[0] == '+')) { sign = s[0] == '-' ? -1 : 1; s.erase(0, 1); }
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) {
+    sign = s[0] == '-' ? -1 : 1;
+    s.erase(0, 1);
+  }
   double factor = 1, divisor = 1;
   const auto pos = s.find("pi");
   if (pos == std::string::npos) return false;
@@ -289,7 +321,8 @@ std::string YamlReader::string(const YAML::Node& n, const std::string& path) con
   return n.Scalar();
 }
 
-std::vector<double> YamlReader::numbers(const YAML::Node& n, const std::string& path, std::optional<std::size_t> size) const {
+std::vector<double> YamlReader::numbers(const YAML::Node& n, const std::string& path,
+                                        std::optional<std::size_t> size) const {
   require_sequence(n, path);
   if (size && n.size() != *size) fail(n, path, fmt::format("has {} entries, expected {}", n.size(), *size));
   std::vector<double> out;

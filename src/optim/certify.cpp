@@ -17,20 +17,23 @@ namespace detail {
 std::array<double, 5> hermite_basis(double s, int d) {
   const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
   switch (d) {
-    case 0: return {10 * s3 - 15 * s4 + 6 * s5, s - 6 * s3 + 8 * s4 - 3 * s5, 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5,
-                    -4 * s3 + 7 * s4 - 3 * s5, 0.5 * s3 - s4 + 0.5 * s5};
-    case 1: return {30 * s2 - 60 * s3 + 30 * s4, 1 - 18 * s2 + 32 * s3 - 15 * s4, s - 4.5 * s2 + 6 * s3 - 2.5 * s4,
-                    -12 * s2 + 28 * s3 - 15 * s4, 1.5 * s2 - 4 * s3 + 2.5 * s4};
-    case 2: return {60 * s - 180 * s2 + 120 * s3, -36 * s + 96 * s2 - 60 * s3, 1 - 9 * s + 18 * s2 - 10 * s3,
-                    -24 * s + 84 * s2 - 60 * s3, 3 * s - 12 * s2 + 10 * s3};
-    default: return {60 - 360 * s + 360 * s2, -36 + 192 * s - 180 * s2, -9 + 36 * s - 30 * s2,
-                     -24 + 168 * s - 180 * s2, 3 - 24 * s + 30 * s2};
+    case 0:
+      return {10 * s3 - 15 * s4 + 6 * s5, s - 6 * s3 + 8 * s4 - 3 * s5, 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5,
+              -4 * s3 + 7 * s4 - 3 * s5, 0.5 * s3 - s4 + 0.5 * s5};
+    case 1:
+      return {30 * s2 - 60 * s3 + 30 * s4, 1 - 18 * s2 + 32 * s3 - 15 * s4, s - 4.5 * s2 + 6 * s3 - 2.5 * s4,
+              -12 * s2 + 28 * s3 - 15 * s4, 1.5 * s2 - 4 * s3 + 2.5 * s4};
+    case 2:
+      return {60 * s - 180 * s2 + 120 * s3, -36 * s + 96 * s2 - 60 * s3, 1 - 9 * s + 18 * s2 - 10 * s3,
+              -24 * s + 84 * s2 - 60 * s3, 3 * s - 12 * s2 + 10 * s3};
+    default:
+      return {60 - 360 * s + 360 * s2, -36 + 192 * s - 180 * s2, -9 + 36 * s - 30 * s2, -24 + 168 * s - 180 * s2,
+              3 - 24 * s + 30 * s2};
   }
 }
 
-
-double cell_knapsack_bound(std::size_t D, const double* lo_box, const double* hi_box, const double* c, const double* gl, const double* gh,
-                           double beta) {
+double cell_knapsack_bound(std::size_t D, const double* lo_box, const double* hi_box, const double* c, const double* gl,
+                           const double* gh, double beta) {
   double best = std::numeric_limits<double>::infinity();
   const unsigned cells = 1u << D;
   for (unsigned cell = 0; cell < cells; ++cell) {
@@ -50,7 +53,8 @@ double cell_knapsack_bound(std::size_t D, const double* lo_box, const double* hi
       std::size_t order[8];
       for (std::size_t k = 0; k < D; ++k) order[k] = k;
       for (std::size_t i1 = 1; i1 < D; ++i1)
-        for (std::size_t i2 = i1; i2 > 0 && sl[order[i2]] < sl[order[i2 - 1]]; --i2) std::swap(order[i2], order[i2 - 1]);
+        for (std::size_t i2 = i1; i2 > 0 && sl[order[i2]] < sl[order[i2 - 1]]; --i2)
+          std::swap(order[i2], order[i2 - 1]);
       for (std::size_t oi = 0; oi < D && excess > 0; ++oi) {
         const std::size_t k = order[oi];
         if (sl[k] >= 0) break;
@@ -69,18 +73,23 @@ double cell_knapsack_bound(std::size_t D, const double* lo_box, const double* hi
 
 const char* to_string(Certificate::Status s) {
   switch (s) {
-    case Certificate::Status::Certified: return "certified";
-    case Certificate::Status::Infeasible: return "infeasible";
-    case Certificate::Status::Budget: return "budget";
-    case Certificate::Status::Unsupported: return "unsupported";
+    case Certificate::Status::Certified:
+      return "certified";
+    case Certificate::Status::Infeasible:
+      return "infeasible";
+    case Certificate::Status::Budget:
+      return "budget";
+    case Certificate::Status::Unsupported:
+      return "unsupported";
   }
   return "?";
 }
 
 namespace {
 
-
-struct Interval { double lo, hi; };
+struct Interval {
+  double lo, hi;
+};
 
 /// x^e for a small integer e (|e| ≤ 4) by multiplication.
 double ipow1(double x, int e) {
@@ -119,9 +128,21 @@ class Solver {
       jd.lim = obj.limits()[j];
       jd.has_c1 = has_c1_;
       jd.has_c3 = has_c3_;
-      if (n_ == 2) { jd.q1 = q[0]; jd.d2 = q[1] - q[0]; }
-      if (n_ == 3) { jd.q1 = q[1]; jd.d1 = q[1] - q[0]; jd.d2 = q[2] - q[1]; }
-      if (n_ == 4) { jd.q1 = q[1]; jd.d1 = q[1] - q[0]; jd.d2 = q[2] - q[1]; jd.d3 = q[3] - q[2]; }
+      if (n_ == 2) {
+        jd.q1 = q[0];
+        jd.d2 = q[1] - q[0];
+      }
+      if (n_ == 3) {
+        jd.q1 = q[1];
+        jd.d1 = q[1] - q[0];
+        jd.d2 = q[2] - q[1];
+      }
+      if (n_ == 4) {
+        jd.q1 = q[1];
+        jd.d1 = q[1] - q[0];
+        jd.d2 = q[2] - q[1];
+        jd.d3 = q[3] - q[2];
+      }
       joints_.push_back(jd);
     }
   }
@@ -169,7 +190,10 @@ class Solver {
           mono[d][t] = v;
           cval[d][t] = cv;
           for (int g = 0; g < 3; ++g) {
-            if (ex[t][g] == 0 || vdim[g] < 0) { grad[d][t][g] = {0, 0}; continue; }
+            if (ex[t][g] == 0 || vdim[g] < 0) {
+              grad[d][t][g] = {0, 0};
+              continue;
+            }
             Interval w{1, 1};
             for (int k = 0; k < 3; ++k) {
               const Interval f = ipow(vl[k], vu[k], ex[t][k] - (k == g ? 1 : 0));
@@ -205,13 +229,23 @@ class Solver {
           for (int t = 0; t < 5; ++t) {
             const double a = coef[t] * H[t];
             if (a == 0) continue;
-            if (a > 0) { lo += a * mono[d][t].lo; hi += a * mono[d][t].hi; }
-            else { lo += a * mono[d][t].hi; hi += a * mono[d][t].lo; }
+            if (a > 0) {
+              lo += a * mono[d][t].lo;
+              hi += a * mono[d][t].hi;
+            } else {
+              lo += a * mono[d][t].hi;
+              hi += a * mono[d][t].lo;
+            }
             gc += a * cval[d][t];
             for (int g = 0; g < 3; ++g) {
               const Interval& q = grad[d][t][g];
-              if (a > 0) { gr[g].lo += a * q.lo; gr[g].hi += a * q.hi; }
-              else { gr[g].lo += a * q.hi; gr[g].hi += a * q.lo; }
+              if (a > 0) {
+                gr[g].lo += a * q.lo;
+                gr[g].hi += a * q.hi;
+              } else {
+                gr[g].lo += a * q.hi;
+                gr[g].hi += a * q.lo;
+              }
             }
           }
           const double slack = d == 0 ? m * span + 1e-12 : m * lim_hi[d];
@@ -245,7 +279,10 @@ class Solver {
                                  const double* gh, double beta) const {
     double l[3] = {0, 0, 0}, h[3] = {0, 0, 0};
     for (int g = 0; g < 3; ++g)
-      if (vdim[g] >= 0) { l[vdim[g]] = gl[g]; h[vdim[g]] = gh[g]; }
+      if (vdim[g] >= 0) {
+        l[vdim[g]] = gl[g];
+        h[vdim[g]] = gh[g];
+      }
     return detail::cell_knapsack_bound(dim_, b.lo.data(), b.hi.data(), c.data(), l, h, beta);
   }
 
@@ -264,7 +301,8 @@ class Solver {
 }  // namespace
 
 Certificate certify_optimum(const trajectory::TimeObjective& obj, const std::vector<double>& lower,
-                            const std::vector<double>& upper, const CertifyOptions& opt, const std::vector<double>& hint) {
+                            const std::vector<double>& upper, const CertifyOptions& opt,
+                            const std::vector<double>& hint) {
   if (obj.waypoints() >= 5 && obj.waypoints() <= 9) {
     if (lower.size() != obj.dimension() || upper.size() != obj.dimension())
       throw std::invalid_argument("certify: bounds do not match the objective's dimension");

@@ -22,8 +22,8 @@ std::array<double, 5> hermite_basis(double s, int d);
 /// Σ_k φ_k(x_k − c_k) ≤ β, φ_k(y) = gh_k·y for y < 0 and gl_k·y for y ≥ 0 (mean-value theorem with
 /// the derivative ranges [gl_k, gh_k]). Exact per cell around c (a fractional knapsack); +∞ when no
 /// cell is feasible.
-double cell_knapsack_bound(std::size_t D, const double* lo, const double* hi, const double* c, const double* gl, const double* gh,
-                           double beta);
+double cell_knapsack_bound(std::size_t D, const double* lo, const double* hi, const double* c, const double* gl,
+                           const double* gh, double beta);
 
 /// A box of durations (up to 8) with its lower bound on Σt.
 struct SearchBox {
@@ -38,8 +38,9 @@ struct SearchBox {
 /// down the diagonal −(1, …, 1) by bisection to a boundary point. Boxes are split across their widest
 /// side. Stops when the best open bound is within the tolerance of UB, or at the budget.
 template <class Infeasible>
-Certificate branch_and_bound(const trajectory::TimeObjective& obj, const std::vector<double>& lower, const std::vector<double>& upper,
-                             const CertifyOptions& opt, const std::vector<double>& hint, Infeasible&& infeasible) {
+Certificate branch_and_bound(const trajectory::TimeObjective& obj, const std::vector<double>& lower,
+                             const std::vector<double>& upper, const CertifyOptions& opt,
+                             const std::vector<double>& hint, Infeasible&& infeasible) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   Stopwatch clock;
   const std::size_t D = obj.dimension();
@@ -49,13 +50,21 @@ Certificate branch_and_bound(const trajectory::TimeObjective& obj, const std::ve
   auto offer = [&](const double* x) {
     double s = 0;
     for (std::size_t k = 0; k < D; ++k) s += x[k];
-    if (s < ub && obj.feasible(x)) { ub = s; std::copy_n(x, D, best.begin()); return true; }
+    if (s < ub && obj.feasible(x)) {
+      ub = s;
+      std::copy_n(x, D, best.begin());
+      return true;
+    }
     return false;
   };
   if (hint.size() == D) offer(hint.data());
   std::priority_queue<SearchBox> pq;
   SearchBox root;
-  for (std::size_t k = 0; k < D; ++k) { root.lo[k] = lower[k]; root.hi[k] = upper[k]; root.lb += lower[k]; }
+  for (std::size_t k = 0; k < D; ++k) {
+    root.lo[k] = lower[k];
+    root.hi[k] = upper[k];
+    root.lb += lower[k];
+  }
   pq.push(root);
   double lower_bound = root.lb, closed_floor = inf;  // closed_floor: lowest bound of boxes closed by their bound
   while (!pq.empty()) {
@@ -68,11 +77,17 @@ Certificate branch_and_bound(const trajectory::TimeObjective& obj, const std::ve
       break;
     }
     if (infeasible(b)) continue;
-    if (b.lb >= ub - opt.tolerance) { closed_floor = std::min(closed_floor, b.lb); continue; }
+    if (b.lb >= ub - opt.tolerance) {
+      closed_floor = std::min(closed_floor, b.lb);
+      continue;
+    }
     if (offer(b.lo.data())) continue;  // the lowest corner is feasible: it is the box's minimum
     std::array<double, 8> c{};
     double cs = 0;
-    for (std::size_t k = 0; k < D; ++k) { c[k] = 0.5 * (b.lo[k] + b.hi[k]); cs += c[k]; }
+    for (std::size_t k = 0; k < D; ++k) {
+      c[k] = 0.5 * (b.lo[k] + b.hi[k]);
+      cs += c[k];
+    }
     if (cs < ub && obj.feasible(c.data())) {
       double ok = 0, bad = inf;
       for (std::size_t k = 0; k < D; ++k) bad = std::min(bad, c[k] - lower[k]);
@@ -80,7 +95,10 @@ Certificate branch_and_bound(const trajectory::TimeObjective& obj, const std::ve
       for (int it = 0; it < 40; ++it) {
         const double lam = 0.5 * (ok + bad);
         for (std::size_t k = 0; k < D; ++k) x[k] = c[k] - lam;
-        if (obj.feasible(x.data())) ok = lam; else bad = lam;
+        if (obj.feasible(x.data()))
+          ok = lam;
+        else
+          bad = lam;
       }
       for (std::size_t k = 0; k < D; ++k) x[k] = c[k] - ok;
       offer(x.data());
@@ -100,7 +118,8 @@ Certificate branch_and_bound(const trajectory::TimeObjective& obj, const std::ve
   }
   if (pq.empty()) lower_bound = ub;  // every box resolved
   lower_bound = std::min(lower_bound, closed_floor);
-  if (cert.status != Certificate::Status::Budget) cert.status = std::isfinite(ub) ? Certificate::Status::Certified : Certificate::Status::Infeasible;
+  if (cert.status != Certificate::Status::Budget)
+    cert.status = std::isfinite(ub) ? Certificate::Status::Certified : Certificate::Status::Infeasible;
   cert.x = std::isfinite(ub) ? best : std::vector<double>{};
   cert.upper = ub;
   cert.lower = std::min(lower_bound, ub);
@@ -108,7 +127,8 @@ Certificate branch_and_bound(const trajectory::TimeObjective& obj, const std::ve
   return cert;
 }
 
-Certificate certify_general(const trajectory::TimeObjective& obj, const std::vector<double>& lower, const std::vector<double>& upper,
-                            const CertifyOptions& opt, const std::vector<double>& hint);
+Certificate certify_general(const trajectory::TimeObjective& obj, const std::vector<double>& lower,
+                            const std::vector<double>& upper, const CertifyOptions& opt,
+                            const std::vector<double>& hint);
 
 }  // namespace armtraj::optim::detail

@@ -22,13 +22,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct IA {
   double lo = 0, hi = 0;
 };
-IA operator+(IA a, IA b) { return {a.lo + b.lo, a.hi + b.hi}; }
-IA operator-(IA a, IA b) { return {a.lo - b.hi, a.hi - b.lo}; }
+IA operator+(IA a, IA b) {
+  return {a.lo + b.lo, a.hi + b.hi};
+}
+IA operator-(IA a, IA b) {
+  return {a.lo - b.hi, a.hi - b.lo};
+}
 IA operator*(IA a, IA b) {
   const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
   return {std::min({p[0], p[1], p[2], p[3]}), std::max({p[0], p[1], p[2], p[3]})};
 }
-IA operator*(double s, IA a) { return s >= 0 ? IA{s * a.lo, s * a.hi} : IA{s * a.hi, s * a.lo}; }
+IA operator*(double s, IA a) {
+  return s >= 0 ? IA{s * a.lo, s * a.hi} : IA{s * a.hi, s * a.lo};
+}
 IA recip(IA a) {  // a > 0 (durations)
   if (a.lo <= 0) return {-kInf, kInf};
   return {1 / a.hi, 1 / a.lo};
@@ -41,7 +47,9 @@ struct ID {
   std::size_t n = 0;
 };
 
-ID constant(double c) { return {{c, c}, {}, 0}; }
+ID constant(double c) {
+  return {{c, c}, {}, 0};
+}
 ID operator+(const ID& a, const ID& b) {
   ID r{a.v + b.v, {}, std::max(a.n, b.n)};
   for (std::size_t k = 0; k < r.n; ++k) r.g[k] = a.g[k] + b.g[k];
@@ -62,7 +70,9 @@ ID operator*(double s, const ID& a) {
   for (std::size_t k = 0; k < r.n; ++k) r.g[k] = s * a.g[k];
   return r;
 }
-ID operator*(const ID& a, double s) { return s * a; }
+ID operator*(const ID& a, double s) {
+  return s * a;
+}
 ID recip(const ID& a) {  // (1/a)' = −a'/a²
   const IA inv = recip(a.v);
   ID r{inv, {}, a.n};
@@ -71,14 +81,20 @@ ID recip(const ID& a) {  // (1/a)' = −a'/a²
   return r;
 }
 
-double recip(double a) { return 1 / a; }
+double recip(double a) {
+  return 1 / a;
+}
 
 template <class N>
 N make_const(double c);
 template <>
-double make_const<double>(double c) { return c; }
+double make_const<double>(double c) {
+  return c;
+}
 template <>
-ID make_const<ID>(double c) { return constant(c); }
+ID make_const<ID>(double c) {
+  return constant(c);
+}
 
 /// Junction state of the multipoint scheme (trajectory/multipoint.cpp), on a generic number type.
 template <class N>
@@ -127,8 +143,9 @@ N witness(const double* q, const N* t, std::size_t n, std::size_t k, double s, i
 
 }  // namespace
 
-Certificate certify_general(const trajectory::TimeObjective& obj, const std::vector<double>& lower, const std::vector<double>& upper,
-                            const CertifyOptions& opt, const std::vector<double>& hint) {
+Certificate certify_general(const trajectory::TimeObjective& obj, const std::vector<double>& lower,
+                            const std::vector<double>& upper, const CertifyOptions& opt,
+                            const std::vector<double>& hint) {
   const std::size_t n = obj.waypoints(), D = obj.dimension();
   const double m = opt.rounding_margin;
 

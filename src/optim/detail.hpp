@@ -51,7 +51,9 @@ class Evaluator {
 /// Initial population, row-major N × D.
 std::vector<double> initial_population(const Problem& p, const Settings& s, Rng& rng);
 
-inline double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+inline double clamp(double x, double lo, double hi) {
+  return x < lo ? lo : (x > hi ? hi : x);
+}
 
 struct Stopwatch {
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();

@@ -15,7 +15,8 @@ Gkso::Gkso(Settings s, GksoOptions o) : Optimizer(s), opt_(o) {
   if (opt_.paper_text) opt_.beta_max = 1.0;
   if (!(opt_.m > 0)) throw std::invalid_argument(fmt::format("GKSO setting 'm' is {}, expected > 0", opt_.m));
   if (!(opt_.beta_min >= 0 && opt_.beta_min <= opt_.beta_max))
-    throw std::invalid_argument(fmt::format("GKSO settings beta_min {} / beta_max {}: expected 0 <= beta_min <= beta_max", opt_.beta_min, opt_.beta_max));
+    throw std::invalid_argument(fmt::format(
+        "GKSO settings beta_min {} / beta_max {}: expected 0 <= beta_min <= beta_max", opt_.beta_min, opt_.beta_max));
 }
 
 Result Gkso::run(const Problem& problem) const {
@@ -37,7 +38,10 @@ Result Gkso::run(const Problem& problem) const {
   double best_f = inf;
   std::size_t bi = 0;
   for (std::size_t i = 0; i < N; ++i)
-    if (F[i] <= best_f) { best_f = F[i]; bi = i; }
+    if (F[i] <= best_f) {
+      best_f = F[i];
+      bi = i;
+    }
   std::copy_n(&X[bi * D], D, best.begin());
   res.best_after_initialisation = best_f;
 
@@ -56,7 +60,10 @@ Result Gkso::run(const Problem& problem) const {
   auto evaluate_flagged = [&]() {
     std::size_t n = 0;
     for (std::size_t i = 0; i < N; ++i)
-      if (evaluated[i]) { std::copy_n(&C[i * D], D, &packed[n * D]); idx[n++] = i; }
+      if (evaluated[i]) {
+        std::copy_n(&C[i * D], D, &packed[n * D]);
+        idx[n++] = i;
+      }
     eval(packed.data(), n, fpacked.data());
     for (std::size_t k = 0; k < n; ++k) FC[idx[k]] = fpacked[k];
   };
@@ -68,21 +75,27 @@ Result Gkso::run(const Problem& problem) const {
   for (; it <= st.iterations && !eval.exhausted(); ++it) {
     const double tt = static_cast<double>(it) / T;
     omega = 1 - 2 * std::pow(omega, 4);  // eq. 19
-    const double p = opt_.paper_text ? 2 * (1 - std::pow(tt, 4) + std::abs(omega) * (std::pow(tt, 4) - std::pow(tt, 3)))
-                                     : 2 * (1 - std::pow(tt, 0.25)) + std::abs(omega) * (std::pow(tt, 0.25) - std::pow(tt, 3));
+    const double p = opt_.paper_text
+                         ? 2 * (1 - std::pow(tt, 4) + std::abs(omega) * (std::pow(tt, 4) - std::pow(tt, 3)))
+                         : 2 * (1 - std::pow(tt, 0.25)) + std::abs(omega) * (std::pow(tt, 0.25) - std::pow(tt, 3));
     const double beta = opt_.beta_min + (opt_.beta_max - opt_.beta_min) * std::pow(1 - std::pow(tt, 3), 2);  // eq. 23
-    const double alpha = std::abs(beta * std::sin(3 * std::numbers::pi / 2 + std::sin(3 * std::numbers::pi / 2 * beta)));  // eq. 22
+    const double alpha =
+        std::abs(beta * std::sin(3 * std::numbers::pi / 2 + std::sin(3 * std::numbers::pi / 2 * beta)));  // eq. 22
 
     // 1. hunting (eq. 13)
     for (std::size_t i = 0; i < N; ++i) {
       const double r = rng.uniform();
       for (std::size_t d = 0; d < D; ++d)
-        C[i * D + d] = detail::clamp(X[i * D + d] + (lb[d] + r * (ub[d] - lb[d])) / static_cast<double>(it), lb[d], ub[d]);
+        C[i * D + d] =
+            detail::clamp(X[i * D + d] + (lb[d] + r * (ub[d] - lb[d])) / static_cast<double>(it), lb[d], ub[d]);
       evaluated[i] = 1;
     }
     evaluate_flagged();
     greedy();
-    if (eval.exhausted()) { partial = true; break; }
+    if (eval.exhausted()) {
+      partial = true;
+      break;
+    }
 
     // 2. moving (eq. 14–16)
     double worst_finite = -inf;
@@ -103,7 +116,10 @@ Result Gkso::run(const Problem& problem) const {
     }
     evaluate_flagged();
     greedy();
-    if (eval.exhausted()) { partial = true; break; }
+    if (eval.exhausted()) {
+      partial = true;
+      break;
+    }
 
     // 3. foraging (eq. 17)
     for (std::size_t i = 0; i < N; ++i) {
@@ -116,7 +132,10 @@ Result Gkso::run(const Problem& problem) const {
     }
     evaluate_flagged();
     greedy();
-    if (eval.exhausted()) { partial = true; break; }
+    if (eval.exhausted()) {
+      partial = true;
+      break;
+    }
 
     // 4. self-protection (eq. 20–27), on the stage-3 candidates
     Xs = X;
@@ -137,7 +156,8 @@ Result Gkso::run(const Problem& problem) const {
         const double xp = L2 ? xk : Xs[k * D + d];
         const double p1 = rng.uniform(lb[d], ub[d]), p2 = rng.uniform(lb[d], ub[d]);
         const double base = u1 < 0.5 ? C[i * D + d] : best[d];
-        const double x = base + f1 * (u1 * best[d] - u2 * xp) + f2 * ro * (u3 * (p2 - p1) + u2 * (Xs[r1 * D + d] - Xs[r2 * D + d])) / 2;
+        const double x = base + f1 * (u1 * best[d] - u2 * xp) +
+                         f2 * ro * (u3 * (p2 - p1) + u2 * (Xs[r1 * D + d] - Xs[r2 * D + d])) / 2;
         C[i * D + d] = detail::clamp(x, lb[d], ub[d]);
       }
       evaluated[i] = 1;
@@ -146,13 +166,19 @@ Result Gkso::run(const Problem& problem) const {
     greedy();
 
     for (std::size_t i = 0; i < N; ++i)
-      if (F[i] < best_f) { best_f = F[i]; std::copy_n(&X[i * D], D, best.begin()); }
+      if (F[i] < best_f) {
+        best_f = F[i];
+        std::copy_n(&X[i * D], D, best.begin());
+      }
     res.best_per_iteration.push_back(best_f);
     res.evaluations_per_iteration.push_back(res.evaluations);
   }
   // A stage cut short by the budget still counts: fold its accepted candidates into the best.
   for (std::size_t i = 0; i < N; ++i)
-    if (F[i] < best_f) { best_f = F[i]; std::copy_n(&X[i * D], D, best.begin()); }
+    if (F[i] < best_f) {
+      best_f = F[i];
+      std::copy_n(&X[i * D], D, best.begin());
+    }
   if (partial) {
     res.best_per_iteration.push_back(best_f);
     res.evaluations_per_iteration.push_back(res.evaluations);

@@ -21,7 +21,11 @@ NelderMeadResult nelder_mead(const std::function<double(const std::vector<double
   std::vector<double> F(n + 1);
   for (std::size_t i = 0; i < n; ++i) S[i + 1][i] += opt.initial_step;
   int evals = 0;
-  auto eval = [&](const std::vector<double>& x) { ++evals; const double v = f(x); return std::isnan(v) ? std::numeric_limits<double>::infinity() : v; };
+  auto eval = [&](const std::vector<double>& x) {
+    ++evals;
+    const double v = f(x);
+    return std::isnan(v) ? std::numeric_limits<double>::infinity() : v;
+  };
   for (std::size_t i = 0; i <= n; ++i) F[i] = eval(S[i]);
   std::vector<std::size_t> idx(n + 1);
   std::vector<double> c(n), xr(n), xe(n), xc(n);
@@ -42,14 +46,29 @@ NelderMeadResult nelder_mead(const std::function<double(const std::vector<double
     if (fr < F[best]) {
       for (std::size_t d = 0; d < n; ++d) xe[d] = c[d] + 2 * (c[d] - S[worst][d]);
       const double fe = eval(xe);
-      if (fe < fr) { S[worst] = xe; F[worst] = fe; } else { S[worst] = xr; F[worst] = fr; }
+      if (fe < fr) {
+        S[worst] = xe;
+        F[worst] = fe;
+      } else {
+        S[worst] = xr;
+        F[worst] = fr;
+      }
       continue;
     }
-    if (fr < F[second]) { S[worst] = xr; F[worst] = fr; continue; }
+    if (fr < F[second]) {
+      S[worst] = xr;
+      F[worst] = fr;
+      continue;
+    }
     const bool outside = fr < F[worst];
-    for (std::size_t d = 0; d < n; ++d) xc[d] = outside ? c[d] + 0.5 * (xr[d] - c[d]) : c[d] + 0.5 * (S[worst][d] - c[d]);
+    for (std::size_t d = 0; d < n; ++d)
+      xc[d] = outside ? c[d] + 0.5 * (xr[d] - c[d]) : c[d] + 0.5 * (S[worst][d] - c[d]);
     const double fc = eval(xc);
-    if (fc < (outside ? fr : F[worst])) { S[worst] = xc; F[worst] = fc; continue; }
+    if (fc < (outside ? fr : F[worst])) {
+      S[worst] = xc;
+      F[worst] = fc;
+      continue;
+    }
     for (std::size_t i = 1; i <= n; ++i) {  // shrink towards the best
       for (std::size_t d = 0; d < n; ++d) S[idx[i]][d] = S[best][d] + 0.5 * (S[idx[i]][d] - S[best][d]);
       F[idx[i]] = eval(S[idx[i]]);

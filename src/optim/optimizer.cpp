@@ -14,7 +14,8 @@ void Settings::validate() const {
   if (population < 2) throw std::invalid_argument(fmt::format("setting 'population' is {}, expected >= 2", population));
   if (iterations < 1) throw std::invalid_argument(fmt::format("setting 'iterations' is {}, expected >= 1", iterations));
   if (max_evaluations && *max_evaluations < population)
-    throw std::invalid_argument(fmt::format("setting 'max_evaluations' is {}, expected >= population ({})", *max_evaluations, population));
+    throw std::invalid_argument(
+        fmt::format("setting 'max_evaluations' is {}, expected >= population ({})", *max_evaluations, population));
 }
 
 const std::vector<std::string>& optimizer_names() {

@@ -13,12 +13,14 @@ void Problem::validate() const {
   const auto& hi = upper();
   if (dimension() == 0) throw std::invalid_argument("problem dimension is 0, expected >= 1");
   if (lo.size() != dimension() || hi.size() != dimension())
-    throw std::invalid_argument(fmt::format("bounds have {} and {} entries, expected {}", lo.size(), hi.size(), dimension()));
+    throw std::invalid_argument(
+        fmt::format("bounds have {} and {} entries, expected {}", lo.size(), hi.size(), dimension()));
   for (std::size_t i = 0; i < dimension(); ++i) {
     if (!std::isfinite(lo[i]) || !std::isfinite(hi[i]))
       throw std::invalid_argument(fmt::format("bound {} is [{}, {}], expected finite numbers", i, lo[i], hi[i]));
     if (!(lo[i] < hi[i]))
-      throw std::invalid_argument(fmt::format("bound {}: lower {} >= upper {}, expected lower < upper", i, lo[i], hi[i]));
+      throw std::invalid_argument(
+          fmt::format("bound {}: lower {} >= upper {}, expected lower < upper", i, lo[i], hi[i]));
   }
 }
 
@@ -26,7 +28,8 @@ TimeProblem::TimeProblem(trajectory::TimeObjective objective, std::vector<double
     : obj_(std::move(objective)), lo_(std::move(lower)), hi_(std::move(upper)) {
   validate();
   for (std::size_t i = 0; i < lo_.size(); ++i)
-    if (lo_[i] <= 0) throw std::invalid_argument(fmt::format("duration bound {} lower is {}, expected > 0 [s]", i, lo_[i]));
+    if (lo_[i] <= 0)
+      throw std::invalid_argument(fmt::format("duration bound {} lower is {}, expected > 0 [s]", i, lo_[i]));
 }
 
 void TimeProblem::evaluate(const double* x, std::size_t count, double* f) const {

@@ -47,7 +47,10 @@ Result Pso::run(const Problem& problem) const {
   double gf = std::numeric_limits<double>::infinity();
   std::size_t gi = 0;
   for (std::size_t i = 0; i < N; ++i)
-    if (F[i] < gf) { gf = F[i]; gi = i; }
+    if (F[i] < gf) {
+      gf = F[i];
+      gi = i;
+    }
   std::copy_n(&X[gi * D], D, G.begin());
   res.best_after_initialisation = gf;
   std::vector<double> vmax(D);
@@ -66,15 +69,24 @@ Result Pso::run(const Problem& problem) const {
         double v = w * V[k] + c1 * rng.uniform() * (P[k] - X[k]) + c2 * rng.uniform() * (G[d] - X[k]);
         v = detail::clamp(v, -vmax[d], vmax[d]);
         double x = X[k] + v;
-        if (x < lb[d] || x > ub[d]) { x = detail::clamp(x, lb[d], ub[d]); v = 0; }
+        if (x < lb[d] || x > ub[d]) {
+          x = detail::clamp(x, lb[d], ub[d]);
+          v = 0;
+        }
         X[k] = x;
         V[k] = v;
       }
     eval(X.data(), N, F.data());
     for (std::size_t i = 0; i < N; ++i)
-      if (F[i] < PF[i]) { PF[i] = F[i]; std::copy_n(&X[i * D], D, &P[i * D]); }
+      if (F[i] < PF[i]) {
+        PF[i] = F[i];
+        std::copy_n(&X[i * D], D, &P[i * D]);
+      }
     for (std::size_t i = 0; i < N; ++i)
-      if (PF[i] < gf) { gf = PF[i]; std::copy_n(&P[i * D], D, G.begin()); }
+      if (PF[i] < gf) {
+        gf = PF[i];
+        std::copy_n(&P[i * D], D, G.begin());
+      }
     res.best_per_iteration.push_back(gf);
     res.evaluations_per_iteration.push_back(res.evaluations);
   }

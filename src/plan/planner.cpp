@@ -97,7 +97,8 @@ trajectory::TimeObjective time_objective(const Task& task, const std::vector<std
   return trajectory::TimeObjective(std::move(W), std::move(L));
 }
 
-bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vector<trajectory::JointLimits>& limits, double tol) {
+bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vector<trajectory::JointLimits>& limits,
+                  double tol) {
   for (std::size_t j = 0; j < peaks.size(); ++j) {
     const auto& p = peaks[j];
     const auto& L = limits[j];
@@ -116,7 +117,8 @@ trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std:
   for (std::size_t j = 0; j < task.joints(); ++j) {
     const auto q = joint_path(task, j);
     trajectory::JointTrack tr;
-    for (std::size_t k = 0; k + 1 < n; ++k) tr.segments.push_back(trajectory::multipoint_segment(q.data(), durations[j].data(), n, k));
+    for (std::size_t k = 0; k + 1 < n; ++k)
+      tr.segments.push_back(trajectory::multipoint_segment(q.data(), durations[j].data(), n, k));
     tracks.push_back(std::move(tr));
   }
   return trajectory::Trajectory(std::move(tracks));
@@ -125,9 +127,10 @@ trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std:
 void check_sample_count(const Task& task, const trajectory::Trajectory& traj, const std::string& who) {
   const double n = std::floor(traj.duration() / task.control_period) + 2;
   if (!std::isfinite(traj.duration()) || n > static_cast<double>(task.max_samples))
-    throw io::InputError(fmt::format("control_period: the {:.6g} s trajectory of {} at {} s per sample needs {:.3g} samples, more than "
-                                     "max_samples {} (raise the task key max_samples or the control_period)",
-                                     traj.duration(), who, task.control_period, n, task.max_samples));
+    throw io::InputError(
+        fmt::format("control_period: the {:.6g} s trajectory of {} at {} s per sample needs {:.3g} samples, more than "
+                    "max_samples {} (raise the task key max_samples or the control_period)",
+                    traj.duration(), who, task.control_period, n, task.max_samples));
 }
 
 double path_length(const robot::Robot& robot, const trajectory::Trajectory& traj, double period) {
@@ -136,7 +139,8 @@ double path_length(const robot::Robot& robot, const trajectory::Trajectory& traj
   double len = 0;
   Eigen::Vector3d prev = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < samples.size(); ++k) {
-    const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(samples[k].q.data(), static_cast<Eigen::Index>(samples[k].q.size()));
+    const robot::JointVector q =
+        Eigen::Map<const Eigen::VectorXd>(samples[k].q.data(), static_cast<Eigen::Index>(samples[k].q.size()));
     const Eigen::Vector3d p = kin.forward(q).translation();
     if (k > 0) len += (p - prev).norm();
     prev = p;
@@ -145,7 +149,9 @@ double path_length(const robot::Robot& robot, const trajectory::Trajectory& traj
 }
 
 PlanOutput run_plan(Task task, const Progress& progress) {
-  auto say = [&](const std::string& s) { if (progress) progress(s); };
+  auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
   PlanOutput out;
   if (!task.cartesian.empty()) {
     out.ik_solutions = solve_waypoints(task);
@@ -217,16 +223,20 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     optim::Certificate cert;
     if (task.certify) cert = optim::certify_optimum(obj, box.lower, box.upper, co);
     if (cert.status == optim::Certificate::Status::Infeasible) {
-      const std::string who = groups.size() == 1 ? std::string("the synchronized problem") : fmt::format("joint {}", g + 1);
-      throw io::InputError(fmt::format("limits: no segment durations within [{}, {}] s satisfy the velocity, acceleration, jerk and range limits of {}",
-                                       task.min_duration, task.max_duration, who));
+      const std::string who =
+          groups.size() == 1 ? std::string("the synchronized problem") : fmt::format("joint {}", g + 1);
+      throw io::InputError(
+          fmt::format("limits: no segment durations within [{}, {}] s satisfy the velocity, acceleration, jerk and "
+                      "range limits of {}",
+                      task.min_duration, task.max_duration, who));
     }
     out.certificates.push_back(cert);
     gs.push_back({std::move(obj), std::move(box), std::move(cert)});
   }
 
   for (const auto& name : task.optimizers) {
-    say(fmt::format("optimizing with {} ({} × {}, seed {})", name, task.settings.population, task.settings.iterations, task.settings.seed));
+    say(fmt::format("optimizing with {} ({} × {}, seed {})", name, task.settings.population, task.settings.iterations,
+                    task.settings.seed));
     MethodResult r;
     r.optimizer = name;
     r.method = to_string(Method::Spline353);
@@ -237,8 +247,9 @@ PlanOutput run_plan(Task task, const Progress& progress) {
       optim::TimeProblem p(gs[g].obj, gs[g].box.lower, gs[g].box.upper);
       const auto res = optim::make_optimizer(name, task.settings)->run(p);
       if (!std::isfinite(res.best_f))
-        throw io::InputError(fmt::format("limits: {} found no durations within [{}, {}] s that satisfy the limits{}", name, task.min_duration,
-                                         task.max_duration, gs.size() > 1 ? fmt::format(" of joint {}", g + 1) : std::string()));
+        throw io::InputError(fmt::format("limits: {} found no durations within [{}, {}] s that satisfy the limits{}",
+                                         name, task.min_duration, task.max_duration,
+                                         gs.size() > 1 ? fmt::format(" of joint {}", g + 1) : std::string()));
       r.evaluations += res.evaluations;
       r.runtime_ms += res.wall_ms;
       r.convergence.push_back(res.best_per_iteration);
@@ -249,7 +260,8 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     r.trajectory = build_trajectory(task, durations);
     fill_joint_reports(r, durations);
     r.within_limits = check_limits(task, r);
-    if (!r.within_limits) throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));
+    if (!r.within_limits)
+      throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));
     check_sample_count(task, r.trajectory, name);
     r.path_length_mm = path_length(task.robot, r.trajectory, task.control_period);
     out.results.push_back(std::move(r));

@@ -58,10 +58,12 @@ Task random_reliability_task(std::uint64_t seed, double smooth_share) {
   const int waypoints = I(2, 12);
   for (int k = 0; k < waypoints; ++k) {
     std::vector<double> w;
-    for (const auto& J : t.robot.joints) w.push_back(U(J.lower + 0.1 * (J.upper - J.lower), J.upper - 0.1 * (J.upper - J.lower)));
+    for (const auto& J : t.robot.joints)
+      w.push_back(U(J.lower + 0.1 * (J.upper - J.lower), J.upper - 0.1 * (J.upper - J.lower)));
     t.waypoints.push_back(w);
   }
-  if (I(0, 4) == 0) t.waypoints[static_cast<std::size_t>(I(1, waypoints - 1))] = t.waypoints.front();  // a repeated pose
+  if (I(0, 4) == 0)
+    t.waypoints[static_cast<std::size_t>(I(1, waypoints - 1))] = t.waypoints.front();  // a repeated pose
   const bool jerk = I(0, 2) == 0;
   for (const auto& J : t.robot.joints) {
     trajectory::JointLimits l;
@@ -96,14 +98,16 @@ bool finite_result(const MethodResult& r) {
     for (double x : j.segment_times)
       if (!std::isfinite(x)) return false;
     const auto& p = j.peaks;
-    if (!std::isfinite(p.q_min) || !std::isfinite(p.q_max) || !std::isfinite(p.v_abs) || !std::isfinite(p.a_abs) || !std::isfinite(p.j_abs))
+    if (!std::isfinite(p.q_min) || !std::isfinite(p.q_max) || !std::isfinite(p.v_abs) || !std::isfinite(p.a_abs) ||
+        !std::isfinite(p.j_abs))
       return false;
   }
   return true;
 }
 
 /// Every control sample within the limits (relative slack 1e-9); counts the samples.
-bool samples_within(const MethodResult& r, const std::vector<trajectory::JointLimits>& L, double period, std::size_t& count) {
+bool samples_within(const MethodResult& r, const std::vector<trajectory::JointLimits>& L, double period,
+                    std::size_t& count) {
   for (const auto& s : r.trajectory.sample(period)) {
     ++count;
     for (std::size_t j = 0; j < L.size(); ++j) {
@@ -150,7 +154,8 @@ void run_one(std::uint64_t i, const ReliabilityOptions& opt, ReliabilityCounts& 
       }
       if (!r->within_limits || !sampled) {
         ++c.violations;
-        defect(fmt::format("{}: {}", r->optimizer, r->within_limits ? "a sample outside the limits" : "exact check failed"));
+        defect(fmt::format("{}: {}", r->optimizer,
+                           r->within_limits ? "a sample outside the limits" : "exact check failed"));
       }
     }
   } catch (const io::InputError& e) {
@@ -164,7 +169,8 @@ void run_one(std::uint64_t i, const ReliabilityOptions& opt, ReliabilityCounts& 
 }
 }  // namespace
 
-ReliabilityCounts reliability_study(const ReliabilityOptions& opt, const std::function<void(const std::string&)>& progress) {
+ReliabilityCounts reliability_study(const ReliabilityOptions& opt,
+                                    const std::function<void(const std::string&)>& progress) {
   std::vector<std::uint64_t> mine;
   for (std::uint64_t i = 0; i < opt.tasks; ++i)
     if (i % opt.shard_count == opt.shard_index - 1) mine.push_back(i);

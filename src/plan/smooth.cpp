@@ -1,24 +1,24 @@
-#include "armtraj/util/parallel.hpp"
 #include "armtraj/plan/smooth.hpp"
+#include "armtraj/util/parallel.hpp"
 
 #include <algorithm>
 #include <atomic>
-#include <mutex>
-#include <random>
-#include <thread>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <random>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
+#include "../optim/detail.hpp"
 #include "armtraj/io/error.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/gkso.hpp"
 #include "armtraj/optim/nelder_mead.hpp"
-#include "armtraj/trajectory/multipoint.hpp"
 #include "armtraj/plan/bound.hpp"
-#include "../optim/detail.hpp"
+#include "armtraj/trajectory/multipoint.hpp"
 
 namespace armtraj::plan {
 
@@ -37,14 +37,26 @@ struct Layout {
   /// State of knot g: position, w, α.
   void knot(const double* q, const double* st, std::size_t g, double& p, double& w, double& a) const {
     const std::size_t P = pieces();
-    if (g == 0 || g == P) { p = q[g / m]; w = a = 0; return; }
+    if (g == 0 || g == P) {
+      p = q[g / m];
+      w = a = 0;
+      return;
+    }
     // offset of knot g in the state vector
     const std::size_t waypoint_knots = (g - 1) / m;  // knots 1..g−1 that are waypoints (2 states each)
     const std::size_t off = 3 * (g - 1) - waypoint_knots;
-    if (g % m == 0) { p = q[g / m]; w = st[off]; a = st[off + 1]; }
-    else { p = st[off]; w = st[off + 1]; a = st[off + 2]; }
+    if (g % m == 0) {
+      p = q[g / m];
+      w = st[off];
+      a = st[off + 1];
+    } else {
+      p = st[off];
+      w = st[off + 1];
+      a = st[off + 2];
+    }
   }
-  [[nodiscard]] trajectory::Segment piece(const double* q, const std::vector<double>& r, const double* st, std::size_t g) const {
+  [[nodiscard]] trajectory::Segment piece(const double* q, const std::vector<double>& r, const double* st,
+                                          std::size_t g) const {
     double p0, w0, a0, p1, w1, a1;
     knot(q, st, g, p0, w0, a0);
     knot(q, st, g + 1, p1, w1, a1);
@@ -54,7 +66,8 @@ struct Layout {
 
 /// Shortest total time T for one joint's shape: σ-peaks V, A, J scale as 1/T, 1/T², 1/T³
 /// (+∞ when the shape leaves the position range, which does not scale with T).
-double joint_time(const Layout& lay, const double* q, const std::vector<double>& r, const double* st, const trajectory::JointLimits& L) {
+double joint_time(const Layout& lay, const double* q, const std::vector<double>& r, const double* st,
+                  const trajectory::JointLimits& L) {
   double V = 0, A = 0, J = 0;
   for (std::size_t g = 0; g < lay.pieces(); ++g) {
     const auto e = trajectory::peaks(lay.piece(q, r, st, g), L.lower, L.upper);
@@ -74,7 +87,10 @@ std::vector<double> fractions(const std::vector<double>& u) {  // softmax with u
   for (double x : u) mx = std::max(mx, x);
   r[0] = std::exp(-mx);
   double s = r[0];
-  for (std::size_t i = 0; i < u.size(); ++i) { r[i + 1] = std::exp(u[i] - mx); s += r[i + 1]; }
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    r[i + 1] = std::exp(u[i] - mx);
+    s += r[i + 1];
+  }
   for (auto& x : r) x /= s;
   return r;
 }
@@ -134,7 +150,8 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
   std::vector<double> t_ref;
   double reference = kInf;
   std::size_t evaluations = 0;
-  if ((cert.status == optim::Certificate::Status::Certified || cert.status == optim::Certificate::Status::Budget) && !cert.x.empty()) {
+  if ((cert.status == optim::Certificate::Status::Certified || cert.status == optim::Certificate::Status::Budget) &&
+      !cert.x.empty()) {
     t_ref = cert.x;
     reference = cert.upper;
   } else if (cert.status == optim::Certificate::Status::Unsupported) {
@@ -142,7 +159,10 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     s.iterations = std::max<std::size_t>(s.iterations, 200);
     const auto res = optim::Gkso(s).run(optim::TimeProblem(obj, box.lower, box.upper));
     evaluations += res.evaluations;
-    if (std::isfinite(res.best_f)) { t_ref = res.best_x; reference = res.best_f; }
+    if (std::isfinite(res.best_f)) {
+      t_ref = res.best_x;
+      reference = res.best_f;
+    }
   }
 
   // 2. Initial shape (one quintic per span) from the reference, or equal fractions at rest.
@@ -171,14 +191,19 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     return T;
   };
   // Inner: refine each joint's states for fractions rr (in place); returns the cycle time.
-  auto refine_states = [&](const Layout& L, const std::vector<double>& rr, std::vector<std::vector<double>>& SS, int budget) {
+  auto refine_states = [&](const Layout& L, const std::vector<double>& rr, std::vector<std::vector<double>>& SS,
+                           int budget) {
     double T = 0;
     for (std::size_t j = 0; j < nj; ++j) {
-      if (SS[j].empty()) { T = std::max(T, joint_time(L, Q[j].data(), rr, nullptr, limits[j])); continue; }
+      if (SS[j].empty()) {
+        T = std::max(T, joint_time(L, Q[j].data(), rr, nullptr, limits[j]));
+        continue;
+      }
       optim::NelderMeadOptions o;
       o.max_evaluations = budget;
       o.initial_step = 0.05 * (1 + std::abs(Q[j].back() - Q[j].front()));
-      const auto res = optim::nelder_mead([&](const std::vector<double>& x) { return joint_time(L, Q[j].data(), rr, x.data(), limits[j]); }, SS[j], o);
+      const auto res = optim::nelder_mead(
+          [&](const std::vector<double>& x) { return joint_time(L, Q[j].data(), rr, x.data(), limits[j]); }, SS[j], o);
       evaluations += static_cast<std::size_t>(res.evaluations);
       SS[j] = res.x;
       T = std::max(T, res.f);
@@ -220,7 +245,8 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     lay.m *= 2;
     best = optimise(lay, cycle(lay, r, S));
   }
-  if (!std::isfinite(best)) throw io::InputError("limits: the smooth method found no trajectory within the position ranges");
+  if (!std::isfinite(best))
+    throw io::InputError("limits: the smooth method found no trajectory within the position ranges");
 
   // 4. Real time, exact verification, and tightening by a hair if rounding put a peak over a limit.
   MethodResult res;
@@ -237,7 +263,10 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
       for (std::size_t g = 0; g < lay.pieces(); ++g) {
         auto seg = lay.piece(Q[j].data(), r, S[j].data(), g);
         double f = 1;  // σ → t = σ·T: c_i ← c_i / T^i
-        for (std::size_t i = 0; i < 6; ++i) { seg.c[i] /= f; f *= T; }
+        for (std::size_t i = 0; i < 6; ++i) {
+          seg.c[i] /= f;
+          f *= T;
+        }
         seg.duration *= T;
         ok = ok && trajectory::within_limits(seg, limits[j]);
         tr.segments.push_back(seg);
@@ -277,7 +306,8 @@ Task random_smooth_task(std::uint64_t seed) {
   t.waypoints.clear();
   for (std::size_t k = 0; k < n; ++k) {
     std::vector<double> w;
-    for (const auto& j : t.robot.joints) w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
+    for (const auto& j : t.robot.joints)
+      w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
     t.waypoints.push_back(w);
   }
   for (auto& l : t.limits) {
@@ -291,7 +321,8 @@ Task random_smooth_task(std::uint64_t seed) {
   return t;
 }
 
-std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt, const std::function<void(const std::string&)>& progress) {
+std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt,
+                                         const std::function<void(const std::string&)>& progress) {
   std::vector<SmoothStudyRow> rows(opt.tasks);
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex mu;
@@ -301,7 +332,13 @@ std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt, const st
       for (std::size_t i = next++; i < opt.tasks; i = next++) {
         const Task t = random_smooth_task(opt.seed + i);
         const auto r = plan_smooth(t, opt.smooth);
-        rows[i] = {i, t.waypoints.size(), r.total_time, r.reference, physical_lower_bound(t).cycle, r.runtime_ms, r.within_limits};
+        rows[i] = {i,
+                   t.waypoints.size(),
+                   r.total_time,
+                   r.reference,
+                   physical_lower_bound(t).cycle,
+                   r.runtime_ms,
+                   r.within_limits};
         const std::size_t d = ++done;
         if (progress && (d % 50 == 0 || d == opt.tasks)) {
           std::lock_guard<std::mutex> lk(mu);

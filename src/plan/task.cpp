@@ -11,29 +11,39 @@
 
 namespace armtraj::plan {
 
-const char* to_string(Mode m) { return m == Mode::Synchronized ? "synchronized" : "per-joint"; }
-const char* to_string(Method m) { return m == Method::Spline353 ? "spline353" : "smooth"; }
+const char* to_string(Mode m) {
+  return m == Mode::Synchronized ? "synchronized" : "per-joint";
+}
+const char* to_string(Method m) {
+  return m == Method::Spline353 ? "spline353" : "smooth";
+}
 
 void Task::validate() const {
   robot.validate();
   const std::size_t n = joints();
-  if (waypoints.size() < 2) throw std::invalid_argument(fmt::format("waypoints: {} given, expected at least 2", waypoints.size()));
+  if (waypoints.size() < 2)
+    throw std::invalid_argument(fmt::format("waypoints: {} given, expected at least 2", waypoints.size()));
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
     if (waypoints[k].size() != n)
-      throw std::invalid_argument(fmt::format("waypoints[{}] has {} values, expected {} (one per joint)", k, waypoints[k].size(), n));
+      throw std::invalid_argument(
+          fmt::format("waypoints[{}] has {} values, expected {} (one per joint)", k, waypoints[k].size(), n));
     for (std::size_t j = 0; j < n; ++j) {
       const double q = waypoints[k][j];
       const auto& J = robot.joints[j];
-      if (!std::isfinite(q)) throw std::invalid_argument(fmt::format("waypoints[{}] joint {} is {}, expected a finite number", k, j + 1, q));
+      if (!std::isfinite(q))
+        throw std::invalid_argument(fmt::format("waypoints[{}] joint {} is {}, expected a finite number", k, j + 1, q));
       if (q < J.lower || q > J.upper)
-        throw std::invalid_argument(fmt::format("waypoints[{}] joint {} is {} rad, outside its range [{}, {}]", k, j + 1, q, J.lower, J.upper));
+        throw std::invalid_argument(
+            fmt::format("waypoints[{}] joint {} is {} rad, outside its range [{}, {}]", k, j + 1, q, J.lower, J.upper));
     }
   }
   if (n > kMaxJoints) throw std::invalid_argument(fmt::format("robot: {} joints, expected at most {}", n, kMaxJoints));
   if (waypoints.size() > kMaxWaypoints)
-    throw std::invalid_argument(fmt::format("waypoints: {} given, expected at most {}", waypoints.size(), kMaxWaypoints));
+    throw std::invalid_argument(
+        fmt::format("waypoints: {} given, expected at most {}", waypoints.size(), kMaxWaypoints));
   if (std::all_of(waypoints.begin(), waypoints.end(), [&](const auto& w) { return w == waypoints.front(); }))
-    throw std::invalid_argument("waypoints: every waypoint is the same configuration, expected at least one joint to move");
+    throw std::invalid_argument(
+        "waypoints: every waypoint is the same configuration, expected at least one joint to move");
   if (limits.size() != n) throw std::invalid_argument(fmt::format("limits: {} joints, expected {}", limits.size(), n));
   for (std::size_t j = 0; j < n; ++j) {
     try {
@@ -42,28 +52,35 @@ void Task::validate() const {
       throw std::invalid_argument(fmt::format("limits of joint {}: {}", j + 1, e.what()));
     }
   }
-  if (method == Method::Spline353 && optimizers.empty()) throw std::invalid_argument("optimizers: empty, expected at least one of gkso, pso, ipso");
+  if (method == Method::Spline353 && optimizers.empty())
+    throw std::invalid_argument("optimizers: empty, expected at least one of gkso, pso, ipso");
   for (const auto& o : optimizers) {
     bool known = false;
     for (const auto& k : optim::optimizer_names()) known |= o == k;
-    if (!known) throw std::invalid_argument(fmt::format("optimizers: unknown optimizer '{}', expected gkso, pso or ipso", o));
+    if (!known)
+      throw std::invalid_argument(fmt::format("optimizers: unknown optimizer '{}', expected gkso, pso or ipso", o));
   }
   settings.validate();
   if (!(control_period >= kMinPeriod && control_period <= kMaxDuration))
-    throw std::invalid_argument(fmt::format("control_period is {} s, expected {} to {} s", control_period, kMinPeriod, kMaxDuration));
+    throw std::invalid_argument(
+        fmt::format("control_period is {} s, expected {} to {} s", control_period, kMinPeriod, kMaxDuration));
   if (!(min_duration >= kMinDuration) || !(max_duration > min_duration) || !(max_duration <= kMaxDuration))
-    throw std::invalid_argument(fmt::format("search durations [{}, {}] s: expected {} <= min_duration < max_duration <= {}", min_duration,
-                                            max_duration, kMinDuration, kMaxDuration));
+    throw std::invalid_argument(
+        fmt::format("search durations [{}, {}] s: expected {} <= min_duration < max_duration <= {}", min_duration,
+                    max_duration, kMinDuration, kMaxDuration));
   if (!(certify_tolerance > 0 && certify_tolerance <= 1))
-    throw std::invalid_argument(fmt::format("certify_tolerance is {} s, expected a number in (0, 1]", certify_tolerance));
+    throw std::invalid_argument(
+        fmt::format("certify_tolerance is {} s, expected a number in (0, 1]", certify_tolerance));
   if (max_samples < 2 || max_samples > kMaxSamplesCeiling)
     throw std::invalid_argument(fmt::format("max_samples is {}, expected 2 to {}", max_samples, kMaxSamplesCeiling));
   if (!baseline_durations.empty()) {
     if (baseline_durations.size() != waypoints.size() - 1)
-      throw std::invalid_argument(fmt::format("baseline_durations has {} values, expected {} (one per segment)", baseline_durations.size(), waypoints.size() - 1));
+      throw std::invalid_argument(fmt::format("baseline_durations has {} values, expected {} (one per segment)",
+                                              baseline_durations.size(), waypoints.size() - 1));
     for (double t : baseline_durations)
       if (!(t >= kMinDuration && t <= kMaxDuration))
-        throw std::invalid_argument(fmt::format("baseline_durations contains {} s, expected {} to {} s", t, kMinDuration, kMaxDuration));
+        throw std::invalid_argument(
+            fmt::format("baseline_durations contains {} s, expected {} to {} s", t, kMinDuration, kMaxDuration));
   }
 }
 
@@ -99,7 +116,8 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
   robot::JointVector prev = robot::JointVector::Zero(n);
   if (task.ik_start) {
     if (task.ik_start->size() != task.joints())
-      throw io::InputError(fmt::format("waypoints.start has {} values, expected {}", task.ik_start->size(), task.joints()));
+      throw io::InputError(
+          fmt::format("waypoints.start has {} values, expected {}", task.ik_start->size(), task.joints()));
     for (Eigen::Index i = 0; i < n; ++i) prev[i] = (*task.ik_start)[static_cast<std::size_t>(i)];
   }
   const bool analytic = robot::has_spherical_wrist(kin);
@@ -115,12 +133,16 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
       o.seed = task.settings.seed + k;
       if (auto s = robot::numeric_ik(kin, pose, prev, o)) sols.push_back(*s);
     }
-    const std::string where = fmt::format("waypoints.cartesian[{}] (xyz [{}, {}, {}] mm, rpy [{}, {}, {}])", k, c.xyz.x(), c.xyz.y(),
-                                          c.xyz.z(), c.rpy.x(), c.rpy.y(), c.rpy.z());
-    if (sols.empty()) throw io::InputError(fmt::format("{}: unreachable: no inverse-kinematics solution (outside the arm's reach or orientation)", where));
+    const std::string where = fmt::format("waypoints.cartesian[{}] (xyz [{}, {}, {}] mm, rpy [{}, {}, {}])", k,
+                                          c.xyz.x(), c.xyz.y(), c.xyz.z(), c.rpy.x(), c.rpy.y(), c.rpy.z());
+    if (sols.empty())
+      throw io::InputError(fmt::format(
+          "{}: unreachable: no inverse-kinematics solution (outside the arm's reach or orientation)", where));
     const auto pick = robot::select_solution(sols, prev);
     if (!pick)
-      throw io::InputError(fmt::format("{}: unreachable within the joint ranges: all {} inverse-kinematics solutions violate a joint range", where, sols.size()));
+      throw io::InputError(fmt::format(
+          "{}: unreachable within the joint ranges: all {} inverse-kinematics solutions violate a joint range", where,
+          sols.size()));
     counts.push_back(sols.size());
     prev = *pick;
     task.waypoints.emplace_back(pick->data(), pick->data() + pick->size());

@@ -79,7 +79,10 @@ std::vector<double> trig_roots(F&& f, double scale) {
   std::vector<double> roots;
   if (cmax <= 1e-300) return roots;
   int lo = 0, hi = 4;  // strip symmetric tiny leading/trailing coefficients
-  while (hi - lo > 0 && std::abs(coef[hi]) < 1e-13 * cmax && std::abs(coef[lo]) < 1e-13 * cmax) { ++lo; --hi; }
+  while (hi - lo > 0 && std::abs(coef[hi]) < 1e-13 * cmax && std::abs(coef[lo]) < 1e-13 * cmax) {
+    ++lo;
+    --hi;
+  }
   const int deg = hi - lo;
   if (deg <= 0) return roots;
   Eigen::MatrixXcd M = Eigen::MatrixXcd::Zero(deg, deg);
@@ -118,8 +121,12 @@ std::vector<double> solve_acbs(double A, double B, double C) {
   return {wrap(phi + dlt), wrap(phi - dlt)};
 }
 
-Eigen::Matrix3d Rx(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+Eigen::Matrix3d Rx(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
+Eigen::Matrix3d Rz(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
 
 Eigen::Vector3d rot_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rt) {
   const Eigen::AngleAxisd aa(Rt * R.transpose());
@@ -137,7 +144,10 @@ void fit_into_range(const Robot& r, JointVector& q, const JointVector* ref) {
       const double c = q[i] + 2 * kPi * k;
       const bool inside = c >= j.lower - 1e-12 && c <= j.upper + 1e-12;
       const double cost = (inside ? 0.0 : 1e6) + (ref ? std::abs(c - (*ref)[i]) : std::abs(c));
-      if (cost < best_cost) { best_cost = cost; best = c; }
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = c;
+      }
     }
     q[i] = best;
   }
@@ -164,7 +174,8 @@ std::pair<double, double> pose_error(const Kinematics& kin, const JointVector& q
 
 std::vector<IkSolution> analytic_ik(const Kinematics& kin, const Frame& target) {
   if (!has_spherical_wrist(kin))
-    throw std::invalid_argument("analytic IK needs a 6R arm with a spherical wrist (a4 = a5 = d5 = 0 in modified form)");
+    throw std::invalid_argument(
+        "analytic IK needs a 6R arm with a spherical wrist (a4 = a5 = d5 = 0 in modified form)");
   const Robot& rb = kin.robot();
   const Canonical c = canonical(rb);
   const double L = length_scale(rb);
@@ -193,7 +204,8 @@ std::vector<IkSolution> analytic_ik(const Kinematics& kin, const Frame& target) 
     if (a1_zero) return (k3 - r) / (L * L);
     if (sa1_zero) return (k4 - zp) / L;
     const double u = r - k3, v = zp - k4;
-    return (sa1 * sa1 * u * u + 4 * a1 * a1 * v * v - 4 * a1 * a1 * sa1 * sa1 * (f.x() * f.x() + f.y() * f.y())) / (L * L * L * L);
+    return (sa1 * sa1 * u * u + 4 * a1 * a1 * v * v - 4 * a1 * a1 * sa1 * sa1 * (f.x() * f.x() + f.y() * f.y())) /
+           (L * L * L * L);
   };
 
   std::vector<IkSolution> out;
@@ -215,18 +227,22 @@ std::vector<IkSolution> analytic_ik(const Kinematics& kin, const Frame& target) 
       const Eigen::Vector3d F(f.x(), f.y(), F3);
       const Eigen::Vector3d R2F(c2 * F.x() - s2 * F.y(), s2 * F.x() + c2 * F.y(), F.z());
       const Eigen::Vector3d g(a1 + R2F.x(), ca1 * R2F.y() - sa1 * R2F.z(), sa1 * R2F.y() + ca1 * R2F.z());
-      const double t1 = std::hypot(g.x(), g.y()) < 1e-12 * L ? 0.0 : std::atan2(p.y(), p.x()) - std::atan2(g.y(), g.x());
+      const double t1 =
+          std::hypot(g.x(), g.y()) < 1e-12 * L ? 0.0 : std::atan2(p.y(), p.x()) - std::atan2(g.y(), g.x());
       // Wrist: R' = Rx(α4)^T R03^T R06 = Rz(θ4)Rx(α5')Rz(θ5)Rx(α6')Rz(θ6) with α5' = alpha[5], α6' = alpha[6].
       const Eigen::Matrix3d R03 = Rz(t1) * Rx(c.alpha[2]) * Rz(t2) * Rx(c.alpha[3]) * Rz(t3);
       const Eigen::Matrix3d Rp = Rx(c.alpha[4]).transpose() * R03.transpose() * T06.linear();
-      const double sa4 = std::sin(c.alpha[5]), ca4 = std::cos(c.alpha[5]), sa5 = std::sin(c.alpha[6]), ca5 = std::cos(c.alpha[6]);
+      const double sa4 = std::sin(c.alpha[5]), ca4 = std::cos(c.alpha[5]), sa5 = std::sin(c.alpha[6]),
+                   ca5 = std::cos(c.alpha[6]);
       const Eigen::Vector3d w = Rp.col(2);
       const double c5 = std::clamp((ca4 * ca5 - w.z()) / (sa4 * sa5), -1.0, 1.0);
       const double base5 = std::acos(c5);
       for (double t5 : {base5, -base5}) {
         const double s5 = std::sin(t5);
         const Eigen::Vector2d v(sa5 * s5, -ca4 * sa5 * c5 - sa4 * ca5);
-        const double t4 = (v.norm() < 1e-12 || std::hypot(w.x(), w.y()) < 1e-12) ? 0.0 : std::atan2(w.y(), w.x()) - std::atan2(v.y(), v.x());
+        const double t4 = (v.norm() < 1e-12 || std::hypot(w.x(), w.y()) < 1e-12)
+                              ? 0.0
+                              : std::atan2(w.y(), w.x()) - std::atan2(v.y(), v.x());
         const Eigen::Matrix3d M = (Rz(t4) * Rx(c.alpha[5]) * Rz(t5) * Rx(c.alpha[6])).transpose() * Rp;
         const double t6 = std::atan2(M(1, 0), M(0, 0));
         const double th[6] = {t1, t2, t3, t4, t5, t6};
@@ -318,7 +334,10 @@ std::optional<JointVector> select_solution(const std::vector<IkSolution>& soluti
   for (const auto& s : solutions) {
     if (!s.within_limits) continue;
     const double d = (s.q - previous).norm();
-    if (d < best_d) { best_d = d; best = s.q; }
+    if (d < best_d) {
+      best_d = d;
+      best = s.q;
+    }
   }
   return best;
 }

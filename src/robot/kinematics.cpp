@@ -2,14 +2,18 @@
 
 #include <stdexcept>
 
-#include <Eigen/SVD>
 #include <fmt/format.h>
+#include <Eigen/SVD>
 
 namespace armtraj::robot {
 
 namespace {
-Frame rot_x(double a) { return Frame(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX())); }
-Frame rot_z(double a) { return Frame(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ())); }
+Frame rot_x(double a) {
+  return Frame(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()));
+}
+Frame rot_z(double a) {
+  return Frame(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()));
+}
 Frame trans(double x, double y, double z) {
   Frame f = Frame::Identity();
   f.translation() = Eigen::Vector3d(x, y, z);
@@ -25,7 +29,9 @@ Frame link_transform(const Joint& j, DhConvention c, double q) {
   return rot_x(j.alpha) * trans(j.a, 0, 0) * rot_z(theta) * trans(0, 0, d);
 }
 
-Kinematics::Kinematics(Robot robot) : robot_(std::move(robot)) { robot_.validate(); }
+Kinematics::Kinematics(Robot robot) : robot_(std::move(robot)) {
+  robot_.validate();
+}
 
 static void check_size(const JointVector& q, std::size_t n) {
   if (static_cast<std::size_t>(q.size()) != n)
@@ -35,7 +41,8 @@ static void check_size(const JointVector& q, std::size_t n) {
 Frame Kinematics::forward(const JointVector& q) const {
   check_size(q, dof());
   Frame T = Frame::Identity();
-  for (std::size_t i = 0; i < dof(); ++i) T = T * link_transform(robot_.joints[i], robot_.convention, q[static_cast<Eigen::Index>(i)]);
+  for (std::size_t i = 0; i < dof(); ++i)
+    T = T * link_transform(robot_.joints[i], robot_.convention, q[static_cast<Eigen::Index>(i)]);
   return T;
 }
 
@@ -57,7 +64,8 @@ Jacobian Kinematics::jacobian(const JointVector& q) const {
     // Joint i moves about/along the z axis of the frame it rotates: the frame before the link in
     // the standard convention, and that frame times Rx(α)Tx(a) (before Rz) in the modified one.
     Frame A = F[i];
-    if (robot_.convention == DhConvention::Modified) A = A * rot_x(robot_.joints[i].alpha) * trans(robot_.joints[i].a, 0, 0);
+    if (robot_.convention == DhConvention::Modified)
+      A = A * rot_x(robot_.joints[i].alpha) * trans(robot_.joints[i].a, 0, 0);
     const Eigen::Vector3d z = A.linear().col(2);
     const Eigen::Vector3d o = A.translation();
     const auto c = static_cast<Eigen::Index>(i);

@@ -11,11 +11,13 @@ namespace armtraj::robot {
 namespace {
 void require_finite(const Joint& j, const char* field, double v) {
   if (!std::isfinite(v))
-    throw std::invalid_argument(fmt::format("joint '{}': field '{}' is {}, expected a finite number", j.name, field, v));
+    throw std::invalid_argument(
+        fmt::format("joint '{}': field '{}' is {}, expected a finite number", j.name, field, v));
 }
 void require_positive(const Joint& j, const char* field, double v) {
   if (!std::isfinite(v) || v <= 0.0)
-    throw std::invalid_argument(fmt::format("joint '{}': field '{}' is {}, expected a finite number > 0", j.name, field, v));
+    throw std::invalid_argument(
+        fmt::format("joint '{}': field '{}' is {}, expected a finite number > 0", j.name, field, v));
 }
 }  // namespace
 
@@ -29,14 +31,17 @@ void Robot::validate() const {
     require_finite(j, "lower", j.lower);
     require_finite(j, "upper", j.upper);
     if (j.lower > j.upper)
-      throw std::invalid_argument(fmt::format("joint '{}': range lower {} > upper {}, expected lower <= upper", j.name, j.lower, j.upper));
+      throw std::invalid_argument(
+          fmt::format("joint '{}': range lower {} > upper {}, expected lower <= upper", j.name, j.lower, j.upper));
     require_positive(j, "max_velocity", j.max_velocity);
     require_positive(j, "max_acceleration", j.max_acceleration);
     if (j.max_jerk) require_positive(j, "max_jerk", *j.max_jerk);
   }
 }
 
-const char* to_string(DhConvention c) { return c == DhConvention::Standard ? "standard" : "modified"; }
+const char* to_string(DhConvention c) {
+  return c == DhConvention::Standard ? "standard" : "modified";
+}
 
 Robot paper_robot() {
   constexpr double pi = std::numbers::pi;
@@ -44,14 +49,13 @@ Robot paper_robot() {
   r.name = "paper_casting_sorter";
   r.convention = DhConvention::Standard;
   // Table 1 (α, a, d, θ-offset) with Table 2 (range, max speed, max acceleration).
-  struct Row { double alpha, a, d, offset, lo, hi, v, acc; };
+  struct Row {
+    double alpha, a, d, offset, lo, hi, v, acc;
+  };
   const Row rows[6] = {
-      {-pi / 2, 32, 80, 0, -1.92, 2.79, 1.48, 0.87},
-      {0, 108, 0, -pi / 2, -1.75, 1.75, 1.05, 0.78},
-      {-pi / 2, 20, 0, 0, -2.09, 1.05, 1.13, 0.78},
-      {pi / 2, 0, 175, 0, -3.14, 3.14, 3.49, 1.31},
-      {-pi / 2, 0, 0, 0, -3.49, 2.09, 3.49, 1.31},
-      {0, 0, 20, 0, -6.28, 6.28, 7.85, 1.40},
+      {-pi / 2, 32, 80, 0, -1.92, 2.79, 1.48, 0.87}, {0, 108, 0, -pi / 2, -1.75, 1.75, 1.05, 0.78},
+      {-pi / 2, 20, 0, 0, -2.09, 1.05, 1.13, 0.78},  {pi / 2, 0, 175, 0, -3.14, 3.14, 3.49, 1.31},
+      {-pi / 2, 0, 0, 0, -3.49, 2.09, 3.49, 1.31},   {0, 0, 20, 0, -6.28, 6.28, 7.85, 1.40},
   };
   for (int i = 0; i < 6; ++i) {
     Joint j;

@@ -21,7 +21,9 @@ Workspace sample_workspace(const Kinematics& kin, const WorkspaceOptions& opt) {
       q[static_cast<Eigen::Index>(i)] = std::uniform_real_distribution<double>(joints[i].lower, joints[i].upper)(rng);
     const Eigen::Vector3d p = kin.forward(q).translation();
     ws.points.push_back(p);
-    auto cell = [&](double x) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / opt.voxel)) + (1 << 20)) & 0x1FFFFF; };
+    auto cell = [&](double x) {
+      return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / opt.voxel)) + (1 << 20)) & 0x1FFFFF;
+    };
     cells.insert(cell(p.x()) | (cell(p.y()) << 21) | (cell(p.z()) << 42));
   }
   ws.min = ws.max = ws.points.front();

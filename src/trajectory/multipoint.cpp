@@ -5,7 +5,7 @@ namespace armtraj::trajectory {
 void multipoint_junction_state(const double* q, const double* t, std::size_t n, std::size_t k, double& v, double& a) {
   v = a = 0;
   if (k == 0 || k + 1 >= n) return;  // rest at both ends
-  if (n == 3) {                        // the only interior junction follows the cubic from rest
+  if (n == 3) {                      // the only interior junction follows the cubic from rest
     const double D = q[1] - q[0];
     v = 3 * D / t[0];
     a = 6 * D / (t[0] * t[0]);

@@ -11,12 +11,16 @@
 
 namespace armtraj::trajectory {
 
-TimeObjective::TimeObjective(std::vector<std::vector<double>> waypoints, std::vector<JointLimits> limits, Infeasible mode,
-                             double penalty_weight)
-    : limits_(std::move(limits)), n_(waypoints.empty() ? 0 : waypoints.front().size()), mode_(mode), rho_(penalty_weight) {
+TimeObjective::TimeObjective(std::vector<std::vector<double>> waypoints, std::vector<JointLimits> limits,
+                             Infeasible mode, double penalty_weight)
+    : limits_(std::move(limits)),
+      n_(waypoints.empty() ? 0 : waypoints.front().size()),
+      mode_(mode),
+      rho_(penalty_weight) {
   if (waypoints.empty()) throw std::invalid_argument("time objective: no joints");
   if (waypoints.size() != limits_.size())
-    throw std::invalid_argument(fmt::format("time objective: {} waypoint rows but {} joint limits", waypoints.size(), limits_.size()));
+    throw std::invalid_argument(
+        fmt::format("time objective: {} waypoint rows but {} joint limits", waypoints.size(), limits_.size()));
   if (n_ < 2) throw std::invalid_argument(fmt::format("time objective: {} waypoints, expected at least 2", n_));
   for (std::size_t j = 0; j < waypoints.size(); ++j) {
     if (waypoints[j].size() != n_) throw std::invalid_argument("time objective: joints have different waypoint counts");

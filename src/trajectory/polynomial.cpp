@@ -54,7 +54,10 @@ double bracketed_root(const P& p, double lo, double hi, double flo) {
   for (int it = 0; it < 80; ++it) {
     const double fx = p.f(x);
     if (fx == 0) return x;
-    if ((fx < 0) == (flo < 0)) lo = x; else hi = x;
+    if ((fx < 0) == (flo < 0))
+      lo = x;
+    else
+      hi = x;
     const double d = p.df(x);
     double xn = d != 0 ? x - fx / d : 0.5 * (lo + hi);
     if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
@@ -87,7 +90,9 @@ int roots_between(const P& p, double T, const double* cps, int ncp, double* out)
 /// Roots of c0 + c1 τ + c2 τ² in (0, T), sorted (numerically stable quadratic formula).
 int quad_roots(double c0, double c1, double c2, double T, double* out) {
   int n = 0;
-  auto push = [&](double x) { if (x > 0 && x < T) out[n++] = x; };
+  auto push = [&](double x) {
+    if (x > 0 && x < T) out[n++] = x;
+  };
   const double scale = std::abs(c0) + std::abs(c1) * T + std::abs(c2) * T * T;
   if (std::abs(c2) * T * T <= 1e-14 * scale) {
     if (c1 != 0) push(-c0 / c1);
@@ -106,9 +111,12 @@ int quad_roots(double c0, double c1, double c2, double T, double* out) {
 
 struct Chain {
   P pos, vel, acc, jer;
-  double jr[2];  int njr = 0;  // jerk roots  → acceleration extrema
-  double ar[3];  int nar = 0;  // acc roots   → velocity extrema
-  double vr[4];  int nvr = 0;  // vel roots   → position extrema
+  double jr[2];
+  int njr = 0;  // jerk roots  → acceleration extrema
+  double ar[3];
+  int nar = 0;  // acc roots   → velocity extrema
+  double vr[4];
+  int nvr = 0;  // vel roots   → position extrema
 };
 
 void make_polys(const Segment& s, Chain& ch) {
@@ -207,7 +215,10 @@ template <int N>
 Hull hull_check(const double* b, double lo, double hi, int depth) {
   if (b[0] < lo || b[0] > hi || b[N] < lo || b[N] > hi) return Hull::Outside;
   double mn = b[0], mx = b[0];
-  for (int i = 1; i <= N; ++i) { mn = std::min(mn, b[i]); mx = std::max(mx, b[i]); }
+  for (int i = 1; i <= N; ++i) {
+    mn = std::min(mn, b[i]);
+    mx = std::max(mx, b[i]);
+  }
   if (mn >= lo && mx <= hi) return Hull::Inside;
   if (depth == 0) return Hull::Unknown;
   double l[N + 1], r[N + 1], w[N + 1];
@@ -289,24 +300,35 @@ Peaks peaks(const Segment& s, double lower, double upper) {
   for (int i = 0; i < ch.nar; ++i) p.v_abs = std::max(p.v_abs, std::abs(s.velocity(ch.ar[i])));
   if (!std::isfinite(lower) && !std::isfinite(upper)) return p;
   double a[6], f = 1, b[6];
-  for (std::size_t k = 0; k < 6; ++k) { a[k] = s.c[k] * f; f *= T; }
+  for (std::size_t k = 0; k < 6; ++k) {
+    a[k] = s.c[k] * f;
+    f *= T;
+  }
   to_bernstein<5>(a, b);
   const Hull h = hull_check<5>(b, lower, upper, 3);
-  if (h != Hull::Unknown) { p.in_range = h == Hull::Inside; return p; }
+  if (h != Hull::Unknown) {
+    p.in_range = h == Hull::Inside;
+    return p;
+  }
   ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
   ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
   for (int i = 0; i < ch.nvr; ++i) {
     const double q = s.position(ch.vr[i]);
-    if (q < lower || q > upper) { p.in_range = false; break; }
+    if (q < lower || q > upper) {
+      p.in_range = false;
+      break;
+    }
   }
   return p;
 }
 
 bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
   const double T = s.duration;
-  const double amax = lim.max_acceleration * (1 + tol), vmax = lim.max_velocity * (1 + tol), jmax = lim.max_jerk * (1 + tol);
+  const double amax = lim.max_acceleration * (1 + tol), vmax = lim.max_velocity * (1 + tol),
+               jmax = lim.max_jerk * (1 + tol);
   const double span = (lim.upper - lim.lower);
-  const double qlo = lim.lower - tol * (std::isfinite(span) ? span : 0.0), qhi = lim.upper + tol * (std::isfinite(span) ? span : 0.0);
+  const double qlo = lim.lower - tol * (std::isfinite(span) ? span : 0.0),
+               qhi = lim.upper + tol * (std::isfinite(span) ? span : 0.0);
   if (std::isfinite(jmax)) {
     if (std::abs(s.jerk(0)) > jmax || std::abs(s.jerk(T)) > jmax) return false;
     if (s.c[5] != 0) {
@@ -324,7 +346,10 @@ bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
   // Convex-hull shortcuts: the Bernstein coefficients on [0, T] (split up to 3 times) decide most
   // cases without roots; exactness is kept (the hull bounds the polynomial, end coefficients are values).
   double a[6], f = 1;
-  for (int k = 0; k < 6; ++k) { a[k] = s.c[static_cast<std::size_t>(k)] * f; f *= T; }
+  for (int k = 0; k < 6; ++k) {
+    a[k] = s.c[static_cast<std::size_t>(k)] * f;
+    f *= T;
+  }
   double va[5], vb[5];
   for (int m = 0; m < 5; ++m) va[m] = (m + 1) * a[m + 1] / T;  // q̇ in u = τ/T
   to_bernstein<4>(va, vb);
@@ -355,7 +380,8 @@ bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
 }
 
 void JointLimits::validate() const {
-  if (std::isnan(lower) || std::isnan(upper)) throw std::invalid_argument(fmt::format("position range [{}, {}] contains NaN", lower, upper));
+  if (std::isnan(lower) || std::isnan(upper))
+    throw std::invalid_argument(fmt::format("position range [{}, {}] contains NaN", lower, upper));
   if (lower > upper) throw std::invalid_argument(fmt::format("position range lower {} > upper {}", lower, upper));
   auto pos = [](const char* name, double v, bool allow_inf) {
     if (std::isnan(v) || v <= 0 || (!allow_inf && std::isinf(v)))

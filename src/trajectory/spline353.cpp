@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/LU>
 #include <fmt/format.h>
+#include <Eigen/LU>
 
 namespace armtraj::trajectory {
 
@@ -16,7 +16,8 @@ void validate_durations(const double* t, std::size_t n) {
 
 void validate_waypoints(const double* q, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(q[i])) throw std::invalid_argument(fmt::format("waypoint q{} is {}, expected a finite number", i, q[i]));
+    if (!std::isfinite(q[i]))
+      throw std::invalid_argument(fmt::format("waypoint q{} is {}, expected a finite number", i, q[i]));
 }
 
 std::array<Segment, 3> spline353(const Waypoints4& q, const Durations3& t) {
@@ -46,23 +47,41 @@ std::array<Segment, 3> spline353_linear_system(const Waypoints4& q, const Durati
     for (int k = 0; k <= deg; ++k) M(row, base + k) += sign * f(x, k);
   };
   // segment 1 starts at rest at q0
-  put(0, 3, 0.0, pos, 1); Q(row++) = q[0];
-  put(0, 3, 0.0, vel, 1); Q(row++) = 0;
-  put(0, 3, 0.0, acc, 1); Q(row++) = 0;
+  put(0, 3, 0.0, pos, 1);
+  Q(row++) = q[0];
+  put(0, 3, 0.0, vel, 1);
+  Q(row++) = 0;
+  put(0, 3, 0.0, acc, 1);
+  Q(row++) = 0;
   // segment 1 ends at q1, segment 2 starts at q1; q̇, q̈ continuous
-  put(0, 3, t[0], pos, 1); Q(row++) = q[1];
-  put(4, 5, 0.0, pos, 1); Q(row++) = q[1];
-  put(0, 3, t[0], vel, 1); put(4, 5, 0.0, vel, -1); Q(row++) = 0;
-  put(0, 3, t[0], acc, 1); put(4, 5, 0.0, acc, -1); Q(row++) = 0;
+  put(0, 3, t[0], pos, 1);
+  Q(row++) = q[1];
+  put(4, 5, 0.0, pos, 1);
+  Q(row++) = q[1];
+  put(0, 3, t[0], vel, 1);
+  put(4, 5, 0.0, vel, -1);
+  Q(row++) = 0;
+  put(0, 3, t[0], acc, 1);
+  put(4, 5, 0.0, acc, -1);
+  Q(row++) = 0;
   // segment 2 ends at q2, segment 3 starts at q2; q̇, q̈ continuous
-  put(4, 5, t[1], pos, 1); Q(row++) = q[2];
-  put(10, 3, 0.0, pos, 1); Q(row++) = q[2];
-  put(4, 5, t[1], vel, 1); put(10, 3, 0.0, vel, -1); Q(row++) = 0;
-  put(4, 5, t[1], acc, 1); put(10, 3, 0.0, acc, -1); Q(row++) = 0;
+  put(4, 5, t[1], pos, 1);
+  Q(row++) = q[2];
+  put(10, 3, 0.0, pos, 1);
+  Q(row++) = q[2];
+  put(4, 5, t[1], vel, 1);
+  put(10, 3, 0.0, vel, -1);
+  Q(row++) = 0;
+  put(4, 5, t[1], acc, 1);
+  put(10, 3, 0.0, acc, -1);
+  Q(row++) = 0;
   // segment 3 ends at rest at q3
-  put(10, 3, t[2], pos, 1); Q(row++) = q[3];
-  put(10, 3, t[2], vel, 1); Q(row++) = 0;
-  put(10, 3, t[2], acc, 1); Q(row++) = 0;
+  put(10, 3, t[2], pos, 1);
+  Q(row++) = q[3];
+  put(10, 3, t[2], vel, 1);
+  Q(row++) = 0;
+  put(10, 3, t[2], acc, 1);
+  Q(row++) = 0;
   const Eigen::Matrix<double, 14, 1> A = M.fullPivLu().solve(Q);
   std::array<Segment, 3> s;
   for (int k = 0; k < 4; ++k) s[0].c[k] = A(k);

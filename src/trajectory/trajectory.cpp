@@ -15,17 +15,24 @@ double JointTrack::duration() const {
 }
 
 void JointTrack::at(double t, double& q, double& qd, double& qdd) const {
-  if (segments.empty()) { q = qd = qdd = 0; return; }
+  if (segments.empty()) {
+    q = qd = qdd = 0;
+    return;
+  }
   if (t <= 0) {
     const auto& s = segments.front();
-    q = s.position(0); qd = s.velocity(0); qdd = s.acceleration(0);
+    q = s.position(0);
+    qd = s.velocity(0);
+    qdd = s.acceleration(0);
     return;
   }
   double start = 0;
   for (const auto& s : segments) {
     if (t <= start + s.duration) {
       const double tau = t - start;
-      q = s.position(tau); qd = s.velocity(tau); qdd = s.acceleration(tau);
+      q = s.position(tau);
+      qd = s.velocity(tau);
+      qdd = s.acceleration(tau);
       return;
     }
     start += s.duration;
@@ -61,8 +68,10 @@ std::vector<Sample> Trajectory::sample(double period) const {
     if (t > duration_) break;
     out.push_back(at(t));
   }
-  if (out.empty() || duration_ - out.back().t > 1e-12 * std::max(1.0, duration_)) out.push_back(at(duration_));
-  else out.back() = at(duration_);
+  if (out.empty() || duration_ - out.back().t > 1e-12 * std::max(1.0, duration_))
+    out.push_back(at(duration_));
+  else
+    out.back() = at(duration_);
   return out;
 }
 
@@ -73,7 +82,11 @@ std::vector<Extrema> exact_peaks(const Trajectory& traj) {
     bool first = true;
     for (const auto& s : traj.joint(j).segments) {
       const Extrema e = extrema(s);
-      if (first) { m = e; first = false; continue; }
+      if (first) {
+        m = e;
+        first = false;
+        continue;
+      }
       m.q_min = std::min(m.q_min, e.q_min);
       m.q_max = std::max(m.q_max, e.q_max);
       m.v_abs = std::max(m.v_abs, e.v_abs);

@@ -51,11 +51,12 @@ struct CliResult {
 };
 
 struct RunOptions {
-  fs::path cwd;                 ///< default: the sandbox's work folder
-  rlim_t max_file_bytes = 0;    ///< RLIMIT_FSIZE in the child (0: unlimited)
+  fs::path cwd;               ///< default: the sandbox's work folder
+  rlim_t max_file_bytes = 0;  ///< RLIMIT_FSIZE in the child (0: unlimited)
 };
 
-inline pid_t spawn(const Sandbox& sb, const std::vector<std::string>& args, const RunOptions& o, const fs::path& out, const fs::path& err) {
+inline pid_t spawn(const Sandbox& sb, const std::vector<std::string>& args, const RunOptions& o, const fs::path& out,
+                   const fs::path& err) {
   std::vector<std::string> v = {ARMTRAJ_CLI};
   v.insert(v.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -64,7 +65,8 @@ inline pid_t spawn(const Sandbox& sb, const std::vector<std::string>& args, cons
   const std::string cwd = (o.cwd.empty() ? sb.work() : o.cwd).string(), home = sb.home().string();
   const pid_t pid = ::fork();
   if (pid == 0) {
-    const int fo = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), fe = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fo = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644),
+              fe = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(fo, 1);
     ::dup2(fe, 2);
     if (::chdir(cwd.c_str()) != 0) ::_exit(120);

@@ -23,7 +23,6 @@ struct CliRun {
   std::string out, err;
 };
 
-
 fs::path scratch() {
   const auto d = fs::temp_directory_path() / ("armtraj_cli_" + std::to_string(::getpid()));
   fs::create_directories(d);
@@ -50,7 +49,10 @@ std::vector<std::vector<double>> read_csv(const fs::path& p, std::string* header
   std::vector<std::vector<double>> rows;
   while (std::getline(f, line)) {
     if (line.empty() || line[0] == '#') continue;
-    if (!std::isdigit(static_cast<unsigned char>(line[0])) && line[0] != '-') { if (header) *header = line; continue; }
+    if (!std::isdigit(static_cast<unsigned char>(line[0])) && line[0] != '-') {
+      if (header) *header = line;
+      continue;
+    }
     std::vector<double> r;
     std::stringstream ss(line);
     std::string c;
@@ -60,7 +62,9 @@ std::vector<std::vector<double>> read_csv(const fs::path& p, std::string* header
   return rows;
 }
 
-std::string paper_task_text() { return slurp(fs::path(ARMTRAJ_SOURCE_DIR) / "examples/paper_task.yaml"); }
+std::string paper_task_text() {
+  return slurp(fs::path(ARMTRAJ_SOURCE_DIR) / "examples/paper_task.yaml");
+}
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto p = s.find(from);
@@ -111,13 +115,15 @@ void check_trajectory(const fs::path& dir, const std::string& opt, const nlohman
 void check_json_fields(const nlohmann::json& s) {
   ASSERT_TRUE(s.contains("results"));
   for (const auto& r : s["results"]) {
-    for (const char* k : {"optimizer", "mode", "joints", "evaluations", "runtime_ms", "total_time"}) ASSERT_TRUE(r.contains(k)) << k;
+    for (const char* k : {"optimizer", "mode", "joints", "evaluations", "runtime_ms", "total_time"})
+      ASSERT_TRUE(r.contains(k)) << k;
     for (const auto& j : r["joints"]) {
       for (const char* k : {"segment_times", "total_time", "optimum", "gap"}) ASSERT_TRUE(j.contains(k)) << k;
       ASSERT_EQ(j["segment_times"].size(), s["waypoints"].size() - 1);
       if (!j["optimum"].is_null()) {
         EXPECT_GE(j["gap"].get<double>(), 0.0);
-        EXPECT_NEAR(j["gap"].get<double>(), j["total_time"].get<double>() - j["optimum_interval"][0].get<double>(), 1e-12);
+        EXPECT_NEAR(j["gap"].get<double>(), j["total_time"].get<double>() - j["optimum_interval"][0].get<double>(),
+                    1e-12);
         EXPECT_LE(j["optimum_interval"][0].get<double>(), j["optimum"].get<double>());
       }
     }
@@ -138,7 +144,10 @@ void expect_input_error(const std::string& args, const std::string& needle) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line expected: " << r.err;
   EXPECT_EQ(r.err.find("terminate"), std::string::npos);
   std::size_t entries = 0;
-  for (const auto& e : fs::directory_iterator(dir)) { (void)e; ++entries; }
+  for (const auto& e : fs::directory_iterator(dir)) {
+    (void)e;
+    ++entries;
+  }
   EXPECT_EQ(entries, 2u) << "output folder changed";
   EXPECT_EQ(slurp(dir / "sentinel.txt"), "old result");
   for (const auto& e : fs::directory_iterator(dir.parent_path()))
@@ -164,10 +173,12 @@ TEST(Cli, FkJsonMatchesTheLibrary) {
 TEST(Cli, IkJsonSolutionsReproduceThePose) {
   const CliRun f = run("fk --q=0.1,-0.2,0.3,0.4,-0.5,0.6 --json");
   const auto p = nlohmann::json::parse(f.out);
-  const std::string xyz = std::to_string(p["position"][0].get<double>()) + "," + std::to_string(p["position"][1].get<double>()) + "," +
+  const std::string xyz = std::to_string(p["position"][0].get<double>()) + "," +
+                          std::to_string(p["position"][1].get<double>()) + "," +
                           std::to_string(p["position"][2].get<double>());
   char rpy[128];
-  std::snprintf(rpy, sizeof rpy, "%.17g,%.17g,%.17g", p["rpy"][0].get<double>(), p["rpy"][1].get<double>(), p["rpy"][2].get<double>());
+  std::snprintf(rpy, sizeof rpy, "%.17g,%.17g,%.17g", p["rpy"][0].get<double>(), p["rpy"][1].get<double>(),
+                p["rpy"][2].get<double>());
   const CliRun r = run("ik --xyz=" + xyz + " --rpy=" + rpy + " --from=0.1,-0.2,0.3,0.4,-0.5,0.6 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -238,7 +249,8 @@ TEST(Cli, PlanJsonOnStdoutAndSameSeedSameBytes) {
 
 TEST(Cli, PlanCartesianTaskEndToEnd) {
   const auto dir = scratch() / "cart";
-  const CliRun r = run("plan --quiet --task " + std::string(ARMTRAJ_SOURCE_DIR) + "/examples/cartesian_task.yaml --out " + dir.string());
+  const CliRun r = run("plan --quiet --task " + std::string(ARMTRAJ_SOURCE_DIR) +
+                       "/examples/cartesian_task.yaml --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
   check_json_fields(s);
@@ -322,7 +334,9 @@ TEST(CliBadInput, OutputPathThatCannotBeCreated) {
   EXPECT_EQ(slurp(file), "not a folder");
 }
 TEST(CliBadInput, BadRobotFile) {
-  const auto p = write("robot.yaml", "convention: standard\njoints:\n  - {alpha: 0, a: 1, d: 0, range: [2, 1], max_velocity: 1, max_acceleration: 1}\n");
+  const auto p = write("robot.yaml",
+                       "convention: standard\njoints:\n  - {alpha: 0, a: 1, d: 0, range: [2, 1], max_velocity: 1, "
+                       "max_acceleration: 1}\n");
   const CliRun r = run("fk --q=0 --robot " + p.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("robot.yaml:3:"), std::string::npos) << r.err;

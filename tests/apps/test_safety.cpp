@@ -12,30 +12,33 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
+#include "apps/cli_runner.hpp"
 #include "armtraj/io/gnuplot.hpp"
 #include "armtraj/io/output_folder.hpp"
-#include "apps/cli_runner.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
 using namespace armtraj;
-using test::slurp;
-using test::Sandbox;
 using test::CliResult;
-using test::RunOptions;
-using test::spawn;
 using test::finish;
 using test::run;
+using test::RunOptions;
+using test::Sandbox;
+using test::slurp;
+using test::spawn;
 
 namespace {
 
-std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+std::size_t lines(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
 
 /// Exit 2, one line on stderr containing `needle`, no sanitizer report.
 void expect_input_error(const CliResult& r, const std::string& needle) {
@@ -52,7 +55,9 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   return m;
 }
 
-std::string paper_task() { return slurp(fs::path(ARMTRAJ_SOURCE_DIR) / "examples/paper_task.yaml"); }
+std::string paper_task() {
+  return slurp(fs::path(ARMTRAJ_SOURCE_DIR) / "examples/paper_task.yaml");
+}
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto p = s.find(from);
@@ -118,7 +123,8 @@ TEST(Safety1_NoShell, HostileOutPathOfWorkspaceAndExperimentRunsNothing) {
   const CliResult w = run(sb, {"workspace", "--samples", "200", "--quiet", "--out", kInjection});
   ASSERT_EQ(w.code, 0) << w.err;
   const auto task = sb.write("task.yaml", small_task());
-  const CliResult e = run(sb, {"experiment", "--task", task.string(), "--seeds", "1", "--quiet", "--out", kInjection + "e"});
+  const CliResult e =
+      run(sb, {"experiment", "--task", task.string(), "--seeds", "1", "--quiet", "--out", kInjection + "e"});
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_FALSE(injected(sb));
   if (io::have_gnuplot()) {
@@ -146,7 +152,8 @@ TEST(Safety2_OutFolders, AFolderWithTheUsersFilesIsRefusedAndUntouched) {
 TEST(Safety2_OutFolders, CurrentFolderItsParentsRootAndHomeAreRefused) {
   Sandbox sb;
   sb.write("source.cpp", "int main() {}");
-  for (const std::string& out : std::vector<std::string>{".", "..", "./", sb.work().string(), "/", sb.home().string(), sb.root().string()}) {
+  for (const std::string& out :
+       std::vector<std::string>{".", "..", "./", sb.work().string(), "/", sb.home().string(), sb.root().string()}) {
     const CliResult r = run(sb, {"plan", "--quiet", "--out", out});
     EXPECT_EQ(r.code, 2) << out << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1u) << r.err;
@@ -165,7 +172,8 @@ TEST(Safety2_OutFolders, ARerunReplacesOnlyItsOwnFilesAndKeepsTheUsers) {
   const auto old_csv = slurp(sb.work() / "res" / "trajectory_gkso.csv");
   // second run with another optimizer: gkso's files (written by the first run) go, ipso's come, mine stay
   sb.write("task2.yaml", replace(small_task(), "optimizers: [gkso]", "optimizers: [ipso]"));
-  const CliResult r = run(sb, {"plan", "--task", (sb.work() / "task2.yaml").string(), "--quiet", "--no-plots", "--out", "res/"});
+  const CliResult r =
+      run(sb, {"plan", "--task", (sb.work() / "task2.yaml").string(), "--quiet", "--no-plots", "--out", "res/"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(sb.work() / "res" / "my_analysis.txt"), "keep me");
   EXPECT_FALSE(fs::exists(sb.work() / "res" / "trajectory_gkso.csv"));
@@ -184,8 +192,9 @@ TEST(Safety2_OutFolders, AUserFileNamedLikeAResultIsNeverOverwritten) {
   // written by armtraj last time? The marker says yes, so it is armtraj's to replace. A file not listed is not:
   sb.write("res/trajectory_pso.csv", "the user's own file");
   sb.write("task2.yaml", replace(small_task(), "optimizers: [gkso]", "optimizers: [pso]"));
-  expect_input_error(run(sb, {"plan", "--task", (sb.work() / "task2.yaml").string(), "--quiet", "--no-plots", "--out", "res"}),
-                     "was not written by armtraj");
+  expect_input_error(
+      run(sb, {"plan", "--task", (sb.work() / "task2.yaml").string(), "--quiet", "--no-plots", "--out", "res"}),
+      "was not written by armtraj");
   EXPECT_EQ(slurp(sb.work() / "res" / "trajectory_pso.csv"), "the user's own file");
 }
 
@@ -239,8 +248,9 @@ TEST(Safety3_WriteErrors, AFullDiskOnANewFolderLeavesNothing) {
 // ---- 4. NaN and degenerate tasks ----
 TEST(Safety4_Finite, TasksThatDoNotMoveAreInputErrors) {
   Sandbox sb;
-  const std::string still = "name: still\nrobot: paper\nwaypoints:\n  joint:\n    - [0, 0, 0, 0, 0, 0]\n    - [0, 0, 0, 0, 0, 0]\n"
-                            "limits: {velocity: 1.5, acceleration: 2}\n";
+  const std::string still =
+      "name: still\nrobot: paper\nwaypoints:\n  joint:\n    - [0, 0, 0, 0, 0, 0]\n    - [0, 0, 0, 0, 0, 0]\n"
+      "limits: {velocity: 1.5, acceleration: 2}\n";
   for (const std::string method : {"smooth", "spline353"}) {
     const auto t = sb.write("still.yaml", still + "method: " + method + "\n");
     expect_input_error(run(sb, {"plan", "--task", t.string(), "--quiet", "--out", "r"}), "same configuration");
@@ -249,9 +259,11 @@ TEST(Safety4_Finite, TasksThatDoNotMoveAreInputErrors) {
 
 TEST(Safety4_Finite, AJointThatDoesNotMoveGivesFiniteOutputs) {
   Sandbox sb;
-  const std::string t = "name: partly\nrobot: paper\nwaypoints:\n  joint:\n    - [0, 0, 0, 0, 0, 0]\n    - [0, 0, 0, 0, 0, 0]\n"
-                        "    - [0.1, 0, 0, 0, 0, 0]\nlimits: {velocity: 1.5, acceleration: 2, jerk: 20}\nmethod: smooth\n";
-  const CliResult r = run(sb, {"plan", "--task", sb.write("p.yaml", t).string(), "--quiet", "--no-plots", "--out", "r"});
+  const std::string t =
+      "name: partly\nrobot: paper\nwaypoints:\n  joint:\n    - [0, 0, 0, 0, 0, 0]\n    - [0, 0, 0, 0, 0, 0]\n"
+      "    - [0.1, 0, 0, 0, 0, 0]\nlimits: {velocity: 1.5, acceleration: 2, jerk: 20}\nmethod: smooth\n";
+  const CliResult r =
+      run(sb, {"plan", "--task", sb.write("p.yaml", t).string(), "--quiet", "--no-plots", "--out", "r"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(csv_numbers_finite(slurp(sb.work() / "r" / "trajectory_smooth.csv")));
   const auto s = nlohmann::json::parse(slurp(sb.work() / "r" / "summary.json"));
@@ -261,24 +273,28 @@ TEST(Safety4_Finite, AJointThatDoesNotMoveGivesFiniteOutputs) {
 TEST(Safety4_Finite, TinyBaselineAndHugeSearchBoxAreInputErrors) {
   Sandbox sb;
   auto a = replace(small_task(), "baseline_durations: [3, 8, 3]", "baseline_durations: [1e-300, 8, 3]");
-  expect_input_error(run(sb, {"plan", "--task", sb.write("a.yaml", a).string(), "--quiet", "--out", "r"}), "baseline_durations");
+  expect_input_error(run(sb, {"plan", "--task", sb.write("a.yaml", a).string(), "--quiet", "--out", "r"}),
+                     "baseline_durations");
   auto b = replace(small_task(), "max_duration: 10", "max_duration: 1e300");
-  expect_input_error(run(sb, {"plan", "--task", sb.write("b.yaml", b).string(), "--quiet", "--out", "r"}), "max_duration");
+  expect_input_error(run(sb, {"plan", "--task", sb.write("b.yaml", b).string(), "--quiet", "--out", "r"}),
+                     "max_duration");
   EXPECT_FALSE(fs::exists(sb.work() / "r"));
 }
 
 // ---- 5. buffer overflows ----
 TEST(Safety5_Overflows, IkOnAThreeJointArmPrintsThreeValues) {
   Sandbox sb;
-  const auto robot = sb.write("r3.yaml", "name: r3\nconvention: standard\njoints:\n"
-                                         "  - {alpha: pi/2, a: 0, d: 100, range: [-3, 3], max_velocity: 1, max_acceleration: 1}\n"
-                                         "  - {alpha: 0, a: 200, d: 0, range: [-3, 3], max_velocity: 1, max_acceleration: 1}\n"
-                                         "  - {alpha: 0, a: 150, d: 0, range: [-3, 3], max_velocity: 1, max_acceleration: 1}\n");
+  const auto robot = sb.write("r3.yaml",
+                              "name: r3\nconvention: standard\njoints:\n"
+                              "  - {alpha: pi/2, a: 0, d: 100, range: [-3, 3], max_velocity: 1, max_acceleration: 1}\n"
+                              "  - {alpha: 0, a: 200, d: 0, range: [-3, 3], max_velocity: 1, max_acceleration: 1}\n"
+                              "  - {alpha: 0, a: 150, d: 0, range: [-3, 3], max_velocity: 1, max_acceleration: 1}\n");
   const CliResult fk = run(sb, {"fk", "--robot", robot.string(), "--q", "0.1,0.2,0.3", "--json"});
   ASSERT_EQ(fk.code, 0) << fk.err;
   const auto p = nlohmann::json::parse(fk.out)["position"];
-  const CliResult r = run(sb, {"ik", "--robot", robot.string(), "--xyz", fmt::format("{},{},{}", p[0].get<double>(), p[1].get<double>(), p[2].get<double>()),
-                         "--rpy", "0,0,0"});
+  const CliResult r =
+      run(sb, {"ik", "--robot", robot.string(), "--xyz",
+               fmt::format("{},{},{}", p[0].get<double>(), p[1].get<double>(), p[2].get<double>()), "--rpy", "0,0,0"});
   EXPECT_TRUE(r.code == 0 || r.code == 2) << r.err;
   if (r.code == 0)
     for (std::size_t pos = r.out.find("solution "); pos != std::string::npos; pos = r.out.find("solution ", pos + 1)) {
@@ -291,7 +307,10 @@ TEST(Safety5_Overflows, MergeOfARunsFileWithABlankLineIsAnInputError) {
   Sandbox sb;
   const auto task = sb.write("task.yaml", small_task());
   for (const std::string k : {"1", "2"})
-    ASSERT_EQ(run(sb, {"experiment", "--task", task.string(), "--seeds", "2", "--shard", k + "/2", "--quiet", "--no-plots", "--out", "s" + k}).code, 0);
+    ASSERT_EQ(run(sb, {"experiment", "--task", task.string(), "--seeds", "2", "--shard", k + "/2", "--quiet",
+                       "--no-plots", "--out", "s" + k})
+                  .code,
+              0);
   const auto runs = sb.work() / "s1" / "runs.csv";
   const auto text = slurp(runs);
   sb.write("s1/runs.csv.tmp", text.substr(0, text.find('\n') + 1) + "\n" + text.substr(text.find('\n') + 1));
@@ -312,7 +331,8 @@ TEST(Safety5_Overflows, MergeOfARunsFileWithABlankLineIsAnInputError) {
 TEST(Safety6_Threads, HugeJobCountsAreCappedNotFatal) {
   Sandbox sb;
   const auto task = sb.write("task.yaml", small_task());
-  const CliResult r = run(sb, {"experiment", "--task", task.string(), "--seeds", "1", "--jobs", "100000", "--no-plots", "--out", "e"});
+  const CliResult r =
+      run(sb, {"experiment", "--task", task.string(), "--seeds", "1", "--jobs", "100000", "--no-plots", "--out", "e"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("--jobs 100000"), std::string::npos) << "a note says the count was capped: " << r.err;
   const CliResult s = run(sb, {"study-smooth", "--tasks", "2", "--jobs", "100000", "--quiet", "--out", "s"});
@@ -324,16 +344,19 @@ TEST(Safety6_Threads, HugeJobCountsAreCappedNotFatal) {
 TEST(Safety7_Guards, SizesBeyondTheGuardsAreInputErrorsNamingTheLimit) {
   Sandbox sb;
   const auto t = small_task();
-  auto plan = [&](const std::string& text) { return run(sb, {"plan", "--task", sb.write("g.yaml", text).string(), "--quiet", "--out", "g"}); };
+  auto plan = [&](const std::string& text) {
+    return run(sb, {"plan", "--task", sb.write("g.yaml", text).string(), "--quiet", "--out", "g"});
+  };
   expect_input_error(plan(replace(t, "control_period: 0.001", "control_period: 1e-9")), "control_period");
   expect_input_error(plan(replace(t, "control_period: 0.001", "control_period: 1e-6")), "max_samples");
   expect_input_error(plan(replace(t, "max_duration: 10", "max_duration: 1e8")), "max_duration");
   expect_input_error(run(sb, {"experiment", "--seeds", "1000000", "--quiet", "--out", "e"}), "--seeds");
   expect_input_error(run(sb, {"workspace", "--samples", "18446744073709551615", "--quiet", "--out", "w"}), "--samples");
   std::string robot = "name: long\nconvention: standard\njoints:\n";
-  for (int i = 0; i < 100; ++i) robot += "  - {alpha: 0, a: 10, d: 0, range: [-3, 3], max_velocity: 1, max_acceleration: 1}\n";
+  for (int i = 0; i < 100; ++i)
+    robot += "  - {alpha: 0, a: 10, d: 0, range: [-3, 3], max_velocity: 1, max_acceleration: 1}\n";
   sb.write("long.yaml", robot);
-  std::string task = "name: long\nrobot: long.yaml\nwaypoints:\n  joint:\n    - [" ;
+  std::string task = "name: long\nrobot: long.yaml\nwaypoints:\n  joint:\n    - [";
   for (int i = 0; i < 100; ++i) task += i ? ", 0" : "0";
   task += "]\n    - [";
   for (int i = 0; i < 100; ++i) task += i ? ", 0.1" : "0.1";
@@ -347,7 +370,8 @@ TEST(Safety8_Certificates, ALooseToleranceNeverShowsANegativeGap) {
   Sandbox sb;
   for (const std::string tol : {"0.01", "0.5"}) {
     const auto t = replace(paper_task(), "control_period: 0.001", "control_period: 0.01\ncertify_tolerance: " + tol);
-    const CliResult r = run(sb, {"plan", "--task", sb.write("c.yaml", t).string(), "--quiet", "--no-plots", "--out", "c" + tol});
+    const CliResult r =
+        run(sb, {"plan", "--task", sb.write("c.yaml", t).string(), "--quiet", "--no-plots", "--out", "c" + tol});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto s = nlohmann::json::parse(slurp(sb.work() / ("c" + tol) / "summary.json"));
     for (const auto& res : s["results"]) {
@@ -358,7 +382,8 @@ TEST(Safety8_Certificates, ALooseToleranceNeverShowsANegativeGap) {
       if (!res["optimum"].is_null()) {
         EXPECT_LE(upper - lower, std::stod(tol) + 1e-12);
       }
-      for (const auto& other : s["results"]) EXPECT_LE(upper, other["total_time"].get<double>() + 1e-12) << "upper = best known";
+      for (const auto& other : s["results"])
+        EXPECT_LE(upper, other["total_time"].get<double>() + 1e-12) << "upper = best known";
     }
   }
 }
@@ -375,7 +400,8 @@ TEST(Safety9_RosYaml, AwkwardJointNamesRoundTrip) {
   }
   sb.write("robot.yaml", robot);
   const auto t = replace(small_task(), "robot: paper ", "robot: robot.yaml ");
-  const CliResult r = run(sb, {"plan", "--task", sb.write("t.yaml", t).string(), "--quiet", "--no-plots", "--out", "r"});
+  const CliResult r =
+      run(sb, {"plan", "--task", sb.write("t.yaml", t).string(), "--quiet", "--no-plots", "--out", "r"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto ros = YAML::LoadFile((sb.work() / "r" / "ros_joint_trajectory_gkso.yaml").string());
   ASSERT_EQ(ros["joint_names"].size(), 6u);
@@ -389,10 +415,14 @@ TEST(Safety9_RosYaml, AwkwardJointNamesRoundTrip) {
 TEST(Safety10_StrictYaml, DuplicateKeysSecondDocumentsAndYes_NoAreErrors) {
   Sandbox sb;
   const auto t = small_task();
-  auto plan = [&](const std::string& text) { return run(sb, {"plan", "--task", sb.write("y.yaml", text).string(), "--quiet", "--out", "y"}); };
-  expect_input_error(plan(replace(t, "  acceleration: 2.0 ", "  acceleration: 2.0\n  velocity: 0.001 ")), "duplicate key 'velocity'");
+  auto plan = [&](const std::string& text) {
+    return run(sb, {"plan", "--task", sb.write("y.yaml", text).string(), "--quiet", "--out", "y"});
+  };
+  expect_input_error(plan(replace(t, "  acceleration: 2.0 ", "  acceleration: 2.0\n  velocity: 0.001 ")),
+                     "duplicate key 'velocity'");
   expect_input_error(plan(t + "---\nname: second\n"), "second YAML document");
-  expect_input_error(plan(replace(t, "  velocity: 1.5 ", "  from_robot: yes\n  velocity: 1.5 ")), "expected true or false");
+  expect_input_error(plan(replace(t, "  velocity: 1.5 ", "  from_robot: yes\n  velocity: 1.5 ")),
+                     "expected true or false");
   const CliResult dup = plan(replace(t, "seed: 1", "seed: 1\nseed: 2"));
   expect_input_error(dup, "duplicate key 'seed'");
   EXPECT_NE(dup.err.find(":22:1:"), std::string::npos) << "file:line:column of the second key: " << dup.err;
@@ -402,9 +432,12 @@ TEST(Safety10_StrictYaml, DuplicateKeysSecondDocumentsAndYes_NoAreErrors) {
 TEST(Safety11_ExitCodes, BadInputsThatUsedToExitOneExitTwo) {
   Sandbox sb;
   const auto t = small_task();
-  auto plan = [&](const std::string& text) { return run(sb, {"plan", "--task", sb.write("x.yaml", text).string(), "--quiet", "--out", "x"}); };
+  auto plan = [&](const std::string& text) {
+    return run(sb, {"plan", "--task", sb.write("x.yaml", text).string(), "--quiet", "--out", "x"});
+  };
   expect_input_error(plan(replace(t, "seed: 1", "seed: 1\n[1]: 2")), "plain string");
-  expect_input_error(plan(replace(t, "  velocity: 1.5 ", "  from_robot: [1]\n  velocity: 1.5 ")), "expected true or false");
+  expect_input_error(plan(replace(t, "  velocity: 1.5 ", "  from_robot: [1]\n  velocity: 1.5 ")),
+                     "expected true or false");
   expect_input_error(plan(replace(t, "name: \"small\"", "name: \"caf\xe9\"")), "not UTF-8");
   expect_input_error(plan(replace(t, "name: \"small\"", "name: \".\"")), "not a valid task name");
   expect_input_error(plan(replace(t, "name: \"small\"", "name: \"..\"")), "not a valid task name");
@@ -466,7 +499,8 @@ TEST(Safety13_Warnings, TheViolatingBaselineSaysSoInEveryFile) {
   const CliResult r = run(sb, {"plan", "--quiet", "--no-plots", "--optimizer", "gkso", "--out", "res"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto dir = sb.work() / "res";
-  for (const char* f : {"trajectory_baseline.csv", "ros_joint_trajectory_baseline.yaml", "ee_path_baseline.csv", "waypoints_baseline.csv"}) {
+  for (const char* f : {"trajectory_baseline.csv", "ros_joint_trajectory_baseline.yaml", "ee_path_baseline.csv",
+                        "waypoints_baseline.csv"}) {
     const auto text = slurp(dir / f);
     const auto first = text.substr(0, text.find('\n'));
     EXPECT_EQ(first.rfind("# WARNING: this trajectory violates a limit", 0), 0u) << f << ": " << first;
@@ -507,7 +541,10 @@ TEST(OutputFolder, WriteCommitAndRewriteKeepUnknownFiles) {
   }  // not committed: nothing changes, no staging left
   EXPECT_EQ(slurp(dest / "a.txt"), "3");
   std::size_t entries = 0;
-  for (const auto& e : fs::directory_iterator(dest)) { (void)e; ++entries; }
+  for (const auto& e : fs::directory_iterator(dest)) {
+    (void)e;
+    ++entries;
+  }
   EXPECT_EQ(entries, 3u) << "a.txt, user.txt, marker";
 }
 
@@ -517,7 +554,10 @@ TEST(PropertyRun, ShardsAddUpToTheSingleRunAndFindNoDefect) {
   const std::string n = ARMTRAJ_SANITIZED ? "40" : "200";
   ASSERT_EQ(run(sb, {"study", "--tasks", n, "--seed", "11", "--quiet", "--out", "one"}).code, 0);
   for (const std::string k : {"1", "2"})
-    ASSERT_EQ(run(sb, {"study", "--tasks", n, "--seed", "11", "--shard", k + "/2", "--jobs", "1", "--quiet", "--out", "s" + k}).code, 0);
+    ASSERT_EQ(run(sb, {"study", "--tasks", n, "--seed", "11", "--shard", k + "/2", "--jobs", "1", "--quiet", "--out",
+                       "s" + k})
+                  .code,
+              0);
   const CliResult m = run(sb, {"study", "merge", "s1", "s2", "--quiet", "--out", "merged"});
   ASSERT_EQ(m.code, 0) << m.err;
   const auto one = nlohmann::json::parse(slurp(sb.work() / "one" / "study.json"))["counts"];
@@ -526,7 +566,23 @@ TEST(PropertyRun, ShardsAddUpToTheSingleRunAndFindNoDefect) {
   EXPECT_EQ(one["tasks"].get<int>(), std::stoi(n));
   EXPECT_GT(one["planned"].get<int>(), std::stoi(n) / 2);
   EXPECT_GT(one["samples_checked"].get<long>(), 1000);
-  EXPECT_EQ(one["internal_errors"].get<int>() + one["non_finite"].get<int>() + one["violations"].get<int>(), 0) << one.dump();
+  EXPECT_EQ(one["internal_errors"].get<int>() + one["non_finite"].get<int>() + one["violations"].get<int>(), 0)
+      << one.dump();
   expect_input_error(run(sb, {"study", "merge", "s1", "--quiet", "--out", "m2"}), "1 of 2 shards");
   expect_input_error(run(sb, {"study", "merge", "s1", "s1", "--quiet", "--out", "m3"}), "given twice");
+}
+
+TEST(Safety1_NoShell, NoSourceFileCallsSystemOrPopen) {
+  const std::regex shell(R"((^|[^A-Za-z0-9_])(system|popen|execl|execlp|execvp)\s*\()");
+  std::size_t files = 0;
+  for (const char* dir : {"src", "apps"})
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(ARMTRAJ_SOURCE_DIR) / dir)) {
+      if (!e.is_regular_file()) continue;
+      ++files;
+      std::istringstream in(slurp(e.path()));
+      std::string line;
+      for (int n = 1; std::getline(in, line); ++n)
+        EXPECT_FALSE(std::regex_search(line, shell)) << e.path() << ":" << n << ": " << line;
+    }
+  EXPECT_GT(files, 20u);
 }

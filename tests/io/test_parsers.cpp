@@ -70,8 +70,10 @@ TEST(FuzzRegressions, RobotInputsEndInARobotOrAnInputError) {
 }
 
 TEST(StrictYaml, RejectsWhatAPermissiveReaderWouldSilentlyAccept) {
-  EXPECT_NE(yaml_error("a: 1\nb: 2\na: 3\n").find("t.yaml:3:1: a: duplicate key 'a' (first given at line 1)"), std::string::npos);
-  EXPECT_NE(yaml_error("x: {v: 1, w: {v: 2, v: 3}}\n").find("duplicate key 'v'"), std::string::npos) << "nested maps too";
+  EXPECT_NE(yaml_error("a: 1\nb: 2\na: 3\n").find("t.yaml:3:1: a: duplicate key 'a' (first given at line 1)"),
+            std::string::npos);
+  EXPECT_NE(yaml_error("x: {v: 1, w: {v: 2, v: 3}}\n").find("duplicate key 'v'"), std::string::npos)
+      << "nested maps too";
   EXPECT_NE(yaml_error("a: 1\n---\na: 2\n").find("second YAML document"), std::string::npos);
   EXPECT_NE(yaml_error("[1, 2]: x\n").find("plain string"), std::string::npos);
   EXPECT_NE(yaml_error("").find("empty file"), std::string::npos);

@@ -34,7 +34,8 @@ TEST(Certify, TwoWaypointsMatchesTheClosedForm) {
     lim.max_velocity = L(g);
     lim.max_acceleration = L(g);
     trajectory::TimeObjective obj({{a, b}}, {lim});
-    const double expect = std::max(15 * std::abs(b - a) / (8 * lim.max_velocity), std::sqrt(10 / std::sqrt(3.0) * std::abs(b - a) / lim.max_acceleration));
+    const double expect = std::max(15 * std::abs(b - a) / (8 * lim.max_velocity),
+                                   std::sqrt(10 / std::sqrt(3.0) * std::abs(b - a) / lim.max_acceleration));
     const auto c = optim::certify_optimum(obj, {0.01}, {20});
     ASSERT_TRUE(c.certified());
     EXPECT_LE(c.lower, expect + 1e-9);
@@ -58,7 +59,9 @@ TEST(Certify, NoGridPointBeatsTheLowerBound) {
     const auto c = optim::certify_optimum(obj, lo, hi, opt);
     ++problems;
     certified += c.certified();
-    if (c.certified()) { ASSERT_LE(c.gap(), 1e-6 + 1e-12); }
+    if (c.certified()) {
+      ASSERT_LE(c.gap(), 1e-6 + 1e-12);
+    }
     if (!c.x.empty()) {
       ASSERT_TRUE(obj.feasible(c.x.data()));
       ASSERT_NEAR(c.x[0] + c.x[1] + c.x[2], c.upper, 1e-12);
@@ -69,7 +72,9 @@ TEST(Certify, NoGridPointBeatsTheLowerBound) {
         for (int k = 0; k < G; ++k) {
           const double t[3] = {lo[0] + (hi[0] - lo[0]) * i / (G - 1), lo[1] + (hi[1] - lo[1]) * j / (G - 1),
                                lo[2] + (hi[2] - lo[2]) * k / (G - 1)};
-          if (obj.feasible(t)) { ASSERT_GE(t[0] + t[1] + t[2], c.lower - 1e-12); }
+          if (obj.feasible(t)) {
+            ASSERT_GE(t[0] + t[1] + t[2], c.lower - 1e-12);
+          }
         }
   }
   EXPECT_GE(certified, problems * 3 / 4);
@@ -107,7 +112,8 @@ TEST(Certify, InfeasibleBoxIsReported) {
 TEST(Certify, TenWaypointsAreUnsupported) {
   trajectory::JointLimits lim;
   trajectory::TimeObjective obj({{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}}, {lim});
-  EXPECT_EQ(optim::certify_optimum(obj, std::vector<double>(9, 1), std::vector<double>(9, 2)).status, optim::Certificate::Status::Unsupported);
+  EXPECT_EQ(optim::certify_optimum(obj, std::vector<double>(9, 1), std::vector<double>(9, 2)).status,
+            optim::Certificate::Status::Unsupported);
 }
 
 TEST(Certify, GeneralCertifierEqualsTheMonomialOneOnFourWaypoints) {
@@ -150,8 +156,12 @@ TEST(Certify, FiveAndSixWaypointBoundsAreValid) {
     ++problems;
     // a closed search is a complete proof: certified optimum, or no feasible durations at all
     closed += c.certified() || c.status == optim::Certificate::Status::Infeasible;
-    if (!c.x.empty()) { ASSERT_TRUE(obj.feasible(c.x.data())); }
-    if (c.certified()) { ASSERT_LE(c.gap(), 1e-4 + 1e-12); }
+    if (!c.x.empty()) {
+      ASSERT_TRUE(obj.feasible(c.x.data()));
+    }
+    if (c.certified()) {
+      ASSERT_LE(c.gap(), 1e-4 + 1e-12);
+    }
     // no feasible point of a random sample of the box lies below the bound
     std::uniform_real_distribution<double> unit(0, 1);
     for (int s = 0; s < (ARMTRAJ_SANITIZED ? 2000 : 20000); ++s) {
@@ -166,7 +176,9 @@ TEST(Certify, FiveAndSixWaypointBoundsAreValid) {
     optim::Settings st;
     st.iterations = 100;
     const auto r = optim::Gkso(st).run(optim::TimeProblem(obj, box.lower, box.upper));
-    if (std::isfinite(r.best_f)) { ASSERT_GE(r.best_f, c.lower - 1e-12); }
+    if (std::isfinite(r.best_f)) {
+      ASSERT_GE(r.best_f, c.lower - 1e-12);
+    }
   }
   EXPECT_GE(closed, 1) << "of " << problems;
 }

@@ -12,8 +12,12 @@ using namespace armtraj::optim;
 
 namespace {
 enum Fn { Sphere, Rosenbrock, Rastrigin, Ackley };
-const char* fn_name(Fn f) { return f == Sphere ? "sphere" : f == Rosenbrock ? "rosenbrock" : f == Rastrigin ? "rastrigin" : "ackley"; }
-double box_half_width(Fn f) { return f == Sphere ? 100 : f == Rosenbrock ? 5 : f == Rastrigin ? 5.12 : 32.768; }
+const char* fn_name(Fn f) {
+  return f == Sphere ? "sphere" : f == Rosenbrock ? "rosenbrock" : f == Rastrigin ? "rastrigin" : "ackley";
+}
+double box_half_width(Fn f) {
+  return f == Sphere ? 100 : f == Rosenbrock ? 5 : f == Rastrigin ? 5.12 : 32.768;
+}
 
 /// The function with its optimum shifted away from the origin (GKSO's moving stage pulls towards
 /// x = 0, which would flatter it on origin-centred functions). Rosenbrock's optimum is at (1, …, 1).
@@ -22,7 +26,8 @@ struct Shifted {
   std::size_t D;
   double operator()(const double* x0) const {
     double x[64];
-    for (std::size_t i = 0; i < D; ++i) x[i] = x0[i] - (f == Rosenbrock ? 0.0 : 0.37 * box_half_width(f) * std::sin(1.0 + static_cast<double>(i)));
+    for (std::size_t i = 0; i < D; ++i)
+      x[i] = x0[i] - (f == Rosenbrock ? 0.0 : 0.37 * box_half_width(f) * std::sin(1.0 + static_cast<double>(i)));
     double s = 0;
     switch (f) {
       case Sphere:
@@ -37,7 +42,10 @@ struct Shifted {
         return s;
       case Ackley: {
         double a = 0, b = 0;
-        for (std::size_t i = 0; i < D; ++i) { a += x[i] * x[i]; b += std::cos(2 * std::numbers::pi * x[i]); }
+        for (std::size_t i = 0; i < D; ++i) {
+          a += x[i] * x[i];
+          b += std::cos(2 * std::numbers::pi * x[i]);
+        }
         const double d = static_cast<double>(D);
         return -20 * std::exp(-0.2 * std::sqrt(a / d)) - std::exp(b / d) + 20 + std::exp(1.0);
       }
@@ -46,18 +54,24 @@ struct Shifted {
   }
 };
 
-struct Case { Fn f; std::size_t D; const char* alg; std::size_t iterations; double tol; };
+struct Case {
+  Fn f;
+  std::size_t D;
+  const char* alg;
+  std::size_t iterations;
+  double tol;
+};
 
 // Stated tolerances (worst of 5 seeds, population 50). 2-D: default settings (50 iterations);
 // 10-D and 30-D: 1000 iterations. The paper's basic PSO (w = 0.9 fixed) converges slowly: 2-D only.
 const Case kCases[] = {
-    {Sphere, 2, "gkso", 50, 1e-8},     {Rosenbrock, 2, "gkso", 50, 1e-3}, {Rastrigin, 2, "gkso", 50, 1e-6},
-    {Ackley, 2, "gkso", 50, 1e-6},     {Sphere, 2, "ipso", 50, 1e-4},     {Rosenbrock, 2, "ipso", 50, 1e-2},
-    {Rastrigin, 2, "ipso", 50, 1e-3},  {Ackley, 2, "ipso", 50, 1e-2},     {Sphere, 2, "pso", 50, 2.0},
-    {Rosenbrock, 2, "pso", 50, 0.1},   {Rastrigin, 2, "pso", 50, 2.0},    {Ackley, 2, "pso", 50, 3.0},
-    {Sphere, 10, "gkso", 1000, 1e-8},  {Ackley, 10, "gkso", 1000, 1e-8},  {Rosenbrock, 10, "gkso", 1000, 0.1},
-    {Sphere, 10, "ipso", 1000, 1e-8},  {Ackley, 10, "ipso", 1000, 1e-8},
-    {Sphere, 30, "gkso", 1000, 1e-4},  {Sphere, 30, "ipso", 1000, 1e-8},
+    {Sphere, 2, "gkso", 50, 1e-8},    {Rosenbrock, 2, "gkso", 50, 1e-3}, {Rastrigin, 2, "gkso", 50, 1e-6},
+    {Ackley, 2, "gkso", 50, 1e-6},    {Sphere, 2, "ipso", 50, 1e-4},     {Rosenbrock, 2, "ipso", 50, 1e-2},
+    {Rastrigin, 2, "ipso", 50, 1e-3}, {Ackley, 2, "ipso", 50, 1e-2},     {Sphere, 2, "pso", 50, 2.0},
+    {Rosenbrock, 2, "pso", 50, 0.1},  {Rastrigin, 2, "pso", 50, 2.0},    {Ackley, 2, "pso", 50, 3.0},
+    {Sphere, 10, "gkso", 1000, 1e-8}, {Ackley, 10, "gkso", 1000, 1e-8},  {Rosenbrock, 10, "gkso", 1000, 0.1},
+    {Sphere, 10, "ipso", 1000, 1e-8}, {Ackley, 10, "ipso", 1000, 1e-8},  {Sphere, 30, "gkso", 1000, 1e-4},
+    {Sphere, 30, "ipso", 1000, 1e-8},
 };
 }  // namespace
 
@@ -102,7 +116,8 @@ TEST(Optimizers, LogIsMonotoneAndCountsEvaluations) {
     const auto r = make_optimizer(name, s)->run(p);
     ASSERT_EQ(r.best_per_iteration.size(), s.iterations);
     ASSERT_EQ(r.best_per_evaluation.size(), r.evaluations);
-    for (std::size_t k = 1; k < r.best_per_evaluation.size(); ++k) ASSERT_LE(r.best_per_evaluation[k], r.best_per_evaluation[k - 1]);
+    for (std::size_t k = 1; k < r.best_per_evaluation.size(); ++k)
+      ASSERT_LE(r.best_per_evaluation[k], r.best_per_evaluation[k - 1]);
     EXPECT_EQ(r.best_per_iteration.back(), r.best_f);
     EXPECT_EQ(r.best_per_evaluation.back(), r.best_f);
     EXPECT_EQ((Shifted{Ackley, 4}(r.best_x.data())), r.best_f);

@@ -40,7 +40,8 @@ void check_problem(const trajectory::TimeObjective& obj, const std::string& labe
 TEST(PaperTask, PerJointGksoWithinTargets) {
   const auto W = test::paper_waypoints();
   const auto L = test::paper_limits();
-  for (int j = 0; j < 6; ++j) check_problem(trajectory::TimeObjective({W[j]}, {L[j]}), "joint " + std::to_string(j + 1));
+  for (int j = 0; j < 6; ++j)
+    check_problem(trajectory::TimeObjective({W[j]}, {L[j]}), "joint " + std::to_string(j + 1));
 }
 
 TEST(PaperTask, SynchronizedGksoWithinTargets) {

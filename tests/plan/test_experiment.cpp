@@ -27,8 +27,13 @@ fs::path base() {
   return d;
 }
 // Deterministic result files (table7_runtime.csv and runs.csv also hold wall times).
-const char* kDeterministic[] = {"table4_first_iteration.csv", "table5_final_times.csv", "table6_cycle_and_path.csv", "significance.csv",
-                                "fig9_convergence_iterations.csv", "fig9_convergence_evaluations.csv", "report.md"};
+const char* kDeterministic[] = {"table4_first_iteration.csv",
+                                "table5_final_times.csv",
+                                "table6_cycle_and_path.csv",
+                                "significance.csv",
+                                "fig9_convergence_iterations.csv",
+                                "fig9_convergence_evaluations.csv",
+                                "report.md"};
 
 plan::ExperimentOptions small(const std::string& out) {
   plan::ExperimentOptions o;

@@ -70,7 +70,8 @@ TEST(Planner, SynchronizedPlansAreWithinTheirCertificates) {
   for (const auto& r : out.results) {
     EXPECT_TRUE(r.within_limits);
     EXPECT_GE(r.total_time, out.certificates[0].lower - 1e-12);
-    EXPECT_NEAR(r.gap, r.total_time - out.certificates[0].lower, 1e-12) << "the gap is measured to the certified lower end";
+    EXPECT_NEAR(r.gap, r.total_time - out.certificates[0].lower, 1e-12)
+        << "the gap is measured to the certified lower end";
     EXPECT_GE(r.gap, 0.0);
     EXPECT_LE(r.optimum_upper, out.certificates[0].upper);
     EXPECT_LE(r.optimum_upper - r.optimum_lower, out.task.certify_tolerance);
@@ -138,7 +139,9 @@ TEST(Smooth, RandomTasksNeverViolateAndNeverLoseTo353) {
     ASSERT_TRUE(r.within_limits);
     expect_samples_within(r.trajectory, L);
     expect_c2_and_waypoints(r.trajectory, t.waypoints, r.joints[0].segment_times);
-    if (std::isfinite(r.reference)) { ASSERT_LE(r.total_time, r.reference * (1 + 1e-9)); }
+    if (std::isfinite(r.reference)) {
+      ASSERT_LE(r.total_time, r.reference * (1 + 1e-9));
+    }
     ASSERT_GE(r.total_time, plan::physical_lower_bound(t).cycle * (1 - 1e-12));
   }
 }

@@ -8,7 +8,9 @@ using namespace armtraj;
 using armtraj::test::kPi;
 
 namespace {
-double angdist(double a, double b) { return std::abs(std::remainder(a - b, 2 * kPi)); }
+double angdist(double a, double b) {
+  return std::abs(std::remainder(a - b, 2 * kPi));
+}
 
 robot::JointVector random_q(const robot::Robot& r, std::mt19937_64& g) {
   robot::JointVector q(6);
@@ -46,7 +48,10 @@ TEST_P(AnalyticIk, AllSolutionsSatisfyFkAndContainTheGenerator) {
     }
     // At a wrist singularity (sin θ5 ≈ 0) only θ4 + θ6 is determined: the generator is then one of
     // infinitely many solutions, so only FK is checked there.
-    if (std::abs(std::sin(q[4])) < 1e-3) { ++near_singular; continue; }
+    if (std::abs(std::sin(q[4])) < 1e-3) {
+      ++near_singular;
+      continue;
+    }
     ASSERT_TRUE(found) << arm.name << ": the generating configuration is not among " << sols.size() << " solutions";
   }
   EXPECT_EQ(max_solutions, 8) << "a generic 6R arm with spherical wrist has 8 solutions somewhere";
@@ -102,7 +107,9 @@ TEST(SelectSolution, PicksTheClosestInsideTheRanges) {
     ASSERT_TRUE(pick.has_value());  // the generator is inside the ranges
     EXPECT_TRUE(kin.within_limits(*pick));
     for (const auto& s : sols)
-      if (s.within_limits) { EXPECT_LE((*pick - q).norm(), (s.q - q).norm() + 1e-12); }
+      if (s.within_limits) {
+        EXPECT_LE((*pick - q).norm(), (s.q - q).norm() + 1e-12);
+      }
   }
   std::vector<robot::IkSolution> none = {{robot::JointVector::Zero(6), false}};
   EXPECT_FALSE(robot::select_solution(none, robot::JointVector::Zero(6)).has_value());

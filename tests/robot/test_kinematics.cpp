@@ -21,7 +21,7 @@ KDL::Frame kdl_fk(const robot::Robot& r, const robot::JointVector& q) {
     const auto& j = r.joints[i];
     const double th = q[static_cast<Eigen::Index>(i)] + j.offset;
     T = T * (r.convention == robot::DhConvention::Standard ? KDL::Frame::DH(j.a, j.alpha, j.d, th)
-                                                            : KDL::Frame::DH_Craig1989(j.a, j.alpha, j.d, th));
+                                                           : KDL::Frame::DH_Craig1989(j.a, j.alpha, j.d, th));
   }
   return T;
 }
@@ -29,7 +29,8 @@ KDL::Frame kdl_fk(const robot::Robot& r, const robot::JointVector& q) {
 /// A KDL chain for standard DH: each segment rotates about its z then applies DH(a, α, d, offset).
 KDL::Chain kdl_chain_standard(const robot::Robot& r) {
   KDL::Chain c;
-  for (const auto& j : r.joints) c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(j.a, j.alpha, j.d, j.offset)));
+  for (const auto& j : r.joints)
+    c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(j.a, j.alpha, j.d, j.offset)));
   return c;
 }
 
@@ -42,8 +43,13 @@ robot::JointVector random_q(const robot::Robot& r, std::mt19937_64& g) {
 
 std::vector<robot::Robot> arms() {
   auto paper = robot::paper_robot();
-  return {paper, test::reread(paper), test::puma_standard(), test::reread(test::puma_standard()), test::ur5_standard(),
-          test::reread(test::ur5_standard()), test::puma_modified()};
+  return {paper,
+          test::reread(paper),
+          test::puma_standard(),
+          test::reread(test::puma_standard()),
+          test::ur5_standard(),
+          test::reread(test::ur5_standard()),
+          test::puma_modified()};
 }
 
 }  // namespace
@@ -152,9 +158,10 @@ TEST(Kinematics, RpyRoundTripIsFixedAxisXyz) {
                               std::uniform_real_distribution<double>(-1.5, 1.5)(g),
                               std::uniform_real_distribution<double>(-kPi, kPi)(g));
     const Eigen::Matrix3d R = robot::rpy_to_matrix(rpy);
-    const Eigen::Matrix3d expect = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+    const Eigen::Matrix3d expect =
+        (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
     ASSERT_LT((R - expect).norm(), 1e-12);
     KDL::Rotation K = KDL::Rotation::RPY(rpy.x(), rpy.y(), rpy.z());
     for (int r = 0; r < 3; ++r)

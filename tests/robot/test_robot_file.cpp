@@ -59,27 +59,35 @@ TEST(RobotFile, ReadsAGoodFileWithPiExpressions) {
 }
 
 TEST(RobotFile, MissingField) {
-  const auto e = error_of(write_tmp("missing.yaml", "convention: standard\njoints:\n  - {alpha: 0, a: 1, range: [-1, 1], max_velocity: 1, max_acceleration: 1}\n"));
+  const auto e = error_of(write_tmp(
+      "missing.yaml",
+      "convention: standard\njoints:\n  - {alpha: 0, a: 1, range: [-1, 1], max_velocity: 1, max_acceleration: 1}\n"));
   EXPECT_NE(e.find("missing.yaml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("joints[0].d"), std::string::npos) << e;
   EXPECT_NE(e.find("missing required key"), std::string::npos) << e;
 }
 
 TEST(RobotFile, NonNumericValue) {
-  const auto e = error_of(write_tmp("nonnum.yaml", "convention: standard\njoints:\n  - {alpha: 0, a: abc, d: 0, range: [-1, 1], max_velocity: 1, max_acceleration: 1}\n"));
+  const auto e = error_of(write_tmp("nonnum.yaml",
+                                    "convention: standard\njoints:\n  - {alpha: 0, a: abc, d: 0, range: [-1, 1], "
+                                    "max_velocity: 1, max_acceleration: 1}\n"));
   EXPECT_NE(e.find("nonnum.yaml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("joints[0].a"), std::string::npos) << e;
   EXPECT_NE(e.find("'abc' is not a number"), std::string::npos) << e;
 }
 
 TEST(RobotFile, NaNValue) {
-  const auto e = error_of(write_tmp("nan.yaml", "convention: standard\njoints:\n  - {alpha: 0, a: 1, d: .nan, range: [-1, 1], max_velocity: 1, max_acceleration: 1}\n"));
+  const auto e = error_of(write_tmp("nan.yaml",
+                                    "convention: standard\njoints:\n  - {alpha: 0, a: 1, d: .nan, range: [-1, 1], "
+                                    "max_velocity: 1, max_acceleration: 1}\n"));
   EXPECT_NE(e.find("joints[0].d"), std::string::npos) << e;
   EXPECT_NE(e.find("not finite"), std::string::npos) << e;
 }
 
 TEST(RobotFile, LowerAboveUpper) {
-  const auto e = error_of(write_tmp("range.yaml", "convention: standard\njoints:\n  - {alpha: 0, a: 1, d: 0, range: [2, 1], max_velocity: 1, max_acceleration: 1}\n"));
+  const auto e = error_of(write_tmp("range.yaml",
+                                    "convention: standard\njoints:\n  - {alpha: 0, a: 1, d: 0, range: [2, 1], "
+                                    "max_velocity: 1, max_acceleration: 1}\n"));
   EXPECT_NE(e.find("joints[0].range"), std::string::npos) << e;
   EXPECT_NE(e.find("lower 2 > upper 1"), std::string::npos) << e;
 }
@@ -91,7 +99,9 @@ TEST(RobotFile, NoJoints) {
 }
 
 TEST(RobotFile, UnknownKeySuggestsNearest) {
-  const auto e = error_of(write_tmp("typo.yaml", "convention: standard\njoints:\n  - {alpha: 0, a: 1, d: 0, range: [-1, 1], max_velocty: 1, max_acceleration: 1}\n"));
+  const auto e = error_of(write_tmp("typo.yaml",
+                                    "convention: standard\njoints:\n  - {alpha: 0, a: 1, d: 0, range: [-1, 1], "
+                                    "max_velocty: 1, max_acceleration: 1}\n"));
   EXPECT_NE(e.find("unknown key 'max_velocty'"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'max_velocity'"), std::string::npos) << e;
 }

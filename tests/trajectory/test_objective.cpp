@@ -17,7 +17,8 @@ int sampled_verdict(const TimeObjective& obj, const double* t, double margin) {
       const auto s = multipoint_segment(obj.joint_waypoints(j), t, obj.waypoints(), k);
       for (int i = 0; i <= 4000; ++i) {
         const double x = s.duration * i / 4000;
-        const double rv = std::abs(s.velocity(x)) / L.max_velocity, ra = std::abs(s.acceleration(x)) / L.max_acceleration;
+        const double rv = std::abs(s.velocity(x)) / L.max_velocity,
+                     ra = std::abs(s.acceleration(x)) / L.max_acceleration;
         const double q = s.position(x);
         if (rv > 1 + margin || ra > 1 + margin || q > L.upper + margin || q < L.lower - margin) surely_bad = true;
         if (rv > 1 - margin || ra > 1 - margin || q > L.upper - margin || q < L.lower + margin) surely_ok = false;

@@ -24,7 +24,8 @@ TEST(Spline353, ClosedFormEqualsLinearSystem) {
     for (int s = 0; s < 3; ++s)
       for (int k = 0; k < 6; ++k) {
         const double scale = std::pow(t[s], k);  // compare the terms' contributions, not raw coefficients
-        ASSERT_NEAR(a[s].c[k] * scale, b[s].c[k] * scale, 1e-10 * (1 + std::abs(b[s].c[k] * scale))) << "segment " << s << " coef " << k;
+        ASSERT_NEAR(a[s].c[k] * scale, b[s].c[k] * scale, 1e-10 * (1 + std::abs(b[s].c[k] * scale)))
+            << "segment " << s << " coef " << k;
       }
   }
 }

@@ -22,7 +22,8 @@ TEST(Trajectory, SamplingIncludesTheFinalPointExactlyAndEarlyJointsHold) {
     EXPECT_EQ(s.front().t, 0.0);
     EXPECT_EQ(s.back().t, 4.0);
     for (std::size_t k = 1; k < s.size(); ++k) ASSERT_GT(s[k].t, s[k - 1].t);
-    for (std::size_t k = 0; k + 1 < s.size(); ++k) ASSERT_NEAR(s[k + 1].t - s[k].t, period, period * 1e-6 + (k + 2 == s.size() ? period : 0));
+    for (std::size_t k = 0; k + 1 < s.size(); ++k)
+      ASSERT_NEAR(s[k + 1].t - s[k].t, period, period * 1e-6 + (k + 2 == s.size() ? period : 0));
     EXPECT_NEAR(s.back().q[0], 3.0, 1e-12);
     EXPECT_NEAR(s.back().q[1], 0.5, 1e-12);
     // joint 2 arrives at 3.5 s, then holds

@@ -21,6 +21,7 @@ bool have_gnuplot();
 /// each of `outputs` that it produced, and drops the script unless `keep_script`. Returns false when
 /// gnuplot failed or is missing.
 bool render_gnuplot(OutputFolder& folder, const std::string& script_name, const std::string& script,
-                    const std::vector<std::string>& outputs, bool keep_script, std::vector<std::string>* produced = nullptr);
+                    const std::vector<std::string>& outputs, bool keep_script,
+                    std::vector<std::string>* produced = nullptr);
 
 }  // namespace armtraj::io

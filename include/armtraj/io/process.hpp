@@ -13,9 +13,9 @@ namespace armtraj::io {
 std::optional<std::filesystem::path> find_program(const std::string& name);
 
 struct ProcessResult {
-  bool started = false;   ///< false when the program could not be started
-  bool timed_out = false; ///< killed after the time limit
-  int exit_code = -1;     ///< exit status when it exited normally, else −1
+  bool started = false;    ///< false when the program could not be started
+  bool timed_out = false;  ///< killed after the time limit
+  int exit_code = -1;      ///< exit status when it exited normally, else −1
 };
 
 /// Runs `program` with `args` (argv[1..]) in folder `cwd`, waiting at most `timeout_s` seconds

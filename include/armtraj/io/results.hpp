@@ -19,8 +19,8 @@ std::string trajectory_csv(const std::vector<trajectory::Sample>& samples, const
 
 /// The ROS 2 trajectory_msgs/JointTrajectory layout (written by yaml-cpp's emitter, names quoted):
 /// joint_names, points with positions, velocities, accelerations and time_from_start {sec, nanosec}.
-std::string ros_trajectory_yaml(const std::vector<std::string>& joint_names, const std::vector<trajectory::Sample>& samples,
-                                const std::string& warning = {});
+std::string ros_trajectory_yaml(const std::vector<std::string>& joint_names,
+                                const std::vector<trajectory::Sample>& samples, const std::string& warning = {});
 
 /// "" when result `r` is within `limits`, else "WARNING: this trajectory violates a limit: …" naming each.
 std::string limit_violation(const plan::MethodResult& r, const std::vector<trajectory::JointLimits>& limits,

@@ -40,7 +40,8 @@ class YamlReader {
   /// A display name: 1–200 bytes of printable UTF-8 (no control characters).
   [[nodiscard]] std::string name(const YAML::Node& n, const std::string& path) const;
   [[nodiscard]] std::string string(const YAML::Node& n, const std::string& path) const;
-  [[nodiscard]] std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::optional<std::size_t> size = {}) const;
+  [[nodiscard]] std::vector<double> numbers(const YAML::Node& n, const std::string& path,
+                                            std::optional<std::size_t> size = {}) const;
   [[nodiscard]] long long integer(const YAML::Node& n, const std::string& path, long long lo, long long hi) const;
 
   /// "file:line:column: path: message"

@@ -20,19 +20,19 @@
 namespace armtraj::optim {
 
 struct CertifyOptions {
-  double tolerance = 1e-6;          ///< certified gap [s]
-  std::size_t max_boxes = 2'000'000; ///< stop (status "budget", bounds still valid) after this many boxes
-  double max_seconds = 5.0;          ///< …or after this wall-clock time [s]
+  double tolerance = 1e-6;            ///< certified gap [s]
+  std::size_t max_boxes = 2'000'000;  ///< stop (status "budget", bounds still valid) after this many boxes
+  double max_seconds = 5.0;           ///< …or after this wall-clock time [s]
   /// Relative slack on limits when proving infeasibility, covering floating-point rounding.
   double rounding_margin = 1e-9;
 };
 
 struct Certificate {
   enum class Status { Certified, Infeasible, Budget, Unsupported } status = Status::Unsupported;
-  std::vector<double> x;        ///< best feasible durations found [s]
-  double upper = 0;             ///< Σ x (feasible) [s]
-  double lower = 0;             ///< certified lower bound on the optimum [s]
-  std::size_t boxes = 0;        ///< boxes processed
+  std::vector<double> x;  ///< best feasible durations found [s]
+  double upper = 0;       ///< Σ x (feasible) [s]
+  double lower = 0;       ///< certified lower bound on the optimum [s]
+  std::size_t boxes = 0;  ///< boxes processed
   double wall_ms = 0;
   [[nodiscard]] double gap() const { return upper - lower; }
   [[nodiscard]] bool certified() const { return status == Status::Certified; }

@@ -7,10 +7,10 @@
 namespace armtraj::optim {
 
 struct GksoOptions {
-  double m = 1.5;            ///< eq. 15: s = m·I^r
-  double beta_min = 0.2;     ///< eq. 23
-  double beta_max = 1.2;     ///< eq. 23 (published code 1.2; paper text 1.0)
-  double omega0 = 0.1;       ///< eq. 19: ω ← 1 − 2ω⁴ from ω0
+  double m = 1.5;         ///< eq. 15: s = m·I^r
+  double beta_min = 0.2;  ///< eq. 23
+  double beta_max = 1.2;  ///< eq. 23 (published code 1.2; paper text 1.0)
+  double omega0 = 0.1;    ///< eq. 19: ω ← 1 − 2ω⁴ from ω0
   /// Paper-text variant: p = 2(1 − (t/T)⁴ + |ω|((t/T)⁴ − (t/T)³)) (eq. 18 as printed) and β_max = 1.
   bool paper_text = false;
 };

@@ -9,9 +9,9 @@ namespace armtraj::optim {
 
 struct NelderMeadOptions {
   int max_evaluations = 2000;
-  double initial_step = 0.1;  ///< simplex edge along each axis (absolute)
-  double f_tolerance = 1e-12; ///< stop when the simplex values span less than this
-  double x_tolerance = 1e-10; ///< …and the simplex is smaller than this
+  double initial_step = 0.1;   ///< simplex edge along each axis (absolute)
+  double f_tolerance = 1e-12;  ///< stop when the simplex values span less than this
+  double x_tolerance = 1e-10;  ///< …and the simplex is smaller than this
 };
 
 struct NelderMeadResult {

@@ -18,11 +18,11 @@ enum class Initialisation {
 };
 
 struct Settings {
-  std::size_t population = 50;   ///< ≥ 2
-  std::size_t iterations = 50;   ///< ≥ 1
+  std::size_t population = 50;  ///< ≥ 2
+  std::size_t iterations = 50;  ///< ≥ 1
   /// Stop after this many objective evaluations (equal-budget runs); none = iterations decide.
   std::optional<std::size_t> max_evaluations;
-  std::uint64_t seed = 1;        ///< the only source of randomness: same seed → bit-identical Result
+  std::uint64_t seed = 1;  ///< the only source of randomness: same seed → bit-identical Result
   Initialisation init = Initialisation::Uniform;
   /// Throws std::invalid_argument naming the setting and its valid range.
   void validate() const;
@@ -34,11 +34,11 @@ struct Result {
   double best_f = 0;
   std::size_t evaluations = 0;
   std::size_t iterations = 0;
-  double wall_ms = 0;                            ///< wall-clock time of the run [ms]
-  std::vector<double> best_per_iteration;        ///< best value after iteration k (k = 1..iterations)
+  double wall_ms = 0;                                  ///< wall-clock time of the run [ms]
+  std::vector<double> best_per_iteration;              ///< best value after iteration k (k = 1..iterations)
   std::vector<std::size_t> evaluations_per_iteration;  ///< cumulative evaluations after iteration k
-  double best_after_initialisation = 0;          ///< best of the initial population
-  std::vector<double> best_per_evaluation;       ///< best value after each evaluation
+  double best_after_initialisation = 0;                ///< best of the initial population
+  std::vector<double> best_per_evaluation;             ///< best value after each evaluation
 };
 
 class Optimizer {

@@ -27,7 +27,9 @@ template <class F>
 class FunctionProblem final : public Problem {
  public:
   FunctionProblem(F f, std::vector<double> lower, std::vector<double> upper)
-      : f_(std::move(f)), lo_(std::move(lower)), hi_(std::move(upper)) { validate(); }
+      : f_(std::move(f)), lo_(std::move(lower)), hi_(std::move(upper)) {
+    validate();
+  }
   [[nodiscard]] std::size_t dimension() const override { return lo_.size(); }
   [[nodiscard]] const std::vector<double>& lower() const override { return lo_; }
   [[nodiscard]] const std::vector<double>& upper() const override { return hi_; }
@@ -61,6 +63,7 @@ class TimeProblem final : public Problem {
 struct DurationBox {
   std::vector<double> lower, upper;
 };
-DurationBox default_duration_box(const trajectory::TimeObjective& obj, double min_duration = 0.05, double max_duration = 10.0);
+DurationBox default_duration_box(const trajectory::TimeObjective& obj, double min_duration = 0.05,
+                                 double max_duration = 10.0);
 
 }  // namespace armtraj::optim

@@ -8,13 +8,13 @@
 namespace armtraj::optim {
 
 struct PsoOptions {
-  double w_start = 0.9, w_end = 0.9;    ///< inertia weight, linear in iteration: w(k) = w_start + (w_end − w_start)·k/K
+  double w_start = 0.9, w_end = 0.9;  ///< inertia weight, linear in iteration: w(k) = w_start + (w_end − w_start)·k/K
   double c1_start = 2.0, c1_end = 2.0;  ///< cognitive factor (see `nonlinear`)
   double c2_start = 2.0, c2_end = 2.0;  ///< social factor
   /// Learning factors follow c(k) = c_start + (c_end − c_start)·sin(πk/(2K)) instead of staying constant
   /// (a sinusoidal form of the time-varying coefficients of Ratnaweera et al. 2004).
   bool nonlinear = false;
-  double velocity_clamp = 0.2;          ///< |v_d| ≤ velocity_clamp·(ub_d − lb_d)
+  double velocity_clamp = 0.2;  ///< |v_d| ≤ velocity_clamp·(ub_d − lb_d)
   std::string label = "pso";
 
   /// I-PSO: w 0.9 → 0.4, c1 2.5 → 0.5, c2 0.5 → 2.5, nonlinear.

@@ -21,16 +21,16 @@ struct JointReport {
   double optimum = std::numeric_limits<double>::quiet_NaN();
   double optimum_lower = std::numeric_limits<double>::quiet_NaN();  ///< certified: no feasible total below [s]
   double optimum_upper = std::numeric_limits<double>::quiet_NaN();  ///< best feasible total known [s]
-  double gap = std::numeric_limits<double>::quiet_NaN();            ///< total_time − optimum_lower ≥ 0 [s]; NaN if unbounded
-  trajectory::Extrema peaks;          ///< exact peaks of the joint's trajectory
+  double gap = std::numeric_limits<double>::quiet_NaN();  ///< total_time − optimum_lower ≥ 0 [s]; NaN if unbounded
+  trajectory::Extrema peaks;                              ///< exact peaks of the joint's trajectory
 };
 
 struct MethodResult {
-  std::string optimizer;   ///< gkso | pso | ipso | baseline | smooth
-  std::string method;      ///< spline353 | smooth
+  std::string optimizer;  ///< gkso | pso | ipso | baseline | smooth
+  std::string method;     ///< spline353 | smooth
   Mode mode = Mode::Synchronized;
   std::vector<JointReport> joints;
-  double total_time = 0;   ///< cycle time: when the last joint arrives [s]
+  double total_time = 0;  ///< cycle time: when the last joint arrives [s]
   /// The optimal cycle is certified to lie in [optimum_lower, optimum_upper] [s] (NaN when no certificate
   /// applies). `optimum` is named (= optimum_upper) only when that interval is within certify_tolerance.
   double optimum = std::numeric_limits<double>::quiet_NaN();
@@ -42,20 +42,20 @@ struct MethodResult {
   /// (NaN for the other methods, whose own optimum is `optimum`).
   double reference = std::numeric_limits<double>::quiet_NaN();
   std::size_t evaluations = 0;
-  double runtime_ms = 0;   ///< optimizer wall time [ms] (the only non-deterministic figure)
+  double runtime_ms = 0;  ///< optimizer wall time [ms] (the only non-deterministic figure)
   /// Convergence: best value per iteration (one curve in synchronized mode, one per joint otherwise).
   std::vector<std::vector<double>> convergence;
   std::vector<std::vector<std::size_t>> convergence_evaluations;  ///< cumulative evaluations per iteration
-  std::vector<double> first_iteration_best;  ///< per curve: best after iteration 1 (paper Table 4)
+  std::vector<double> first_iteration_best;                       ///< per curve: best after iteration 1 (paper Table 4)
   trajectory::Trajectory trajectory;
-  bool within_limits = false;    ///< exact check of every segment of every joint
-  double path_length_mm = 0;     ///< end-effector path length from FK at the control samples
+  bool within_limits = false;  ///< exact check of every segment of every joint
+  double path_length_mm = 0;   ///< end-effector path length from FK at the control samples
 };
 
 struct PlanOutput {
-  Task task;                               ///< as planned (Cartesian waypoints solved)
-  std::vector<std::size_t> ik_solutions;   ///< per Cartesian waypoint: number of IK solutions
-  MethodResult baseline;                   ///< the unoptimized durations
+  Task task;                              ///< as planned (Cartesian waypoints solved)
+  std::vector<std::size_t> ik_solutions;  ///< per Cartesian waypoint: number of IK solutions
+  MethodResult baseline;                  ///< the unoptimized durations
   std::vector<MethodResult> results;
   std::vector<optim::Certificate> certificates;  ///< one (synchronized) or one per joint
 };
@@ -72,7 +72,8 @@ std::vector<double> joint_path(const Task& task, std::size_t j);
 trajectory::TimeObjective time_objective(const Task& task, const std::vector<std::size_t>& joints,
                                          const std::vector<trajectory::JointLimits>& limits);
 /// True when every joint's exact peaks respect its limits (relative slack tol).
-bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vector<trajectory::JointLimits>& limits, double tol);
+bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vector<trajectory::JointLimits>& limits,
+                  double tol);
 
 /// Builds the trajectory of the N-waypoint scheme; durations[j] are joint j's segment durations.
 trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std::vector<double>>& durations);

@@ -16,10 +16,10 @@
 namespace armtraj::plan {
 
 struct SmoothOptions {
-  int outer_evaluations = 160;   ///< Nelder–Mead evaluations over the segment fractions
-  int inner_evaluations = 500;   ///< Nelder–Mead evaluations per joint per outer evaluation
-  int polish_rounds = 3;         ///< alternations of inner and outer refinement per family
-  int refinements = 1;           ///< times every piece is split in two (richer C2 family) after the first pass
+  int outer_evaluations = 160;  ///< Nelder–Mead evaluations over the segment fractions
+  int inner_evaluations = 500;  ///< Nelder–Mead evaluations per joint per outer evaluation
+  int polish_rounds = 3;        ///< alternations of inner and outer refinement per family
+  int refinements = 1;          ///< times every piece is split in two (richer C2 family) after the first pass
 };
 
 /// The task's limits with the smooth method's jerk default (task.smooth_jerk) applied.
@@ -44,6 +44,7 @@ struct SmoothStudyRow {
 };
 /// Task i of the study.
 Task random_smooth_task(std::uint64_t seed);
-std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt, const std::function<void(const std::string&)>& progress = {});
+std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt,
+                                         const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace armtraj::plan

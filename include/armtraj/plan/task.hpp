@@ -36,9 +36,9 @@ struct CartesianPose {
 /// Resource guards (bad input beyond them is an input error naming the limit).
 inline constexpr std::size_t kMaxJoints = 32;
 inline constexpr std::size_t kMaxWaypoints = 200;
-inline constexpr double kMinDuration = 1e-6;   ///< shortest segment duration or search-box end [s]
-inline constexpr double kMaxDuration = 1e4;    ///< longest segment duration or search-box end [s]
-inline constexpr double kMinPeriod = 1e-6;     ///< shortest control period [s]
+inline constexpr double kMinDuration = 1e-6;  ///< shortest segment duration or search-box end [s]
+inline constexpr double kMaxDuration = 1e4;   ///< longest segment duration or search-box end [s]
+inline constexpr double kMinPeriod = 1e-6;    ///< shortest control period [s]
 inline constexpr std::size_t kMaxSamplesCeiling = 100'000'000;
 
 struct Task {
@@ -56,11 +56,11 @@ struct Task {
   optim::Settings settings;  ///< population, iterations, seed, init (seed drives every optimizer)
   Mode mode = Mode::Synchronized;
   Method method = Method::Spline353;
-  double control_period = 0.001;                 ///< [s]
-  std::vector<double> baseline_durations;        ///< the unoptimized durations (paper: 3, 8, 3 s)
-  double min_duration = 0.05;                    ///< search box lower end where no bound follows [s]
-  double max_duration = 10.0;                    ///< search box upper end [s]
-  double certify_tolerance = 1e-6;               ///< [s]
+  double control_period = 0.001;           ///< [s]
+  std::vector<double> baseline_durations;  ///< the unoptimized durations (paper: 3, 8, 3 s)
+  double min_duration = 0.05;              ///< search box lower end where no bound follows [s]
+  double max_duration = 10.0;              ///< search box upper end [s]
+  double certify_tolerance = 1e-6;         ///< [s]
   /// Run the branch-and-bound certificate (task key certify); false skips it (no optimum, no gap).
   bool certify = true;
   /// Resource guard: at most this many control samples per written trajectory (task key max_samples).

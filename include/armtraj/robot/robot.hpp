@@ -18,17 +18,17 @@ enum class JointType { Revolute, Prismatic };
 
 /// One joint of a serial arm: its DH row, range and kinematic limits.
 struct Joint {
-  std::string name;                    ///< e.g. "joint1"
+  std::string name;  ///< e.g. "joint1"
   JointType type = JointType::Revolute;
-  double alpha = 0.0;                  ///< link twist [rad] (α_i standard, α_{i−1} modified)
-  double a = 0.0;                      ///< link length [mm] (a_i standard, a_{i−1} modified)
-  double d = 0.0;                      ///< joint distance [mm] (variable for prismatic joints)
-  double offset = 0.0;                 ///< θ (revolute, [rad]) or d (prismatic, [mm]) at q = 0
-  double lower = -3.141592653589793;   ///< position range lower end [rad] or [mm]
-  double upper = 3.141592653589793;    ///< position range upper end [rad] or [mm]
-  double max_velocity = 1.0;           ///< [rad/s] or [mm/s], > 0
-  double max_acceleration = 1.0;       ///< [rad/s²] or [mm/s²], > 0
-  std::optional<double> max_jerk;      ///< [rad/s³] or [mm/s³], > 0 when given
+  double alpha = 0.0;                 ///< link twist [rad] (α_i standard, α_{i−1} modified)
+  double a = 0.0;                     ///< link length [mm] (a_i standard, a_{i−1} modified)
+  double d = 0.0;                     ///< joint distance [mm] (variable for prismatic joints)
+  double offset = 0.0;                ///< θ (revolute, [rad]) or d (prismatic, [mm]) at q = 0
+  double lower = -3.141592653589793;  ///< position range lower end [rad] or [mm]
+  double upper = 3.141592653589793;   ///< position range upper end [rad] or [mm]
+  double max_velocity = 1.0;          ///< [rad/s] or [mm/s], > 0
+  double max_acceleration = 1.0;      ///< [rad/s²] or [mm/s²], > 0
+  std::optional<double> max_jerk;     ///< [rad/s³] or [mm/s³], > 0 when given
 };
 
 /// A serial arm. Plain data; call validate() before use.

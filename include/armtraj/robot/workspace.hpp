@@ -14,11 +14,11 @@ namespace armtraj::robot {
 struct WorkspaceOptions {
   std::size_t samples = 30000;  ///< paper: 30,000
   std::uint64_t seed = 1;
-  double voxel = 20.0;          ///< edge of the voxels used for the volume estimate [mm]
+  double voxel = 20.0;  ///< edge of the voxels used for the volume estimate [mm]
 };
 
 struct Workspace {
-  std::vector<Eigen::Vector3d> points;  ///< end-effector origins [mm]
+  std::vector<Eigen::Vector3d> points;                                           ///< end-effector origins [mm]
   Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  ///< bounds [mm]
   double volume_mm3 = 0.0;  ///< occupied voxels × voxel volume [mm³] (a lower estimate at finite samples)
   std::size_t voxels = 0;

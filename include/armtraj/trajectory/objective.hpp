@@ -26,7 +26,7 @@ class TimeObjective {
   TimeObjective(std::vector<std::vector<double>> waypoints, std::vector<JointLimits> limits,
                 Infeasible mode = Infeasible::Infinity, double penalty_weight = 100.0);
 
-  [[nodiscard]] std::size_t dimension() const { return n_ - 1; }      ///< number of durations
+  [[nodiscard]] std::size_t dimension() const { return n_ - 1; }  ///< number of durations
   [[nodiscard]] std::size_t joints() const { return limits_.size(); }
   [[nodiscard]] std::size_t waypoints() const { return n_; }
   [[nodiscard]] const std::vector<JointLimits>& limits() const { return limits_; }

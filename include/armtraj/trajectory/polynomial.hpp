@@ -12,9 +12,15 @@ struct Segment {
   std::array<double, 6> c{};  ///< coefficients, c[k] multiplies τ^k
   double duration = 0.0;      ///< T [s]
 
-  [[nodiscard]] double position(double t) const { return ((((c[5] * t + c[4]) * t + c[3]) * t + c[2]) * t + c[1]) * t + c[0]; }
-  [[nodiscard]] double velocity(double t) const { return (((5 * c[5] * t + 4 * c[4]) * t + 3 * c[3]) * t + 2 * c[2]) * t + c[1]; }
-  [[nodiscard]] double acceleration(double t) const { return ((20 * c[5] * t + 12 * c[4]) * t + 6 * c[3]) * t + 2 * c[2]; }
+  [[nodiscard]] double position(double t) const {
+    return ((((c[5] * t + c[4]) * t + c[3]) * t + c[2]) * t + c[1]) * t + c[0];
+  }
+  [[nodiscard]] double velocity(double t) const {
+    return (((5 * c[5] * t + 4 * c[4]) * t + 3 * c[3]) * t + 2 * c[2]) * t + c[1];
+  }
+  [[nodiscard]] double acceleration(double t) const {
+    return ((20 * c[5] * t + 12 * c[4]) * t + 6 * c[3]) * t + 2 * c[2];
+  }
   [[nodiscard]] double jerk(double t) const { return (60 * c[5] * t + 24 * c[4]) * t + 6 * c[3]; }
 };
 

@@ -17,8 +17,8 @@ struct JointTrack {
 };
 
 struct Sample {
-  double t = 0;                       ///< [s]
-  std::vector<double> q, qd, qdd;     ///< per joint [rad], [rad/s], [rad/s²]
+  double t = 0;                    ///< [s]
+  std::vector<double> q, qd, qdd;  ///< per joint [rad], [rad/s], [rad/s²]
 };
 
 class Trajectory {
