@@ -14,7 +14,7 @@ for h in task_file robot_file cli_flags; do
   cp -r "$here/corpus/$h/." "$work/$h/"
   if (cd "$work" && "$bin/fuzz_$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
         -artifact_prefix="$work/artifacts-$h/" -print_final_stats=1 "$work/$h" >"$work/$h.log" 2>&1); then
-    execs=$(grep -m1 'stat::number_of_executed_units' "$work/$h.log" | awk '{print $2}')
+    execs=$(grep -m1 'stat::number_of_executed_units' "$work/$h.log" | awk '{print $2}' || true)
     echo "fuzz_$h: ${execs:-?} executions in ${seconds} s, no finding"
   else
     status=1
