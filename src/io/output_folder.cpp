@@ -3,10 +3,13 @@
 #include <fcntl.h>
 #include <pthread.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <fstream>
@@ -46,6 +49,40 @@ Registry& registry() {
 
 std::string errno_text(int e) {
   return std::strerror(e);
+}
+
+/// Set by the signal cleanup: writers stop before creating anything more.
+std::atomic<bool>& cancelled() {
+  static std::atomic<bool> c{false};
+  return c;
+}
+
+/// Once the program is being stopped, a writer waits here for the exit instead of creating files.
+void stop_if_cancelled() {
+  while (cancelled().load()) std::this_thread::sleep_for(std::chrono::seconds(1));
+}
+
+/// Removes a staging folder with its tag file last, so that a folder left half-removed (a writer raced the
+/// removal) still carries the tag and is removed as stale by a later run. Retries while entries reappear.
+bool remove_staging(const fs::path& dir) {
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(dir, ec))) return true;
+    std::size_t left = 0;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (it->path().filename() == kStagingTag) continue;
+      std::error_code rm;
+      fs::remove_all(it->path(), rm);
+      ++left;
+    }
+    if (left == 0) {
+      std::error_code rm;
+      fs::remove(dir / kStagingTag, rm);
+      if (fs::remove(dir, rm)) return true;
+    }
+    if (left == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
 }
 
 void fsync_dir(const fs::path& d) {
@@ -91,8 +128,7 @@ void remove_stale_staging(const fs::path& dir) {
     if (pid == 0 || pid == ::getpid()) continue;
     if (::kill(pid, 0) == 0 || errno != ESRCH) continue;               // its run is still alive
     if (!fs::is_regular_file(it->path() / kStagingTag, ec)) continue;  // not one of ours
-    std::error_code rm;
-    fs::remove_all(it->path(), rm);
+    remove_staging(it->path());
   }
 }
 
@@ -117,11 +153,13 @@ std::vector<std::string> read_marker(const fs::path& marker, const std::string& 
 }  // namespace
 
 void write_file_durable(const fs::path& path, std::string_view bytes) {
+  stop_if_cancelled();
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw OutputError(fmt::format("cannot write {}: {}", path.string(), errno_text(errno)));
   const char* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
+    stop_if_cancelled();
     const ssize_t w = ::write(fd, p, left);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) {
@@ -193,7 +231,7 @@ OutputFolder::~OutputFolder() {
   std::lock_guard<std::mutex> lock(registry_mutex());
   std::error_code ec;
   if (!staging_.empty()) {
-    if (!committed_) fs::remove_all(staging_, ec);
+    if (!committed_) remove_staging(staging_);
     registry().staging.erase(staging_);
   }
   if (!committed_)
@@ -297,8 +335,7 @@ void OutputFolder::commit() {
     if (fs::is_regular_file(fs::symlink_status(dest_ / f, ec))) fs::remove(dest_ / f, ec);
   }
   write_marker(files_);
-  std::error_code ec;
-  fs::remove_all(staging_, ec);
+  remove_staging(staging_);
   registry().staging.erase(staging_);
   fsync_dir(dest_);
   committed_ = true;
@@ -316,13 +353,13 @@ void install_signal_cleanup() {
     int sig = 0;
     while (sigwait(&set, &sig) != 0) {
     }
+    cancelled() = true;  // writers stop at their next file
     std::lock_guard<std::mutex> lock(registry_mutex());
-    for (int pid : running_children()) ::kill(pid, SIGKILL);
-    for (const auto& s : registry().staging) {
-      std::error_code ec;
-      fs::remove_all(s, ec);
-      fs::remove(s, ec);
+    for (int pid : running_children()) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);  // gone before its folder is removed (ECHILD if already reaped)
     }
+    for (const auto& s : registry().staging) remove_staging(s);
     ::_exit(128 + sig);
   }).detach();
 }

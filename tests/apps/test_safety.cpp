@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -572,8 +571,25 @@ TEST(PropertyRun, ShardsAddUpToTheSingleRunAndFindNoDefect) {
   expect_input_error(run(sb, {"study", "merge", "s1", "s1", "--quiet", "--out", "m3"}), "given twice");
 }
 
+/// True when `line` calls one of `names` (the name not preceded by an identifier character, then optional
+/// spaces and '('). Written by hand: std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers.
+bool calls_any(const std::string& line, const std::vector<std::string>& names) {
+  for (const auto& n : names)
+    for (auto p = line.find(n); p != std::string::npos; p = line.find(n, p + 1)) {
+      const bool start = p == 0 || !(std::isalnum(static_cast<unsigned char>(line[p - 1])) || line[p - 1] == '_');
+      auto q = p + n.size();
+      while (q < line.size() && line[q] == ' ') ++q;
+      if (start && q < line.size() && line[q] == '(') return true;
+    }
+  return false;
+}
+
 TEST(Safety1_NoShell, NoSourceFileCallsSystemOrPopen) {
-  const std::regex shell(R"((^|[^A-Za-z0-9_])(system|popen|execl|execlp|execvp)\s*\()");
+  const std::vector<std::string> shell = {"system", "popen", "execl", "execlp", "execvp"};
+  EXPECT_TRUE(calls_any("  std::system(cmd.c_str());", shell)) << "the check itself";
+  EXPECT_TRUE(calls_any("popen (x)", shell));
+  EXPECT_FALSE(calls_any("catch (const std::system_error&) {", shell));
+  EXPECT_FALSE(calls_any("filesystem(x)", shell));
   std::size_t files = 0;
   for (const char* dir : {"src", "apps"})
     for (const auto& e : fs::recursive_directory_iterator(fs::path(ARMTRAJ_SOURCE_DIR) / dir)) {
@@ -582,7 +598,7 @@ TEST(Safety1_NoShell, NoSourceFileCallsSystemOrPopen) {
       std::istringstream in(slurp(e.path()));
       std::string line;
       for (int n = 1; std::getline(in, line); ++n)
-        EXPECT_FALSE(std::regex_search(line, shell)) << e.path() << ":" << n << ": " << line;
+        EXPECT_FALSE(calls_any(line, shell)) << e.path() << ":" << n << ": " << line;
     }
   EXPECT_GT(files, 20u);
 }
