@@ -70,11 +70,11 @@ std::vector<double> parse_list(const std::string& flag, const std::string& text,
         throw std::invalid_argument(item);
       v.push_back(x);
     } catch (...) {
-      throw io::InputError(fmt::format("{} '{}': '{}' is not a finite number, expected {} comma-separated numbers",
-                                       flag, text, item, expected));
+      throw io::InputError(fmt::format("{} '{}': '{}' is not a finite number, expected {}comma-separated numbers", flag,
+                                       text, item, expected ? fmt::format("{} ", expected) : std::string()));
     }
   }
-  if (v.size() != expected)
+  if (expected != 0 && v.size() != expected)
     throw io::InputError(fmt::format("{} '{}': {} values, expected {}", flag, text, v.size(), expected));
   return v;
 }
@@ -198,7 +198,7 @@ Commands define(CLI::App& app, Args& a) {
 }
 
 void check_values(const Args& a, const Commands& c) {
-  if (*c.fk) (void)parse_list("--q", a.qtext, std::count(a.qtext.begin(), a.qtext.end(), ',') + 1);
+  if (*c.fk) (void)parse_list("--q", a.qtext, 0);
   if (*c.ik) {
     (void)parse_list("--xyz", a.xyz, 3);
     (void)parse_list("--rpy", a.rpy, 3);

@@ -21,7 +21,7 @@ std::string dump(const nlohmann::json& j);
 /// A decimal integer in [lo, hi]: no sign, no spaces, no trailing characters, no overflow (InputError).
 std::uint64_t parse_count(const std::string& flag, const std::string& text, std::uint64_t lo, std::uint64_t hi,
                           const std::string& how_to_raise = {});
-/// Exactly `expected` finite numbers separated by commas (InputError naming the flag).
+/// Exactly `expected` (0: any number of) finite numbers separated by commas (InputError naming the flag).
 std::vector<double> parse_list(const std::string& flag, const std::string& text, std::size_t expected);
 /// Worker threads: 0 = all cores; more than the machine has are capped, with a note unless quiet.
 unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet);
