@@ -39,7 +39,7 @@ test-asan: deps
 	cmake --build --preset asan -j$(JOBS)
 	ctest --preset asan -j$(JOBS)
 
-# clang-format (.clang-format) and at most 120 characters per line: checked by `make test`, applied by `make format`.
+# clang-format (.clang-format) and at most 120 bytes per line: checked by `make test`, applied by `make format`.
 style: deps
 	python3 tests/check_style.py
 

@@ -163,6 +163,12 @@ int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::str
   return 0;
 }
 
+/// The results folder named by --out (`given`), or the command's default when --out was not given.
+io::OutputFolder results_folder(const std::string& given, const std::string& fallback) {
+  const std::string out = given.empty() ? fallback : given;
+  return io::OutputFolder(out, given.empty() ? fmt::format("results folder {}", out) : "--out " + out);
+}
+
 int cmd_workspace(const std::string& robot_file, std::uint64_t samples, std::uint64_t seed, const std::string& out,
                   bool json, bool quiet) {
   robot::Kinematics kin(load_robot_opt(robot_file));
@@ -220,8 +226,7 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.method.empty()) t.method = a.method == "smooth" ? plan::Method::Smooth : plan::Method::Spline353;
   if (t.method == plan::Method::Smooth) t.mode = plan::Mode::Synchronized;
   if (!a.seed.empty()) t.settings.seed = parse_count("--seed", a.seed, 0, std::uint64_t{1} << 62);
-  const std::string out = a.out.empty() ? cli::default_out(t.name) : a.out;
-  io::OutputFolder folder(out, a.out.empty() ? fmt::format("results folder {}", out) : "--out " + out);
+  io::OutputFolder folder = results_folder(a.out, cli::default_out(t.name));
   auto progress = [&](const std::string& s) {
     if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s);
   };
@@ -256,8 +261,7 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
   auto progress = [&](const std::string& s) {
     if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s);
   };
-  const std::string out = a.out.empty() ? std::string("results/experiment") : a.out;
-  io::OutputFolder folder(out, a.out.empty() ? fmt::format("results folder {}", out) : "--out " + out);
+  io::OutputFolder folder = results_folder(a.out, "results/experiment");
   if (merge) {
     plan::merge_experiment(a.merge_dirs, folder, !a.no_plots, progress);
     folder.commit();
@@ -298,8 +302,7 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
   o.tasks = parse_count("--tasks", tasks_text, 1, cli::kMaxStudyTasks);
   o.seed = parse_count("--seed", seed_text, 0, std::uint64_t{1} << 62);
   o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", jobs_text, 0, 1'000'000), quiet);
-  const std::string out = out_arg.empty() ? std::string("results/smooth_study") : out_arg;
-  io::OutputFolder folder(out, out_arg.empty() ? fmt::format("results folder {}", out) : "--out " + out);
+  io::OutputFolder folder = results_folder(out_arg, "results/smooth_study");
   const std::size_t tasks = o.tasks;
   const std::uint64_t seed = o.seed;
   const auto rows = plan::smooth_study(o, [&](const std::string& s) {
@@ -396,8 +399,7 @@ int report_counts(const plan::ReliabilityCounts& c, const std::string& what, con
 }
 
 int cmd_reliability(const cli::StudyArgs& a, bool merge) {
-  const std::string out = a.out.empty() ? std::string("results/study") : a.out;
-  io::OutputFolder folder(out, a.out.empty() ? fmt::format("results folder {}", out) : "--out " + out);
+  io::OutputFolder folder = results_folder(a.out, "results/study");
   if (merge) {
     plan::ReliabilityCounts total;
     std::set<std::size_t> shards;

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Style checks of `make test`: every C++ file is as clang-format (.clang-format) writes it, and no line of
-C++, CMake or Markdown source is longer than 120 characters (characters, not bytes)."""
+C++ or CMake source is longer than 120 bytes (a multi-byte character counts as its bytes)."""
 import subprocess
 import sys
 from pathlib import Path
@@ -11,7 +11,8 @@ root = Path(__file__).resolve().parent.parent
 def listed(*patterns):
     """Tracked files matching the patterns (or, outside a git checkout, the tree without build/)."""
     try:
-        return subprocess.check_output(["git", "ls-files", *patterns], cwd=root, text=True, stderr=subprocess.DEVNULL).split()
+        out = subprocess.check_output(["git", "ls-files", *patterns], cwd=root, text=True, stderr=subprocess.DEVNULL)
+        return out.split()
     except (OSError, subprocess.CalledProcessError):
         found = {str(p.relative_to(root)) for pat in patterns for p in root.rglob(pat.split("/")[-1])}
         return sorted(f for f in found if not f.startswith("build/"))
@@ -26,8 +27,8 @@ if r.returncode != 0:
     failed = True
 for f in files + listed("CMakeLists.txt", "*/CMakeLists.txt"):
     for n, line in enumerate((root / f).read_text(encoding="utf-8").split("\n"), 1):
-        if len(line) > 120:
-            print(f"{f}:{n}: {len(line)} characters, expected at most 120", file=sys.stderr)
+        if len(line.encode("utf-8")) > 120:
+            print(f"{f}:{n}: {len(line.encode('utf-8'))} bytes, expected at most 120", file=sys.stderr)
             failed = True
 print(f"style: {len(files)} C++ files checked: {'FAILED' if failed else 'ok'}")
 sys.exit(1 if failed else 0)

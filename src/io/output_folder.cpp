@@ -34,17 +34,14 @@ constexpr const char* kMarker = ".armtraj-results";
 constexpr const char* kStagingPrefix = ".armtraj-staging-";
 constexpr const char* kStagingTag = ".armtraj-staging";
 
-/// Live staging folders and the folders their runs created; guarded by registry_mutex().
-struct Registry {
-  std::set<fs::path> staging;
-};
 std::mutex& registry_mutex() {
   static std::mutex m;
   return m;
 }
-Registry& registry() {
-  static Registry r;
-  return r;
+/// Live staging folders (for the signal cleanup); guarded by registry_mutex().
+std::set<fs::path>& live_staging() {
+  static std::set<fs::path> s;
+  return s;
 }
 
 std::string errno_text(int e) {
@@ -75,12 +72,12 @@ bool remove_staging(const fs::path& dir) {
       fs::remove_all(it->path(), rm);
       ++left;
     }
-    if (left == 0) {
+    if (left == 0) {  // only the tag is left: remove it, then the folder, unless a writer raced us
       std::error_code rm;
       fs::remove(dir / kStagingTag, rm);
       if (fs::remove(dir, rm)) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    if (left == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return false;
 }
@@ -232,7 +229,7 @@ OutputFolder::~OutputFolder() {
   std::error_code ec;
   if (!staging_.empty()) {
     if (!committed_) remove_staging(staging_);
-    registry().staging.erase(staging_);
+    live_staging().erase(staging_);
   }
   if (!committed_)
     for (auto it = created_.rbegin(); it != created_.rend(); ++it) fs::remove(*it, ec);  // only if empty
@@ -260,7 +257,7 @@ const fs::path& OutputFolder::staging() {
     if (::mkdir(s.c_str(), 0755) != 0)
       throw OutputError(fmt::format("cannot create a staging folder in {}: {}", dest_.string(), errno_text(errno)));
     staging_ = s;
-    registry().staging.insert(s);
+    live_staging().insert(s);
   }
   write_file_durable(staging_ / kStagingTag, "armtraj staging folder; removed when its run ends\n");
   return staging_;
@@ -336,7 +333,7 @@ void OutputFolder::commit() {
   }
   write_marker(files_);
   remove_staging(staging_);
-  registry().staging.erase(staging_);
+  live_staging().erase(staging_);
   fsync_dir(dest_);
   committed_ = true;
 }
@@ -359,7 +356,7 @@ void install_signal_cleanup() {
       ::kill(pid, SIGKILL);
       ::waitpid(pid, nullptr, 0);  // gone before its folder is removed (ECHILD if already reaped)
     }
-    for (const auto& s : registry().staging) remove_staging(s);
+    for (const auto& s : live_staging()) remove_staging(s);
     ::_exit(128 + sig);
   }).detach();
 }

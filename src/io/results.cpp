@@ -320,9 +320,10 @@ WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const 
   if (!t.baseline_durations.empty()) all.push_back(&out.baseline);
   for (const auto& r : out.results) all.push_back(&r);
   auto comment = [](const std::string& w) { return w.empty() ? std::string() : "# " + w + "\n"; };
+  std::vector<std::string> warnings;  // also the notes of the report, and the head of summary.json
   for (const auto* r : all) {
     const auto warning = limit_violation(*r, limits, names);
-    if (!warning.empty()) rep.notes.push_back(fmt::format("{}: {}", r->optimizer, warning));
+    if (!warning.empty()) warnings.push_back(fmt::format("{}: {}", r->optimizer, warning));
     const auto samples = r->trajectory.sample(t.control_period);
     folder.write(fmt::format("trajectory_{}.csv", r->optimizer), trajectory_csv(samples, warning));
     folder.write(fmt::format("ros_joint_trajectory_{}.yaml", r->optimizer),
@@ -395,12 +396,8 @@ WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const 
   auto j = summary_json(out);
   j["files"] = rep.files;
   nlohmann::ordered_json top;
-  std::vector<std::string> warnings;
-  for (const auto* r : all) {
-    const auto w = limit_violation(*r, limits, names);
-    if (!w.empty()) warnings.push_back(fmt::format("{}: {}", r->optimizer, w));
-  }
   if (!warnings.empty()) top["warnings"] = warnings;
+  rep.notes.insert(rep.notes.begin(), warnings.begin(), warnings.end());
   for (auto& [k, v] : j.items()) top[k] = v;
   rep.summary = top.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   folder.write("summary.json", rep.summary);

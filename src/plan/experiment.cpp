@@ -703,8 +703,8 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
   }
   md +=
       "† below the certified optimum: no durations satisfy the stated limits with that total, so the paper's figure "
-      "cannot have passed an exact check of |q̇| ≤ 1.5 rad/s, |q̈| ≤ 2 rad/s² and the joint ranges (errata item 11; "
-      "most likely limits checked on a coarse time grid, or different limits than stated).\n\n";
+      "cannot have passed an exact check of |q̇| ≤ 1.5 rad/s, |q̈| ≤ 2 rad/s² and the joint ranges "
+      "(errata item 11; most likely limits checked on a coarse time grid, or different limits than stated).\n\n";
   // synchronized summary
   md +=
       "### Synchronized mode (one set of durations for all joints)\n\n| config | certified optimum | GKSO | PSO | "
@@ -727,8 +727,8 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
   md += fmt::format(
       "## Equal budget ({} evaluations for every algorithm, per-joint mode)\n\n"
       "GKSO evaluates the objective up to 4 times per individual per iteration (errata item 19), so at equal "
-      "iterations it spends about 2.5× the evaluations of PSO. At an equal budget:\n\n| joint | optimum | GKSO | PSO | "
-      "I-PSO |\n|---|---|---|---|---|\n",
+      "iterations it spends about 2.5× the evaluations of PSO. At an equal budget:\n\n"
+      "| joint | optimum | GKSO | PSO | I-PSO |\n|---|---|---|---|---|\n",
       kBudget);
   for (std::size_t j = 0; j < nj; ++j) {
     const int g = static_cast<int>(j);
@@ -886,14 +886,14 @@ void write_experiment_report(const Task& task, std::vector<RunRecord> recs, std:
       "averaging in the "
       "controller; ours are the planned cycle times at 30 % of Table 2's per-joint maxima, a different limit set.\n";
   md +=
-      "6. **Table 7.** The paper's MATLAB code needed 5–8 s per joint; ours needs milliseconds: the objective runs in "
-      "about "
+      "6. **Table 7.** The paper's MATLAB code needed 5–8 s per joint; ours needs milliseconds: "
+      "the objective runs in about "
       "100 ns (exact root-based checks, no allocation).\n";
   md +=
       "7. **Baseline.** The paper's unoptimized durations 3, 8, 3 s sum to 14 s, not 18 s (errata item 10), and with "
       "them the "
-      "quintic of joint 2 leaves its range (overshoot to about −2.63 rad against −1.75 rad): `armtraj plan` reports "
-      "the baseline as "
+      "quintic of joint 2 leaves its range (overshoot to about −2.63 rad against −1.75 rad): "
+      "`armtraj plan` reports the baseline as "
       "violating.\n";
   folder.write("report.md", md);
 }

@@ -104,8 +104,7 @@ bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vect
     const auto& L = limits[j];
     // Written as "not within" so that a NaN peak fails the check.
     if (!(p.v_abs <= L.max_velocity * (1 + tol)) || !(p.a_abs <= L.max_acceleration * (1 + tol)) ||
-        !(p.j_abs <= L.max_jerk * (1 + tol)) || !(p.q_min >= L.lower - tol) || !(p.q_max <= L.upper + tol) ||
-        !std::isfinite(p.v_abs) || !std::isfinite(p.a_abs) || !std::isfinite(p.q_min) || !std::isfinite(p.q_max))
+        !(p.j_abs <= L.max_jerk * (1 + tol)) || !(p.q_min >= L.lower - tol) || !(p.q_max <= L.upper + tol))
       return false;
   }
   return true;

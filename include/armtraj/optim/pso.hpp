@@ -8,7 +8,7 @@
 namespace armtraj::optim {
 
 struct PsoOptions {
-  double w_start = 0.9, w_end = 0.9;  ///< inertia weight, linear in iteration: w(k) = w_start + (w_end − w_start)·k/K
+  double w_start = 0.9, w_end = 0.9;    ///< inertia weight, linear: w(k) = w_start + (w_end − w_start)·k/K
   double c1_start = 2.0, c1_end = 2.0;  ///< cognitive factor (see `nonlinear`)
   double c2_start = 2.0, c2_end = 2.0;  ///< social factor
   /// Learning factors follow c(k) = c_start + (c_end − c_start)·sin(πk/(2K)) instead of staying constant
