@@ -22,17 +22,18 @@
 #include <nlohmann/json.hpp>
 
 #include "armtraj/io/error.hpp"
+#include "armtraj/io/experiment_folder.hpp"
 #include "armtraj/io/gnuplot.hpp"
 #include "armtraj/io/output_folder.hpp"
 #include "armtraj/io/results.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
-#include "armtraj/plan/experiment.hpp"
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/plan/reliability.hpp"
-#include "armtraj/plan/smooth.hpp"
+#include "armtraj/plan/smooth_study.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/robot/workspace.hpp"
+#include "armtraj/util/stats.hpp"
 #include "armtraj/version.hpp"
 #include "cli.hpp"
 
@@ -61,7 +62,7 @@ void print_table(const plan::PlanOutput& out) {
   std::string seg_head;
   for (std::size_t k = 0; k < nseg && k < 6; ++k) seg_head += fmt::format("{:>9}", fmt::format("t{}", k + 1));
   fmt::print("\narmtraj plan — task '{}', {} waypoints, {} mode, method {}, seed {}\n", t.name, t.waypoints.size(),
-             plan::to_string(t.mode), plan::to_string(t.method), t.settings.seed);
+             plan::to_string(t.mode), t.method, t.settings.seed);
   const std::string head = fmt::format("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}", "optimizer", "joint",
                                        seg_head, "total[s]", "optimum", "gap[s]", "evals", "runtime", "limits");
   fmt::print("{}\n{}\n", head, std::string(head.size(), '-'));
@@ -94,11 +95,12 @@ void print_table(const plan::PlanOutput& out) {
           "gap to the lower end ≤ {} s\n",
           r.optimizer, fmt_num(r.optimum_lower), fmt_num(r.optimum_upper), fmt_num(r.gap));
   for (const auto& r : out.results)
-    if (r.method == "smooth")
+    if (std::isfinite(r.reference))
       fmt::print(
-          "smooth: cycle {} s = {:.3f} × the optimal 3-5-3 cycle under the same limits ({} s), {:.3f} × the physical "
+          "{}: cycle {} s = {:.3f} × the optimal 3-5-3 cycle under the same limits ({} s), {:.3f} × the physical "
           "bound\n",
-          fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference), r.total_time / r.lower_bound);
+          r.optimizer, fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference),
+          r.total_time / r.lower_bound);
 }
 
 int cmd_fk(const std::string& robot_file, const std::string& qtext, bool json) {
@@ -222,9 +224,23 @@ plan::Task task_from(const std::string& file) {
 int cmd_plan(const PlanArgs& a) {
   plan::Task t = task_from(a.task);
   if (a.optimizer != "all") t.optimizers = {a.optimizer};
-  if (!a.mode.empty()) t.mode = a.mode == "synchronized" ? plan::Mode::Synchronized : plan::Mode::PerJoint;
-  if (!a.method.empty()) t.method = a.method == "smooth" ? plan::Method::Smooth : plan::Method::Spline353;
-  if (t.method == plan::Method::Smooth) t.mode = plan::Mode::Synchronized;
+  if (!a.mode.empty()) t.mode = *util::from_string<plan::Mode>(a.mode);  // CLI11 checked the name
+  if (!a.method.empty()) t.method = a.method;
+  if (const auto* s = scheme::find_scheme(t.method); s && s->synchronized_only) t.mode = plan::Mode::Synchronized;
+  io::WriteOptions wo;
+  if (!a.outputs.empty()) {
+    wo.outputs.clear();
+    std::string item;
+    std::istringstream list(a.outputs);
+    while (std::getline(list, item, ',')) wo.outputs.insert(item);
+    const auto known = io::output_names();
+    for (const auto& o : wo.outputs)
+      if (std::find(known.begin(), known.end(), o) == known.end())
+        throw io::InputError(fmt::format("--outputs '{}': '{}' is not an output, expected a comma-separated list of "
+                                         "csv, ros, json, plots",
+                                         a.outputs, o));
+  }
+  if (a.no_plots) wo.outputs.erase("plots");
   if (!a.seed.empty()) t.settings.seed = parse_count("--seed", a.seed, 0, std::uint64_t{1} << 62);
   io::OutputFolder folder = results_folder(a.out, cli::default_out(t.name));
   auto progress = [&](const std::string& s) {
@@ -239,8 +255,6 @@ int cmd_plan(const PlanArgs& a) {
     throw;
   }
   progress(fmt::format("writing results to {}", folder.path().string()));
-  io::WriteOptions wo;
-  wo.plots = !a.no_plots;
   const auto rep = io::write_plan(po, folder, wo);
   folder.commit();
   if (!a.quiet)
@@ -263,12 +277,12 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
   };
   io::OutputFolder folder = results_folder(a.out, "results/experiment");
   if (merge) {
-    plan::merge_experiment(a.merge_dirs, folder, !a.no_plots, progress);
+    io::merge_experiment(a.merge_dirs, folder, !a.no_plots, progress);
     folder.commit();
     if (!a.quiet) fmt::print("merged {} shards into {}/report.md\n", a.merge_dirs.size(), folder.path().string());
     return 0;
   }
-  plan::ExperimentOptions o;
+  experiment::Options o;
   o.seeds =
       parse_count("--seeds", a.seeds, 1, cli::kMaxSeeds, " (each seed runs every optimizer in every configuration)");
   o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", a.jobs, 0, 1'000'000), a.quiet);
@@ -280,7 +294,7 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
   o.shard_index = parse_count("--shard", a.shard.substr(0, slash), 1, o.shard_count);
   const plan::Task t = task_from(a.task);
   const auto start = std::chrono::steady_clock::now();
-  const auto recs = plan::run_experiment(t, o, folder, progress);
+  const auto recs = io::run_experiment(t, o, folder, progress);
   folder.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.quiet) {
@@ -325,11 +339,7 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
     }
     violations += !r.within_limits;
   }
-  auto q = [](std::vector<double> v, double p) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
-  };
+  auto q = [](const std::vector<double>& v, double p) { return util::quantile(v, p); };
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   nlohmann::json j = {
       {"tasks", tasks},
@@ -501,7 +511,7 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const io::InputError& e) {
-    fmt::print(stderr, "armtraj: error: {}\n", one_line(e.what()));
+    fmt::print(stderr, "armtraj: error: {}\n", one_line(cli::with_flag(e.what(), e.field())));
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "armtraj: error: {}\n", one_line(e.what()));
   } catch (const io::OutputError& e) {

@@ -7,7 +7,11 @@
 
 #include <fmt/format.h>
 
+#include <fmt/ranges.h>
+
 #include "armtraj/io/error.hpp"
+#include "armtraj/optim/optimizer.hpp"
+#include "armtraj/scheme/scheme.hpp"
 #include "armtraj/version.hpp"
 
 namespace armtraj::cli {
@@ -99,6 +103,14 @@ std::string default_out(const std::string& name) {
   return "results/" + n;
 }
 
+std::string with_flag(const std::string& message, const std::string& field) {
+  static const std::pair<const char*, const char*> flags[] = {
+      {"seeds", "--seeds"}, {"shard", "--shard"}, {"jobs", "--jobs"}, {"outputs", "--outputs"}, {"seed", "--seed"}};
+  for (const auto& [f, flag] : flags)
+    if (field == f && message.rfind(field + ":", 0) == 0) return flag + message.substr(field.size());
+  return message;
+}
+
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& flag, const std::string& text, std::uint64_t max) {
   const auto slash = text.find('/');
   if (slash == std::string::npos) throw io::InputError(fmt::format("{} '{}': expected k/n, e.g. 1/4", flag, text));
@@ -142,16 +154,23 @@ Commands define(CLI::App& app, Args& a) {
 
   c.plan = app.add_subcommand("plan", "plan the task (default: the built-in paper task)");
   c.plan->add_option("--task", a.plan.task, "task file (YAML)");
-  c.plan->add_option("--optimizer", a.plan.optimizer, "gkso | pso | ipso | all")
-      ->check(CLI::IsMember({"gkso", "pso", "ipso", "all"}));
+  auto optimizers = optim::optimizer_names();
+  optimizers.push_back("all");
+  c.plan->add_option("--optimizer", a.plan.optimizer, fmt::format("{} (default: the task's)", fmt::join(optimizers, " | ")))
+      ->check(CLI::IsMember(optimizers));
   c.plan->add_option("--mode", a.plan.mode, "synchronized | per-joint")
       ->check(CLI::IsMember({"synchronized", "per-joint"}));
-  c.plan->add_option("--method", a.plan.method, "spline353 | smooth")->check(CLI::IsMember({"spline353", "smooth"}));
+  std::vector<std::string> methods;
+  for (const auto& s : scheme::schemes()) methods.push_back(s.name);
+  c.plan->add_option("--method", a.plan.method, fmt::format("trajectory scheme: {}", fmt::join(methods, " | ")))
+      ->check(CLI::IsMember(methods));
+  c.plan->add_option("--outputs", a.plan.outputs,
+                     "comma-separated outputs to write: csv, ros, json, plots (default: all; plots adds csv)");
   c.plan->add_option("--seed", a.plan.seed, "seed of every optimizer (overrides the task's)");
   c.plan->add_option("--out", a.plan.out, "output folder (default results/<task name>/)");
   c.plan->add_flag("--json", a.plan.json, "print summary.json on stdout");
   c.plan->add_flag("--quiet", a.plan.quiet, "no progress and no table");
-  c.plan->add_flag("--no-plots", a.plan.no_plots, "skip the PNG figures (gnuplot)");
+  c.plan->add_flag("--no-plots", a.plan.no_plots, "skip the PNG figures (gnuplot): the same as leaving plots out");
 
   c.experiment =
       app.add_subcommand("experiment", "reproduce the paper's Tables 4-7 and Figures 9 and 11 with many seeds");

@@ -29,7 +29,7 @@ unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet)
 std::string default_out(const std::string& name);
 
 struct PlanArgs {
-  std::string task, optimizer = "all", mode, method, out, seed;
+  std::string task, optimizer = "all", mode, method, out, seed, outputs;
   bool json = false, quiet = false, no_plots = false;
 };
 struct ExperimentArgs {
@@ -63,6 +63,10 @@ struct Commands {
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& flag, const std::string& text, std::uint64_t max);
 /// A number in [lo, hi] (InputError naming the flag).
 double parse_number(const std::string& flag, const std::string& text, double lo, double hi);
+
+/// The message of a library InputError with its task field named as the flag that sets it, when the
+/// message starts with a field this command line has a flag for ("seeds: 0, …" → "--seeds: 0, …").
+std::string with_flag(const std::string& message, const std::string& field);
 
 /// Adds every subcommand and flag to `app`, bound to `a`.
 Commands define(CLI::App& app, Args& a);

@@ -6,7 +6,8 @@
 
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/optimizer.hpp"
-#include "armtraj/plan/smooth.hpp"
+#include "armtraj/plan/planner.hpp"
+#include "armtraj/scheme/scheme.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
 
@@ -113,18 +114,67 @@ static void BM_CertifySynchronized(benchmark::State& st) {
 }
 BENCHMARK(BM_CertifySynchronized)->Unit(benchmark::kMillisecond);
 
+/// The smooth scheme on the paper task (jerk ≤ 20 rad/s³): the issue target for planning time.
 static void BM_SmoothPaperTask(benchmark::State& st) {
   auto t = paper();
-  t.method = plan::Method::Smooth;
+  t.method = "smooth";
+  const auto s = scheme::find_scheme("smooth")->make(plan::scheme_input(t, {}, plan::effective_limits(t)));
   double cycle = 0;
   for (auto _ : st) {
-    const auto r = plan::plan_smooth(t);
-    cycle = r.total_time;
+    const auto r = s->solve({t.settings, t.certify_tolerance});
+    cycle = r.trajectory.duration();
     benchmark::DoNotOptimize(r);
   }
   st.counters["cycle_s"] = cycle;
 }
 BENCHMARK(BM_SmoothPaperTask)->Unit(benchmark::kMillisecond);
+
+/// Every registered scheme: the planner end to end on the paper task (synchronized; no baseline, no
+/// certificate, GKSO 50 × 50 where the scheme is searched by optimizers). Registered from the scheme registry.
+static void BM_PlanScheme(benchmark::State& st, const std::string& name) {
+  auto t = paper();
+  t.method = name;
+  t.optimizers = {"gkso"};
+  t.baseline_durations.clear();
+  t.certify = false;
+  double cycle = 0;
+  for (auto _ : st) {
+    const auto out = plan::run_plan(t);
+    cycle = out.results.front().total_time;
+    benchmark::DoNotOptimize(out);
+  }
+  st.counters["cycle_s"] = cycle;
+}
+
+/// One objective evaluation of every scheme searched by optimizers (synchronized paper task), at 1024
+/// points drawn in the scheme's search box.
+static void BM_SchemeObjective(benchmark::State& st, const std::string& name) {
+  auto t = paper();
+  t.method = name;
+  const auto s = scheme::find_scheme(name)->make(plan::scheme_input(t, {}, plan::effective_limits(t)));
+  const auto& p = *s->problem();
+  std::mt19937_64 g(3);
+  std::vector<double> X;
+  for (std::size_t i = 0; i < 1024; ++i)
+    for (std::size_t d = 0; d < p.dimension(); ++d)
+      X.push_back(std::uniform_real_distribution<double>(p.lower()[d], std::min(p.upper()[d], 3 * p.lower()[d]))(g));
+  std::size_t i = 0;
+  double f = 0;
+  for (auto _ : st) {
+    p.evaluate(&X[p.dimension() * (i++ & 1023)], 1, &f);
+    benchmark::DoNotOptimize(f);
+  }
+}
+
+[[maybe_unused]] static const bool kSchemeBenchmarks = [] {
+  for (const auto& e : scheme::schemes()) {
+    benchmark::RegisterBenchmark(("BM_PlanScheme/" + e.name).c_str(), BM_PlanScheme, e.name)
+        ->Unit(benchmark::kMillisecond);
+    if (!e.own_solver)
+      benchmark::RegisterBenchmark(("BM_SchemeObjective/" + e.name).c_str(), BM_SchemeObjective, e.name);
+  }
+  return true;
+}();
 
 static void BM_ForwardKinematics(benchmark::State& st) {
   robot::Kinematics kin(robot::paper_robot());

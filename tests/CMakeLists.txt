@@ -25,7 +25,8 @@ armtraj_test(test_trajectory trajectory/test_polynomial.cpp trajectory/test_spli
 armtraj_test(test_optim optim/test_optimizers.cpp optim/test_certify.cpp optim/test_paper_task.cpp)
 armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp apps/test_golden.cpp)
 add_dependencies(test_cli armtraj_cli)
-armtraj_test(test_plan plan/test_experiment.cpp plan/test_planner.cpp)
+armtraj_test(test_plan plan/test_planner.cpp)
+armtraj_test(test_experiment experiment/test_experiment.cpp)
 armtraj_test(test_io io/test_parsers.cpp)
 
 # find_package(armtraj) from an installed tree (release build only: a sanitized library needs sanitized consumers)

@@ -4,20 +4,6 @@
 
 namespace armtraj::io {
 
-std::string gnuplot_string(std::string_view s) {
-  std::string out = "'";
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\'')
-      out += "''";
-    else if (u < 0x20 || u == 0x7f)
-      out += ' ';
-    else
-      out += c;
-  }
-  return out + "'";
-}
-
 bool have_gnuplot() {
   return find_program("gnuplot").has_value();
 }

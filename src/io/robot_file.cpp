@@ -1,5 +1,7 @@
 #include "armtraj/io/robot_file.hpp"
 
+#include "io/parse.hpp"
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -11,13 +13,10 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
   robot::Robot rb;
   if (n["name"]) rb.name = r.name(n["name"], p("name"));
   const auto conv = r.string(r.required(n, path, "convention"), p("convention"));
-  if (conv == "standard")
-    rb.convention = robot::DhConvention::Standard;
-  else if (conv == "modified")
-    rb.convention = robot::DhConvention::Modified;
+  if (const auto c = util::from_string<robot::DhConvention>(conv))
+    rb.convention = *c;
   else
-    r.fail(n["convention"], p("convention"),
-           fmt::format("value '{}' is not a DH convention, expected 'standard' or 'modified'", conv));
+    r.fail(n["convention"], p("convention"), util::not_a_name<robot::DhConvention>(conv));
   const YAML::Node joints = r.required(n, path, "joints");
   r.require_sequence(joints, p("joints"));
   if (joints.size() == 0) r.fail(joints, p("joints"), "no joints, expected at least 1");

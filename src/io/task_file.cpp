@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 
 #include "armtraj/io/robot_file.hpp"
-#include "armtraj/io/yaml_reader.hpp"
+#include "armtraj/scheme/scheme.hpp"
+#include "io/parse.hpp"
+#include "io/yaml_reader.hpp"
 
 namespace armtraj::io {
 
@@ -125,11 +127,9 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     r.require_sequence(o, "optimizers");
     for (std::size_t i = 0; i < o.size(); ++i) {
       const auto name = r.string(o[i], fmt::format("optimizers[{}]", i));
-      bool known = false;
-      for (const auto& k : optim::optimizer_names()) known |= k == name;
-      if (!known)
+      if (!optim::find_optimizer(name))
         r.fail(o[i], fmt::format("optimizers[{}]", i),
-               fmt::format("unknown optimizer '{}', expected gkso, pso or ipso", name));
+               fmt::format("unknown optimizer '{}', expected {}", name, optim::optimizer_list()));
       t.optimizers.push_back(name);
     }
   }
@@ -145,33 +145,26 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
           static_cast<std::size_t>(r.integer(s["max_evaluations"], "settings.max_evaluations", 2, 1000000000));
     if (s["init"]) {
       const auto i = r.string(s["init"], "settings.init");
-      if (i == "uniform")
-        t.settings.init = optim::Initialisation::Uniform;
-      else if (i == "chaotic")
-        t.settings.init = optim::Initialisation::Chaotic;
+      if (const auto v = util::from_string<optim::Initialisation>(i))
+        t.settings.init = *v;
       else
-        r.fail(s["init"], "settings.init",
-               fmt::format("value '{}' is not an initialisation, expected 'uniform' or 'chaotic'", i));
+        r.fail(s["init"], "settings.init", util::not_a_name<optim::Initialisation>(i));
     }
   }
   if (root["seed"]) t.settings.seed = static_cast<std::uint64_t>(r.integer(root["seed"], "seed", 0, (1LL << 62)));
   if (root["mode"]) {
     const auto m = r.string(root["mode"], "mode");
-    if (m == "synchronized")
-      t.mode = plan::Mode::Synchronized;
-    else if (m == "per-joint")
-      t.mode = plan::Mode::PerJoint;
+    if (const auto v = util::from_string<plan::Mode>(m))
+      t.mode = *v;
     else
-      r.fail(root["mode"], "mode", fmt::format("value '{}' is not a mode, expected 'synchronized' or 'per-joint'", m));
+      r.fail(root["mode"], "mode", util::not_a_name<plan::Mode>(m));
   }
   if (root["method"]) {
     const auto m = r.string(root["method"], "method");
-    if (m == "spline353")
-      t.method = plan::Method::Spline353;
-    else if (m == "smooth")
-      t.method = plan::Method::Smooth;
+    if (scheme::find_scheme(m))
+      t.method = m;
     else
-      r.fail(root["method"], "method", fmt::format("value '{}' is not a method, expected 'spline353' or 'smooth'", m));
+      r.fail(root["method"], "method", fmt::format("value '{}' is not a method, expected {}", m, scheme::scheme_list()));
   }
   if (root["control_period"]) t.control_period = r.positive(root["control_period"], "control_period");
   const std::size_t nw = t.cartesian.empty() ? t.waypoints.size() : t.cartesian.size();

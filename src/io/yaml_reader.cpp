@@ -1,4 +1,4 @@
-#include "armtraj/io/yaml_reader.hpp"
+#include "io/yaml_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -13,19 +13,9 @@
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
 
-namespace armtraj::io {
+#include "armtraj/util/names.hpp"
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
+namespace armtraj::io {
 
 namespace {
 constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
@@ -233,7 +223,7 @@ void YamlReader::check_keys(const YAML::Node& n, const std::string& path,
     std::size_t best = 1000;
     for (const char* a : allowed) {
       if (key == a) ok = true;
-      const auto d = edit_distance(key, a);
+      const auto d = util::edit_distance(key, a);
       if (d < best) {
         best = d;
         nearest = a;

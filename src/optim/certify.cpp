@@ -72,17 +72,7 @@ double cell_knapsack_bound(std::size_t D, const double* lo_box, const double* hi
 }  // namespace detail
 
 const char* to_string(Certificate::Status s) {
-  switch (s) {
-    case Certificate::Status::Certified:
-      return "certified";
-    case Certificate::Status::Infeasible:
-      return "infeasible";
-    case Certificate::Status::Budget:
-      return "budget";
-    case Certificate::Status::Unsupported:
-      return "unsupported";
-  }
-  return "?";
+  return util::name_of(s);
 }
 
 namespace {

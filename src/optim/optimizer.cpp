@@ -4,8 +4,6 @@
 
 #include <fmt/format.h>
 
-#include "armtraj/optim/gkso.hpp"
-#include "armtraj/optim/pso.hpp"
 #include "detail.hpp"
 
 namespace armtraj::optim {
@@ -18,17 +16,6 @@ void Settings::validate() const {
         fmt::format("setting 'max_evaluations' is {}, expected >= population ({})", *max_evaluations, population));
 }
 
-const std::vector<std::string>& optimizer_names() {
-  static const std::vector<std::string> names = {"gkso", "pso", "ipso"};
-  return names;
-}
-
-std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Settings& s) {
-  if (name == "gkso") return std::make_unique<Gkso>(s);
-  if (name == "pso") return std::make_unique<Pso>(s);
-  if (name == "ipso") return std::make_unique<Pso>(s, PsoOptions::improved());
-  throw std::invalid_argument(fmt::format("unknown optimizer '{}', expected gkso, pso or ipso", name));
-}
 
 namespace detail {
 std::vector<double> initial_population(const Problem& p, const Settings& s, Rng& rng) {

@@ -7,11 +7,10 @@
 
 #include <fmt/format.h>
 
-#include "armtraj/io/error.hpp"
-#include "armtraj/plan/bound.hpp"
-#include "armtraj/plan/smooth.hpp"
+#include "optim/detail.hpp"
+#include "armtraj/error.hpp"
 #include "armtraj/robot/kinematics.hpp"
-#include "armtraj/trajectory/multipoint.hpp"
+#include "armtraj/scheme/spline353.hpp"
 
 namespace armtraj::plan {
 
@@ -72,11 +71,13 @@ void attach_certificates(std::vector<MethodResult>& results, const std::vector<s
   }
 }
 
-bool check_limits(const Task& t, const MethodResult& r) {
+std::vector<trajectory::Extrema> peaks_of(const MethodResult& r) {
   std::vector<trajectory::Extrema> peaks;
   for (const auto& j : r.joints) peaks.push_back(j.peaks);
-  return peaks_within(peaks, t.limits, 1e-9);
+  return peaks;
 }
+
+bool check_limits(const Task& t, const MethodResult& r) { return peaks_within(peaks_of(r), effective_limits(t), 1e-9); }
 }  // namespace
 
 std::vector<double> joint_path(const Task& task, std::size_t j) {
@@ -85,16 +86,23 @@ std::vector<double> joint_path(const Task& task, std::size_t j) {
   return q;
 }
 
-trajectory::TimeObjective time_objective(const Task& task, const std::vector<std::size_t>& joints,
-                                         const std::vector<trajectory::JointLimits>& limits) {
-  std::vector<std::vector<double>> W;
-  std::vector<trajectory::JointLimits> L;
+scheme::Input scheme_input(const Task& task, const std::vector<std::size_t>& joints,
+                           const std::vector<trajectory::JointLimits>& limits) {
+  scheme::Input in;
   for (std::size_t j = 0; j < task.joints(); ++j)
     if (joints.empty() || std::find(joints.begin(), joints.end(), j) != joints.end()) {
-      W.push_back(joint_path(task, j));
-      L.push_back(limits[j]);
+      in.waypoints.push_back(joint_path(task, j));
+      in.limits.push_back(limits[j]);
     }
-  return trajectory::TimeObjective(std::move(W), std::move(L));
+  in.min_duration = task.min_duration;
+  in.max_duration = task.max_duration;
+  return in;
+}
+
+trajectory::TimeObjective time_objective(const Task& task, const std::vector<std::size_t>& joints,
+                                         const std::vector<trajectory::JointLimits>& limits) {
+  auto in = scheme_input(task, joints, limits);
+  return trajectory::TimeObjective(std::move(in.waypoints), std::move(in.limits));
 }
 
 bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vector<trajectory::JointLimits>& limits,
@@ -111,95 +119,106 @@ bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vect
 }
 
 trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std::vector<double>>& durations) {
-  std::vector<trajectory::JointTrack> tracks;
-  const std::size_t n = task.waypoints.size();
-  for (std::size_t j = 0; j < task.joints(); ++j) {
-    const auto q = joint_path(task, j);
-    trajectory::JointTrack tr;
-    for (std::size_t k = 0; k + 1 < n; ++k)
-      tr.segments.push_back(trajectory::multipoint_segment(q.data(), durations[j].data(), n, k));
-    tracks.push_back(std::move(tr));
-  }
-  return trajectory::Trajectory(std::move(tracks));
+  std::vector<std::vector<double>> W;
+  for (std::size_t j = 0; j < task.joints(); ++j) W.push_back(joint_path(task, j));
+  return scheme::build_multipoint(W, durations);
 }
 
 void check_sample_count(const Task& task, const trajectory::Trajectory& traj, const std::string& who) {
   const double n = std::floor(traj.duration() / task.control_period) + 2;
   if (!std::isfinite(traj.duration()) || n > static_cast<double>(task.max_samples))
-    throw io::InputError(
+    throw InputError(
         fmt::format("control_period: the {:.6g} s trajectory of {} at {} s per sample needs {:.3g} samples, more than "
                     "max_samples {} (raise the task key max_samples or the control_period)",
                     traj.duration(), who, task.control_period, n, task.max_samples));
 }
 
-double path_length(const robot::Robot& robot, const trajectory::Trajectory& traj, double period) {
+namespace {
+std::array<double, 3> tool_position(const robot::Kinematics& kin, const std::vector<double>& q) {
+  const Eigen::Vector3d p =
+      kin.forward(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()))).translation();
+  return {p.x(), p.y(), p.z()};
+}
+std::vector<std::array<double, 3>> tool_path(const robot::Robot& robot, const std::vector<trajectory::Sample>& s) {
   robot::Kinematics kin(robot);
-  const auto samples = traj.sample(period);
+  std::vector<std::array<double, 3>> path;
+  path.reserve(s.size());
+  for (const auto& x : s) path.push_back(tool_position(kin, x.q));
+  return path;
+}
+double length(const std::vector<std::array<double, 3>>& path) {
   double len = 0;
-  Eigen::Vector3d prev = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const robot::JointVector q =
-        Eigen::Map<const Eigen::VectorXd>(samples[k].q.data(), static_cast<Eigen::Index>(samples[k].q.size()));
-    const Eigen::Vector3d p = kin.forward(q).translation();
-    if (k > 0) len += (p - prev).norm();
-    prev = p;
-  }
+  for (std::size_t k = 1; k < path.size(); ++k)
+    len += (Eigen::Vector3d(path[k].data()) - Eigen::Vector3d(path[k - 1].data())).norm();
   return len;
 }
+}  // namespace
 
-PlanOutput run_plan(Task task, const Progress& progress) {
-  auto say = [&](const std::string& s) {
-    if (progress) progress(s);
-  };
-  PlanOutput out;
-  if (!task.cartesian.empty()) {
-    out.ik_solutions = solve_waypoints(task);
-  }
-  try {
-    task.validate();
-  } catch (const std::invalid_argument& e) {
-    throw io::InputError(e.what());
-  }
-  const std::size_t nj = task.joints();
-  const double cycle_bound = physical_lower_bound(task).cycle;
+double path_length(const robot::Robot& robot, const trajectory::Trajectory& traj, double period) {
+  return length(tool_path(robot, traj.sample(period)));
+}
 
-  // Baseline: the unoptimized durations (all joints share them).
-  if (!task.baseline_durations.empty()) {
-    MethodResult b;
-    b.optimizer = "baseline";
-    b.method = to_string(Method::Spline353);
-    b.mode = task.mode;
-    std::vector<std::vector<double>> d(nj, task.baseline_durations);
-    b.trajectory = build_trajectory(task, d);
-    fill_joint_reports(b, d);
-    b.within_limits = check_limits(task, b);
-    b.optimum = b.gap = kNaN;
-    b.lower_bound = cycle_bound;
-    for (auto& j : b.joints) j.optimum = j.gap = kNaN;
-    for (const auto& j : b.joints)
-      if (!std::isfinite(j.peaks.v_abs) || !std::isfinite(j.peaks.a_abs) || !std::isfinite(j.peaks.j_abs))
-        throw io::InputError("baseline_durations: the baseline trajectory is not finite; give longer durations");
-    check_sample_count(task, b.trajectory, "baseline");
-    b.path_length_mm = path_length(task.robot, b.trajectory, task.control_period);
-    out.baseline = std::move(b);
-  }
+std::vector<const MethodResult*> PlanOutput::all_results() const {
+  std::vector<const MethodResult*> all;
+  if (!task.baseline_durations.empty()) all.push_back(&baseline);
+  for (const auto& r : results) all.push_back(&r);
+  return all;
+}
 
-  if (task.method == Method::Smooth) {
-    say("planning with the smooth method");
-    auto r = plan_smooth(task);
-    r.lower_bound = cycle_bound;
-    if (!r.within_limits)
-      throw std::runtime_error("internal: the smooth method returned a trajectory that fails the exact limit check");
-    check_sample_count(task, r.trajectory, "smooth");
-    r.path_length_mm = path_length(task.robot, r.trajectory, task.control_period);
-    out.results.push_back(std::move(r));
-    out.task = std::move(task);
-    return out;
-  }
+namespace {
+/// Samples, end-effector path and its length: what the writers and the tables need of a result.
+void finish(const Task& task, MethodResult& r, const std::string& who) {
+  check_sample_count(task, r.trajectory, who);
+  r.samples = r.trajectory.sample(task.control_period);
+  r.tool_path = tool_path(task.robot, r.samples);
+  r.path_length_mm = length(r.tool_path);
+}
 
-  // Problems and their certificates: one shared problem, or one per joint. (No progress lines before
-  // this point: input errors found here must be the only line on stderr.)
+MethodResult plan_baseline(const Task& task) {
+  MethodResult b;
+  b.optimizer = "baseline";
+  b.method = "spline353";
+  b.mode = task.mode;
+  std::vector<std::vector<double>> d(task.joints(), task.baseline_durations);
+  b.trajectory = build_trajectory(task, d);
+  fill_joint_reports(b, d);
+  b.within_limits = check_limits(task, b);
+  b.optimum = b.gap = kNaN;
+  for (auto& j : b.joints) j.optimum = j.gap = kNaN;
+  for (const auto& j : b.joints)
+    if (!std::isfinite(j.peaks.v_abs) || !std::isfinite(j.peaks.a_abs) || !std::isfinite(j.peaks.j_abs))
+      throw InputError("baseline_durations: the baseline trajectory is not finite; give longer durations",
+                       "baseline_durations");
+  finish(task, b, "baseline");
+  return b;
+}
+
+/// A scheme with its own solver: one synchronized result named after it.
+MethodResult plan_own(const Task& task, const scheme::Entry& entry, const std::vector<trajectory::JointLimits>& L) {
+  optim::detail::Stopwatch clock;
+  const auto s = entry.make(scheme_input(task, {}, L));
+  const auto solved = s->solve({task.settings, task.certify_tolerance});
+  MethodResult r;
+  r.optimizer = entry.name;
+  r.method = entry.name;
+  r.mode = Mode::Synchronized;
+  r.trajectory = solved.trajectory;
+  fill_joint_reports(r, std::vector<std::vector<double>>(task.joints(), solved.durations));
+  r.optimum = r.gap = kNaN;
+  r.reference = solved.reference;
+  r.evaluations = solved.evaluations;
+  r.runtime_ms = clock.ms();
+  r.within_limits = peaks_within(peaks_of(r), L, 1e-9);
+  if (!r.within_limits)
+    throw std::runtime_error(
+        fmt::format("internal: the {} method returned a trajectory that fails the exact limit check", entry.name));
+  return r;
+}
+
+/// The problems of a scheme searched by optimizers: one shared problem, or one per joint.
+std::vector<std::vector<std::size_t>> groups_of(const Task& task) {
   std::vector<std::vector<std::size_t>> groups;
+  const std::size_t nj = task.joints();
   if (task.mode == Mode::Synchronized) {
     std::vector<std::size_t> all(nj);
     for (std::size_t j = 0; j < nj; ++j) all[j] = j;
@@ -207,62 +226,107 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   } else {
     for (std::size_t j = 0; j < nj; ++j) groups.push_back({j});
   }
-  struct Group {
-    trajectory::TimeObjective obj;
-    optim::DurationBox box;
-    optim::Certificate cert;
-  };
-  std::vector<Group> gs;
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    auto obj = time_objective(task, groups[g], task.limits);
-    auto box = optim::default_duration_box(obj, task.min_duration, task.max_duration);
-    optim::CertifyOptions co;
-    co.tolerance = task.certify_tolerance;
-    co.max_seconds = task.waypoints.size() <= 4 ? 30.0 : 3.0;
-    optim::Certificate cert;
-    if (task.certify) cert = optim::certify_optimum(obj, box.lower, box.upper, co);
-    if (cert.status == optim::Certificate::Status::Infeasible) {
-      const std::string who =
-          groups.size() == 1 ? std::string("the synchronized problem") : fmt::format("joint {}", g + 1);
-      throw io::InputError(
-          fmt::format("limits: no segment durations within [{}, {}] s satisfy the velocity, acceleration, jerk and "
-                      "range limits of {}",
-                      task.min_duration, task.max_duration, who));
+  return groups;
+}
+
+optim::Certificate certify_group(const Task& task, const scheme::Scheme& s, std::size_t g, std::size_t groups) {
+  optim::CertifyOptions co;
+  co.tolerance = task.certify_tolerance;
+  co.max_seconds = task.waypoints.size() <= 4 ? 30.0 : 3.0;
+  optim::Certificate cert;
+  if (task.certify && s.certifiable()) cert = s.certify(co);
+  if (cert.status == optim::Certificate::Status::Infeasible) {
+    const std::string who = groups == 1 ? std::string("the synchronized problem") : fmt::format("joint {}", g + 1);
+    throw InputError(
+        fmt::format("limits: no segment durations within [{}, {}] s satisfy the velocity, acceleration, jerk and "
+                    "range limits of {}",
+                    task.min_duration, task.max_duration, who),
+        "limits");
+  }
+  return cert;
+}
+
+/// One optimizer over every problem of the task's scheme.
+MethodResult optimize(const Task& task, const std::string& name, const std::vector<std::vector<std::size_t>>& groups,
+                      const std::vector<std::unique_ptr<scheme::Scheme>>& schemes) {
+  MethodResult r;
+  r.optimizer = name;
+  r.method = task.method;
+  r.mode = task.mode;
+  std::vector<std::vector<double>> durations(task.joints());
+  std::vector<trajectory::JointTrack> tracks(task.joints());
+  for (std::size_t g = 0; g < schemes.size(); ++g) {
+    const auto res = optim::make_optimizer(name, task.settings)->run(*schemes[g]->problem());
+    if (!std::isfinite(res.best_f))
+      throw InputError(fmt::format("limits: {} found no durations within [{}, {}] s that satisfy the limits{}", name,
+                                   task.min_duration, task.max_duration,
+                                   schemes.size() > 1 ? fmt::format(" of joint {}", g + 1) : std::string()),
+                       "limits");
+    r.evaluations += res.evaluations;
+    r.runtime_ms += res.wall_ms;
+    r.convergence.push_back(res.best_per_iteration);
+    r.convergence_evaluations.push_back(res.evaluations_per_iteration);
+    r.first_iteration_best.push_back(res.best_per_iteration.empty() ? res.best_f : res.best_per_iteration.front());
+    const auto d = schemes[g]->durations(res.best_x.data());
+    const auto traj = schemes[g]->build(res.best_x.data());
+    for (std::size_t i = 0; i < groups[g].size(); ++i) {
+      durations[groups[g][i]] = d;
+      tracks[groups[g][i]] = traj.joint(i);
     }
-    out.certificates.push_back(cert);
-    gs.push_back({std::move(obj), std::move(box), std::move(cert)});
+  }
+  r.trajectory = trajectory::Trajectory(std::move(tracks));
+  fill_joint_reports(r, durations);
+  r.within_limits = check_limits(task, r);
+  if (!r.within_limits)
+    throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));
+  return r;
+}
+}  // namespace
+
+PlanOutput run_plan(Task task, const Progress& progress) {
+  auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
+  PlanOutput out;
+  if (!task.cartesian.empty()) out.ik_solutions = solve_waypoints(task);
+  task.validate();
+  const auto& entry = *scheme::find_scheme(task.method);
+  if (entry.synchronized_only) task.mode = Mode::Synchronized;
+  out.limits = effective_limits(task);
+  out.bound = physical_lower_bound(task);
+  {
+    robot::Kinematics kin(task.robot);
+    for (const auto& w : task.waypoints) out.tool_waypoints.push_back(tool_position(kin, w));
+  }
+  if (!task.baseline_durations.empty()) {
+    out.baseline = plan_baseline(task);
+    out.baseline.lower_bound = out.bound.cycle;
   }
 
+  if (entry.own_solver) {
+    say(fmt::format("planning with the {} method", entry.name));
+    auto r = plan_own(task, entry, out.limits);
+    r.lower_bound = out.bound.cycle;
+    finish(task, r, entry.name);
+    out.results.push_back(std::move(r));
+    out.task = std::move(task);
+    return out;
+  }
+
+  // Problems and their certificates. (No progress lines before this point: input errors found here must be
+  // the only line on stderr.)
+  const auto groups = groups_of(task);
+  std::vector<std::unique_ptr<scheme::Scheme>> schemes;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    schemes.push_back(entry.make(scheme_input(task, groups[g], out.limits)));
+    out.certificates.push_back(certify_group(task, *schemes.back(), g, groups.size()));
+  }
   for (const auto& name : task.optimizers) {
     say(fmt::format("optimizing with {} ({} × {}, seed {})", name, task.settings.population, task.settings.iterations,
                     task.settings.seed));
-    MethodResult r;
-    r.optimizer = name;
-    r.method = to_string(Method::Spline353);
-    r.mode = task.mode;
-    r.lower_bound = cycle_bound;
-    std::vector<std::vector<double>> durations(nj);
-    for (std::size_t g = 0; g < gs.size(); ++g) {
-      optim::TimeProblem p(gs[g].obj, gs[g].box.lower, gs[g].box.upper);
-      const auto res = optim::make_optimizer(name, task.settings)->run(p);
-      if (!std::isfinite(res.best_f))
-        throw io::InputError(fmt::format("limits: {} found no durations within [{}, {}] s that satisfy the limits{}",
-                                         name, task.min_duration, task.max_duration,
-                                         gs.size() > 1 ? fmt::format(" of joint {}", g + 1) : std::string()));
-      r.evaluations += res.evaluations;
-      r.runtime_ms += res.wall_ms;
-      r.convergence.push_back(res.best_per_iteration);
-      r.convergence_evaluations.push_back(res.evaluations_per_iteration);
-      r.first_iteration_best.push_back(res.best_per_iteration.empty() ? res.best_f : res.best_per_iteration.front());
-      for (std::size_t j : groups[g]) durations[j] = res.best_x;
-    }
-    r.trajectory = build_trajectory(task, durations);
-    fill_joint_reports(r, durations);
-    r.within_limits = check_limits(task, r);
-    if (!r.within_limits)
-      throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));
-    check_sample_count(task, r.trajectory, name);
-    r.path_length_mm = path_length(task.robot, r.trajectory, task.control_period);
+    auto r = optimize(task, name, groups, schemes);
+    r.lower_bound = out.bound.cycle;
+    finish(task, r, name);
     out.results.push_back(std::move(r));
   }
   attach_certificates(out.results, groups, out.certificates, task.certify_tolerance);

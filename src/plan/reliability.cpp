@@ -8,9 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "armtraj/io/error.hpp"
+#include "armtraj/error.hpp"
 #include "armtraj/plan/planner.hpp"
-#include "armtraj/plan/smooth.hpp"
 #include "armtraj/util/parallel.hpp"
 
 namespace armtraj::plan {
@@ -79,8 +78,9 @@ Task random_reliability_task(std::uint64_t seed, double smooth_share) {
   t.settings.iterations = 10;
   t.settings.seed = seed;
   t.mode = I(0, 1) ? Mode::Synchronized : Mode::PerJoint;
-  t.method = U(0, 1) < smooth_share ? Method::Smooth : Method::Spline353;
-  if (t.method == Method::Smooth) {
+  const bool smooth = U(0, 1) < smooth_share;
+  t.method = smooth ? "smooth" : I(0, 3) == 0 ? "bspline" : "spline353";
+  if (smooth) {
     t.mode = Mode::Synchronized;
     t.smooth_jerk = U(5, 40);
   }
@@ -124,7 +124,7 @@ bool samples_within(const MethodResult& r, const std::vector<trajectory::JointLi
 void run_one(std::uint64_t i, const ReliabilityOptions& opt, ReliabilityCounts& c) {
   Task t = random_reliability_task(opt.seed + i, opt.smooth_share);
   ++c.tasks;
-  c.smooth_tasks += t.method == Method::Smooth;
+  c.smooth_tasks += t.method == "smooth";
   c.per_joint_tasks += t.mode == Mode::PerJoint;
   auto defect = [&](const std::string& what) {
     if (c.defects.size() < 100) c.defects.push_back(fmt::format("task {} (seed {}): {}", i, opt.seed + i, what));
@@ -132,7 +132,7 @@ void run_one(std::uint64_t i, const ReliabilityOptions& opt, ReliabilityCounts& 
   try {
     const auto out = run_plan(t);
     ++c.planned;
-    const auto limits = t.method == Method::Smooth ? smooth_limits(out.task) : out.task.limits;
+    const auto& limits = out.limits;
     std::vector<const MethodResult*> all;
     for (const auto& r : out.results) all.push_back(&r);
     if (!out.task.baseline_durations.empty()) all.push_back(&out.baseline);
@@ -158,7 +158,7 @@ void run_one(std::uint64_t i, const ReliabilityOptions& opt, ReliabilityCounts& 
                            r->within_limits ? "a sample outside the limits" : "exact check failed"));
       }
     }
-  } catch (const io::InputError& e) {
+  } catch (const InputError& e) {
     ++c.input_errors;
     const std::string m = e.what();
     ++c.input_error_kinds[m.substr(0, m.find(':'))];
@@ -175,18 +175,11 @@ ReliabilityCounts reliability_study(const ReliabilityOptions& opt,
   for (std::uint64_t i = 0; i < opt.tasks; ++i)
     if (i % opt.shard_count == opt.shard_index - 1) mine.push_back(i);
   std::vector<ReliabilityCounts> per(mine.size());
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex mu;
-  util::run_workers(opt.jobs, [&] {
-    for (std::size_t k = next++; k < mine.size(); k = next++) {
-      run_one(mine[k], opt, per[k]);
-      const std::size_t d = ++done;
-      if (progress && (d % 1000 == 0 || d == mine.size())) {
-        std::lock_guard<std::mutex> lk(mu);
-        progress(fmt::format("{} / {} tasks", d, mine.size()));
-      }
-    }
-  });
+  util::parallel_for(
+      mine.size(), opt.jobs, [&](std::size_t k) { run_one(mine[k], opt, per[k]); },
+      [&](std::size_t d) {
+        if (progress && (d % 1000 == 0 || d == mine.size())) progress(fmt::format("{} / {} tasks", d, mine.size()));
+      });
   ReliabilityCounts total;
   for (const auto& p : per) total.add(p);  // in task order: the same counts and defect list for any job count
   return total;

@@ -6,19 +6,34 @@
 
 #include <fmt/format.h>
 
-#include "armtraj/io/error.hpp"
+#include <fmt/ranges.h>
+
+#include "armtraj/error.hpp"
+#include "armtraj/scheme/scheme.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 
 namespace armtraj::plan {
 
-const char* to_string(Mode m) {
-  return m == Mode::Synchronized ? "synchronized" : "per-joint";
-}
-const char* to_string(Method m) {
-  return m == Method::Spline353 ? "spline353" : "smooth";
+const char* to_string(Mode m) { return util::name_of(m); }
+
+std::vector<trajectory::JointLimits> effective_limits(const Task& task) {
+  auto L = task.limits;
+  const auto* s = scheme::find_scheme(task.method);
+  if (s && s->jerk_limited && task.smooth_jerk)
+    for (auto& l : L)
+      if (!std::isfinite(l.max_jerk)) l.max_jerk = *task.smooth_jerk;
+  return L;
 }
 
 void Task::validate() const {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
+void Task::check() const {
   robot.validate();
   const std::size_t n = joints();
   if (waypoints.size() < 2)
@@ -52,14 +67,17 @@ void Task::validate() const {
       throw std::invalid_argument(fmt::format("limits of joint {}: {}", j + 1, e.what()));
     }
   }
-  if (method == Method::Spline353 && optimizers.empty())
-    throw std::invalid_argument("optimizers: empty, expected at least one of gkso, pso, ipso");
-  for (const auto& o : optimizers) {
-    bool known = false;
-    for (const auto& k : optim::optimizer_names()) known |= o == k;
-    if (!known)
-      throw std::invalid_argument(fmt::format("optimizers: unknown optimizer '{}', expected gkso, pso or ipso", o));
-  }
+  const auto* s = scheme::find_scheme(method);
+  if (!s)
+    throw std::invalid_argument(
+        fmt::format("method: value '{}' is not a method, expected {}", method, scheme::scheme_list()));
+  if (!s->own_solver && optimizers.empty())
+    throw std::invalid_argument(
+        fmt::format("optimizers: empty, expected at least one of {}", fmt::join(optim::optimizer_names(), ", ")));
+  for (const auto& o : optimizers)
+    if (!optim::find_optimizer(o))
+      throw std::invalid_argument(
+          fmt::format("optimizers: unknown optimizer '{}', expected {}", o, optim::optimizer_list()));
   settings.validate();
   if (!(control_period >= kMinPeriod && control_period <= kMaxDuration))
     throw std::invalid_argument(
@@ -116,7 +134,7 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
   robot::JointVector prev = robot::JointVector::Zero(n);
   if (task.ik_start) {
     if (task.ik_start->size() != task.joints())
-      throw io::InputError(
+      throw InputError(
           fmt::format("waypoints.start has {} values, expected {}", task.ik_start->size(), task.joints()));
     for (Eigen::Index i = 0; i < n; ++i) prev[i] = (*task.ik_start)[static_cast<std::size_t>(i)];
   }
@@ -136,11 +154,11 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
     const std::string where = fmt::format("waypoints.cartesian[{}] (xyz [{}, {}, {}] mm, rpy [{}, {}, {}])", k,
                                           c.xyz.x(), c.xyz.y(), c.xyz.z(), c.rpy.x(), c.rpy.y(), c.rpy.z());
     if (sols.empty())
-      throw io::InputError(fmt::format(
+      throw InputError(fmt::format(
           "{}: unreachable: no inverse-kinematics solution (outside the arm's reach or orientation)", where));
     const auto pick = robot::select_solution(sols, prev);
     if (!pick)
-      throw io::InputError(fmt::format(
+      throw InputError(fmt::format(
           "{}: unreachable within the joint ranges: all {} inverse-kinematics solutions violate a joint range", where,
           sols.size()));
     counts.push_back(sols.size());

@@ -40,7 +40,7 @@ void Robot::validate() const {
 }
 
 const char* to_string(DhConvention c) {
-  return c == DhConvention::Standard ? "standard" : "modified";
+  return util::name_of(c);
 }
 
 Robot paper_robot() {

@@ -1,6 +1,9 @@
 #include "armtraj/util/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -18,6 +21,30 @@ void run_workers(unsigned jobs, const std::function<void()>& worker) {
   }
   if (pool.empty()) worker();
   for (auto& th : pool) th.join();
+}
+
+void parallel_for(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& body,
+                  const std::function<void(std::size_t)>& done) {
+  std::atomic<std::size_t> next{0}, finished{0};
+  std::mutex mu;
+  std::exception_ptr error;
+  run_workers(jobs, [&] {
+    try {
+      for (std::size_t i = next++; i < count; i = next++) {
+        body(i);
+        const std::size_t d = ++finished;
+        if (done) {
+          std::lock_guard<std::mutex> lk(mu);
+          done(d);
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lk(mu);
+      if (!error) error = std::current_exception();
+      next = count;
+    }
+  });
+  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace armtraj::util

@@ -7,7 +7,7 @@
 #include "armtraj/io/error.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
-#include "armtraj/io/yaml_reader.hpp"
+#include "io/yaml_reader.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;

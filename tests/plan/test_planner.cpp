@@ -7,7 +7,8 @@
 #include "armtraj/io/error.hpp"
 #include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/planner.hpp"
-#include "armtraj/plan/smooth.hpp"
+#include "armtraj/plan/smooth_study.hpp"
+#include "armtraj/scheme/smooth.hpp"
 #include "support.hpp"
 
 using namespace armtraj;
@@ -106,10 +107,10 @@ TEST(Planner, InfeasibleLimitsAreAnInputError) {
 
 TEST(Smooth, PaperTaskIsC2WithinAllLimitsAndBeats353) {
   auto t = plan::paper_task();
-  t.method = plan::Method::Smooth;
+  t.method = "smooth";
   const auto out = plan::run_plan(t);
   const auto& r = out.results.front();
-  const auto L = plan::smooth_limits(out.task);
+  const auto& L = out.limits;
   EXPECT_EQ(r.optimizer, "smooth");
   EXPECT_TRUE(r.within_limits);
   for (const auto& jr : r.joints) {
@@ -127,21 +128,21 @@ TEST(Smooth, PaperTaskIsC2WithinAllLimitsAndBeats353) {
 }
 
 TEST(Smooth, RandomTasksNeverViolateAndNeverLoseTo353) {
-  plan::SmoothOptions fast;  // the guarantees hold at any effort; keep the test quick
+  scheme::SmoothOptions fast;  // the guarantees hold at any effort; keep the test quick
   fast.outer_evaluations = 40;
   fast.inner_evaluations = 150;
   fast.polish_rounds = 1;
   fast.refinements = 0;
   for (int n = 0; n < armtraj::test::cases(15); ++n) {
     auto t = plan::random_smooth_task(1000 + static_cast<std::uint64_t>(n));  // the study's generator
-    const auto r = plan::plan_smooth(t, fast);
-    const auto L = plan::smooth_limits(t);
-    ASSERT_TRUE(r.within_limits);
+    const auto L = plan::effective_limits(t);
+    const auto r = scheme::Smooth(plan::scheme_input(t, {}, L), fast).solve({t.settings, t.certify_tolerance});
+    ASSERT_TRUE(plan::peaks_within(trajectory::exact_peaks(r.trajectory), L, 0.0));
     expect_samples_within(r.trajectory, L);
-    expect_c2_and_waypoints(r.trajectory, t.waypoints, r.joints[0].segment_times);
+    expect_c2_and_waypoints(r.trajectory, t.waypoints, r.durations);
     if (std::isfinite(r.reference)) {
-      ASSERT_LE(r.total_time, r.reference * (1 + 1e-9));
+      ASSERT_LE(r.trajectory.duration(), r.reference * (1 + 1e-9));
     }
-    ASSERT_GE(r.total_time, plan::physical_lower_bound(t).cycle * (1 - 1e-12));
+    ASSERT_GE(r.trajectory.duration(), plan::physical_lower_bound(t).cycle * (1 - 1e-12));
   }
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "armtraj/io/error.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "support.hpp"
 

@@ -7,12 +7,11 @@
 #include <vector>
 
 #include "armtraj/io/output_folder.hpp"
+#include "armtraj/util/escape.hpp"
 
 namespace armtraj::io {
 
-/// `s` as a gnuplot single-quoted string literal: `'` doubled (the only escape gnuplot knows inside
-/// single quotes), control characters (which would end the command) replaced by spaces.
-std::string gnuplot_string(std::string_view s);
+using util::gnuplot_string;  // every text placed in a script goes through it (util/escape.hpp)
 
 /// True when a `gnuplot` executable is on PATH.
 bool have_gnuplot();

@@ -1,12 +1,17 @@
 #pragma once
 /// @file results.hpp
-/// Writing a plan into an armtraj results folder (io/output_folder.hpp): trajectory CSVs, summary.json,
-/// ROS trajectory_msgs/JointTrajectory YAML and gnuplot PNGs. A trajectory that violates a limit carries a
-/// first-line warning naming the limit in every file that holds it (and in summary.json's "warnings").
+/// Writing a plan into an armtraj results folder (io/output_folder.hpp). Each output is its own writer file
+/// under src/io/writers/ and one line in the writer table (src/io/writers/table.cpp):
+///   csv   — trajectory_<r>.csv (t, q, q̇, q̈ per joint), ee_path_<r>.csv, waypoints_<r>.csv, ee_waypoints.csv,
+///           convergence.csv
+///   ros   — ros_joint_trajectory_<r>.yaml (ROS 2 trajectory_msgs/JointTrajectory)
+///   json  — summary.json (every figure of the table, the task, settings, seed, version, file list)
+///   plots — gnuplot PNGs (needs the csv files, so it adds them)
+/// A trajectory that violates a limit carries a first-line warning naming the limit in every file that holds
+/// it (and in summary.json's "warnings"). The writers only format what the planner returned (PlanOutput).
+#include <set>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "armtraj/io/output_folder.hpp"
 #include "armtraj/plan/planner.hpp"
@@ -26,20 +31,24 @@ std::string ros_trajectory_yaml(const std::vector<std::string>& joint_names,
 std::string limit_violation(const plan::MethodResult& r, const std::vector<trajectory::JointLimits>& limits,
                             const std::vector<std::string>& joint_names);
 
-/// summary.json: every figure of the table, the task, settings, seed and program version.
-nlohmann::json summary_json(const plan::PlanOutput& out);
+/// summary.json's text: the warnings first, then every figure, and `files` as the list of files written.
+std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files);
+
+/// The output names, in the order they are written: csv, ros, json, plots.
+std::vector<std::string> output_names();
 
 struct WriteOptions {
-  bool plots = true;  ///< render PNGs with gnuplot when it is installed
+  std::set<std::string> outputs = {"csv", "ros", "json", "plots"};  ///< which outputs to write (output_names())
 };
 
 struct WriteReport {
   std::vector<std::string> files;  ///< written, relative to the destination folder
   std::vector<std::string> notes;  ///< e.g. "gnuplot not found: no plots", limit warnings
-  std::string summary;             ///< the text of summary.json
+  std::string summary;             ///< the text of summary.json (also when json is not written)
 };
 
-/// Stages every file of the plan in `folder` (the caller commits it).
+/// Stages the selected outputs of the plan in `folder` (the caller commits it). Throws InputError for an
+/// unknown output name (field "outputs").
 WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const WriteOptions& opt = {});
 
 }  // namespace armtraj::io

@@ -3,7 +3,6 @@
 /// Robot files (YAML; schema in docs/file-formats.md, example examples/paper_robot.yaml).
 #include <string>
 
-#include "armtraj/io/yaml_reader.hpp"
 #include "armtraj/robot/robot.hpp"
 
 namespace armtraj::io {
@@ -12,8 +11,6 @@ namespace armtraj::io {
 robot::Robot load_robot(const std::string& path);
 /// The same for text already read (`path` names it in messages).
 robot::Robot load_robot_text(const std::string& text, const std::string& path);
-/// Reads a robot from a YAML mapping (also used for robots written inline in task files).
-robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::string& path);
 /// Writes the schema back (used to ship examples/paper_robot.yaml and to test the round trip).
 std::string robot_to_yaml(const robot::Robot& robot);
 

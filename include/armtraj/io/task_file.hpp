@@ -3,7 +3,6 @@
 /// Task files (YAML; schema in docs/file-formats.md, example examples/paper_task.yaml).
 #include <string>
 
-#include "armtraj/io/yaml_reader.hpp"
 #include "armtraj/plan/task.hpp"
 
 namespace armtraj::io {
@@ -13,7 +12,5 @@ namespace armtraj::io {
 plan::Task load_task(const std::string& path);
 /// The same for text already read (`path` names it in messages and anchors relative robot paths).
 plan::Task load_task_text(const std::string& text, const std::string& path);
-/// The same from a reader.
-plan::Task parse_task(const YamlReader& r, const std::string& path);
 
 }  // namespace armtraj::io

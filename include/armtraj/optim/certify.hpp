@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "armtraj/trajectory/objective.hpp"
+#include "armtraj/util/names.hpp"
 
 namespace armtraj::optim {
 
@@ -49,3 +50,13 @@ Certificate certify_optimum(const trajectory::TimeObjective& obj, const std::vec
                             const std::vector<double>& hint = {});
 
 }  // namespace armtraj::optim
+
+template <>
+struct armtraj::util::EnumNames<armtraj::optim::Certificate::Status> {
+  using S = optim::Certificate::Status;
+  static constexpr std::string_view what = "a certificate status";
+  static constexpr std::array<std::pair<S, std::string_view>, 4> table{{{S::Certified, "certified"},
+                                                                         {S::Infeasible, "infeasible"},
+                                                                         {S::Budget, "budget"},
+                                                                         {S::Unsupported, "unsupported"}}};
+};

@@ -3,12 +3,15 @@
 /// One interface for every metaheuristic (GKSO, PSO, I-PSO): settings with one seed, a run on a
 /// Problem, and a Result with the convergence log.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "armtraj/optim/problem.hpp"
+#include "armtraj/util/names.hpp"
 
 namespace armtraj::optim {
 
@@ -53,8 +56,37 @@ class Optimizer {
   Settings settings_;
 };
 
-/// "gkso", "pso", "ipso" → an optimizer; throws std::invalid_argument for other names.
+/// One entry of the optimizer registry. The built-in ones are listed in src/optim/registry.cpp, one line
+/// each; a program or test adds its own with add_optimizer() before planning. Task files, `--optimizer`,
+/// the planner, the experiment and the benchmarks all read this list.
+struct OptimizerInfo {
+  std::string name;   ///< in task files, flags, result and file names: "gkso"
+  std::string label;  ///< in tables and figures: "GKSO"
+  std::function<std::unique_ptr<Optimizer>(const Settings&)> make;
+  /// Objective evaluations per individual and iteration (PSO 1, GKSO about 2.5 on the paper task): sets the
+  /// iteration count of equal-budget runs so that every optimizer ends at the budget.
+  double evaluations_per_iteration = 1.0;
+};
+
+/// Every optimizer: the built-in ones, then those added (in the order added).
+const std::vector<OptimizerInfo>& optimizers();
+/// Adds an optimizer to the registry. Not thread-safe: call before planning starts. Throws
+/// std::invalid_argument when the name is empty, taken, or not of the characters [a-z0-9_-].
+void add_optimizer(OptimizerInfo info);
+/// The entry named `name`, or nullptr.
+const OptimizerInfo* find_optimizer(std::string_view name);
+/// The optimizer named `name` with settings `s`; throws std::invalid_argument for unknown names.
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Settings& s);
-const std::vector<std::string>& optimizer_names();
+/// The registered names, in registry order.
+std::vector<std::string> optimizer_names();
+/// "gkso, pso or ipso" (every registered name), for messages.
+std::string optimizer_list();
 
 }  // namespace armtraj::optim
+
+template <>
+struct armtraj::util::EnumNames<armtraj::optim::Initialisation> {
+  static constexpr std::string_view what = "an initialisation";
+  static constexpr std::array<std::pair<optim::Initialisation, std::string_view>, 2> table{
+      {{optim::Initialisation::Uniform, "uniform"}, {optim::Initialisation::Chaotic, "chaotic"}}};
+};

@@ -1,14 +1,19 @@
 #pragma once
 /// @file planner.hpp
 /// The end-to-end planner: from a Task to optimized, exactly verified trajectories, each with the
-/// gap to the certified optimum (the algorithm; results are plain data).
+/// gap to the certified optimum (the algorithm; results are plain data). The planner asks the scheme
+/// registry (scheme/scheme.hpp) for the task's method and the optimizer registry for its optimizers; it does
+/// no I/O: PlanOutput holds everything a writer needs (io/writers.hpp).
+#include <array>
 #include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "armtraj/optim/certify.hpp"
+#include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/task.hpp"
+#include "armtraj/scheme/scheme.hpp"
 #include "armtraj/trajectory/trajectory.hpp"
 
 namespace armtraj::plan {
@@ -26,8 +31,8 @@ struct JointReport {
 };
 
 struct MethodResult {
-  std::string optimizer;  ///< gkso | pso | ipso | baseline | smooth
-  std::string method;     ///< spline353 | smooth
+  std::string optimizer;  ///< an optimizer's name, "baseline", or the name of a scheme with its own solver
+  std::string method;     ///< the scheme's registry name
   Mode mode = Mode::Synchronized;
   std::vector<JointReport> joints;
   double total_time = 0;  ///< cycle time: when the last joint arrives [s]
@@ -38,8 +43,8 @@ struct MethodResult {
   double optimum_upper = std::numeric_limits<double>::quiet_NaN();
   double gap = std::numeric_limits<double>::quiet_NaN();  ///< total_time − optimum_lower ≥ 0 [s]
   double lower_bound = 0;  ///< physical lower bound of the cycle (bang-bang, plan/bound.hpp) [s]
-  /// Smooth method: the optimal 3-5-3 / N-waypoint cycle under the same limits it started from [s]
-  /// (NaN for the other methods, whose own optimum is `optimum`).
+  /// Schemes with their own solver: the figure they measure themselves against (smooth: the optimal 3-5-3 /
+  /// N-waypoint cycle under the same limits it started from) [s]; NaN otherwise.
   double reference = std::numeric_limits<double>::quiet_NaN();
   std::size_t evaluations = 0;
   double runtime_ms = 0;  ///< optimizer wall time [ms] (the only non-deterministic figure)
@@ -50,35 +55,45 @@ struct MethodResult {
   trajectory::Trajectory trajectory;
   bool within_limits = false;  ///< exact check of every segment of every joint
   double path_length_mm = 0;   ///< end-effector path length from FK at the control samples
+  std::vector<trajectory::Sample> samples;      ///< the trajectory at the task's control period
+  std::vector<std::array<double, 3>> tool_path;  ///< end-effector origin at each sample [mm]
 };
 
 struct PlanOutput {
   Task task;                              ///< as planned (Cartesian waypoints solved)
   std::vector<std::size_t> ik_solutions;  ///< per Cartesian waypoint: number of IK solutions
-  MethodResult baseline;                  ///< the unoptimized durations
+  MethodResult baseline;                  ///< the unoptimized durations (empty when the task has none)
   std::vector<MethodResult> results;
   std::vector<optim::Certificate> certificates;  ///< one (synchronized) or one per joint
+  std::vector<trajectory::JointLimits> limits;   ///< the limits planned under (effective_limits)
+  LowerBound bound;                              ///< physical lower bound of the cycle
+  std::vector<std::array<double, 3>> tool_waypoints;  ///< end-effector origin at each waypoint [mm]
+  /// Every result, the baseline first when there is one.
+  [[nodiscard]] std::vector<const MethodResult*> all_results() const;
 };
 
 using Progress = std::function<void(const std::string&)>;
 
-/// Plans every optimizer of the task (or the smooth method). Throws io::InputError when the task is
-/// invalid or when no durations inside the search box satisfy the limits.
+/// Plans the task's scheme with every optimizer of the task (or once, by the scheme's own solver). Throws
+/// InputError when the task is invalid or when no durations inside the search box satisfy the limits.
 PlanOutput run_plan(Task task, const Progress& progress = {});
 
 /// Joint j's positions at the waypoints, q_0..q_{N−1} [rad].
 std::vector<double> joint_path(const Task& task, std::size_t j);
-/// The time objective of the listed joints (all when empty) under the given per-joint limits.
+/// What a scheme plans for the listed joints (all when empty) under the given per-joint limits.
+scheme::Input scheme_input(const Task& task, const std::vector<std::size_t>& joints,
+                           const std::vector<trajectory::JointLimits>& limits);
+/// The 3-5-3 / N-waypoint time objective of the listed joints (all when empty) under the given limits.
 trajectory::TimeObjective time_objective(const Task& task, const std::vector<std::size_t>& joints,
                                          const std::vector<trajectory::JointLimits>& limits);
 /// True when every joint's exact peaks respect its limits (relative slack tol).
 bool peaks_within(const std::vector<trajectory::Extrema>& peaks, const std::vector<trajectory::JointLimits>& limits,
                   double tol);
 
-/// Builds the trajectory of the N-waypoint scheme; durations[j] are joint j's segment durations.
+/// Builds the trajectory of the N-waypoint (3-5-3) scheme; durations[j] are joint j's segment durations.
 trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std::vector<double>>& durations);
 
-/// Throws io::InputError when sampling `traj` at the task's control period exceeds task.max_samples.
+/// Throws InputError when sampling `traj` at the task's control period exceeds task.max_samples.
 void check_sample_count(const Task& task, const trajectory::Trajectory& traj, const std::string& who);
 
 /// End-effector path length [mm] from FK at the trajectory's control samples.

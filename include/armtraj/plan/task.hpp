@@ -19,13 +19,7 @@ enum class Mode {
   PerJoint,      ///< the paper's mode: each joint its own durations; joints that arrive early hold
 };
 
-enum class Method {
-  Spline353,  ///< 3-5-3 (N = 4) and its N-waypoint scheme; durations from the metaheuristics
-  Smooth,     ///< quintic segments with free interior velocities/accelerations (plan/smooth.hpp)
-};
-
 const char* to_string(Mode m);
-const char* to_string(Method m);
 
 /// A Cartesian waypoint: end-effector position [mm] and fixed-axis roll-pitch-yaw [rad].
 struct CartesianPose {
@@ -55,7 +49,8 @@ struct Task {
   std::vector<std::string> optimizers = {"gkso", "pso", "ipso"};
   optim::Settings settings;  ///< population, iterations, seed, init (seed drives every optimizer)
   Mode mode = Mode::Synchronized;
-  Method method = Method::Spline353;
+  /// The trajectory scheme, by its registry name (scheme/scheme.hpp): spline353, smooth, bspline, …
+  std::string method = "spline353";
   double control_period = 0.001;           ///< [s]
   std::vector<double> baseline_durations;  ///< the unoptimized durations (paper: 3, 8, 3 s)
   double min_duration = 0.05;              ///< search box lower end where no bound follows [s]
@@ -65,18 +60,26 @@ struct Task {
   bool certify = true;
   /// Resource guard: at most this many control samples per written trajectory (task key max_samples).
   std::size_t max_samples = 1'000'000;
-  /// Jerk limit [rad/s³] the smooth method applies to joints without one (built-in task: 20).
+  /// Jerk limit [rad/s³] that jerk-limited schemes (smooth, bspline) apply to joints without one (task key
+  /// smooth_jerk; built-in task: 20).
   std::optional<double> smooth_jerk;
 
   [[nodiscard]] std::size_t joints() const { return robot.dof(); }
-  /// Throws io::InputError-compatible std::invalid_argument naming the field and value.
+  /// Throws InputError naming the task field and the value.
   void validate() const;
+
+ private:
+  void check() const;  // the checks of validate(), throwing std::invalid_argument
 };
+
+/// The limits the task's scheme plans under: task.limits, with smooth_jerk for joints without a jerk limit
+/// when the scheme is jerk-limited.
+std::vector<trajectory::JointLimits> effective_limits(const Task& task);
 
 /// The paper's task: Table 3 waypoints A–D (joint 5 at C = 0.35 rad), |q̇| ≤ 1.5 rad/s,
 /// |q̈| ≤ 2 rad/s² for every joint, Table 2 ranges, GKSO/PSO/I-PSO with population 50 × 50
 /// iterations, seed 1, synchronized mode, 1 ms control period, baseline 3, 8, 3 s.
-/// The smooth method uses |jerk| ≤ 20 rad/s³ (set by the planner when method == Smooth).
+/// Jerk-limited schemes (smooth, bspline) use |jerk| ≤ 20 rad/s³ (smooth_jerk).
 Task paper_task();
 
 /// Fills task.waypoints from task.cartesian by analytic IK (numeric IK when the arm has no closed
@@ -85,3 +88,10 @@ Task paper_task();
 std::vector<std::size_t> solve_waypoints(Task& task);
 
 }  // namespace armtraj::plan
+
+template <>
+struct armtraj::util::EnumNames<armtraj::plan::Mode> {
+  static constexpr std::string_view what = "a mode";
+  static constexpr std::array<std::pair<plan::Mode, std::string_view>, 2> table{
+      {{plan::Mode::Synchronized, "synchronized"}, {plan::Mode::PerJoint, "per-joint"}}};
+};

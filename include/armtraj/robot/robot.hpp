@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "armtraj/util/names.hpp"
+
 namespace armtraj::robot {
 
 /// Which DH convention the parameter table uses.
@@ -49,3 +51,10 @@ Robot paper_robot();
 const char* to_string(DhConvention c);
 
 }  // namespace armtraj::robot
+
+template <>
+struct armtraj::util::EnumNames<armtraj::robot::DhConvention> {
+  static constexpr std::string_view what = "a DH convention";
+  static constexpr std::array<std::pair<robot::DhConvention, std::string_view>, 2> table{
+      {{robot::DhConvention::Standard, "standard"}, {robot::DhConvention::Modified, "modified"}}};
+};

@@ -1,6 +1,7 @@
 #pragma once
 /// @file parallel.hpp
-/// The one worker pool: `jobs` threads running the same work-stealing loop.
+/// The one worker pool: `jobs` threads taking items from a shared counter.
+#include <cstddef>
 #include <functional>
 
 namespace armtraj::util {
@@ -9,5 +10,11 @@ namespace armtraj::util {
 /// threads already started — or the calling thread, if none started — do the work, so callers whose
 /// workers take items from a shared counter get the same results with any count.
 void run_workers(unsigned jobs, const std::function<void()>& worker);
+
+/// Calls body(i) for i = 0..count−1 on up to `jobs` threads; after each item, done(d) with the number of
+/// items finished so far (serialised; may be empty). The first exception stops the remaining items and is
+/// rethrown here. Results written by body to slot i do not depend on `jobs`.
+void parallel_for(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& body,
+                  const std::function<void(std::size_t)>& done = {});
 
 }  // namespace armtraj::util

@@ -1,26 +1,21 @@
-#include "armtraj/plan/smooth.hpp"
-#include "armtraj/util/parallel.hpp"
+#include "armtraj/scheme/smooth.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <mutex>
-#include <random>
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/format.h>
 
-#include "../optim/detail.hpp"
-#include "armtraj/io/error.hpp"
+#include "optim/detail.hpp"
+#include "armtraj/error.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/gkso.hpp"
 #include "armtraj/optim/nelder_mead.hpp"
-#include "armtraj/plan/bound.hpp"
+#include "armtraj/scheme/spline353.hpp"
 #include "armtraj/trajectory/multipoint.hpp"
 
-namespace armtraj::plan {
+namespace armtraj::scheme {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -125,28 +120,32 @@ std::vector<double> split_states(const Layout& from, const double* q, const std:
 }
 }  // namespace
 
-std::vector<trajectory::JointLimits> smooth_limits(const Task& task) {
-  auto L = task.limits;
-  if (task.smooth_jerk)
-    for (auto& l : L)
-      if (!std::isfinite(l.max_jerk)) l.max_jerk = *task.smooth_jerk;
-  return L;
+
+Smooth::Smooth(Input input, SmoothOptions options) : input_(std::move(input)), options_(options) {
+  (void)trajectory::TimeObjective(input_.waypoints, input_.limits);  // validates waypoints and limits
 }
 
-MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
-  optim::detail::Stopwatch clock;
-  const std::size_t n = task.waypoints.size(), nj = task.joints();
-  const auto limits = smooth_limits(task);
-  std::vector<std::vector<double>> Q;
-  for (std::size_t j = 0; j < nj; ++j) Q.push_back(joint_path(task, j));
+std::vector<double> Smooth::durations(const double*) const {
+  throw std::logic_error("the smooth scheme plans by solve()");
+}
+
+trajectory::Trajectory Smooth::build(const double*) const {
+  throw std::logic_error("the smooth scheme plans by solve()");
+}
+
+Solved Smooth::solve(const SolveContext& context) const {
+  const auto& opt = options_;
+  const auto& Q = input_.waypoints;
+  const auto& limits = input_.limits;
+  const std::size_t n = input_.points(), nj = input_.joints();
 
   // 1. Reference: the optimal timing of the N-waypoint scheme under the same limits.
-  const auto obj = time_objective(task, {}, limits);
-  const auto box = optim::default_duration_box(obj, task.min_duration, task.max_duration);
+  const Spline353 reference_scheme(input_);
+  const auto& tp = reference_scheme.time_problem();
   optim::CertifyOptions co;
-  co.tolerance = task.certify_tolerance;
+  co.tolerance = context.certify_tolerance;
   // Certified for up to 4 waypoints; beyond, GKSO's best (the general certificate is too slow here).
-  const auto cert = n <= 4 ? optim::certify_optimum(obj, box.lower, box.upper, co) : optim::Certificate{};
+  const auto cert = n <= 4 ? reference_scheme.certify(co) : optim::Certificate{};
   std::vector<double> t_ref;
   double reference = kInf;
   std::size_t evaluations = 0;
@@ -155,9 +154,9 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     t_ref = cert.x;
     reference = cert.upper;
   } else if (cert.status == optim::Certificate::Status::Unsupported) {
-    optim::Settings s = task.settings;
+    optim::Settings s = context.settings;
     s.iterations = std::max<std::size_t>(s.iterations, 200);
-    const auto res = optim::Gkso(s).run(optim::TimeProblem(obj, box.lower, box.upper));
+    const auto res = optim::Gkso(s).run(tp);
     evaluations += res.evaluations;
     if (std::isfinite(res.best_f)) {
       t_ref = res.best_x;
@@ -246,13 +245,9 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     best = optimise(lay, cycle(lay, r, S));
   }
   if (!std::isfinite(best))
-    throw io::InputError("limits: the smooth method found no trajectory within the position ranges");
+    throw InputError("limits: the smooth method found no trajectory within the position ranges", "limits");
 
   // 4. Real time, exact verification, and tightening by a hair if rounding put a peak over a limit.
-  MethodResult res;
-  res.optimizer = "smooth";
-  res.method = to_string(Method::Smooth);
-  res.mode = Mode::Synchronized;
   double T = best * (1 + 1e-12);
   std::vector<trajectory::JointTrack> tracks;
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -276,84 +271,12 @@ MethodResult plan_smooth(const Task& task, const SmoothOptions& opt) {
     if (ok) break;
     T *= 1 + 1e-9;
   }
+  Solved res;
   res.trajectory = trajectory::Trajectory(std::move(tracks));
-  const auto peaks = trajectory::exact_peaks(res.trajectory);
-  std::vector<double> times;
-  for (double f : r) times.push_back(f * T);
-  for (std::size_t j = 0; j < nj; ++j) {
-    JointReport jr;
-    jr.segment_times = times;
-    for (double x : times) jr.total_time += x;
-    jr.peaks = peaks[j];
-    jr.optimum = jr.gap = std::numeric_limits<double>::quiet_NaN();  // no certificate for this family
-    res.joints.push_back(jr);
-  }
-  res.total_time = res.trajectory.duration();
-  res.optimum = res.gap = std::numeric_limits<double>::quiet_NaN();
+  for (double f : r) res.durations.push_back(f * T);
   res.reference = reference;
-  res.within_limits = peaks_within(peaks, limits, 0.0);
-  if (!res.within_limits) throw std::runtime_error("internal: the smooth trajectory fails the exact limit check");
   res.evaluations = evaluations;
-  res.runtime_ms = clock.ms();
   return res;
 }
 
-Task random_smooth_task(std::uint64_t seed) {
-  std::mt19937_64 g(seed);
-  Task t = paper_task();
-  t.name = fmt::format("random_{}", seed);
-  const auto n = std::uniform_int_distribution<std::size_t>(4, 8)(g);
-  t.waypoints.clear();
-  for (std::size_t k = 0; k < n; ++k) {
-    std::vector<double> w;
-    for (const auto& j : t.robot.joints)
-      w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
-    t.waypoints.push_back(w);
-  }
-  for (auto& l : t.limits) {
-    l.max_velocity = std::uniform_real_distribution<double>(0.5, 3)(g);
-    l.max_acceleration = std::uniform_real_distribution<double>(0.5, 4)(g);
-  }
-  t.smooth_jerk = std::uniform_real_distribution<double>(5, 40)(g);
-  t.baseline_durations.clear();
-  t.max_duration = 30;
-  t.method = Method::Smooth;
-  return t;
-}
-
-std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt,
-                                         const std::function<void(const std::string&)>& progress) {
-  std::vector<SmoothStudyRow> rows(opt.tasks);
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex mu;
-  std::exception_ptr error;
-  auto worker = [&]() {
-    try {
-      for (std::size_t i = next++; i < opt.tasks; i = next++) {
-        const Task t = random_smooth_task(opt.seed + i);
-        const auto r = plan_smooth(t, opt.smooth);
-        rows[i] = {i,
-                   t.waypoints.size(),
-                   r.total_time,
-                   r.reference,
-                   physical_lower_bound(t).cycle,
-                   r.runtime_ms,
-                   r.within_limits};
-        const std::size_t d = ++done;
-        if (progress && (d % 50 == 0 || d == opt.tasks)) {
-          std::lock_guard<std::mutex> lk(mu);
-          progress(fmt::format("{} / {} tasks", d, opt.tasks));
-        }
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lk(mu);
-      if (!error) error = std::current_exception();
-      next = opt.tasks;
-    }
-  };
-  util::run_workers(opt.jobs, worker);
-  if (error) std::rethrow_exception(error);
-  return rows;
-}
-
-}  // namespace armtraj::plan
+}  // namespace armtraj::scheme

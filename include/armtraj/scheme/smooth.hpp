@@ -1,6 +1,6 @@
 #pragma once
 /// @file smooth.hpp
-/// The smooth planner (docs/method.md §9): synchronized quintic segments through N ≥ 2 waypoints whose
+/// The smooth scheme (docs/method.md §9): synchronized quintic segments through N ≥ 2 waypoints whose
 /// interior velocities and accelerations are decision variables, optimised with the durations under
 /// position, velocity, acceleration and jerk limits, rest at both ends, every limit verified exactly.
 ///
@@ -11,9 +11,9 @@
 /// For fixed r the joints decouple; each joint's states are refined by Nelder–Mead on its T_j, and r by
 /// an outer Nelder–Mead on max_j T_j. The search starts from the optimal 3-5-3 / N-waypoint timing of
 /// the same task (a member of the quintic family), so the result is never slower than it.
-#include "armtraj/plan/planner.hpp"
+#include "armtraj/scheme/scheme.hpp"
 
-namespace armtraj::plan {
+namespace armtraj::scheme {
 
 struct SmoothOptions {
   int outer_evaluations = 160;  ///< Nelder–Mead evaluations over the segment fractions
@@ -22,29 +22,20 @@ struct SmoothOptions {
   int refinements = 1;          ///< times every piece is split in two (richer C2 family) after the first pass
 };
 
-/// The task's limits with the smooth method's jerk default (task.smooth_jerk) applied.
-std::vector<trajectory::JointLimits> smooth_limits(const Task& task);
+class Smooth final : public Scheme {
+ public:
+  /// Throws std::invalid_argument on bad waypoints or limits.
+  explicit Smooth(Input input, SmoothOptions options = {});
+  [[nodiscard]] const optim::Problem* problem() const override { return nullptr; }
+  [[nodiscard]] std::vector<double> durations(const double* x) const override;
+  [[nodiscard]] trajectory::Trajectory build(const double* x) const override;
+  /// Plans; Solved::reference is the 3-5-3 / N-waypoint optimum (certified for N ≤ 4) it started from.
+  /// Throws InputError when no trajectory stays within the position ranges.
+  [[nodiscard]] Solved solve(const SolveContext& context) const override;
 
-/// Plans the task with the smooth method (synchronized). The MethodResult's optimizer is "smooth";
-/// `optimum` holds the certified 3-5-3 optimum it started from (when available).
-MethodResult plan_smooth(const Task& task, const SmoothOptions& opt = {});
-
-/// The study of issue 7: random tasks (4–8 waypoints uniform in 80 % of each joint's range,
-/// |q̇| ≤ U(0.5, 3), |q̈| ≤ U(0.5, 4) per joint, jerk U(5, 40) rad/s³), task i drawn from seed + i.
-struct SmoothStudyOptions {
-  std::size_t tasks = 1000;
-  std::uint64_t seed = 1;
-  unsigned jobs = 1;
-  SmoothOptions smooth{80, 300, 2, 1};
+ private:
+  Input input_;
+  SmoothOptions options_;
 };
-struct SmoothStudyRow {
-  std::size_t task = 0, waypoints = 0;
-  double cycle = 0, reference = 0, bound = 0, runtime_ms = 0;
-  bool within_limits = false;
-};
-/// Task i of the study.
-Task random_smooth_task(std::uint64_t seed);
-std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt,
-                                         const std::function<void(const std::string&)>& progress = {});
 
-}  // namespace armtraj::plan
+}  // namespace armtraj::scheme

@@ -9,7 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "armtraj/io/error.hpp"
-#include "armtraj/plan/experiment.hpp"
+#include "armtraj/io/experiment_folder.hpp"
+#include "armtraj/util/stats.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
@@ -35,30 +36,31 @@ const char* kDeterministic[] = {"table4_first_iteration.csv",
                                 "fig9_convergence_evaluations.csv",
                                 "report.md"};
 
-plan::ExperimentOptions small(const std::string& out) {
-  plan::ExperimentOptions o;
+experiment::Options small() {
+  experiment::Options o;
   o.seeds = ARMTRAJ_SANITIZED ? 2 : 4;
   o.plots = false;
   o.jobs = 2;
-  o.out = (base() / out).string();
   return o;
 }
+std::string dir(const std::string& name) { return (base() / name).string(); }
 }  // namespace
 
 TEST(Experiment, TwoShardsMergedEqualOneRunByteForByte) {
   const auto task = plan::paper_task();
-  (void)plan::run_experiment(task, small("single"));
+  (void)io::run_experiment(task, small(), dir("single"));
   std::vector<std::string> shards;
   for (std::size_t k = 1; k <= 2; ++k) {
-    auto s = small("shard" + std::to_string(k));
+    auto s = small();
     s.shard_index = k;
     s.shard_count = 2;
     s.jobs = 1;
-    (void)plan::run_experiment(task, s);
-    EXPECT_FALSE(fs::exists(fs::path(s.out) / "report.md")) << "a shard writes raw records only";
-    shards.push_back(s.out);
+    const auto out = dir("shard" + std::to_string(k));
+    (void)io::run_experiment(task, s, out);
+    EXPECT_FALSE(fs::exists(fs::path(out) / "report.md")) << "a shard writes raw records only";
+    shards.push_back(out);
   }
-  plan::merge_experiment(shards, (base() / "merged").string(), false);
+  io::merge_experiment(shards, (base() / "merged").string(), false);
   for (const char* f : kDeterministic) {
     const auto a = slurp(base() / "single" / f), b = slurp(base() / "merged" / f);
     ASSERT_FALSE(a.empty()) << f;
@@ -74,10 +76,10 @@ TEST(Experiment, TwoShardsMergedEqualOneRunByteForByte) {
 
 TEST(Experiment, ThreadCountDoesNotChangeResults) {
   const auto task = plan::paper_task();
-  auto one = small("jobs1"), two = small("jobs2");
+  auto one = small(), two = small();
   one.jobs = 1;
   two.jobs = 2;
-  const auto a = plan::run_experiment(task, one), b = plan::run_experiment(task, two);
+  const auto a = io::run_experiment(task, one, dir("jobs1")), b = io::run_experiment(task, two, dir("jobs2"));
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a[i].final_time, b[i].final_time);
@@ -89,29 +91,30 @@ TEST(Experiment, ThreadCountDoesNotChangeResults) {
 
 TEST(Experiment, MergeRejectsIncompleteOrForeignFolders) {
   const auto task = plan::paper_task();
-  auto s = small("lonely");
+  auto s = small();
   s.shard_index = 1;
   s.shard_count = 3;
-  (void)plan::run_experiment(task, s);
-  EXPECT_THROW(plan::merge_experiment({s.out}, (base() / "m").string(), false), io::InputError);
-  EXPECT_THROW(plan::merge_experiment({base().string()}, (base() / "m").string(), false), io::InputError);
-  auto bad = small("bad");
+  (void)io::run_experiment(task, s, dir("lonely"));
+  EXPECT_THROW(io::merge_experiment({dir("lonely")}, (base() / "m").string(), false), io::InputError);
+  EXPECT_THROW(io::merge_experiment({base().string()}, (base() / "m").string(), false), io::InputError);
+  auto bad = small();
   bad.shard_index = 3;
   bad.shard_count = 2;
-  EXPECT_THROW((void)plan::run_experiment(task, bad), io::InputError);
+  EXPECT_THROW((void)io::run_experiment(task, bad, dir("bad")), io::InputError);
 }
 
 TEST(RankSum, MatchesAHandComputedCase) {
   // a = {1, 2, 3}, b = {4, 5, 6}: U = 0, μ = 4.5, σ² = 9·7/12 = 5.25, z = (0 − 4.5 + 0.5)/√5.25.
-  const auto r = plan::wilcoxon_rank_sum({1, 2, 3}, {4, 5, 6});
+  using V = std::vector<double>;
+  const auto r = util::wilcoxon_rank_sum(V{1, 2, 3}, V{4, 5, 6});
   EXPECT_DOUBLE_EQ(r.u, 0.0);
   EXPECT_NEAR(r.z, -4.0 / std::sqrt(5.25), 1e-12);
   EXPECT_NEAR(r.p, std::erfc(4.0 / std::sqrt(5.25) / std::sqrt(2.0)), 1e-12);
   EXPECT_NEAR(r.p, 0.0809, 1e-4);
   // identical samples: no evidence of a difference
-  EXPECT_NEAR(plan::wilcoxon_rank_sum({1, 1, 2}, {1, 1, 2}).p, 1.0, 1e-12);
+  EXPECT_NEAR(util::wilcoxon_rank_sum(V{1, 1, 2}, V{1, 1, 2}).p, 1.0, 1e-12);
   // symmetric in the order of the groups
-  const auto x = plan::wilcoxon_rank_sum({0.3, 1.2, 2.2, 5}, {0.1, 0.2, 4, 7, 9});
-  const auto y = plan::wilcoxon_rank_sum({0.1, 0.2, 4, 7, 9}, {0.3, 1.2, 2.2, 5});
+  const auto x = util::wilcoxon_rank_sum(V{0.3, 1.2, 2.2, 5}, V{0.1, 0.2, 4, 7, 9});
+  const auto y = util::wilcoxon_rank_sum(V{0.1, 0.2, 4, 7, 9}, V{0.3, 1.2, 2.2, 5});
   EXPECT_NEAR(x.p, y.p, 1e-12);
 }

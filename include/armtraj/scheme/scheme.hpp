@@ -1,0 +1,90 @@
+#pragma once
+/// @file scheme.hpp
+/// A trajectory scheme: a family of trajectories through waypoints, parameterised by decision variables
+/// (docs/method.md §3–§4, §9–§10). A scheme instance is made for one group of joints that pass every
+/// waypoint together (all joints in synchronized mode, one joint in per-joint mode). It gives its decision
+/// problem — search box, duration lower bounds, and the time objective Σt (+∞ when a limit is violated),
+/// evaluated in batches without allocation — builds the trajectory of a decision vector, and says whether
+/// a certificate of the family's optimum applies. Schemes with an algorithm of their own (no metaheuristic)
+/// plan through solve().
+///
+/// The registry lists every scheme by name; task files (`method:`), the CLI (`--method`), the planner, the
+/// experiment and the benchmarks read it. A new scheme is one source file plus one line in
+/// src/scheme/registry.cpp (or add_scheme() at run time).
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "armtraj/optim/certify.hpp"
+#include "armtraj/optim/optimizer.hpp"
+#include "armtraj/trajectory/trajectory.hpp"
+
+namespace armtraj::scheme {
+
+/// What a scheme plans: one group of joints through N ≥ 2 waypoints, at rest at both ends.
+struct Input {
+  std::vector<std::vector<double>> waypoints;   ///< waypoints[j][k]: joint j of the group at waypoint k [rad]
+  std::vector<trajectory::JointLimits> limits;  ///< per joint of the group
+  double min_duration = 0.05;                   ///< search-box lower end where no bound follows [s]
+  double max_duration = 10.0;                   ///< search-box upper end [s]
+  [[nodiscard]] std::size_t joints() const { return limits.size(); }
+  [[nodiscard]] std::size_t points() const { return waypoints.empty() ? 0 : waypoints.front().size(); }
+};
+
+/// Settings of a scheme that plans by its own algorithm.
+struct SolveContext {
+  optim::Settings settings;          ///< seed and budget of any inner metaheuristic
+  double certify_tolerance = 1e-6;   ///< [s], for certificates the scheme runs internally
+};
+
+/// What solve() returns.
+struct Solved {
+  trajectory::Trajectory trajectory;
+  std::vector<double> durations;  ///< segment durations, shared by every joint of the group [s]
+  std::size_t evaluations = 0;    ///< objective evaluations spent
+  /// A figure the scheme measures itself against (smooth: the 3-5-3 optimum it starts from) [s]; NaN if none.
+  double reference = std::numeric_limits<double>::quiet_NaN();
+};
+
+class Scheme {
+ public:
+  virtual ~Scheme() = default;
+  /// The decision problem the task's optimizers search, or nullptr for a scheme that plans by solve().
+  [[nodiscard]] virtual const optim::Problem* problem() const = 0;
+  /// Segment durations [s] that decision vector x (problem()->dimension() entries) gives every joint.
+  [[nodiscard]] virtual std::vector<double> durations(const double* x) const = 0;
+  /// The trajectory of every joint of the group for decision vector x.
+  [[nodiscard]] virtual trajectory::Trajectory build(const double* x) const = 0;
+  /// True when certify() bounds the family's optimum.
+  [[nodiscard]] virtual bool certifiable() const { return false; }
+  /// The certified optimum of the family over the search box (status Unsupported when not certifiable).
+  [[nodiscard]] virtual optim::Certificate certify(const optim::CertifyOptions& options) const;
+  /// Plans by the scheme's own algorithm; throws std::logic_error for schemes searched by optimizers.
+  [[nodiscard]] virtual Solved solve(const SolveContext& context) const;
+};
+
+/// One entry of the registry.
+struct Entry {
+  std::string name;     ///< `method:` / `--method` value and summary.json "method": "spline353"
+  std::string label;    ///< for tables and messages: "3-5-3 / N-waypoint"
+  std::string summary;  ///< one line for --help and docs
+  bool own_solver = false;         ///< plans by Scheme::solve (one result, named after the scheme)
+  bool synchronized_only = false;  ///< every joint shares one timing (per-joint mode does not apply)
+  bool jerk_limited = false;       ///< applies the task's default jerk to joints without a jerk limit
+  std::function<std::unique_ptr<Scheme>(Input)> make;
+};
+
+/// Every scheme: the built-in ones, then those added (in the order added).
+const std::vector<Entry>& schemes();
+/// The entry named `name`, or nullptr.
+const Entry* find_scheme(std::string_view name);
+/// Adds a scheme. Not thread-safe: call before planning. Throws std::invalid_argument when the name is
+/// empty, taken, or not of [a-z0-9_-], or when there is no factory.
+void add_scheme(Entry entry);
+/// "spline353, smooth or bspline", for messages.
+std::string scheme_list();
+
+}  // namespace armtraj::scheme

@@ -1,0 +1,16 @@
+#pragma once
+// Internal: the parsers over the strict YAML reader (yaml-cpp stays out of the public headers).
+#include <string>
+
+#include "armtraj/plan/task.hpp"
+#include "armtraj/robot/robot.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace armtraj::io {
+
+/// Reads a robot from a YAML mapping (also used for robots written inline in task files).
+robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::string& path);
+/// Reads a task from a reader.
+plan::Task parse_task(const YamlReader& r, const std::string& path);
+
+}  // namespace armtraj::io

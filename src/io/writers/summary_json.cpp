@@ -1,0 +1,143 @@
+// The json output: summary.json, every figure of the plan (the file list last).
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "armtraj/scheme/scheme.hpp"
+#include "armtraj/version.hpp"
+#include "io/writers/writers.hpp"
+
+namespace armtraj::io {
+
+namespace {
+nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+std::vector<std::string> joint_names(const plan::Task& t) {
+  std::vector<std::string> n;
+  for (const auto& j : t.robot.joints) n.push_back(j.name);
+  return n;
+}
+
+nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
+  nlohmann::json j;
+  j["optimizer"] = r.optimizer;
+  j["method"] = r.method;
+  j["mode"] = plan::to_string(r.mode);
+  j["total_time"] = r.total_time;
+  j["optimum"] = num(r.optimum);
+  j["gap"] = num(r.gap);
+  j["optimum_lower_bound"] = num(r.optimum_lower);
+  j["optimum_interval"] = {num(r.optimum_lower), num(r.optimum_upper)};
+  j["lower_bound"] = r.lower_bound;
+  const auto* s = scheme::find_scheme(r.method);
+  if (s && s->own_solver && r.optimizer == s->name) j["reference_353_optimum"] = num(r.reference);
+  j["bound_ratio"] = r.lower_bound > 0 ? num(r.total_time / r.lower_bound) : nlohmann::json(nullptr);
+  j["evaluations"] = r.evaluations;
+  j["runtime_ms"] = r.runtime_ms;
+  j["within_limits"] = r.within_limits;
+  j["path_length_mm"] = r.path_length_mm;
+  j["joints"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.joints.size(); ++k) {
+    const auto& jr = r.joints[k];
+    nlohmann::json x;
+    x["joint"] = t.robot.joints[k].name;
+    x["segment_times"] = jr.segment_times;
+    x["total_time"] = jr.total_time;
+    x["optimum"] = num(jr.optimum);
+    x["gap"] = num(jr.gap);
+    x["optimum_interval"] = {num(jr.optimum_lower), num(jr.optimum_upper)};
+    x["peaks"] = {{"velocity", jr.peaks.v_abs},
+                  {"acceleration", jr.peaks.a_abs},
+                  {"jerk", jr.peaks.j_abs},
+                  {"position_min", jr.peaks.q_min},
+                  {"position_max", jr.peaks.q_max}};
+    j["joints"].push_back(x);
+  }
+  j["convergence"] = r.convergence;
+  j["first_iteration_best"] = r.first_iteration_best;
+  return j;
+}
+
+nlohmann::json summary_json(const plan::PlanOutput& out) {
+  const auto& t = out.task;
+  nlohmann::json j;
+  j["program"] = "armtraj";
+  j["version"] = kVersion;
+  j["task"] = t.name;
+  j["seed"] = t.settings.seed;
+  j["mode"] = plan::to_string(t.mode);
+  j["method"] = t.method;
+  j["settings"] = {{"population", t.settings.population},
+                   {"iterations", t.settings.iterations},
+                   {"max_evaluations",
+                    t.settings.max_evaluations ? nlohmann::json(*t.settings.max_evaluations) : nlohmann::json(nullptr)},
+                   {"init", util::name_of(t.settings.init)},
+                   {"optimizers", t.optimizers},
+                   {"control_period", t.control_period},
+                   {"search_box", {t.min_duration, t.max_duration}},
+                   {"certify_tolerance", t.certify_tolerance}};
+  j["robot"] = {
+      {"name", t.robot.name}, {"convention", robot::to_string(t.robot.convention)}, {"joints", joint_names(t)}};
+  j["waypoints"] = t.waypoints;
+  if (!t.cartesian.empty()) {
+    nlohmann::json c = nlohmann::json::array();
+    for (std::size_t k = 0; k < t.cartesian.size(); ++k)
+      c.push_back({{"xyz", {t.cartesian[k].xyz.x(), t.cartesian[k].xyz.y(), t.cartesian[k].xyz.z()}},
+                   {"rpy", {t.cartesian[k].rpy.x(), t.cartesian[k].rpy.y(), t.cartesian[k].rpy.z()}},
+                   {"ik_solutions", k < out.ik_solutions.size() ? out.ik_solutions[k] : 0},
+                   {"selected", t.waypoints[k]}});
+    j["cartesian_waypoints"] = c;
+  }
+  const auto& limits = out.limits;
+  nlohmann::json lim = nlohmann::json::array();
+  for (std::size_t k = 0; k < limits.size(); ++k)
+    lim.push_back({{"joint", t.robot.joints[k].name},
+                   {"range", {limits[k].lower, limits[k].upper}},
+                   {"velocity", limits[k].max_velocity},
+                   {"acceleration", limits[k].max_acceleration},
+                   {"jerk", num(limits[k].max_jerk)}});
+  j["limits"] = lim;
+  const auto& lb = out.bound;
+  j["physical_lower_bound"] = {{"cycle", lb.cycle}, {"joints", lb.joint}};
+  if (!t.baseline_durations.empty()) j["baseline"] = result_json(out.baseline, t);
+  j["results"] = nlohmann::json::array();
+  for (const auto& r : out.results) j["results"].push_back(result_json(r, t));
+  nlohmann::json certs = nlohmann::json::array();
+  for (const auto& c : out.certificates)
+    certs.push_back({{"status", optim::to_string(c.status)},
+                     {"x", c.x},
+                     {"upper", num(c.upper)},
+                     {"lower", num(c.lower)},
+                     {"boxes", c.boxes},
+                     {"runtime_ms", c.wall_ms}});
+  j["certificates"] = certs;
+  return j;
+}
+
+}  // namespace
+
+std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files) {
+  auto j = summary_json(out);
+  j["files"] = files;
+  nlohmann::ordered_json top;
+  std::vector<std::string> warnings;
+  const auto names = joint_names(out.task);
+  for (const auto* r : out.all_results()) {
+    const auto w = limit_violation(*r, out.limits, names);
+    if (!w.empty()) warnings.push_back(r->optimizer + ": " + w);
+  }
+  if (!warnings.empty()) top["warnings"] = warnings;
+  for (auto& [k, v] : j.items()) top[k] = v;
+  return top.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+namespace writers {
+void write_summary(const Context& c, OutputFolder& f, WriteReport& rep) {
+  rep.files = f.files();
+  rep.files.push_back("summary.json");
+  rep.summary = summary_text(c.out, rep.files);
+  f.write("summary.json", rep.summary);
+}
+}  // namespace writers
+
+}  // namespace armtraj::io
