@@ -54,6 +54,7 @@ target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 target_compile_definitions(armtraj PRIVATE ARMTRAJ_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(apps)
+add_subdirectory(examples)
 if(ARMTRAJ_FUZZ)
   add_subdirectory(fuzz)
 endif()

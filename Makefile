@@ -42,6 +42,7 @@ test-asan: deps
 # clang-format (.clang-format) and at most 120 bytes per line: checked by `make test`, applied by `make format`.
 style: deps
 	python3 tests/check_style.py
+	python3 tests/check_layers.py
 
 format: deps
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

@@ -228,6 +228,7 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.method.empty()) t.method = a.method;
   if (const auto* s = scheme::find_scheme(t.method); s && s->synchronized_only) t.mode = plan::Mode::Synchronized;
   io::WriteOptions wo;
+  if (!t.outputs.empty()) wo.outputs = {t.outputs.begin(), t.outputs.end()};
   if (!a.outputs.empty()) {
     wo.outputs.clear();
     std::string item;
@@ -236,9 +237,10 @@ int cmd_plan(const PlanArgs& a) {
     const auto known = io::output_names();
     for (const auto& o : wo.outputs)
       if (std::find(known.begin(), known.end(), o) == known.end())
-        throw io::InputError(fmt::format("--outputs '{}': '{}' is not an output, expected a comma-separated list of "
-                                         "csv, ros, json, plots",
-                                         a.outputs, o));
+        throw io::InputError(
+            fmt::format("--outputs '{}': '{}' is not an output, expected a comma-separated list of "
+                        "csv, ros, json, plots",
+                        a.outputs, o));
   }
   if (a.no_plots) wo.outputs.erase("plots");
   if (!a.seed.empty()) t.settings.seed = parse_count("--seed", a.seed, 0, std::uint64_t{1} << 62);

@@ -156,7 +156,9 @@ Commands define(CLI::App& app, Args& a) {
   c.plan->add_option("--task", a.plan.task, "task file (YAML)");
   auto optimizers = optim::optimizer_names();
   optimizers.push_back("all");
-  c.plan->add_option("--optimizer", a.plan.optimizer, fmt::format("{} (default: the task's)", fmt::join(optimizers, " | ")))
+  c.plan
+      ->add_option("--optimizer", a.plan.optimizer,
+                   fmt::format("{} (default: the task's)", fmt::join(optimizers, " | ")))
       ->check(CLI::IsMember(optimizers));
   c.plan->add_option("--mode", a.plan.mode, "synchronized | per-joint")
       ->check(CLI::IsMember({"synchronized", "per-joint"}));

@@ -7,8 +7,8 @@
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/planner.hpp"
-#include "armtraj/scheme/scheme.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
+#include "armtraj/scheme/scheme.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
 
 using namespace armtraj;

@@ -11,7 +11,7 @@ waypoints:
 limits:                      # the experiment's uniform limits ("the average values were used")
   velocity: 1.5              # |q̇| [rad/s], a number for all joints or a list per joint
   acceleration: 2.0          # |q̈| [rad/s²]
-  smooth_jerk: 20            # |jerk| [rad/s³] used by the smooth method only (add `jerk:` to limit every method)
+  smooth_jerk: 20            # |jerk| [rad/s³] used by the jerk-limited methods (smooth, bspline); `jerk:` limits every method
   # position limits are the robot's joint ranges (Table 2)
 optimizers: [gkso, pso, ipso]
 settings:
@@ -20,7 +20,7 @@ settings:
   init: uniform              # uniform | chaotic (logistic map)
 seed: 1
 mode: synchronized           # synchronized (all joints pass each waypoint together) | per-joint (the paper's)
-method: spline353            # spline353 | smooth
+method: spline353            # spline353 | smooth | bspline (docs/method.md §4, §9, §10)
 control_period: 0.001        # [s] sampling of the written trajectories
 baseline_durations: [3, 8, 3]  # the unoptimized 3-5-3 of the paper
 search:                      # duration box of the optimizers; lower ends also follow from the limits

@@ -67,8 +67,8 @@ Figures figures_script(const Tables& t) {
     f.files.push_back("fig9_iterations_" + tag + ".png");
     f.script += convergence(t, f.files.back(), "fig9_convergence_iterations.csv", "iteration", m);
     f.files.push_back("fig9_evaluations_" + tag + ".png");
-    f.script += convergence(t, f.files.back(), "fig9_convergence_evaluations.csv",
-                            "objective evaluations (equal budget)", m);
+    f.script +=
+        convergence(t, f.files.back(), "fig9_convergence_evaluations.csv", "objective evaluations (equal budget)", m);
   }
   f.script +=
       "set output 'fig11_path_length.png'\nset multiplot layout 1,2 title 'after k iterations (median over seeds)'\n"

@@ -13,11 +13,21 @@ namespace armtraj::experiment {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string f4(double x) { return std::isfinite(x) ? fmt::format("{:.4f}", x) : "—"; }
-std::string f2(double x) { return std::isfinite(x) ? fmt::format("{:.2f}", x) : "—"; }
-std::string pct(double x) { return std::isfinite(x) ? fmt::format("{:.3f} %", x) : "—"; }
-std::string pval(double p) { return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p); }
-double gap_pct(double v, double opt) { return 100 * (v - opt) / opt; }
+std::string f4(double x) {
+  return std::isfinite(x) ? fmt::format("{:.4f}", x) : "—";
+}
+std::string f2(double x) {
+  return std::isfinite(x) ? fmt::format("{:.2f}", x) : "—";
+}
+std::string pct(double x) {
+  return std::isfinite(x) ? fmt::format("{:.3f} %", x) : "—";
+}
+std::string pval(double p) {
+  return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p);
+}
+double gap_pct(double v, double opt) {
+  return 100 * (v - opt) / opt;
+}
 
 /// The paper's published numbers, where the task is comparable with the paper's.
 struct Paper {
@@ -97,8 +107,8 @@ std::string table5(const Tables& t, const Paper& paper) {
     md += fmt::format("| {} | {} |", cfg, f4(opt));
     for (const auto& a : algs) {
       const auto s = util::summarize(t.finals("synchronized", cfg, a, -1));
-      md += fmt::format(" {} (gap {}, worst {}) |", f4(s.median), pct(gap_pct(s.median, opt)),
-                        pct(gap_pct(s.max, opt)));
+      md +=
+          fmt::format(" {} (gap {}, worst {}) |", f4(s.median), pct(gap_pct(s.median, opt)), pct(gap_pct(s.max, opt)));
     }
     md += "\n";
   }
@@ -143,8 +153,8 @@ std::string table4(const Tables& t, const Paper& paper) {
       "Seeds 1–8 correspond to the paper's 8 experiments only in count (random streams differ). Paper: mean of its 8 "
       "rows; ours: mean of seeds 1–8 and median over all seeds.\n\n| joint |";
   for (const auto& a : algs)
-    md += fmt::format(" {} paper mean | {} ours mean (1–8) | {} ours median (all) |", t.label(a), t.label(a),
-                      t.label(a));
+    md +=
+        fmt::format(" {} paper mean | {} ours mean (1–8) | {} ours median (all) |", t.label(a), t.label(a), t.label(a));
   md += "\n|---|";
   for (std::size_t i = 0; i < algs.size(); ++i) md += "---|---|---|";
   md += "\n";
@@ -242,8 +252,9 @@ std::string other_schemes(const Tables& t) {
   for (const auto& s : t.schemes())
     md += fmt::format("| {} (`{}`) | {} | {} |\n", s.label, s.method, f4(s.cycle),
                       std::isfinite(s.cycle) ? fmt::format("{:.3f}", s.cycle / t.bound()) : "— " + s.outcome);
-  return md + "\nSchemes searched by an optimizer use the first optimizer of the runs with the task's seed. Data: "
-              "`schemes.csv`.\n";
+  return md +
+         "\nSchemes searched by an optimizer use the first optimizer of the runs with the task's seed. Data: "
+         "`schemes.csv`.\n";
 }
 
 std::string differences(const Tables& t) {
@@ -258,8 +269,8 @@ std::string differences(const Tables& t) {
       "fraction of a per cent of the certified optimum in the median; the paper's GKSO is several per cent to >100 % "
       "above it on some joints (e.g. joint 3: 5.81 s against " +
       f4(t.optimum(2)) +
-      " s). Likely cause: a loose search box, and the +∞ fitness making s = 1.5·f^r undefined in the moving stage (we "
-      "substitute the worst finite fitness).\n";
+      " s). Likely cause: a loose search box, and the +∞ fitness making s = 1.5·f^r undefined in the moving stage "
+      "(we substitute the worst finite fitness).\n";
   md +=
       "3. **Ranking.** The paper ranks GKSO first everywhere. Per joint, the rank-sum tests above say where the "
       "difference is significant; at an equal evaluation budget the gap between GKSO and I-PSO narrows, because "
@@ -273,12 +284,12 @@ std::string differences(const Tables& t) {
       "averaging in the controller; ours are the planned cycle times at 30 % of Table 2's per-joint maxima, a "
       "different limit set.\n";
   md +=
-      "6. **Table 7.** The paper's MATLAB code needed 5–8 s per joint; ours needs milliseconds: the objective runs in "
-      "about 100 ns (exact root-based checks, no allocation).\n";
+      "6. **Table 7.** The paper's MATLAB code needed 5–8 s per joint; ours needs milliseconds: the objective "
+      "runs in about 100 ns (exact root-based checks, no allocation).\n";
   md +=
       "7. **Baseline.** The paper's unoptimized durations 3, 8, 3 s sum to 14 s, not 18 s (errata item 10), and with "
-      "them the quintic of joint 2 leaves its range (overshoot to about −2.63 rad against −1.75 rad): `armtraj plan` "
-      "reports the baseline as violating.\n";
+      "them the quintic of joint 2 leaves its range (overshoot to about −2.63 rad against −1.75 rad): "
+      "`armtraj plan` reports the baseline as violating.\n";
   return md;
 }
 }  // namespace

@@ -22,8 +22,8 @@ void Options::validate() const {
 
 const std::vector<Config>& configs() {
   static const std::vector<Config> c = {
-      {"50x50", 50, 50, {}, false},  {"50x100", 50, 100, {}, false}, {"70x50", 70, 50, {}, false},
-      {"it30", 50, 30, {}, false},   {"it60", 50, 60, {}, false},    {"it150", 50, 150, {}, false},
+      {"50x50", 50, 50, {}, false},  {"50x100", 50, 100, {}, false},    {"70x50", 70, 50, {}, false},
+      {"it30", 50, 30, {}, false},   {"it60", 50, 60, {}, false},       {"it150", 50, 150, {}, false},
       {"it200", 50, 200, {}, false}, {"budget", 50, 0, kBudget, false}, {"safe30", 50, 30, {}, true},
       {"safe60", 50, 60, {}, true},  {"safe100", 50, 100, {}, true},
   };
@@ -108,9 +108,17 @@ RunRecord execute(const plan::Task& t, const Work& w) {
   set.seed = w.seed;
   set.init = t.settings.init;
   const auto r = info->make(set)->run(*s->problem());
-  RunRecord rec{w.mode,        w.config, w.algorithm, w.seed, w.group, r.best_f,
+  RunRecord rec{w.mode,
+                w.config,
+                w.algorithm,
+                w.seed,
+                w.group,
+                r.best_f,
                 r.best_per_iteration.empty() ? r.best_f : r.best_per_iteration.front(),
-                r.evaluations, r.wall_ms, r.best_x, {}};
+                r.evaluations,
+                r.wall_ms,
+                r.best_x,
+                {}};
   if (w.config == "50x50") rec.curve = r.best_per_iteration;
   if (w.config == "budget")
     for (std::size_t e = kBudgetStep; e <= kBudget; e += kBudgetStep)
@@ -153,8 +161,8 @@ double real(const std::string& x) {
 }
 
 RunRecord parse_record(const std::vector<std::string>& c) {
-  return {c[0],         c[1], c[2], whole(c[3]), std::stoi(c[4]), real(c[5]), real(c[6]), whole(c[7]), real(c[8]),
-          split_doubles(c[9]), split_doubles(c[10])};
+  return {c[0],       c[1],        c[2],       whole(c[3]),         std::stoi(c[4]),     real(c[5]),
+          real(c[6]), whole(c[7]), real(c[8]), split_doubles(c[9]), split_doubles(c[10])};
 }
 }  // namespace
 

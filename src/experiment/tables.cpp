@@ -24,12 +24,15 @@ std::vector<std::string> algorithms_of(const std::vector<RunRecord>& recs) {
   auto rank = [&](const std::string& n) {
     return static_cast<std::size_t>(std::find(reg.begin(), reg.end(), n) - reg.begin());
   };
-  std::sort(a.begin(), a.end(), [&](const auto& x, const auto& y) { return std::pair(rank(x), x) < std::pair(rank(y), y); });
+  std::sort(a.begin(), a.end(),
+            [&](const auto& x, const auto& y) { return std::pair(rank(x), x) < std::pair(rank(y), y); });
   return a;
 }
 }  // namespace
 
-std::string csv_number(double x) { return std::isfinite(x) ? fmt::format("{}", x) : std::string(); }
+std::string csv_number(double x) {
+  return std::isfinite(x) ? fmt::format("{}", x) : std::string();
+}
 
 Tables::Tables(plan::Task task, std::vector<RunRecord> records, std::size_t seeds)
     : task_(std::move(task)), records_(std::move(records)), seeds_(seeds) {
@@ -55,7 +58,9 @@ std::vector<int> Tables::groups(const std::string& mode) const {
   return g;
 }
 
-std::string Tables::group_name(int g) const { return g < 0 ? std::string("all") : fmt::format("joint{}", g + 1); }
+std::string Tables::group_name(int g) const {
+  return g < 0 ? std::string("all") : fmt::format("joint{}", g + 1);
+}
 
 void Tables::index() {
   for (const auto& r : records_) by_[{r.mode, r.config, r.algorithm, r.group}].push_back(&r);
@@ -68,15 +73,15 @@ void Tables::index() {
           const auto it = by_.find({m, c.name, a, g});
           const std::size_t n = it == by_.end() ? 0 : it->second.size();
           if (n != seeds_)
-            throw InputError(fmt::format("experiment: {} {} {} group {}: {} of {} seeds present", m, c.name, a, g, n,
-                                         seeds_));
+            throw InputError(
+                fmt::format("experiment: {} {} {} group {}: {} of {} seeds present", m, c.name, a, g, n, seeds_));
           std::sort(it->second.begin(), it->second.end(), [](auto* x, auto* y) { return x->seed < y->seed; });
         }
     }
 }
 
 const std::vector<const RunRecord*>& Tables::runs(const std::string& mode, const std::string& config,
-                                                   const std::string& algorithm, int group) const {
+                                                  const std::string& algorithm, int group) const {
   return by_.at({mode, config, algorithm, group});
 }
 
@@ -99,7 +104,7 @@ double Tables::optimum(int group) const {
   if (it == certificates_.end()) return kNaN;
   const auto st = it->second.status;
   return st == optim::Certificate::Status::Certified || st == optim::Certificate::Status::Budget ? it->second.upper
-                                                                                                  : kNaN;
+                                                                                                 : kNaN;
 }
 
 int Tables::slowest_joint() const {

@@ -91,7 +91,8 @@ void merge_experiment(const std::vector<std::string>& dirs, OutputFolder& folder
       throw InputError(fmt::format("{}: shard {}/{} of task '{}' with {} seeds does not match the others", d, s.index,
                                    s.count, s.task, s.seeds));
     if (!first) first = s;
-    if (!shards.insert(s.index).second) throw InputError(fmt::format("{}: shard {}/{} given twice", d, s.index, s.count));
+    if (!shards.insert(s.index).second)
+      throw InputError(fmt::format("{}: shard {}/{} given twice", d, s.index, s.count));
     const auto path = fs::path(d) / "runs.csv";
     auto r = experiment::parse_records(read_text(path, "not a shard output folder?"), path.string());
     if (r.size() != s.records)

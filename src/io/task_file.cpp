@@ -1,10 +1,12 @@
 #include "armtraj/io/task_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
 
+#include "armtraj/io/results.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/scheme/scheme.hpp"
 #include "io/parse.hpp"
@@ -37,9 +39,10 @@ plan::Task load_task_text(const std::string& text, const std::string& path) {
 
 plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
-  r.check_keys(root, "",
-               {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
-                "control_period", "baseline_durations", "search", "certify_tolerance", "certify", "max_samples"});
+  r.check_keys(
+      root, "",
+      {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method", "control_period",
+       "baseline_durations", "search", "certify_tolerance", "certify", "max_samples", "outputs"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (t.name.empty() || t.name == "." || t.name == ".." || t.name.find('/') != std::string::npos)
@@ -145,8 +148,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
           static_cast<std::size_t>(r.integer(s["max_evaluations"], "settings.max_evaluations", 2, 1000000000));
     if (s["init"]) {
       const auto i = r.string(s["init"], "settings.init");
-      if (const auto v = util::from_string<optim::Initialisation>(i))
-        t.settings.init = *v;
+      if (const auto init = util::from_string<optim::Initialisation>(i))
+        t.settings.init = *init;
       else
         r.fail(s["init"], "settings.init", util::not_a_name<optim::Initialisation>(i));
     }
@@ -154,8 +157,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   if (root["seed"]) t.settings.seed = static_cast<std::uint64_t>(r.integer(root["seed"], "seed", 0, (1LL << 62)));
   if (root["mode"]) {
     const auto m = r.string(root["mode"], "mode");
-    if (const auto v = util::from_string<plan::Mode>(m))
-      t.mode = *v;
+    if (const auto mode = util::from_string<plan::Mode>(m))
+      t.mode = *mode;
     else
       r.fail(root["mode"], "mode", util::not_a_name<plan::Mode>(m));
   }
@@ -164,7 +167,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     if (scheme::find_scheme(m))
       t.method = m;
     else
-      r.fail(root["method"], "method", fmt::format("value '{}' is not a method, expected {}", m, scheme::scheme_list()));
+      r.fail(root["method"], "method",
+             fmt::format("value '{}' is not a method, expected {}", m, scheme::scheme_list()));
   }
   if (root["control_period"]) t.control_period = r.positive(root["control_period"], "control_period");
   const std::size_t nw = t.cartesian.empty() ? t.waypoints.size() : t.cartesian.size();
@@ -192,6 +196,18 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     t.max_samples = static_cast<std::size_t>(
         r.integer(root["max_samples"], "max_samples", 2, static_cast<long long>(plan::kMaxSamplesCeiling)));
   if (root["certify"]) t.certify = r.boolean(root["certify"], "certify");
+  if (root["outputs"]) {
+    const YAML::Node o = root["outputs"];
+    r.require_sequence(o, "outputs");
+    const auto known = output_names();
+    for (std::size_t i = 0; i < o.size(); ++i) {
+      const auto name = r.string(o[i], fmt::format("outputs[{}]", i));
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        r.fail(o[i], fmt::format("outputs[{}]", i),
+               fmt::format("value '{}' is not an output, expected csv, ros, json or plots", name));
+      t.outputs.push_back(name);
+    }
+  }
   if (root["certify_tolerance"]) t.certify_tolerance = r.positive(root["certify_tolerance"], "certify_tolerance");
   return t;
 }

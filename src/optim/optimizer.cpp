@@ -16,7 +16,6 @@ void Settings::validate() const {
         fmt::format("setting 'max_evaluations' is {}, expected >= population ({})", *max_evaluations, population));
 }
 
-
 namespace detail {
 std::vector<double> initial_population(const Problem& p, const Settings& s, Rng& rng) {
   const std::size_t D = p.dimension(), N = s.population;

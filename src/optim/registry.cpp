@@ -21,14 +21,17 @@ std::vector<OptimizerInfo>& registry() {
 }
 }  // namespace
 
-const std::vector<OptimizerInfo>& optimizers() { return registry(); }
+const std::vector<OptimizerInfo>& optimizers() {
+  return registry();
+}
 
 void add_optimizer(OptimizerInfo info) {
   const bool plain = !info.name.empty() && std::all_of(info.name.begin(), info.name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   });
   if (!plain) throw std::invalid_argument(fmt::format("optimizer name '{}': expected [a-z0-9_-]+", info.name));
-  if (find_optimizer(info.name)) throw std::invalid_argument(fmt::format("optimizer '{}' is already registered", info.name));
+  if (find_optimizer(info.name))
+    throw std::invalid_argument(fmt::format("optimizer '{}' is already registered", info.name));
   if (!info.make) throw std::invalid_argument(fmt::format("optimizer '{}': no factory", info.name));
   if (info.label.empty()) info.label = info.name;
   registry().push_back(std::move(info));

@@ -7,10 +7,10 @@
 
 #include <fmt/format.h>
 
-#include "optim/detail.hpp"
 #include "armtraj/error.hpp"
 #include "armtraj/robot/kinematics.hpp"
 #include "armtraj/scheme/spline353.hpp"
+#include "optim/detail.hpp"
 
 namespace armtraj::plan {
 
@@ -77,7 +77,9 @@ std::vector<trajectory::Extrema> peaks_of(const MethodResult& r) {
   return peaks;
 }
 
-bool check_limits(const Task& t, const MethodResult& r) { return peaks_within(peaks_of(r), effective_limits(t), 1e-9); }
+bool check_limits(const Task& t, const MethodResult& r) {
+  return peaks_within(peaks_of(r), effective_limits(t), 1e-9);
+}
 }  // namespace
 
 std::vector<double> joint_path(const Task& task, std::size_t j) {

@@ -4,10 +4,10 @@
 
 #include <fmt/format.h>
 
-#include "optim/detail.hpp"
 #include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/util/parallel.hpp"
+#include "optim/detail.hpp"
 
 namespace armtraj::plan {
 
@@ -46,8 +46,13 @@ std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt,
         const scheme::Smooth s(scheme_input(t, {}, limits), opt.smooth);
         const auto r = s.solve({t.settings, t.certify_tolerance});
         const auto peaks = trajectory::exact_peaks(r.trajectory);
-        rows[i] = {i, t.waypoints.size(), r.trajectory.duration(), r.reference, physical_lower_bound(t).cycle,
-                   clock.ms(), peaks_within(peaks, limits, 0.0)};
+        rows[i] = {i,
+                   t.waypoints.size(),
+                   r.trajectory.duration(),
+                   r.reference,
+                   physical_lower_bound(t).cycle,
+                   clock.ms(),
+                   peaks_within(peaks, limits, 0.0)};
       },
       [&](std::size_t d) {
         if (progress && (d % 50 == 0 || d == opt.tasks)) progress(fmt::format("{} / {} tasks", d, opt.tasks));

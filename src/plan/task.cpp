@@ -9,12 +9,14 @@
 #include <fmt/ranges.h>
 
 #include "armtraj/error.hpp"
-#include "armtraj/scheme/scheme.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
+#include "armtraj/scheme/scheme.hpp"
 
 namespace armtraj::plan {
 
-const char* to_string(Mode m) { return util::name_of(m); }
+const char* to_string(Mode m) {
+  return util::name_of(m);
+}
 
 std::vector<trajectory::JointLimits> effective_limits(const Task& task) {
   auto L = task.limits;
@@ -134,8 +136,7 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
   robot::JointVector prev = robot::JointVector::Zero(n);
   if (task.ik_start) {
     if (task.ik_start->size() != task.joints())
-      throw InputError(
-          fmt::format("waypoints.start has {} values, expected {}", task.ik_start->size(), task.joints()));
+      throw InputError(fmt::format("waypoints.start has {} values, expected {}", task.ik_start->size(), task.joints()));
     for (Eigen::Index i = 0; i < n; ++i) prev[i] = (*task.ik_start)[static_cast<std::size_t>(i)];
   }
   const bool analytic = robot::has_spherical_wrist(kin);

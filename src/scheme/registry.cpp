@@ -7,12 +7,12 @@ namespace armtraj::scheme {
 
 std::vector<Entry>& builtin_schemes() {
   static std::vector<Entry> r = {
-      {"spline353", "3-5-3 / N-waypoint", "cubic–quintic–cubic (N = 4) and its N-waypoint scheme; durations optimised",
+      {"spline353", "3-5-3 / N-waypoint", "cubic-quintic-cubic (N = 4) and its N-waypoint scheme; durations optimised",
        false, false, false, [](Input in) { return std::make_unique<Spline353>(in); }},
-      {"smooth", "smooth (C2 quintic)", "quintics with free interior velocities and accelerations, jerk-limited",
-       true, true, true, [](Input in) { return std::make_unique<Smooth>(std::move(in)); }},
-      {"bspline", "quintic B-spline (C4)", "C4 quintic B-spline through the waypoints; knot intervals optimised",
-       false, false, true, [](Input in) { return std::make_unique<BSpline>(in); }},
+      {"smooth", "smooth (C2 quintic)", "quintics with free interior velocities and accelerations, jerk-limited", true,
+       true, true, [](Input in) { return std::make_unique<Smooth>(std::move(in)); }},
+      {"bspline", "quintic B-spline (C4)", "C4 quintic B-spline through the waypoints; knot intervals optimised", false,
+       false, true, [](Input in) { return std::make_unique<BSpline>(in); }},
   };
   return r;
 }

@@ -9,13 +9,17 @@ namespace armtraj::scheme {
 
 std::vector<Entry>& builtin_schemes();  // src/scheme/registry.cpp
 
-optim::Certificate Scheme::certify(const optim::CertifyOptions&) const { return {}; }
+optim::Certificate Scheme::certify(const optim::CertifyOptions&) const {
+  return {};
+}
 
 Solved Scheme::solve(const SolveContext&) const {
   throw std::logic_error("this scheme is searched by the task's optimizers; it has no solver of its own");
 }
 
-const std::vector<Entry>& schemes() { return builtin_schemes(); }
+const std::vector<Entry>& schemes() {
+  return builtin_schemes();
+}
 
 const Entry* find_scheme(std::string_view name) {
   for (const auto& e : builtin_schemes())
@@ -28,7 +32,8 @@ void add_scheme(Entry entry) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   });
   if (!plain) throw std::invalid_argument(fmt::format("scheme name '{}': expected [a-z0-9_-]+", entry.name));
-  if (find_scheme(entry.name)) throw std::invalid_argument(fmt::format("scheme '{}' is already registered", entry.name));
+  if (find_scheme(entry.name))
+    throw std::invalid_argument(fmt::format("scheme '{}' is already registered", entry.name));
   if (!entry.make) throw std::invalid_argument(fmt::format("scheme '{}': no factory", entry.name));
   if (entry.label.empty()) entry.label = entry.name;
   builtin_schemes().push_back(std::move(entry));

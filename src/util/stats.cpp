@@ -22,13 +22,15 @@ std::vector<double> sorted(std::span<const double> values) {
 }
 }  // namespace
 
-double quantile(std::span<const double> values, double q) { return sorted_quantile(sorted(values), q); }
+double quantile(std::span<const double> values, double q) {
+  return sorted_quantile(sorted(values), q);
+}
 
 Summary summarize(std::span<const double> values) {
   const auto v = sorted(values);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  return {sorted_quantile(v, 0.5), sorted_quantile(v, 0.25), sorted_quantile(v, 0.75), v.empty() ? nan : v.front(),
-          v.empty() ? nan : v.back(), v.size()};
+  return {sorted_quantile(v, 0.5),     sorted_quantile(v, 0.25),   sorted_quantile(v, 0.75),
+          v.empty() ? nan : v.front(), v.empty() ? nan : v.back(), v.size()};
 }
 
 RankSum wilcoxon_rank_sum(std::span<const double> a, std::span<const double> b) {

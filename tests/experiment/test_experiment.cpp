@@ -43,7 +43,9 @@ experiment::Options small() {
   o.jobs = 2;
   return o;
 }
-std::string dir(const std::string& name) { return (base() / name).string(); }
+std::string dir(const std::string& name) {
+  return (base() / name).string();
+}
 }  // namespace
 
 TEST(Experiment, TwoShardsMergedEqualOneRunByteForByte) {

@@ -31,7 +31,7 @@ struct Config {
   std::string name;  ///< "50x50", "50x100", "70x50", "it30", …, "budget", "safe30", …
   std::size_t population, iterations;
   std::optional<std::size_t> budget;  ///< equal-budget run: this many evaluations for every optimizer
-  bool safe = false;  ///< limits at 30 % of the robot's maximum speed and acceleration (paper Table 6)
+  bool safe = false;                  ///< limits at 30 % of the robot's maximum speed and acceleration (paper Table 6)
 };
 const std::vector<Config>& configs();
 /// Iterations of the Table 6 / Fig. 11 sweep and the config that has them (task limits, then 30 %).

@@ -56,7 +56,7 @@ struct armtraj::util::EnumNames<armtraj::optim::Certificate::Status> {
   using S = optim::Certificate::Status;
   static constexpr std::string_view what = "a certificate status";
   static constexpr std::array<std::pair<S, std::string_view>, 4> table{{{S::Certified, "certified"},
-                                                                         {S::Infeasible, "infeasible"},
-                                                                         {S::Budget, "budget"},
-                                                                         {S::Unsupported, "unsupported"}}};
+                                                                        {S::Infeasible, "infeasible"},
+                                                                        {S::Budget, "budget"},
+                                                                        {S::Unsupported, "unsupported"}}};
 };

@@ -53,9 +53,9 @@ struct MethodResult {
   std::vector<std::vector<std::size_t>> convergence_evaluations;  ///< cumulative evaluations per iteration
   std::vector<double> first_iteration_best;                       ///< per curve: best after iteration 1 (paper Table 4)
   trajectory::Trajectory trajectory;
-  bool within_limits = false;  ///< exact check of every segment of every joint
-  double path_length_mm = 0;   ///< end-effector path length from FK at the control samples
-  std::vector<trajectory::Sample> samples;      ///< the trajectory at the task's control period
+  bool within_limits = false;                    ///< exact check of every segment of every joint
+  double path_length_mm = 0;                     ///< end-effector path length from FK at the control samples
+  std::vector<trajectory::Sample> samples;       ///< the trajectory at the task's control period
   std::vector<std::array<double, 3>> tool_path;  ///< end-effector origin at each sample [mm]
 };
 
@@ -64,9 +64,9 @@ struct PlanOutput {
   std::vector<std::size_t> ik_solutions;  ///< per Cartesian waypoint: number of IK solutions
   MethodResult baseline;                  ///< the unoptimized durations (empty when the task has none)
   std::vector<MethodResult> results;
-  std::vector<optim::Certificate> certificates;  ///< one (synchronized) or one per joint
-  std::vector<trajectory::JointLimits> limits;   ///< the limits planned under (effective_limits)
-  LowerBound bound;                              ///< physical lower bound of the cycle
+  std::vector<optim::Certificate> certificates;       ///< one (synchronized) or one per joint
+  std::vector<trajectory::JointLimits> limits;        ///< the limits planned under (effective_limits)
+  LowerBound bound;                                   ///< physical lower bound of the cycle
   std::vector<std::array<double, 3>> tool_waypoints;  ///< end-effector origin at each waypoint [mm]
   /// Every result, the baseline first when there is one.
   [[nodiscard]] std::vector<const MethodResult*> all_results() const;

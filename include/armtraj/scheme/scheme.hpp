@@ -36,8 +36,8 @@ struct Input {
 
 /// Settings of a scheme that plans by its own algorithm.
 struct SolveContext {
-  optim::Settings settings;          ///< seed and budget of any inner metaheuristic
-  double certify_tolerance = 1e-6;   ///< [s], for certificates the scheme runs internally
+  optim::Settings settings;         ///< seed and budget of any inner metaheuristic
+  double certify_tolerance = 1e-6;  ///< [s], for certificates the scheme runs internally
 };
 
 /// What solve() returns.
@@ -68,9 +68,9 @@ class Scheme {
 
 /// One entry of the registry.
 struct Entry {
-  std::string name;     ///< `method:` / `--method` value and summary.json "method": "spline353"
-  std::string label;    ///< for tables and messages: "3-5-3 / N-waypoint"
-  std::string summary;  ///< one line for --help and docs
+  std::string name;                ///< `method:` / `--method` value and summary.json "method": "spline353"
+  std::string label;               ///< for tables and messages: "3-5-3 / N-waypoint"
+  std::string summary;             ///< one line for --help and docs
   bool own_solver = false;         ///< plans by Scheme::solve (one result, named after the scheme)
   bool synchronized_only = false;  ///< every joint shares one timing (per-joint mode does not apply)
   bool jerk_limited = false;       ///< applies the task's default jerk to joints without a jerk limit

@@ -36,17 +36,19 @@ std::string name_list() {
   const auto& t = EnumNames<E>::table;
   std::string s;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (i) s += i + 1 == t.size() ? " or " : ", ";
-    s += "'" + std::string(t[i].second) + "'";
+    if (i) s.append(i + 1 == t.size() ? " or " : ", ");
+    s.append(1, '\'').append(t[i].second).append(1, '\'');
   }
   return s;
 }
 
-/// "value 'x' is not a mode, expected 'synchronized' or 'per-joint'".
+/// "value 'x' is not a mode, expected 'synchronized' or 'per-joint'". (Built by append: GCC 12 warns falsely
+/// about operator+ chains of temporaries, -Wrestrict.)
 template <class E>
 std::string not_a_name(std::string_view text) {
-  return "value '" + std::string(text) + "' is not " + std::string(EnumNames<E>::what) + ", expected " +
-         name_list<E>();
+  std::string s = "value '";
+  s.append(text).append("' is not ").append(EnumNames<E>::what).append(", expected ").append(name_list<E>());
+  return s;
 }
 
 /// Levenshtein distance, used to suggest the nearest valid key or name.

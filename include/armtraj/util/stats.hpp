@@ -9,7 +9,9 @@ namespace armtraj::util {
 
 /// q-quantile (0 ≤ q ≤ 1) of the values; NaN when there are none.
 double quantile(std::span<const double> values, double q);
-inline double median(std::span<const double> values) { return quantile(values, 0.5); }
+inline double median(std::span<const double> values) {
+  return quantile(values, 0.5);
+}
 
 /// Median, quartiles and extremes of one sample.
 struct Summary {

@@ -10,7 +10,9 @@
 namespace armtraj::io {
 
 namespace {
-nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+nlohmann::json num(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
 
 std::vector<std::string> joint_names(const plan::Task& t) {
   std::vector<std::string> n;

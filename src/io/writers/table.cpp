@@ -27,7 +27,9 @@ const std::vector<PlanFile>& plan_files() {
 }
 }  // namespace writers
 
-std::vector<std::string> output_names() { return {"csv", "ros", "json", "plots"}; }
+std::vector<std::string> output_names() {
+  return {"csv", "ros", "json", "plots"};
+}
 
 WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const WriteOptions& opt) {
   const auto names = output_names();

@@ -10,7 +10,9 @@
 namespace armtraj::io {
 
 namespace {
-std::string comment(const std::string& w) { return w.empty() ? std::string() : "# " + w + "\n"; }
+std::string comment(const std::string& w) {
+  return w.empty() ? std::string() : "# " + w + "\n";
+}
 
 }  // namespace
 
@@ -44,8 +46,8 @@ void write_trajectory_csv(const Context& c, std::size_t r, OutputFolder& f) {
 
 void write_ee_path_csv(const Context& c, std::size_t r, OutputFolder& f) {
   const auto& res = *c.results[r];
-  std::string ee = comment(c.warnings[r]) +
-                   "# end-effector origin from FK at the control samples: t [s], x, y, z [mm]\nt,x,y,z\n";
+  std::string ee =
+      comment(c.warnings[r]) + "# end-effector origin from FK at the control samples: t [s], x, y, z [mm]\nt,x,y,z\n";
   for (std::size_t k = 0; k < res.samples.size(); ++k) {
     const auto& p = res.tool_path[k];
     ee += fmt::format("{},{},{},{}\n", res.samples[k].t, p[0], p[1], p[2]);

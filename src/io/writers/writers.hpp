@@ -30,13 +30,13 @@ const std::vector<ResultFile>& result_files();  // table.cpp
 const std::vector<PlanFile>& plan_files();      // table.cpp
 
 // The writers (one file each).
-void write_trajectory_csv(const Context& c, std::size_t r, OutputFolder& f);  // trajectory_csv.cpp
-void write_ee_path_csv(const Context& c, std::size_t r, OutputFolder& f);     // trajectory_csv.cpp
-void write_waypoints_csv(const Context& c, std::size_t r, OutputFolder& f);   // trajectory_csv.cpp
+void write_trajectory_csv(const Context& c, std::size_t r, OutputFolder& f);       // trajectory_csv.cpp
+void write_ee_path_csv(const Context& c, std::size_t r, OutputFolder& f);          // trajectory_csv.cpp
+void write_waypoints_csv(const Context& c, std::size_t r, OutputFolder& f);        // trajectory_csv.cpp
 void write_ee_waypoints_csv(const Context& c, OutputFolder& f, WriteReport& rep);  // trajectory_csv.cpp
 void write_convergence_csv(const Context& c, OutputFolder& f, WriteReport& rep);   // trajectory_csv.cpp
-void write_ros_yaml(const Context& c, std::size_t r, OutputFolder& f);            // ros_yaml.cpp
-void write_plots(const Context& c, OutputFolder& f, WriteReport& rep);            // plots.cpp
-void write_summary(const Context& c, OutputFolder& f, WriteReport& rep);          // summary_json.cpp
+void write_ros_yaml(const Context& c, std::size_t r, OutputFolder& f);             // ros_yaml.cpp
+void write_plots(const Context& c, OutputFolder& f, WriteReport& rep);             // plots.cpp
+void write_summary(const Context& c, OutputFolder& f, WriteReport& rep);           // summary_json.cpp
 
 }  // namespace armtraj::io::writers

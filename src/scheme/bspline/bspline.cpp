@@ -24,7 +24,9 @@ struct V2 {
 M2 mul(const M2& p, const M2& q) {
   return {p.a * q.a + p.b * q.c, p.a * q.b + p.b * q.d, p.c * q.a + p.d * q.c, p.c * q.b + p.d * q.d};
 }
-V2 mul(const M2& p, const V2& v) { return {p.a * v.x + p.b * v.y, p.c * v.x + p.d * v.y}; }
+V2 mul(const M2& p, const V2& v) {
+  return {p.a * v.x + p.b * v.y, p.c * v.x + p.d * v.y};
+}
 bool invert(const M2& m, M2& out) {
   const double det = m.a * m.d - m.b * m.c;
   const double scale = std::max({std::abs(m.a * m.d), std::abs(m.b * m.c), 1e-300});
@@ -35,9 +37,11 @@ bool invert(const M2& m, M2& out) {
 
 /// Jerk (row 1) and snap (row 2) continuity at interior knot k between the quintics of h_L = h[k−1] and
 /// h_R = h[k] (docs/method.md eq. 10.3): A·x_{k−1} + B·x_k + C·x_{k+1} = r, x = (q̇, q̈). From the quintic's
-/// end derivatives: jerk(0) = 60Δ/T³ − (36v₀ + 24v₁)/T² − (9a₀ − 3a₁)/T, jerk(T) = 60Δ/T³ − (24v₀ + 36v₁)/T²
-/// + (9a₁ − 3a₀)/T, snap(0) = −360Δ/T⁴ + (192v₀ + 168v₁)/T³ + (36a₀ − 24a₁)/T², snap(T) = 360Δ/T⁴ −
-/// (168v₀ + 192v₁)/T³ + (36a₁ − 24a₀)/T².
+/// end derivatives:
+///   jerk(0) = 60Δ/T³ − (36v₀ + 24v₁)/T² − (9a₀ − 3a₁)/T,
+///   jerk(T) = 60Δ/T³ − (24v₀ + 36v₁)/T² + (9a₁ − 3a₀)/T,
+///   snap(0) = −360Δ/T⁴ + (192v₀ + 168v₁)/T³ + (36a₀ − 24a₁)/T²,
+///   snap(T) = 360Δ/T⁴ − (168v₀ + 192v₁)/T³ + (36a₁ − 24a₀)/T².
 struct Row {
   M2 A, B, C;
 };

@@ -7,13 +7,13 @@
 
 #include <fmt/format.h>
 
-#include "optim/detail.hpp"
 #include "armtraj/error.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/gkso.hpp"
 #include "armtraj/optim/nelder_mead.hpp"
 #include "armtraj/scheme/spline353.hpp"
 #include "armtraj/trajectory/multipoint.hpp"
+#include "optim/detail.hpp"
 
 namespace armtraj::scheme {
 
@@ -119,7 +119,6 @@ std::vector<double> split_states(const Layout& from, const double* q, const std:
   return out;
 }
 }  // namespace
-
 
 Smooth::Smooth(Input input, SmoothOptions options) : input_(std::move(input)), options_(options) {
   (void)trajectory::TimeObjective(input_.waypoints, input_.limits);  // validates waypoints and limits

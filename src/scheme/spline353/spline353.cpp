@@ -14,7 +14,9 @@ optim::TimeProblem make_problem(const Input& in) {
 
 Spline353::Spline353(const Input& input) : problem_(make_problem(input)) {}
 
-std::vector<double> Spline353::durations(const double* x) const { return {x, x + problem_.dimension()}; }
+std::vector<double> Spline353::durations(const double* x) const {
+  return {x, x + problem_.dimension()};
+}
 
 trajectory::Trajectory Spline353::build(const double* x) const {
   const auto& obj = problem_.objective();
@@ -36,8 +38,7 @@ trajectory::Trajectory build_multipoint(const std::vector<std::vector<double>>& 
   for (std::size_t j = 0; j < waypoints.size(); ++j) {
     const std::size_t n = waypoints[j].size();
     for (std::size_t k = 0; k + 1 < n; ++k)
-      tracks[j].segments.push_back(
-          trajectory::multipoint_segment(waypoints[j].data(), durations[j].data(), n, k));
+      tracks[j].segments.push_back(trajectory::multipoint_segment(waypoints[j].data(), durations[j].data(), n, k));
   }
   return trajectory::Trajectory(std::move(tracks));
 }
