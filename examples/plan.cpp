@@ -21,7 +21,8 @@ int main(int argc, char** argv) try {
   for (const auto& p : plans)
     if (!best || p.results.front().total_time < best->total_time) best = &p.results.front();
   for (const auto& x : best->trajectory.sample(0.01))
-    if (static_cast<long>(x.t * 100 + 0.5) % 50 == 0) std::printf("t %.2f s  q1 %+.4f rad  q1' %+.4f rad/s\n", x.t, x.q[0], x.qd[0]);
+    if (static_cast<long>(x.t * 100 + 0.5) % 50 == 0)
+      std::printf("t %.2f s  q1 %+.4f rad  q1' %+.4f rad/s\n", x.t, x.q[0], x.qd[0]);
   return 0;
 } catch (const armtraj::InputError& e) {
   std::fprintf(stderr, "bad input: %s\n", e.what());

@@ -242,8 +242,8 @@ std::string other_schemes(const Tables& t) {
   const auto& task = t.task();
   const std::string jerk = task.smooth_jerk ? fmt::format("{}", *task.smooth_jerk) : "∞";
   std::string md = fmt::format(
-      "\n## Beyond the task's scheme: every registered scheme on the same task (synchronized, |jerk| ≤ {} rad/s³ for "
-      "the jerk-limited ones)\n\n| trajectory | cycle [s] | × physical bound ({} s) |\n|---|---|---|\n",
+      "\n## Beyond the task's scheme: every registered scheme on the same task (synchronized, |jerk| ≤ {} rad/s³ "
+      "for the jerk-limited ones)\n\n| trajectory | cycle [s] | × physical bound ({} s) |\n|---|---|---|\n",
       jerk, f4(t.bound()));
   md += fmt::format("| {}, synchronized, certified optimum | {} | {:.3f} |\n", task.method, f4(t.optimum(-1)),
                     t.optimum(-1) / t.bound());

@@ -26,9 +26,10 @@ std::string task_text(std::size_t n) {
     for (std::size_t j = 0; j < n; ++j) q.push_back(fmt::format("{:.3f}", 0.4 * std::sin(1.3 * k + 0.7 * j) * (k + 1)));
     w += fmt::format("    - [{}]\n", fmt::join(q, ", "));
   }
-  return fmt::format("name: arm{}\nrobot:\n{}{}limits:\n  velocity: 1.5\n  acceleration: 2\n  smooth_jerk: 20\n"
-                     "optimizers: [gkso, ipso]\nseed: 3\n",
-                     n, robot, w);
+  return fmt::format(
+      "name: arm{}\nrobot:\n{}{}limits:\n  velocity: 1.5\n  acceleration: 2\n  smooth_jerk: 20\n"
+      "optimizers: [gkso, ipso]\nseed: 3\n",
+      n, robot, w);
 }
 }  // namespace
 
@@ -39,8 +40,8 @@ TEST_P(AnySize, PlanAndExperimentCoverEveryJoint) {
   test::Sandbox sb;
   const auto task = sb.write("task.yaml", task_text(n));
   for (const std::string method : {"spline353", "bspline", "smooth"}) {
-    const auto r = test::run(sb, {"plan", "--task", task.string(), "--method", method, "--quiet", "--no-plots",
-                                  "--out", "p_" + method});
+    const auto r = test::run(
+        sb, {"plan", "--task", task.string(), "--method", method, "--quiet", "--no-plots", "--out", "p_" + method});
     ASSERT_EQ(r.code, 0) << method << ": " << r.err;
     const auto j = nlohmann::json::parse(test::slurp(sb.work() / ("p_" + method) / "summary.json"));
     EXPECT_EQ(j["robot"]["joints"].size(), n);

@@ -3,8 +3,8 @@
 // limit checks against dense sampling; its cycle on the paper task beside the other schemes.
 #include <random>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/scheme/bspline.hpp"

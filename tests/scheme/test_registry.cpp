@@ -56,14 +56,16 @@ class RandomSearch final : public optim::Optimizer {
 class Uniform353 final : public scheme::Scheme {
  public:
   explicit Uniform353(const scheme::Input& in)
-      : inner_(in), n_(in.points() - 1), problem_(
-                                              [this](const double* x) {
-                                                std::vector<double> d(n_, x[0]);
-                                                double f = 0;
-                                                inner_.problem()->evaluate(d.data(), 1, &f);
-                                                return f;
-                                              },
-                                              {0.05}, {10.0}) {}
+      : inner_(in),
+        n_(in.points() - 1),
+        problem_(
+            [this](const double* x) {
+              std::vector<double> d(n_, x[0]);
+              double f = 0;
+              inner_.problem()->evaluate(d.data(), 1, &f);
+              return f;
+            },
+            {0.05}, {10.0}) {}
   [[nodiscard]] const optim::Problem* problem() const override { return &problem_; }
   [[nodiscard]] std::vector<double> durations(const double* x) const override { return std::vector<double>(n_, x[0]); }
   [[nodiscard]] trajectory::Trajectory build(const double* x) const override {
@@ -78,9 +80,8 @@ class Uniform353 final : public scheme::Scheme {
 };
 
 const bool kRegistered = [] {
-  optim::add_optimizer({"random", "Random search", [](const optim::Settings& s) {
-                          return std::make_unique<RandomSearch>(s);
-                        }});
+  optim::add_optimizer(
+      {"random", "Random search", [](const optim::Settings& s) { return std::make_unique<RandomSearch>(s); }});
   scheme::add_scheme({"uniform353", "uniform 3-5-3", "3-5-3 with equal segment durations", false, false, false,
                       [](scheme::Input in) { return std::make_unique<Uniform353>(in); }});
   return true;
