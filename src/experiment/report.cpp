@@ -153,8 +153,7 @@ std::string table4(const Tables& t, const Paper& paper) {
       "Seeds 1–8 correspond to the paper's 8 experiments only in count (random streams differ). Paper: mean of its 8 "
       "rows; ours: mean of seeds 1–8 and median over all seeds.\n\n| joint |";
   for (const auto& a : algs)
-    md +=
-        fmt::format(" {} paper mean | {} ours mean (1–8) | {} ours median (all) |", t.label(a), t.label(a), t.label(a));
+    md += fmt::format(" {0} paper mean | {0} ours mean (1-8) | {0} ours median (all) |", t.label(a));
   md += "\n|---|";
   for (std::size_t i = 0; i < algs.size(); ++i) md += "---|---|---|";
   md += "\n";
