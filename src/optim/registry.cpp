@@ -26,13 +26,7 @@ const std::vector<OptimizerInfo>& optimizers() {
 }
 
 void add_optimizer(OptimizerInfo info) {
-  const bool plain = !info.name.empty() && std::all_of(info.name.begin(), info.name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
-  if (!plain) throw std::invalid_argument(fmt::format("optimizer name '{}': expected [a-z0-9_-]+", info.name));
-  if (find_optimizer(info.name))
-    throw std::invalid_argument(fmt::format("optimizer '{}' is already registered", info.name));
-  if (!info.make) throw std::invalid_argument(fmt::format("optimizer '{}': no factory", info.name));
+  util::check_new_entry("optimizer", info.name, find_optimizer(info.name) != nullptr, static_cast<bool>(info.make));
   if (info.label.empty()) info.label = info.name;
   registry().push_back(std::move(info));
 }
@@ -55,10 +49,7 @@ std::vector<std::string> optimizer_names() {
 }
 
 std::string optimizer_list() {
-  const auto n = optimizer_names();
-  std::string s;
-  for (std::size_t i = 0; i < n.size(); ++i) s += (i == 0 ? "" : i + 1 == n.size() ? " or " : ", ") + n[i];
-  return s;
+  return util::or_list(optimizer_names());
 }
 
 }  // namespace armtraj::optim

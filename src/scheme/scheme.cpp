@@ -28,22 +28,15 @@ const Entry* find_scheme(std::string_view name) {
 }
 
 void add_scheme(Entry entry) {
-  const bool plain = !entry.name.empty() && std::all_of(entry.name.begin(), entry.name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
-  if (!plain) throw std::invalid_argument(fmt::format("scheme name '{}': expected [a-z0-9_-]+", entry.name));
-  if (find_scheme(entry.name))
-    throw std::invalid_argument(fmt::format("scheme '{}' is already registered", entry.name));
-  if (!entry.make) throw std::invalid_argument(fmt::format("scheme '{}': no factory", entry.name));
+  util::check_new_entry("scheme", entry.name, find_scheme(entry.name) != nullptr, static_cast<bool>(entry.make));
   if (entry.label.empty()) entry.label = entry.name;
   builtin_schemes().push_back(std::move(entry));
 }
 
 std::string scheme_list() {
-  const auto& s = schemes();
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) out += (i == 0 ? "" : i + 1 == s.size() ? " or " : ", ") + s[i].name;
-  return out;
+  std::vector<std::string> names;
+  for (const auto& e : schemes()) names.push_back(e.name);
+  return util::or_list(names);
 }
 
 }  // namespace armtraj::scheme

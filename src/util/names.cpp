@@ -1,6 +1,7 @@
 #include "armtraj/util/names.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <vector>
 
 namespace armtraj::util {
@@ -15,6 +16,22 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::swap(prev, cur);
   }
   return prev[b.size()];
+}
+
+std::string or_list(const std::vector<std::string>& n) {
+  std::string s;
+  for (std::size_t i = 0; i < n.size(); ++i) s.append(i == 0 ? "" : i + 1 == n.size() ? " or " : ", ").append(n[i]);
+  return s;
+}
+
+void check_new_entry(std::string_view kind, const std::string& name, bool taken, bool has_factory) {
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+  const std::string who = std::string(kind) + " '" + name + "'";
+  if (!plain) throw std::invalid_argument(who + ": expected a name of [a-z0-9_-]+");
+  if (taken) throw std::invalid_argument(who + " is already registered");
+  if (!has_factory) throw std::invalid_argument(who + ": no factory");
 }
 
 }  // namespace armtraj::util

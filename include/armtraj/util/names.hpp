@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace armtraj::util {
 
@@ -50,6 +51,13 @@ std::string not_a_name(std::string_view text) {
   s.append(text).append("' is not ").append(EnumNames<E>::what).append(", expected ").append(name_list<E>());
   return s;
 }
+
+/// "a, b or c".
+std::string or_list(const std::vector<std::string>& names);
+
+/// The checks of every registry's add(): throws std::invalid_argument when `name` is empty or not of [a-z0-9_-],
+/// already `taken`, or the entry has no factory. `kind` names the registry in the message ("optimizer").
+void check_new_entry(std::string_view kind, const std::string& name, bool taken, bool has_factory);
 
 /// Levenshtein distance, used to suggest the nearest valid key or name.
 std::size_t edit_distance(const std::string& a, const std::string& b);
