@@ -13,6 +13,7 @@ option(ARMTRAJ_BUILD_TESTS "Build the test suite" ON)
 option(ARMTRAJ_BUILD_BENCH "Build the Google Benchmark program" ON)
 option(ARMTRAJ_SANITIZER_RUN "Marks the sanitizer build (tests may reduce case counts)" OFF)
 option(ARMTRAJ_FUZZ "Build the libFuzzer harnesses (clang; instruments everything with ASan+UBSan)" OFF)
+option(ARMTRAJ_PYTHON "Build the Python module when pybind11 is found (not in sanitizer or fuzz builds)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -48,13 +49,34 @@ target_include_directories(armtraj PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(armtraj PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 target_link_libraries(armtraj PUBLIC Eigen3::Eigen
                       PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 target_compile_definitions(armtraj PRIVATE ARMTRAJ_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+if(ARMTRAJ_BUILD_TESTS)
+  enable_testing()  # before the folders that add tests (python/)
+endif()
 add_subdirectory(apps)
 add_subdirectory(examples)
+if(ARMTRAJ_PYTHON AND NOT ARMTRAJ_SANITIZE AND NOT ARMTRAJ_FUZZ)
+  # Debian's python3 (its numpy, pytest and pybind11), not another interpreter first on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND AND Python3_FOUND)
+    include(GNUInstallDirs)
+    set(ARMTRAJ_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
+        "where `cmake --install` puts the armtraj Python package")
+    add_subdirectory(python)
+  else()
+    message(STATUS "armtraj: pybind11 or Python 3 not found: no Python module (apt-get install pybind11-dev)")
+  endif()
+endif()
 if(ARMTRAJ_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -4,12 +4,14 @@ BUILD ?= build
 JOBS ?= 2
 DEBS := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
         libfmt-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev gnuplot-nox clang libfuzzer-14-dev \
-        clang-format python3 git
+        clang-format python3 git pybind11-dev python3-pybind11 python3-pytest python3-numpy python3-matplotlib
 WERROR ?= $(if $(CI),ON,OFF)
 
 FUZZ_SECONDS ?= 60
 
-.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke style format bench docs clean
+PYTHON ?= /usr/bin/python3
+
+.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke style format bench docs clean python
 
 deps:
 	@missing=""; for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -38,6 +40,13 @@ test-asan: deps
 	cmake --preset asan -DARMTRAJ_WERROR=$(WERROR) >/dev/null
 	cmake --build --preset asan -j$(JOBS)
 	ctest --preset asan -j$(JOBS)
+
+# The Python package (built by `make build` as build/release/python/armtraj), installed for Debian's python3 into
+# its site folder for local packages (/usr/local/lib/python3.11/dist-packages): `import armtraj` from anywhere.
+python: build
+	@site=$$($(PYTHON) -c 'import sysconfig; print(sysconfig.get_path("platlib"))'); \
+	install -d "$$site/armtraj" && install -m 644 $(BUILD)/release/python/armtraj/* "$$site/armtraj/" && \
+	cd / && $(PYTHON) -c "import armtraj; print('armtraj', armtraj.__version__, 'installed:', armtraj.__file__)"
 
 # clang-format (.clang-format) and at most 120 bytes per line: checked by `make test`, applied by `make format`.
 style: deps

@@ -1,0 +1,104 @@
+"""armtraj: time-optimal, smooth joint trajectories for industrial robot arms.
+
+Units: rad, rad/s, rad/s², rad/s³, s; lengths in mm.
+
+    import armtraj
+    task = armtraj.Task.paper()                       # or armtraj.Task.from_file("task.yaml")
+    plan = armtraj.plan(task, optimizer="gkso", seed=1)
+    print(plan.total_time, plan.optimum, plan.gap)    # cycle [s], certified optimum [s], gap [s]
+    t, q, qd, qdd = plan.sample(period=0.001)         # numpy arrays
+"""
+from __future__ import annotations
+
+import os as _os
+
+from ._armtraj import (  # noqa: F401  (the public names)
+    InputError,
+    OutputError,
+    PlanOutput,
+    Result,
+    Robot,
+    Task,
+    __version__,
+)
+from ._armtraj import _plan, _plan_times_ms  # noqa: F401
+from . import optim  # noqa: F401
+
+__all__ = ["InputError", "OutputError", "Plan", "Result", "Robot", "Task", "plan", "optim", "__version__"]
+
+
+class Plan:
+    """What `plan()` returns: every result (one per optimizer, or the scheme's own), the baseline, the physical
+    bound. Attribute access falls through to `best`, the fastest result: `plan.total_time`, `plan.gap`, …"""
+
+    def __init__(self, output: PlanOutput):
+        self._out = output
+        times = [r.total_time for r in output.results]
+        self._best = times.index(min(times))
+
+    @property
+    def results(self) -> list[Result]:
+        return list(self._out.results)
+
+    @property
+    def best(self) -> Result:
+        return self._out.results[self._best]
+
+    @property
+    def baseline(self) -> Result | None:
+        return self._out.baseline
+
+    @property
+    def task(self) -> Task:
+        return self._out.task
+
+    @property
+    def physical_lower_bound(self) -> float:
+        return self._out.lower_bound
+
+    def __getattr__(self, name):
+        return getattr(self.best, name)
+
+    def _index(self, result: str | None) -> int:
+        if result is None:
+            return self._best
+        names = [r.optimizer for r in self._out.results]
+        if result not in names:
+            raise ValueError(f"result: '{result}' is not one of {names}")
+        return names.index(result)
+
+    def sample(self, period: float | None = None, result: str | None = None):
+        """(t, q, qd, qdd) of a result (default: the best) at `period` [s] (default: the task's control period):
+        t has shape (K,), the others (K, dof)."""
+        return self._out.sample(self._index(result), period)
+
+    def to_ros_yaml(self, result: str | None = None) -> str:
+        """trajectory_msgs/JointTrajectory (ROS 2) YAML text of a result at the control period."""
+        return self._out.ros_yaml(self._index(result))
+
+    def to_csv(self, path: str | _os.PathLike, result: str | None = None, overwrite: bool = False) -> None:
+        """Writes the trajectory CSV of a result (t, q, qd, qdd per joint) to `path`; an existing file is an
+        error unless overwrite=True."""
+        with open(path, "w" if overwrite else "x", encoding="utf-8") as f:
+            f.write(self._out.csv(self._index(result)))
+
+    def summary_json(self) -> str:
+        """The text of summary.json (without the file list)."""
+        return self._out.summary_json()
+
+    def save(self, folder: str | _os.PathLike, outputs: list[str] | None = None) -> list[str]:
+        """Writes the files of `armtraj plan` into `folder` under the same rules (a new or empty folder, or one
+        armtraj wrote before); returns the files written."""
+        return self._out.save(_os.fspath(folder), outputs or [])
+
+    def __repr__(self) -> str:
+        rs = ", ".join(f"{r.optimizer} {r.total_time:.4f} s" for r in self._out.results)
+        return f"<armtraj.Plan of '{self._out.task.name}': {rs}>"
+
+
+def plan(task: Task, optimizer: str | None = None, mode: str | None = None, method: str | None = None,
+         seed: int | None = None) -> Plan:
+    """Plans `task` (the GIL is released while C++ plans). optimizer: one registered name, "all" or None (the
+    task's list); mode: "synchronized" | "per-joint"; method: "spline353" | "smooth" | "bspline"; seed overrides
+    the task's. Raises InputError (a ValueError) with the same message as `armtraj plan`."""
+    return Plan(_plan(task, optimizer, mode, method, seed))

@@ -1,0 +1,108 @@
+import os
+from typing import Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from . import optim as optim
+
+__version__: str
+
+class InputError(ValueError): ...
+class OutputError(OSError): ...
+
+class Robot:
+    @staticmethod
+    def paper() -> Robot: ...
+    @staticmethod
+    def from_file(path: str) -> Robot: ...
+    name: str
+    dof: int
+    joint_names: list[str]
+    joint_ranges: npt.NDArray[np.float64]  # (dof, 2) [rad or mm]
+    def fk(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # 4×4, mm
+    def jacobian(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # 6×dof
+    def ik(self, pose: npt.ArrayLike, *, near: npt.ArrayLike | None = None) -> list[npt.NDArray[np.float64]]: ...
+
+class Task:
+    def __init__(
+        self,
+        robot: Robot,
+        waypoints: npt.ArrayLike,
+        velocity: float | Sequence[float],
+        acceleration: float | Sequence[float],
+        *,
+        jerk: float | Sequence[float] | None = None,
+        smooth_jerk: float | None = None,
+        optimizers: list[str] | None = None,
+        method: str = "spline353",
+        mode: str = "synchronized",
+        seed: int = 1,
+        population: int = 50,
+        iterations: int = 50,
+        control_period: float = 0.001,
+        baseline_durations: Sequence[float] | None = None,
+        name: str = "task",
+    ) -> None: ...
+    @staticmethod
+    def paper() -> Task: ...
+    @staticmethod
+    def from_file(path: str) -> Task: ...
+    name: str
+    method: str
+    mode: str
+    seed: int
+    optimizers: list[str]
+    control_period: float
+    certify: bool
+    smooth_jerk: float | None
+    waypoints: npt.NDArray[np.float64]
+    joints: int
+    robot: Robot
+    def validate(self) -> None: ...
+
+class Result:
+    optimizer: str
+    method: str
+    mode: str
+    total_time: float
+    segment_times: npt.NDArray[np.float64]  # (dof, N-1) [s]
+    optimum: float | None
+    gap: float | None
+    optimum_interval: tuple[float | None, float | None]
+    lower_bound: float
+    reference: float | None
+    within_limits: bool
+    evaluations: int
+    runtime_ms: float
+    path_length_mm: float
+    convergence: list[npt.NDArray[np.float64]]
+    peaks: list[dict[str, float]]
+
+class PlanOutput: ...
+
+class Plan:
+    results: list[Result]
+    best: Result
+    baseline: Result | None
+    task: Task
+    physical_lower_bound: float
+    total_time: float
+    segment_times: npt.NDArray[np.float64]
+    optimum: float | None
+    gap: float | None
+    lower_bound: float
+    within_limits: bool
+    evaluations: int
+    convergence: list[npt.NDArray[np.float64]]
+    def sample(
+        self, period: float | None = None, result: str | None = None
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    def to_ros_yaml(self, result: str | None = None) -> str: ...
+    def to_csv(self, path: str | os.PathLike[str], result: str | None = None, overwrite: bool = False) -> None: ...
+    def summary_json(self) -> str: ...
+    def save(self, folder: str | os.PathLike[str], outputs: list[str] | None = None) -> list[str]: ...
+
+def plan(
+    task: Task, optimizer: str | None = None, mode: str | None = None, method: str | None = None, seed: int | None = None
+) -> Plan: ...

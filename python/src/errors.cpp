@@ -1,0 +1,38 @@
+#include "armtraj/error.hpp"
+#include "bindings.hpp"
+
+namespace armtraj::python {
+
+std::vector<double> to_vector(const py::handle& x, const char* what) {
+  py::array_t<double, py::array::c_style | py::array::forcecast> a;
+  try {
+    a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
+  } catch (const py::error_already_set&) {
+  }
+  if (!a || a.ndim() != 1) throw py::value_error(std::string(what) + ": expected a 1-D sequence of numbers");
+  return {a.data(), a.data() + a.size()};
+}
+
+std::vector<std::vector<double>> to_rows(const py::handle& x, const char* what) {
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
+  if (!a || a.ndim() != 2) throw py::value_error(std::string(what) + ": expected a 2-D array (rows × columns)");
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(a.shape(0)));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) rows[i].assign(a.data(i, 0), a.data(i, 0) + a.shape(1));
+  return rows;
+}
+
+py::array_t<double> to_array(const Eigen::MatrixXd& m) {
+  auto a = new_array({m.rows(), m.cols()});
+  auto r = a.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) r(i, j) = m(i, j);
+  return a;
+}
+
+void bind_errors(py::module_& m) {
+  // InputError is a ValueError: bad input, with the task file's message (file:line:column, field, value).
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<OutputError>(m, "OutputError", PyExc_OSError);
+}
+
+}  // namespace armtraj::python

@@ -1,0 +1,184 @@
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "armtraj/error.hpp"
+#include "armtraj/io/output_folder.hpp"
+#include "armtraj/io/results.hpp"
+#include "armtraj/plan/planner.hpp"
+#include "bindings.hpp"
+
+namespace armtraj::python {
+
+namespace {
+py::object maybe(double x) {
+  return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none());
+}
+
+py::array_t<double> segment_times(const plan::MethodResult& r) {
+  const std::size_t n = r.joints.size(), k = n ? r.joints[0].segment_times.size() : 0;
+  auto a = new_array({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(k)});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t s = 0; s < k; ++s) m(j, s) = r.joints[j].segment_times[s];
+  return a;
+}
+
+/// (t, q, qd, qdd): shapes (K,), (K, dof) ×3 — the samples at `period` (default: the task's control period).
+py::tuple sample(const plan::MethodResult& r, const py::object& period_or_none, double task_period) {
+  const double period = period_or_none.is_none() ? task_period : period_or_none.cast<double>();
+  std::vector<trajectory::Sample> s;
+  if (period == task_period && !r.samples.empty()) {
+    s = r.samples;
+  } else {
+    if (!(period > 0) || !std::isfinite(period)) throw py::value_error("period: expected a positive number [s]");
+    if (r.trajectory.duration() / period > 1e8) throw py::value_error("period: more than 10^8 samples");
+    py::gil_scoped_release release;
+    s = r.trajectory.sample(period);
+  }
+  const auto K = static_cast<py::ssize_t>(s.size()), n = static_cast<py::ssize_t>(r.trajectory.joints());
+  auto t = new_array({K});
+  auto q = new_array({K, n}), qd = new_array({K, n}), qdd = new_array({K, n});
+  double *pt = t.mutable_data(), *pq = q.mutable_data(), *pv = qd.mutable_data(), *pa = qdd.mutable_data();
+  for (py::ssize_t i = 0; i < K; ++i) {
+    const auto& x = s[static_cast<std::size_t>(i)];
+    pt[i] = x.t;
+    std::copy(x.q.begin(), x.q.end(), pq + i * n);
+    std::copy(x.qd.begin(), x.qd.end(), pv + i * n);
+    std::copy(x.qdd.begin(), x.qdd.end(), pa + i * n);
+  }
+  return py::make_tuple(t, q, qd, qdd);
+}
+
+plan::PlanOutput run(plan::Task task, const py::object& optimizer, const py::object& mode, const py::object& method,
+                     const py::object& seed) {
+  if (!optimizer.is_none() && optimizer.cast<std::string>() != "all") task.optimizers = {optimizer.cast<std::string>()};
+  if (!mode.is_none()) {
+    const auto m = util::from_string<plan::Mode>(mode.cast<std::string>());
+    if (!m) throw InputError("mode: " + util::not_a_name<plan::Mode>(mode.cast<std::string>()), "mode");
+    task.mode = *m;
+  }
+  if (!method.is_none()) task.method = method.cast<std::string>();
+  if (!seed.is_none()) task.settings.seed = seed.cast<std::uint64_t>();
+  py::gil_scoped_release release;
+  return plan::run_plan(std::move(task));
+}
+
+std::vector<std::string> joint_names(const plan::PlanOutput& p) {
+  std::vector<std::string> n;
+  for (const auto& j : p.task.robot.joints) n.push_back(j.name);
+  return n;
+}
+}  // namespace
+
+void bind_plan(py::module_& m) {
+  py::class_<plan::MethodResult>(m, "Result", "One planned trajectory (one optimizer, or a scheme's own solver).")
+      .def_readonly("optimizer", &plan::MethodResult::optimizer)
+      .def_readonly("method", &plan::MethodResult::method)
+      .def_property_readonly("mode", [](const plan::MethodResult& r) { return std::string(plan::to_string(r.mode)); })
+      .def_readonly("total_time", &plan::MethodResult::total_time, "cycle time [s]")
+      .def_property_readonly("segment_times", &segment_times, "(dof, N−1) array of segment durations [s]")
+      .def_property_readonly(
+          "optimum", [](const plan::MethodResult& r) { return maybe(r.optimum); },
+          "certified optimal cycle of the family [s], or None")
+      .def_property_readonly(
+          "gap", [](const plan::MethodResult& r) { return maybe(r.gap); },
+          "total_time − certified lower end [s], or None")
+      .def_property_readonly(
+          "optimum_interval",
+          [](const plan::MethodResult& r) { return py::make_tuple(maybe(r.optimum_lower), maybe(r.optimum_upper)); },
+          "(lower, upper): the optimal cycle lies within [s] (None when no certificate applies)")
+      .def_readonly("lower_bound", &plan::MethodResult::lower_bound, "physical lower bound of the cycle [s]")
+      .def_property_readonly("reference", [](const plan::MethodResult& r) { return maybe(r.reference); })
+      .def_readonly("within_limits", &plan::MethodResult::within_limits, "every limit holds (exact check)")
+      .def_readonly("evaluations", &plan::MethodResult::evaluations)
+      .def_readonly("runtime_ms", &plan::MethodResult::runtime_ms, "optimizer wall time [ms]")
+      .def_readonly("path_length_mm", &plan::MethodResult::path_length_mm)
+      .def_property_readonly(
+          "convergence",
+          [](const plan::MethodResult& r) {
+            std::vector<py::array_t<double>> c;
+            for (const auto& v : r.convergence) {
+              auto a = new_array({static_cast<py::ssize_t>(v.size())});
+              std::copy(v.begin(), v.end(), a.mutable_data());
+              c.push_back(a);
+            }
+            return c;
+          },
+          "best total time after each iteration: one array (synchronized) or one per joint")
+      .def_property_readonly(
+          "peaks",
+          [](const plan::MethodResult& r) {
+            std::vector<py::dict> p;
+            for (const auto& j : r.joints)
+              p.push_back(py::dict(py::arg("velocity") = j.peaks.v_abs, py::arg("acceleration") = j.peaks.a_abs,
+                                   py::arg("jerk") = j.peaks.j_abs, py::arg("position_min") = j.peaks.q_min,
+                                   py::arg("position_max") = j.peaks.q_max));
+            return p;
+          },
+          "exact peaks per joint")
+      .def("__repr__", [](const plan::MethodResult& r) {
+        return "<armtraj.Result " + r.optimizer + ": cycle " + std::to_string(r.total_time) + " s>";
+      });
+
+  py::class_<plan::PlanOutput>(m, "PlanOutput", "Everything the planner returns (wrapped by armtraj.Plan).")
+      .def_readonly("results", &plan::PlanOutput::results)
+      .def_property_readonly("baseline",
+                             [](const plan::PlanOutput& p) {
+                               return p.task.baseline_durations.empty() ? py::object(py::none()) : py::cast(p.baseline);
+                             })
+      .def_readonly("task", &plan::PlanOutput::task)
+      .def_property_readonly("lower_bound", [](const plan::PlanOutput& p) { return p.bound.cycle; })
+      .def(
+          "sample",
+          [](const plan::PlanOutput& p, std::size_t i, const py::object& period) {
+            return sample(p.results.at(i), period, p.task.control_period);
+          },
+          py::arg("index"), py::arg("period") = py::none())
+      .def(
+          "ros_yaml",
+          [](const plan::PlanOutput& p, std::size_t i) {
+            const auto& r = p.results.at(i);
+            return io::ros_trajectory_yaml(joint_names(p), r.samples, io::limit_violation(r, p.limits, joint_names(p)));
+          },
+          py::arg("index"))
+      .def(
+          "csv",
+          [](const plan::PlanOutput& p, std::size_t i) {
+            const auto& r = p.results.at(i);
+            return io::trajectory_csv(r.samples, io::limit_violation(r, p.limits, joint_names(p)));
+          },
+          py::arg("index"))
+      .def("summary_json", [](const plan::PlanOutput& p) { return io::summary_text(p, {}); })
+      .def(
+          "save",
+          [](const plan::PlanOutput& p, const std::string& folder, const std::vector<std::string>& outputs) {
+            py::gil_scoped_release release;
+            io::OutputFolder f(folder, folder);
+            io::WriteOptions o;
+            if (!outputs.empty()) o.outputs = {outputs.begin(), outputs.end()};
+            const auto rep = io::write_plan(p, f, o);
+            f.commit();
+            return rep.files;
+          },
+          py::arg("folder"), py::arg("outputs") = std::vector<std::string>{});
+
+  m.def("_plan", &run, py::arg("task"), py::arg("optimizer") = py::none(), py::arg("mode") = py::none(),
+        py::arg("method") = py::none(), py::arg("seed") = py::none());
+  m.def(
+      "_plan_times_ms",
+      [](const plan::Task& task, int repeats) {
+        py::gil_scoped_release release;
+        std::vector<double> ms;
+        for (int i = 0; i < repeats; ++i) {
+          const auto t0 = std::chrono::steady_clock::now();
+          (void)plan::run_plan(task);
+          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
+        return ms;
+      },
+      py::arg("task"), py::arg("repeats"), "Wall times of run_plan called from C++ (for the overhead benchmark).");
+}
+
+}  // namespace armtraj::python
