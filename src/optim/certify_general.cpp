@@ -96,33 +96,22 @@ ID make_const<ID>(double c) {
   return constant(c);
 }
 
-/// Junction state of the multipoint scheme (trajectory/multipoint.cpp), on a generic number type.
+/// The junction rule (trajectory/multipoint.hpp) on a generic number type: x/t as x·(1/t).
+template <class N>
+struct GenericOps {
+  [[nodiscard]] N zero() const { return make_const<N>(0); }
+  template <class X>
+  [[nodiscard]] N over(const X& x, const N& t) const {
+    return x * recip(t);
+  }
+  [[nodiscard]] N over_sq(double x, const N& t) const {
+    const N it = recip(t);
+    return x * (it * it);
+  }
+};
 template <class N>
 void junction(const double* q, const N* t, std::size_t n, std::size_t k, N& v, N& a) {
-  v = make_const<N>(0);
-  a = make_const<N>(0);
-  if (k == 0 || k + 1 >= n) return;
-  if (k == 1) {
-    const double D = q[1] - q[0];
-    const N it = recip(t[0]);
-    v = (3 * D) * it;
-    a = (6 * D) * (it * it);
-    return;
-  }
-  if (k == n - 2) {
-    const double D = q[n - 1] - q[n - 2];
-    const N it = recip(t[n - 2]);
-    v = (3 * D) * it;
-    a = (-6 * D) * (it * it);
-    return;
-  }
-  const N& h0 = t[k - 1];
-  const N& h1 = t[k];
-  const double D0 = q[k] - q[k - 1], D1 = q[k + 1] - q[k];
-  const N s0 = D0 * recip(h0), s1 = D1 * recip(h1);
-  const N isum = recip(h0 + h1);
-  if (D0 * D1 > 0) v = (h1 * s0 + h0 * s1) * isum;
-  a = 2.0 * ((s1 - s0) * isum);
+  trajectory::junction_rule(q, t, n, k, v, a, GenericOps<N>{});
 }
 
 /// d-th time derivative at normalised time s of quintic segment k (1 ≤ k ≤ n − 3).

@@ -2,31 +2,16 @@
 
 namespace armtraj::trajectory {
 
+namespace {
+struct DoubleOps {
+  [[nodiscard]] double zero() const { return 0.0; }
+  [[nodiscard]] double over(double x, double t) const { return x / t; }
+  [[nodiscard]] double over_sq(double x, double t) const { return x / (t * t); }
+};
+}  // namespace
+
 void multipoint_junction_state(const double* q, const double* t, std::size_t n, std::size_t k, double& v, double& a) {
-  v = a = 0;
-  if (k == 0 || k + 1 >= n) return;  // rest at both ends
-  if (n == 3) {                      // the only interior junction follows the cubic from rest
-    const double D = q[1] - q[0];
-    v = 3 * D / t[0];
-    a = 6 * D / (t[0] * t[0]);
-    return;
-  }
-  if (k == 1) {  // end of the cubic from rest
-    const double D = q[1] - q[0];
-    v = 3 * D / t[0];
-    a = 6 * D / (t[0] * t[0]);
-    return;
-  }
-  if (k == n - 2) {  // start of the cubic to rest
-    const double D = q[n - 1] - q[n - 2];
-    v = 3 * D / t[n - 2];
-    a = -6 * D / (t[n - 2] * t[n - 2]);
-    return;
-  }
-  const double h0 = t[k - 1], h1 = t[k];
-  const double s0 = (q[k] - q[k - 1]) / h0, s1 = (q[k + 1] - q[k]) / h1;
-  v = s0 * s1 > 0 ? (h1 * s0 + h0 * s1) / (h0 + h1) : 0.0;
-  a = 2 * (s1 - s0) / (h0 + h1);
+  junction_rule(q, t, n, k, v, a, DoubleOps{});
 }
 
 Segment multipoint_segment(const double* q, const double* t, std::size_t n, std::size_t k) {
