@@ -104,7 +104,9 @@ inline std::string sha256_of(const Sandbox& sb, const fs::path& file) {
   if (pid == 0) {
     const int fo = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(fo, 1);
-    ::execl("/usr/bin/sha256sum", "sha256sum", file.c_str(), static_cast<char*>(nullptr));
+    std::string prog = "sha256sum", path = file.string();
+    char* argv[] = {prog.data(), path.data(), nullptr};
+    ::execv("/usr/bin/sha256sum", argv);
     ::_exit(127);
   }
   int st = 0;

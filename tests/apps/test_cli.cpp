@@ -1,6 +1,9 @@
 // End-to-end tests of the armtraj program: outputs re-read and checked, and one test per class of
 // bad input (exit code 2, one clear line, the output folder untouched).
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -29,11 +32,25 @@ fs::path scratch() {
   return d;
 }
 
+/// Runs the program with `args` split at spaces (an argument vector, no shell), stdout and stderr to files.
 CliRun run(const std::string& args) {
   const auto d = scratch();
   const auto o = d / "stdout.txt", e = d / "stderr.txt";
-  const std::string cmd = std::string(ARMTRAJ_CLI) + " " + args + " >" + o.string() + " 2>" + e.string();
-  const int st = std::system(cmd.c_str());
+  std::vector<std::string> words = {ARMTRAJ_CLI};
+  std::istringstream split(args);
+  for (std::string w; split >> w;) words.push_back(w);
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, o.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, e.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, ARMTRAJ_CLI, &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  int st = 0;
+  if (rc != 0 || ::waitpid(pid, &st, 0) != pid) return {-1, "", "spawn failed"};
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(o), slurp(e)};
 }
 

@@ -591,14 +591,16 @@ TEST(Safety1_NoShell, NoSourceFileCallsSystemOrPopen) {
   EXPECT_FALSE(calls_any("catch (const std::system_error&) {", shell));
   EXPECT_FALSE(calls_any("filesystem(x)", shell));
   std::size_t files = 0;
-  for (const char* dir : {"src", "apps"})
+  // the program, and everything that runs it: tests, the Python package, fuzzers, benchmarks, examples
+  for (const char* dir : {"src", "apps", "tests", "python", "fuzz", "bench", "examples"})
     for (const auto& e : fs::recursive_directory_iterator(fs::path(ARMTRAJ_SOURCE_DIR) / dir)) {
       if (!e.is_regular_file()) continue;
       ++files;
       std::istringstream in(slurp(e.path()));
       std::string line;
       for (int n = 1; std::getline(in, line); ++n)
-        EXPECT_FALSE(calls_any(line, shell)) << e.path() << ":" << n << ": " << line;
+        if (line.find("calls_any(") == std::string::npos)  // the checks of the check above
+          EXPECT_FALSE(calls_any(line, shell)) << e.path() << ":" << n << ": " << line;
     }
   EXPECT_GT(files, 20u);
 }
