@@ -231,10 +231,15 @@ std::vector<std::vector<std::size_t>> groups_of(const Task& task) {
   return groups;
 }
 
-optim::Certificate certify_group(const Task& task, const scheme::Scheme& s, std::size_t g, std::size_t groups) {
+optim::Certificate certify_group(const Task& task, const scheme::Scheme& s, std::size_t g, std::size_t groups,
+                                 std::size_t joints) {
   optim::CertifyOptions co;
   co.tolerance = task.certify_tolerance;
-  co.max_seconds = task.waypoints.size() <= 4 ? 30.0 : 3.0;
+  // A box budget, never a wall-clock limit, ends the search: the same input gives the same certificate on any
+  // machine load. 2–4 waypoints certify within a few thousand boxes; 5–9 use the interval-gradient bounds at
+  // about 40,000 boxes/s for one joint (a box costs about the group's joint count), so 150,000 boxes per joint
+  // of the group keep a plan within seconds (status "budget", bounds still valid).
+  co.max_boxes = task.waypoints.size() <= 4 ? 2'000'000 : 150'000 / std::max<std::size_t>(1, joints);
   optim::Certificate cert;
   if (task.certify && s.certifiable()) cert = s.certify(co);
   if (cert.status == optim::Certificate::Status::Infeasible) {
@@ -321,7 +326,7 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   std::vector<std::unique_ptr<scheme::Scheme>> schemes;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     schemes.push_back(entry.make(scheme_input(task, groups[g], out.limits)));
-    out.certificates.push_back(certify_group(task, *schemes.back(), g, groups.size()));
+    out.certificates.push_back(certify_group(task, *schemes.back(), g, groups.size(), groups[g].size()));
   }
   for (const auto& name : task.optimizers) {
     say(fmt::format("optimizing with {} ({} × {}, seed {})", name, task.settings.population, task.settings.iterations,

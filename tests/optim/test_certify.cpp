@@ -151,7 +151,7 @@ TEST(Certify, FiveAndSixWaypointBoundsAreValid) {
     const auto box = optim::default_duration_box(obj, 0.05, 8);
     optim::CertifyOptions o;
     o.tolerance = 1e-4;
-    o.max_seconds = ARMTRAJ_SANITIZED ? 4 : 2;
+    o.max_boxes = ARMTRAJ_SANITIZED ? 20000 : 80000;  // a box budget: the same outcome on any machine load
     const auto c = optim::certify_optimum(obj, box.lower, box.upper, o);
     ++problems;
     // a closed search is a complete proof: certified optimum, or no feasible durations at all

@@ -1,6 +1,8 @@
 // The planner: physical bound, synchronized and per-joint plans against their certificates, the
 // smooth method's guarantees on the paper task and on random tasks.
+#include <atomic>
 #include <random>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -145,4 +147,32 @@ TEST(Smooth, RandomTasksNeverViolateAndNeverLoseTo353) {
     }
     ASSERT_GE(r.trajectory.duration(), plan::physical_lower_bound(t).cycle * (1 - 1e-12));
   }
+}
+
+TEST(Planner, CertificatesOfLongTasksDoNotDependOnMachineLoad) {
+  // Six waypoints: the general certificate stops at its box budget, never at a time limit, so a run on a loaded
+  // machine reports the same interval as a run on an idle one.
+  auto t = plan::paper_task();
+  t.waypoints.push_back({1.0, -0.2, -0.8, 0.1, 0.45, 0.3});
+  t.waypoints.push_back({0.4, 0.37, -0.05, 0.26, 0.12, 0.02});
+  t.baseline_durations.clear();
+  t.optimizers = {"gkso"};
+  t.settings.iterations = 10;
+  const auto quiet = plan::run_plan(t);
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> load;
+  for (int i = 0; i < 3; ++i)
+    load.emplace_back([&] {
+      volatile double x = 1;
+      while (!stop) x = x * 1.0000001 + 1e-9;
+    });
+  const auto busy = plan::run_plan(t);
+  stop = true;
+  for (auto& th : load) th.join();
+  ASSERT_EQ(quiet.certificates.size(), 1u);
+  EXPECT_EQ(quiet.certificates[0].status, optim::Certificate::Status::Budget);
+  EXPECT_EQ(quiet.certificates[0].boxes, busy.certificates[0].boxes);
+  EXPECT_EQ(quiet.certificates[0].lower, busy.certificates[0].lower);
+  EXPECT_EQ(quiet.results[0].optimum_lower, busy.results[0].optimum_lower);
+  EXPECT_EQ(quiet.results[0].total_time, busy.results[0].total_time);
 }

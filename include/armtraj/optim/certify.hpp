@@ -12,6 +12,7 @@
 /// from points that pass the exact limit check. On exit, every point of the search box with a total
 /// below `lower` is infeasible, and `x` (total `upper`) is feasible: the gap upper − lower ≤ tolerance.
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,9 @@ namespace armtraj::optim {
 struct CertifyOptions {
   double tolerance = 1e-6;            ///< certified gap [s]
   std::size_t max_boxes = 2'000'000;  ///< stop (status "budget", bounds still valid) after this many boxes
-  double max_seconds = 5.0;           ///< …or after this wall-clock time [s]
+  /// …or after this wall-clock time [s]. Infinite by default: a time limit makes the reported interval depend
+  /// on the machine's load, so the planner bounds the work by boxes only (deterministic results).
+  double max_seconds = std::numeric_limits<double>::infinity();
   /// Relative slack on limits when proving infeasibility, covering floating-point rounding.
   double rounding_margin = 1e-9;
 };
