@@ -76,7 +76,7 @@ bench: build
 docs: build
 	./$(BUILD)/release/apps/armtraj experiment --quiet --out $(BUILD)/docs-experiment
 	cd $(BUILD)/docs-experiment && cp report.md *.csv *.png $(CURDIR)/docs/experiment/
-	rm -f docs/experiment/runs.csv
+	rm -f docs/experiment/runs.csv docs/experiment/smooth_vs_353.csv
 	./$(BUILD)/release/apps/armtraj plan --quiet --out $(BUILD)/docs-plan
 	./$(BUILD)/release/apps/armtraj plan --quiet --method smooth --out $(BUILD)/docs-smooth
 	mkdir -p docs/images
@@ -85,6 +85,8 @@ docs: build
 	cp $(BUILD)/docs-smooth/accelerations.png docs/images/smooth_accelerations.png
 	./$(BUILD)/release/apps/armtraj workspace --quiet --out $(BUILD)/docs-ws
 	cp $(BUILD)/docs-ws/workspace.png docs/images/workspace.png
+	rm -f docs/images/python_velocities.png
+	PYTHONPATH=$(BUILD)/release/python $(PYTHON) examples/python/plan_paper_task.py --out docs/images/python_velocities.png
 
 clean:
 	rm -rf $(BUILD)
