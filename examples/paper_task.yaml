@@ -20,7 +20,7 @@ settings:
   init: uniform              # uniform | chaotic (logistic map)
 seed: 1
 mode: synchronized           # synchronized (all joints pass each waypoint together) | per-joint (the paper's)
-method: spline353            # spline353 | smooth | bspline (docs/method.md §4, §9, §10)
+method: spline353            # spline353 | smooth | bspline | stop (docs/method.md §4, §9–§11)
 control_period: 0.001        # [s] sampling of the written trajectories
 baseline_durations: [3, 8, 3]  # the unoptimized 3-5-3 of the paper
 search:                      # duration box of the optimizers; lower ends also follow from the limits

@@ -301,6 +301,7 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   if (entry.synchronized_only) task.mode = Mode::Synchronized;
   out.limits = effective_limits(task);
   out.bound = physical_lower_bound(task);
+  out.jerk_bound = jerk_aware_lower_bound(task);
   {
     robot::Kinematics kin(task.robot);
     for (const auto& w : task.waypoints) out.tool_waypoints.push_back(tool_position(kin, w));

@@ -2,6 +2,7 @@
 #include "armtraj/scheme/bspline.hpp"
 #include "armtraj/scheme/smooth.hpp"
 #include "armtraj/scheme/spline353.hpp"
+#include "armtraj/scheme/stop.hpp"
 
 namespace armtraj::scheme {
 
@@ -13,6 +14,8 @@ std::vector<Entry>& builtin_schemes() {
        true, true, [](Input in) { return std::make_unique<Smooth>(std::move(in)); }},
       {"bspline", "quintic B-spline (C4)", "C4 quintic B-spline through the waypoints; knot intervals optimised", false,
        false, true, [](Input in) { return std::make_unique<BSpline>(in); }},
+      {"stop", "stop at every waypoint", "time-optimal jerk-limited rest-to-rest through every waypoint (baseline)",
+       true, true, true, [](Input in) { return std::make_unique<Stop>(std::move(in)); }},
   };
   return r;
 }

@@ -20,4 +20,10 @@ double rest_to_rest_time(double distance, double v, double a);
 
 LowerBound physical_lower_bound(const Task& task);
 
+/// The same under the limits the task's scheme plans with (effective_limits), jerk-aware: a joint whose
+/// waypoints form one monotone run starts and ends at rest with zero acceleration, so its time is at least the
+/// third-order rest-to-rest time (trajectory/scurve.hpp); other joints keep the bang-bang bound of their runs.
+/// No trajectory within those limits is faster (docs/method.md §11). Paper task, jerk 20: 2.830 s (joint 1).
+LowerBound jerk_aware_lower_bound(const Task& task);
+
 }  // namespace armtraj::plan

@@ -64,9 +64,10 @@ struct PlanOutput {
   std::vector<std::size_t> ik_solutions;  ///< per Cartesian waypoint: number of IK solutions
   MethodResult baseline;                  ///< the unoptimized durations (empty when the task has none)
   std::vector<MethodResult> results;
-  std::vector<optim::Certificate> certificates;       ///< one (synchronized) or one per joint
-  std::vector<trajectory::JointLimits> limits;        ///< the limits planned under (effective_limits)
-  LowerBound bound;                                   ///< physical lower bound of the cycle
+  std::vector<optim::Certificate> certificates;  ///< one (synchronized) or one per joint
+  std::vector<trajectory::JointLimits> limits;   ///< the limits planned under (effective_limits)
+  LowerBound bound;                              ///< physical lower bound of the cycle (bang-bang)
+  LowerBound jerk_bound;                         ///< jerk-aware lower bound under the effective limits (plan/bound.hpp)
   std::vector<std::array<double, 3>> tool_waypoints;  ///< end-effector origin at each waypoint [mm]
   /// Every result, the baseline first when there is one.
   [[nodiscard]] std::vector<const MethodResult*> all_results() const;

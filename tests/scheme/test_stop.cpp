@@ -1,0 +1,79 @@
+// The stop scheme and the jerk-aware lower bound: every segment is the slowest joint's time-optimal rest-to-rest
+// motion, every joint at rest at every waypoint; on random tasks every scheme's cycle is at least the bound.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "armtraj/error.hpp"
+#include "armtraj/plan/bound.hpp"
+#include "armtraj/plan/planner.hpp"
+#include "armtraj/trajectory/scurve.hpp"
+#include "support.hpp"
+
+using namespace armtraj;
+
+TEST(Stop, PaperTaskStopsAtEveryWaypointInTheSlowestJointsMinimalTime) {
+  auto t = plan::paper_task();
+  t.method = "stop";
+  const auto out = plan::run_plan(t);
+  const auto& r = out.results.front();
+  EXPECT_EQ(r.optimizer, "stop");
+  EXPECT_TRUE(r.within_limits);
+  double total = 0, at = 0;
+  for (std::size_t k = 0; k + 1 < t.waypoints.size(); ++k) {
+    double slowest = 0;
+    for (std::size_t j = 0; j < 6; ++j)
+      slowest = std::max(slowest, trajectory::rest_to_rest_time(t.waypoints[k + 1][j] - t.waypoints[k][j], 1.5, 2, 20));
+    EXPECT_DOUBLE_EQ(r.joints[0].segment_times[k], slowest);
+    total += slowest;
+    at += slowest;
+    const auto s = r.trajectory.at(at);
+    for (std::size_t j = 0; j < 6; ++j) {
+      EXPECT_NEAR(s.q[j], t.waypoints[k + 1][j], 1e-9);
+      EXPECT_NEAR(s.qd[j], 0, 1e-9);
+      EXPECT_NEAR(s.qdd[j], 0, 1e-9);
+    }
+  }
+  EXPECT_NEAR(r.total_time, total, 1e-12);
+  EXPECT_NEAR(r.total_time, 4.697, 5e-4) << "the published figure of a jerk-limited generator stopping at each one";
+  EXPECT_NEAR(out.jerk_bound.cycle, 2.83, 1e-12);
+  EXPECT_GE(r.total_time, out.jerk_bound.cycle);
+}
+
+TEST(JerkAwareBound, NoSchemeBeatsItOnRandomTasks) {
+  std::mt19937_64 g(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int c = 0; c < test::cases(40); ++c) {
+    auto t = plan::paper_task();
+    t.baseline_durations.clear();
+    t.optimizers = {"gkso"};
+    t.settings.iterations = 20;
+    t.settings.population = 20;
+    t.certify = false;  // the bound is compared with every cycle, certified or not
+    t.waypoints.clear();
+    const std::size_t n = 2 + static_cast<std::size_t>(c % 4);
+    for (std::size_t k = 0; k < n; ++k) {
+      std::vector<double> w;
+      for (const auto& j : t.robot.joints) w.push_back(j.lower + (0.1 + 0.8 * u(g)) * (j.upper - j.lower));
+      t.waypoints.push_back(w);
+    }
+    for (auto& l : t.limits) {
+      l.max_velocity = 0.5 + 1.5 * u(g);
+      l.max_acceleration = 0.5 + 2.5 * u(g);
+    }
+    t.smooth_jerk = 5 + 35 * u(g);
+    t.max_duration = 30;
+    for (const std::string m : {"stop", "bspline", "spline353"}) {
+      t.method = m;
+      try {
+        const auto out = plan::run_plan(t);
+        for (const auto& r : out.results) {
+          ASSERT_TRUE(r.within_limits);
+          ASSERT_GE(r.total_time, out.jerk_bound.cycle * (1 - 1e-12)) << m << " case " << c;
+          ASSERT_GE(out.jerk_bound.cycle, out.bound.cycle * (1 - 1e-15));
+        }
+      } catch (const InputError&) {  // no durations in the box: nothing to compare
+      }
+    }
+  }
+}
