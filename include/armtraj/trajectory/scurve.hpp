@@ -1,8 +1,8 @@
 #pragma once
 /// @file scurve.hpp
 /// The time-optimal third-order rest-to-rest motion of one joint (docs/method.md §11): over a distance D
-/// with |q̇| ≤ V, |q̈| ≤ A, |jerk| ≤ J (J = +∞: the second-order bang-bang profile), from rest (q̇ = q̈ = 0)
-/// to rest.
+/// with |q̇| ≤ V, |q̈| ≤ A, |jerk| ≤ J (J = +∞: the second-order bang-bang profile), from rest
+/// (q̇ = q̈ = 0) to rest.
 /// The profile has up to seven constant-jerk phases: +J, 0, −J (accelerate to the peak velocity), cruise,
 /// −J, 0, +J. Longer durations T ≥ T_min are reached by time scaling (q̇/s, q̈/s², jerk/s³ with s = T/T_min),
 /// which keeps every limit.
