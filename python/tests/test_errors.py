@@ -49,3 +49,29 @@ def test_python_built_tasks_name_the_field():
         armtraj.Task(robot, w, 1.5, 2.0, method="nope")
     with pytest.raises(armtraj.InputError, match="mode: value 'x' is not a mode"):
         armtraj.plan(armtraj.Task.paper(), mode="x")
+
+
+def test_unreachable_cartesian_waypoint_missing_file_and_bad_robot(cli, tmp_path):
+    from conftest import SOURCE
+
+    text = (SOURCE / "examples" / "cartesian_task.yaml").read_text(encoding="utf-8")
+    text = text.replace("robot: paper_robot.yaml", "robot: paper").replace("[41.31, 26.003, 354.773]",
+                                                                           "[4100, 26.003, 354.773]")
+    path = tmp_path / "unreachable.yaml"
+    path.write_text(text, encoding="utf-8")
+    code, _, err = cli("plan", "--task", str(path), "--quiet", "--out", "o")
+    assert code == 2
+    with pytest.raises(armtraj.InputError) as e:
+        armtraj.plan(armtraj.Task.from_file(str(path)))
+    assert "waypoints.cartesian[2]" in str(e.value) and str(e.value) in err
+    code, _, err = cli("plan", "--task", "/nonexistent/task.yaml", "--quiet", "--out", "o")
+    with pytest.raises(armtraj.InputError, match="/nonexistent/task.yaml: cannot open file") as e:
+        armtraj.Task.from_file("/nonexistent/task.yaml")
+    assert code == 2 and str(e.value) in err
+    robot = tmp_path / "robot.yaml"
+    robot.write_text("convention: standard\njoints:\n  - {alpha: 0, a: 1, d: 0, range: [2, 1], max_velocity: 1, "
+                     "max_acceleration: 1}\n", encoding="utf-8")
+    code, _, err = cli("fk", "--q=0", "--robot", str(robot))
+    with pytest.raises(armtraj.InputError, match="lower 2 > upper 1") as e:
+        armtraj.Robot.from_file(str(robot))
+    assert code == 2 and str(e.value) in err and "robot.yaml:3:" in str(e.value)

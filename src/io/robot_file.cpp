@@ -29,13 +29,10 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
     jt.name = j["name"] ? r.name(j["name"], jp + ".name") : fmt::format("joint{}", i + 1);
     if (j["type"]) {
       const auto t = r.string(j["type"], jp + ".type");
-      if (t == "revolute")
-        jt.type = robot::JointType::Revolute;
-      else if (t == "prismatic")
-        jt.type = robot::JointType::Prismatic;
+      if (const auto type = util::from_string<robot::JointType>(t))
+        jt.type = *type;
       else
-        r.fail(j["type"], jp + ".type",
-               fmt::format("value '{}' is not a joint type, expected 'revolute' or 'prismatic'", t));
+        r.fail(j["type"], jp + ".type", util::not_a_name<robot::JointType>(t));
     }
     jt.alpha = r.number(r.required(j, jp, "alpha"), jp + ".alpha");
     jt.a = r.number(r.required(j, jp, "a"), jp + ".a");
@@ -78,7 +75,7 @@ std::string robot_to_yaml(const robot::Robot& rb) {
   e << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
   for (const auto& j : rb.joints) {
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << j.name;
-    e << YAML::Key << "type" << YAML::Value << (j.type == robot::JointType::Revolute ? "revolute" : "prismatic");
+    e << YAML::Key << "type" << YAML::Value << util::name_of(j.type);
     e << YAML::Key << "alpha" << YAML::Value << j.alpha << YAML::Key << "a" << YAML::Value << j.a;
     e << YAML::Key << "d" << YAML::Value << j.d << YAML::Key << "offset" << YAML::Value << j.offset;
     e << YAML::Key << "range" << YAML::Value << YAML::Flow << YAML::BeginSeq << j.lower << j.upper << YAML::EndSeq;

@@ -599,8 +599,9 @@ TEST(Safety1_NoShell, NoSourceFileCallsSystemOrPopen) {
       std::istringstream in(slurp(e.path()));
       std::string line;
       for (int n = 1; std::getline(in, line); ++n)
-        if (line.find("calls_any(") == std::string::npos)  // the checks of the check above
+        if (line.find("calls_any(") == std::string::npos) {  // the checks of the check above
           EXPECT_FALSE(calls_any(line, shell)) << e.path() << ":" << n << ": " << line;
+        }
     }
   EXPECT_GT(files, 20u);
 }

@@ -24,11 +24,15 @@ void expect_valid(double q0, double D, double T, double V, double A, double J, c
   for (const auto& s : segs) {
     ASSERT_NEAR(s.position(0), q, 1e-12 * scale) << what;
     ASSERT_NEAR(s.velocity(0), v, 1e-12 * (1 + V)) << what;
-    if (std::isfinite(J)) ASSERT_NEAR(s.acceleration(0), a, 1e-12 * (1 + A)) << what;  // bang-bang: a jumps
+    if (std::isfinite(J)) {  // bang-bang: a jumps
+      ASSERT_NEAR(s.acceleration(0), a, 1e-12 * (1 + A)) << what;
+    }
     const auto e = trajectory::extrema(s);
     ASSERT_LE(e.v_abs, V * (1 + 1e-12)) << what;
     ASSERT_LE(e.a_abs, A * (1 + 1e-12)) << what;
-    if (std::isfinite(J)) ASSERT_LE(e.j_abs, J * (1 + 1e-12)) << what;
+    if (std::isfinite(J)) {
+      ASSERT_LE(e.j_abs, J * (1 + 1e-12)) << what;
+    }
     for (int i = 0; i <= 20; ++i)  // never against the direction of travel
       ASSERT_GE(s.velocity(s.duration * i / 20) * (D < 0 ? -1 : 1), -1e-12 * (1 + V)) << what;
     q = s.position(s.duration);
@@ -39,7 +43,9 @@ void expect_valid(double q0, double D, double T, double V, double A, double J, c
   EXPECT_NEAR(t, T, 1e-12 * (1 + T)) << what;
   EXPECT_NEAR(q, q0 + D, 1e-9 * scale) << what;
   EXPECT_NEAR(v, 0, 1e-9 * (1 + V)) << what;
-  if (std::isfinite(J)) EXPECT_NEAR(a, 0, 1e-9 * (1 + A)) << what;
+  if (std::isfinite(J)) {
+    EXPECT_NEAR(a, 0, 1e-9 * (1 + A)) << what;
+  }
 }
 }  // namespace
 

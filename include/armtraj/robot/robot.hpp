@@ -53,6 +53,13 @@ const char* to_string(DhConvention c);
 }  // namespace armtraj::robot
 
 template <>
+struct armtraj::util::EnumNames<armtraj::robot::JointType> {
+  static constexpr std::string_view what = "a joint type";
+  static constexpr std::array<std::pair<robot::JointType, std::string_view>, 2> table{
+      {{robot::JointType::Revolute, "revolute"}, {robot::JointType::Prismatic, "prismatic"}}};
+};
+
+template <>
 struct armtraj::util::EnumNames<armtraj::robot::DhConvention> {
   static constexpr std::string_view what = "a DH convention";
   static constexpr std::array<std::pair<robot::DhConvention, std::string_view>, 2> table{
