@@ -18,6 +18,6 @@ if(ARMTRAJ_BUILD_TESTS)
   add_test(NAME Python.pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set(env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "ARMTRAJ_CLI=$<TARGET_FILE:armtraj_cli>"
-          "ARMTRAJ_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+          "ARMTRAJ_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1")  # nothing written to the tree
   set_tests_properties(Python.pytest PROPERTIES TIMEOUT 900 ENVIRONMENT "${env}")
 endif()
