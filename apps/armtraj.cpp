@@ -243,13 +243,10 @@ int cmd_plan(const PlanArgs& a) {
     std::string item;
     std::istringstream list(a.outputs);
     while (std::getline(list, item, ',')) wo.outputs.insert(item);
-    const auto known = io::output_names();
     for (const auto& o : wo.outputs)
-      if (std::find(known.begin(), known.end(), o) == known.end())
-        throw io::InputError(
-            fmt::format("--outputs '{}': '{}' is not an output, expected a comma-separated list of "
-                        "csv, ros, json, plots",
-                        a.outputs, o));
+      if (!io::not_an_output(o).empty())
+        throw io::InputError(fmt::format("--outputs '{}': '{}' is not an output, expected a comma-separated list of {}",
+                                         a.outputs, o, fmt::join(io::output_names(), ", ")));
   }
   if (a.no_plots) wo.outputs.erase("plots");
   if (!a.seed.empty()) t.settings.seed = parse_count("--seed", a.seed, 0, std::uint64_t{1} << 62);

@@ -4,11 +4,7 @@
 namespace armtraj::python {
 
 std::vector<double> to_vector(const py::handle& x, const char* what) {
-  py::array_t<double, py::array::c_style | py::array::forcecast> a;
-  try {
-    a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
-  } catch (const py::error_already_set&) {
-  }
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);  // empty if not numeric
   if (!a || a.ndim() != 1) throw py::value_error(std::string(what) + ": expected a 1-D sequence of numbers");
   return {a.data(), a.data() + a.size()};
 }

@@ -28,15 +28,14 @@ py::array_t<double> segment_times(const plan::MethodResult& r) {
 /// (t, q, qd, qdd): shapes (K,), (K, dof) ×3 — the samples at `period` (default: the task's control period).
 py::tuple sample(const plan::MethodResult& r, const py::object& period_or_none, double task_period) {
   const double period = period_or_none.is_none() ? task_period : period_or_none.cast<double>();
-  std::vector<trajectory::Sample> s;
-  if (period == task_period && !r.samples.empty()) {
-    s = r.samples;
-  } else {
+  std::vector<trajectory::Sample> other;  // only when the period is not the task's (whose samples are kept)
+  if (period != task_period || r.samples.empty()) {
     if (!(period > 0) || !std::isfinite(period)) throw py::value_error("period: expected a positive number [s]");
     if (r.trajectory.duration() / period > 1e8) throw py::value_error("period: more than 10^8 samples");
     py::gil_scoped_release release;
-    s = r.trajectory.sample(period);
+    other = r.trajectory.sample(period);
   }
+  const auto& s = other.empty() ? r.samples : other;
   const auto K = static_cast<py::ssize_t>(s.size()), n = static_cast<py::ssize_t>(r.trajectory.joints());
   auto t = new_array({K});
   auto q = new_array({K, n}), qd = new_array({K, n}), qdd = new_array({K, n});
@@ -54,11 +53,7 @@ py::tuple sample(const plan::MethodResult& r, const py::object& period_or_none, 
 plan::PlanOutput run(plan::Task task, const py::object& optimizer, const py::object& mode, const py::object& method,
                      const py::object& seed) {
   if (!optimizer.is_none() && optimizer.cast<std::string>() != "all") task.optimizers = {optimizer.cast<std::string>()};
-  if (!mode.is_none()) {
-    const auto m = util::from_string<plan::Mode>(mode.cast<std::string>());
-    if (!m) throw InputError("mode: " + util::not_a_name<plan::Mode>(mode.cast<std::string>()), "mode");
-    task.mode = *m;
-  }
+  if (!mode.is_none()) task.mode = util::parse_name<plan::Mode>(mode.cast<std::string>(), "mode");
   if (!method.is_none()) task.method = method.cast<std::string>();
   if (!seed.is_none()) task.settings.seed = seed.cast<std::uint64_t>();
   py::gil_scoped_release release;

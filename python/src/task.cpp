@@ -33,21 +33,11 @@ plan::Task make_task(const robot::Kinematics& robot, const py::handle& waypoints
   const std::size_t n = t.joints();
   const auto v = per_joint(velocity, n, "limits.velocity"), a = per_joint(acceleration, n, "limits.acceleration");
   const auto j = jerk.is_none() ? std::vector<double>(n, INFINITY) : per_joint(jerk, n, "limits.jerk");
-  for (std::size_t k = 0; k < n; ++k) {
-    trajectory::JointLimits l;
-    l.lower = t.robot.joints[k].lower;
-    l.upper = t.robot.joints[k].upper;
-    l.max_velocity = v[k];
-    l.max_acceleration = a[k];
-    l.max_jerk = j[k];
-    t.limits.push_back(l);
-  }
+  t.limits = plan::joint_limits(t.robot, v, a, j);
   if (!smooth_jerk.is_none()) t.smooth_jerk = smooth_jerk.cast<double>();
   if (!optimizers.is_none()) t.optimizers = optimizers.cast<std::vector<std::string>>();
   t.method = method;
-  const auto m = util::from_string<plan::Mode>(mode);
-  if (!m) throw InputError("mode: " + util::not_a_name<plan::Mode>(mode), "mode");
-  t.mode = *m;
+  t.mode = util::parse_name<plan::Mode>(mode, "mode");
   t.settings.seed = seed;
   t.settings.population = population;
   t.settings.iterations = iterations;
@@ -87,11 +77,7 @@ void bind_task(py::module_& m) {
       .def_readwrite("smooth_jerk", &plan::Task::smooth_jerk, "[rad/s³] for jerk-limited schemes, or None")
       .def_property(
           "mode", [](const plan::Task& t) { return std::string(plan::to_string(t.mode)); },
-          [](plan::Task& t, const std::string& s) {
-            const auto m = util::from_string<plan::Mode>(s);
-            if (!m) throw InputError("mode: " + util::not_a_name<plan::Mode>(s), "mode");
-            t.mode = *m;
-          })
+          [](plan::Task& t, const std::string& s) { t.mode = util::parse_name<plan::Mode>(s, "mode"); })
       .def_property(
           "seed", [](const plan::Task& t) { return t.settings.seed; },
           [](plan::Task& t, std::uint64_t s) { t.settings.seed = s; })

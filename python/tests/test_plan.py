@@ -1,6 +1,7 @@
 """plan() from Python against the CLI: the same summary (every number), the same trajectory bytes, the same files."""
 import json
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -84,16 +85,23 @@ def test_a_task_built_in_python_plans_like_the_same_task_file(cli, tmp_path):
 
 
 def test_the_gil_is_released_while_planning():
+    # While C++ plans (~0.6 s), the main thread keeps running: with the GIL held it would stall for the whole
+    # call, so the longest pause between two of its steps bounds how much of the call held the GIL.
     done = threading.Event()
-    ticks = 0
+    span = {}
 
     def work():
+        span["start"] = time.perf_counter()
         armtraj.plan(armtraj.Task.paper(), method="smooth")
+        span["end"] = time.perf_counter()
         done.set()
 
     th = threading.Thread(target=work)
     th.start()
+    last, longest, ticks = time.perf_counter(), 0.0, 0
     while not done.is_set():
-        ticks += 1
+        now = time.perf_counter()
+        longest, last, ticks = max(longest, now - last), now, ticks + 1
     th.join()
-    assert ticks > 1000, "the main thread could not run while C++ planned"
+    assert ticks > 1000
+    assert longest < 0.25 * (span["end"] - span["start"]), "the main thread stalled while C++ planned"

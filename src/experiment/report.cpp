@@ -29,6 +29,14 @@ double gap_pct(double v, double opt) {
   return 100 * (v - opt) / opt;
 }
 
+/// The separator row of a markdown table whose header row ends `md`: one `---|` per header cell.
+std::string rule(const std::string& md) {
+  const auto head = md.substr(md.rfind('\n') + 1);
+  std::string r = "\n|";
+  for (std::size_t i = 1; i < static_cast<std::size_t>(std::count(head.begin(), head.end(), '|')); ++i) r += "---|";
+  return r + "\n";
+}
+
 /// The paper's published numbers, where the task is comparable with the paper's.
 struct Paper {
   nlohmann::json tables;
@@ -75,9 +83,7 @@ std::string table5(const Tables& t, const Paper& paper) {
                       std::string(cfg).replace(2, 1, " × "));
     for (const auto& a : algs)
       md += fmt::format(" {} paper | {} ours (median [min, max]) | {} gap |", t.label(a), t.label(a), t.label(a));
-    md += "\n|---|---|";
-    for (std::size_t i = 0; i < algs.size(); ++i) md += "---|---|---|";
-    md += "\n";
+    md += rule(md);
     for (std::size_t j = 0; j < t.task().joints(); ++j) {
       const int g = static_cast<int>(j);
       const double opt = t.optimum(g);
@@ -99,9 +105,7 @@ std::string table5(const Tables& t, const Paper& paper) {
         "(errata item 11; most likely limits checked on a coarse time grid, or different limits than stated).\n\n";
   md += "### Synchronized mode (one set of durations for all joints)\n\n| config | certified optimum |";
   for (const auto& a : algs) md += fmt::format(" {} |", t.label(a));
-  md += "\n|---|---|";
-  for (std::size_t i = 0; i < algs.size(); ++i) md += "---|";
-  md += "\n";
+  md += rule(md);
   for (const char* cfg : {"50x50", "50x100", "70x50", "budget"}) {
     const double opt = t.optimum(-1);
     md += fmt::format("| {} | {} |", cfg, f4(opt));
@@ -128,9 +132,7 @@ std::string budget_and_tests(const Tables& t) {
       "| joint | optimum |",
       kBudget);
   for (const auto& a : algs) md += fmt::format(" {} |", t.label(a));
-  md += "\n|---|---|";
-  for (std::size_t i = 0; i < algs.size(); ++i) md += "---|";
-  md += "\n";
+  md += rule(md);
   for (std::size_t j = 0; j < t.task().joints(); ++j) {
     const int g = static_cast<int>(j);
     md += fmt::format("| {} | {} |", j + 1, f4(t.optimum(g)));
@@ -154,9 +156,7 @@ std::string table4(const Tables& t, const Paper& paper) {
       "rows; ours: mean of seeds 1–8 and median over all seeds.\n\n| joint |";
   for (const auto& a : algs)
     md += fmt::format(" {0} paper mean | {0} ours mean (1-8) | {0} ours median (all) |", t.label(a));
-  md += "\n|---|";
-  for (std::size_t i = 0; i < algs.size(); ++i) md += "---|---|---|";
-  md += "\n";
+  md += rule(md);
   for (std::size_t j = 0; j < t.task().joints(); ++j) {
     md += fmt::format("| {} |", j + 1);
     for (const auto& a : algs) {
@@ -189,9 +189,8 @@ std::string table6(const Tables& t, const Paper& paper) {
       "maxima.\n\n| limits | mode | k |";
   for (const auto& a : algs) md += fmt::format(" {} cycle [s] |", t.label(a));
   for (const auto& a : algs) md += fmt::format(" {} path [mm] |", t.label(a));
-  md += " paper GKSO / I-PSO / PSO [s] |\n|---|---|---|";
-  for (std::size_t i = 0; i < 2 * algs.size(); ++i) md += "---|";
-  md += "---|\n";
+  md += " paper GKSO / I-PSO / PSO [s] |";
+  md += rule(md);
   auto line = [&](const std::string& l, const std::string& m, std::size_t it) {
     std::string s = fmt::format("| {} | {} | {} |", l, m, it);
     for (const auto& a : algs) s += fmt::format(" {} |", f4(t.cycle_row(m, a, l, it)->cycle.median));
@@ -219,9 +218,8 @@ std::string table7(const Tables& t, const Paper& paper) {
       "Paper: MATLAB, seconds. Ours: C++, milliseconds, median wall time (the only figures that vary between runs; see "
       "`make bench` for benchmark medians).\n\n| joint |";
   for (const auto& a : algs) md += fmt::format(" {} paper [s] | {} ours [ms] |", t.label(a), t.label(a));
-  md += " speed-up (first) |\n|---|";
-  for (std::size_t i = 0; i < algs.size(); ++i) md += "---|---|";
-  md += "---|\n";
+  md += " speed-up (first) |";
+  md += rule(md);
   for (std::size_t j = 0; j < t.task().joints(); ++j) {
     md += fmt::format("| {} |", j + 1);
     double sp = kNaN;

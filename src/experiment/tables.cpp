@@ -116,17 +116,16 @@ int Tables::slowest_joint() const {
 
 double Tables::per_joint_cycle_optimum() const {
   double c = 0;
-  for (int j = 0; j < static_cast<int>(task_.joints()); ++j) c = std::max(c, optimum(j));  // NaN stays out
-  for (int j = 0; j < static_cast<int>(task_.joints()); ++j)
+  for (int j = 0; j < static_cast<int>(task_.joints()); ++j) {
     if (!std::isfinite(optimum(j))) return kNaN;
+    c = std::max(c, optimum(j));
+  }
   return c;
 }
 
 void Tables::cycles() {
   auto row = [&](const std::string& m, const std::string& cfg, const std::string& a, bool safe,
                  const std::string& limits, std::size_t it) {
-    plan::Task t = task_;
-    t.limits = limits_for(task_, safe);
     std::map<int, std::unique_ptr<scheme::Scheme>> schemes;
     for (int g : groups(m)) schemes[g] = make_scheme(task_, g, safe);
     std::vector<double> cyc, len;
@@ -143,7 +142,7 @@ void Tables::cycles() {
         cycle = std::max(cycle, r->final_time);
       }
       cyc.push_back(cycle);
-      len.push_back(plan::path_length(t.robot, trajectory::Trajectory(std::move(tracks)), 0.005));
+      len.push_back(plan::path_length(task_.robot, trajectory::Trajectory(std::move(tracks)), 0.005));
     }
     cycle_rows_.push_back({m, a, limits, it, util::summarize(cyc), util::summarize(len)});
   };

@@ -114,15 +114,7 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   }
   if (lim["jerk"]) jk = per_joint(r, lim["jerk"], "limits.jerk", nj, true);
   if (lim["smooth_jerk"]) t.smooth_jerk = r.positive(lim["smooth_jerk"], "limits.smooth_jerk");
-  for (std::size_t j = 0; j < nj; ++j) {
-    trajectory::JointLimits l;
-    l.lower = t.robot.joints[j].lower;
-    l.upper = t.robot.joints[j].upper;
-    l.max_velocity = v[j];
-    l.max_acceleration = a[j];
-    l.max_jerk = jk[j];
-    t.limits.push_back(l);
-  }
+  t.limits = plan::joint_limits(t.robot, v, a, jk);
 
   if (root["optimizers"]) {
     t.optimizers.clear();
@@ -199,12 +191,9 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   if (root["outputs"]) {
     const YAML::Node o = root["outputs"];
     r.require_sequence(o, "outputs");
-    const auto known = output_names();
     for (std::size_t i = 0; i < o.size(); ++i) {
       const auto name = r.string(o[i], fmt::format("outputs[{}]", i));
-      if (std::find(known.begin(), known.end(), name) == known.end())
-        r.fail(o[i], fmt::format("outputs[{}]", i),
-               fmt::format("value '{}' is not an output, expected csv, ros, json or plots", name));
+      if (const auto e = not_an_output(name); !e.empty()) r.fail(o[i], fmt::format("outputs[{}]", i), e);
       t.outputs.push_back(name);
     }
   }

@@ -77,8 +77,8 @@ std::vector<trajectory::Extrema> peaks_of(const MethodResult& r) {
   return peaks;
 }
 
-bool check_limits(const Task& t, const MethodResult& r) {
-  return peaks_within(peaks_of(r), effective_limits(t), 1e-9);
+bool check_limits(const std::vector<trajectory::JointLimits>& limits, const MethodResult& r) {
+  return peaks_within(peaks_of(r), limits, 1e-9);
 }
 }  // namespace
 
@@ -168,15 +168,16 @@ std::vector<const MethodResult*> PlanOutput::all_results() const {
 }
 
 namespace {
-/// Samples, end-effector path and its length: what the writers and the tables need of a result.
-void finish(const Task& task, MethodResult& r, const std::string& who) {
+/// The cycle bound, samples, end-effector path and its length: what the writers and the tables need of a result.
+void finish(const Task& task, const PlanOutput& out, MethodResult& r, const std::string& who) {
+  r.lower_bound = out.bound.cycle;
   check_sample_count(task, r.trajectory, who);
   r.samples = r.trajectory.sample(task.control_period);
   r.tool_path = tool_path(task.robot, r.samples);
   r.path_length_mm = length(r.tool_path);
 }
 
-MethodResult plan_baseline(const Task& task) {
+MethodResult plan_baseline(const Task& task, const std::vector<trajectory::JointLimits>& limits) {
   MethodResult b;
   b.optimizer = "baseline";
   b.method = "spline353";
@@ -184,14 +185,13 @@ MethodResult plan_baseline(const Task& task) {
   std::vector<std::vector<double>> d(task.joints(), task.baseline_durations);
   b.trajectory = build_trajectory(task, d);
   fill_joint_reports(b, d);
-  b.within_limits = check_limits(task, b);
+  b.within_limits = check_limits(limits, b);
   b.optimum = b.gap = kNaN;
   for (auto& j : b.joints) j.optimum = j.gap = kNaN;
   for (const auto& j : b.joints)
     if (!std::isfinite(j.peaks.v_abs) || !std::isfinite(j.peaks.a_abs) || !std::isfinite(j.peaks.j_abs))
       throw InputError("baseline_durations: the baseline trajectory is not finite; give longer durations",
                        "baseline_durations");
-  finish(task, b, "baseline");
   return b;
 }
 
@@ -199,18 +199,18 @@ MethodResult plan_baseline(const Task& task) {
 MethodResult plan_own(const Task& task, const scheme::Entry& entry, const std::vector<trajectory::JointLimits>& L) {
   optim::detail::Stopwatch clock;
   const auto s = entry.make(scheme_input(task, {}, L));
-  const auto solved = s->solve({task.settings, task.certify_tolerance});
+  auto solved = s->solve({task.settings, task.certify_tolerance});
   MethodResult r;
   r.optimizer = entry.name;
   r.method = entry.name;
   r.mode = Mode::Synchronized;
-  r.trajectory = solved.trajectory;
+  r.trajectory = std::move(solved.trajectory);
   fill_joint_reports(r, std::vector<std::vector<double>>(task.joints(), solved.durations));
   r.optimum = r.gap = kNaN;
   r.reference = solved.reference;
   r.evaluations = solved.evaluations;
   r.runtime_ms = clock.ms();
-  r.within_limits = peaks_within(peaks_of(r), L, 1e-9);
+  r.within_limits = check_limits(L, r);
   if (!r.within_limits)
     throw std::runtime_error(
         fmt::format("internal: the {} method returned a trajectory that fails the exact limit check", entry.name));
@@ -255,7 +255,8 @@ optim::Certificate certify_group(const Task& task, const scheme::Scheme& s, std:
 
 /// One optimizer over every problem of the task's scheme.
 MethodResult optimize(const Task& task, const std::string& name, const std::vector<std::vector<std::size_t>>& groups,
-                      const std::vector<std::unique_ptr<scheme::Scheme>>& schemes) {
+                      const std::vector<std::unique_ptr<scheme::Scheme>>& schemes,
+                      const std::vector<trajectory::JointLimits>& limits) {
   MethodResult r;
   r.optimizer = name;
   r.method = task.method;
@@ -283,7 +284,7 @@ MethodResult optimize(const Task& task, const std::string& name, const std::vect
   }
   r.trajectory = trajectory::Trajectory(std::move(tracks));
   fill_joint_reports(r, durations);
-  r.within_limits = check_limits(task, r);
+  r.within_limits = check_limits(limits, r);
   if (!r.within_limits)
     throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));
   return r;
@@ -307,15 +308,14 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     for (const auto& w : task.waypoints) out.tool_waypoints.push_back(tool_position(kin, w));
   }
   if (!task.baseline_durations.empty()) {
-    out.baseline = plan_baseline(task);
-    out.baseline.lower_bound = out.bound.cycle;
+    out.baseline = plan_baseline(task, out.limits);
+    finish(task, out, out.baseline, "baseline");
   }
 
   if (entry.own_solver) {
     say(fmt::format("planning with the {} method", entry.name));
     auto r = plan_own(task, entry, out.limits);
-    r.lower_bound = out.bound.cycle;
-    finish(task, r, entry.name);
+    finish(task, out, r, entry.name);
     out.results.push_back(std::move(r));
     out.task = std::move(task);
     return out;
@@ -332,9 +332,8 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   for (const auto& name : task.optimizers) {
     say(fmt::format("optimizing with {} ({} × {}, seed {})", name, task.settings.population, task.settings.iterations,
                     task.settings.seed));
-    auto r = optimize(task, name, groups, schemes);
-    r.lower_bound = out.bound.cycle;
-    finish(task, r, name);
+    auto r = optimize(task, name, groups, schemes, out.limits);
+    finish(task, out, r, name);
     out.results.push_back(std::move(r));
   }
   attach_certificates(out.results, groups, out.certificates, task.certify_tolerance);

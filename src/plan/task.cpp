@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -16,6 +17,22 @@ namespace armtraj::plan {
 
 const char* to_string(Mode m) {
   return util::name_of(m);
+}
+
+std::vector<trajectory::JointLimits> joint_limits(const robot::Robot& robot, const std::vector<double>& velocity,
+                                                  const std::vector<double>& acceleration,
+                                                  const std::vector<double>& jerk) {
+  std::vector<trajectory::JointLimits> L;
+  for (std::size_t j = 0; j < robot.dof(); ++j) {
+    trajectory::JointLimits l;
+    l.lower = robot.joints[j].lower;
+    l.upper = robot.joints[j].upper;
+    l.max_velocity = velocity.at(j);
+    l.max_acceleration = acceleration.at(j);
+    l.max_jerk = jerk.at(j);
+    L.push_back(l);
+  }
+  return L;
 }
 
 std::vector<trajectory::JointLimits> effective_limits(const Task& task) {
@@ -112,14 +129,9 @@ Task paper_task() {
                  {-0.79, -1.05, -0.34, 0, 0.17, -0.35},
                  {0.61, -0.52, -0.61, -0.35, 0.35, 0.17},
                  {1.40, 0.17, -1.05, 0.26, 0.52, 0.52}};
-  for (const auto& j : t.robot.joints) {
-    trajectory::JointLimits l;
-    l.lower = j.lower;
-    l.upper = j.upper;
-    l.max_velocity = 1.5;
-    l.max_acceleration = 2.0;
-    t.limits.push_back(l);
-  }
+  const std::size_t n = t.robot.dof();
+  t.limits = joint_limits(t.robot, std::vector<double>(n, 1.5), std::vector<double>(n, 2.0),
+                          std::vector<double>(n, std::numeric_limits<double>::infinity()));
   t.settings.population = 50;
   t.settings.iterations = 50;
   t.settings.seed = 1;

@@ -13,6 +13,14 @@ optim::Certificate Scheme::certify(const optim::CertifyOptions&) const {
   return {};
 }
 
+std::vector<double> Scheme::durations(const double*) const {
+  throw std::logic_error("this scheme plans by solve(); it has no decision vector");
+}
+
+trajectory::Trajectory Scheme::build(const double*) const {
+  throw std::logic_error("this scheme plans by solve(); it has no decision vector");
+}
+
 Solved Scheme::solve(const SolveContext&) const {
   throw std::logic_error("this scheme is searched by the task's optimizers; it has no solver of its own");
 }

@@ -53,28 +53,22 @@ std::array<Segment, 3> spline353_linear_system(const Waypoints4& q, const Durati
   Q(row++) = 0;
   put(0, 3, 0.0, acc, 1);
   Q(row++) = 0;
-  // segment 1 ends at q1, segment 2 starts at q1; q̇, q̈ continuous
-  put(0, 3, t[0], pos, 1);
-  Q(row++) = q[1];
-  put(4, 5, 0.0, pos, 1);
-  Q(row++) = q[1];
-  put(0, 3, t[0], vel, 1);
-  put(4, 5, 0.0, vel, -1);
-  Q(row++) = 0;
-  put(0, 3, t[0], acc, 1);
-  put(4, 5, 0.0, acc, -1);
-  Q(row++) = 0;
-  // segment 2 ends at q2, segment 3 starts at q2; q̇, q̈ continuous
-  put(4, 5, t[1], pos, 1);
-  Q(row++) = q[2];
-  put(10, 3, 0.0, pos, 1);
-  Q(row++) = q[2];
-  put(4, 5, t[1], vel, 1);
-  put(10, 3, 0.0, vel, -1);
-  Q(row++) = 0;
-  put(4, 5, t[1], acc, 1);
-  put(10, 3, 0.0, acc, -1);
-  Q(row++) = 0;
+  // segment (left) ends at waypoint value qk over duration T, segment (right) starts there; q̇, q̈ continuous
+  auto junction = [&](int left, int left_deg, double T, int right, int right_deg, double qk) {
+    put(left, left_deg, T, pos, 1);
+    Q(row++) = qk;
+    put(right, right_deg, 0.0, pos, 1);
+    Q(row++) = qk;
+    auto continuous = [&](auto f) {
+      put(left, left_deg, T, f, 1);
+      put(right, right_deg, 0.0, f, -1);
+      Q(row++) = 0;
+    };
+    continuous(vel);
+    continuous(acc);
+  };
+  junction(0, 3, t[0], 4, 5, q[1]);   // cubic 1 → quintic 2 at q1
+  junction(4, 5, t[1], 10, 3, q[2]);  // quintic 2 → cubic 3 at q2
   // segment 3 ends at rest at q3
   put(10, 3, t[2], pos, 1);
   Q(row++) = q[3];

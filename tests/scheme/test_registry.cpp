@@ -120,9 +120,10 @@ TEST(Registry, AFourthOptimizerAppearsInTheExperimentReport) {
   const auto report = test::slurp(out / "report.md");
   EXPECT_NE(report.find("Random search ours"), std::string::npos);
   EXPECT_NE(test::slurp(out / "table5_final_times.csv").find(",random,joint6,"), std::string::npos);
+  EXPECT_NE(report.find("uniform 3-5-3 (`uniform353`)"), std::string::npos) << "the scheme registered here too";
 }
 
-TEST(Registry, ANewSchemeIsAMethodOfThePlannerAndTheExperiment) {
+TEST(Registry, ANewSchemeIsAMethodOfThePlanner) {
   auto t = plan::paper_task();
   t.method = "uniform353";
   t.optimizers = {"gkso"};

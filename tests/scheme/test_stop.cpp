@@ -43,6 +43,7 @@ TEST(Stop, PaperTaskStopsAtEveryWaypointInTheSlowestJointsMinimalTime) {
 TEST(JerkAwareBound, NoSchemeBeatsItOnRandomTasks) {
   std::mt19937_64 g(9);
   std::uniform_real_distribution<double> u(0, 1);
+  int planned = 0;
   for (int c = 0; c < test::cases(40); ++c) {
     auto t = plan::paper_task();
     t.baseline_durations.clear();
@@ -67,6 +68,7 @@ TEST(JerkAwareBound, NoSchemeBeatsItOnRandomTasks) {
       t.method = m;
       try {
         const auto out = plan::run_plan(t);
+        ++planned;
         for (const auto& r : out.results) {
           ASSERT_TRUE(r.within_limits);
           ASSERT_GE(r.total_time, out.jerk_bound.cycle * (1 - 1e-12)) << m << " case " << c;
@@ -76,4 +78,5 @@ TEST(JerkAwareBound, NoSchemeBeatsItOnRandomTasks) {
       }
     }
   }
+  EXPECT_GT(planned, test::cases(40)) << "most draws must plan, or the bound is not compared with anything";
 }

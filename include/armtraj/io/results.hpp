@@ -36,6 +36,8 @@ std::string summary_text(const plan::PlanOutput& out, const std::vector<std::str
 
 /// The output names, in the order they are written: csv, ros, json, plots.
 std::vector<std::string> output_names();
+/// "" when `name` is an output, else "value 'x' is not an output, expected csv, ros, json or plots".
+std::string not_an_output(const std::string& name);
 
 struct WriteOptions {
   std::set<std::string> outputs = {"csv", "ros", "json", "plots"};  ///< which outputs to write (output_names())

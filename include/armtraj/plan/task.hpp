@@ -74,6 +74,12 @@ struct Task {
   void check() const;  // the checks of validate(), throwing std::invalid_argument
 };
 
+/// Planning limits per joint: the robot's ranges with the given velocity, acceleration and jerk limits (one value
+/// per joint; jerk +∞ = none). The one place where task limits are assembled (task files, Python, built-in task).
+std::vector<trajectory::JointLimits> joint_limits(const robot::Robot& robot, const std::vector<double>& velocity,
+                                                  const std::vector<double>& acceleration,
+                                                  const std::vector<double>& jerk);
+
 /// The limits the task's scheme plans under: task.limits, with smooth_jerk for joints without a jerk limit
 /// when the scheme is jerk-limited.
 std::vector<trajectory::JointLimits> effective_limits(const Task& task);

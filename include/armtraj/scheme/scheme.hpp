@@ -52,12 +52,13 @@ struct Solved {
 class Scheme {
  public:
   virtual ~Scheme() = default;
-  /// The decision problem the task's optimizers search, or nullptr for a scheme that plans by solve().
-  [[nodiscard]] virtual const optim::Problem* problem() const = 0;
+  /// The decision problem the task's optimizers search; nullptr (the default) for a scheme that plans by solve().
+  [[nodiscard]] virtual const optim::Problem* problem() const { return nullptr; }
   /// Segment durations [s] that decision vector x (problem()->dimension() entries) gives every joint.
-  [[nodiscard]] virtual std::vector<double> durations(const double* x) const = 0;
-  /// The trajectory of every joint of the group for decision vector x.
-  [[nodiscard]] virtual trajectory::Trajectory build(const double* x) const = 0;
+  /// Schemes searched by optimizers override it (with build()); the default throws std::logic_error.
+  [[nodiscard]] virtual std::vector<double> durations(const double* x) const;
+  /// The trajectory of every joint of the group for decision vector x (default: std::logic_error).
+  [[nodiscard]] virtual trajectory::Trajectory build(const double* x) const;
   /// True when certify() bounds the family's optimum.
   [[nodiscard]] virtual bool certifiable() const { return false; }
   /// The certified optimum of the family over the search box (status Unsupported when not certifiable).

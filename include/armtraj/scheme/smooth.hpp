@@ -26,9 +26,6 @@ class Smooth final : public Scheme {
  public:
   /// Throws std::invalid_argument on bad waypoints or limits.
   explicit Smooth(Input input, SmoothOptions options = {});
-  [[nodiscard]] const optim::Problem* problem() const override { return nullptr; }
-  [[nodiscard]] std::vector<double> durations(const double* x) const override;
-  [[nodiscard]] trajectory::Trajectory build(const double* x) const override;
   /// Plans; Solved::reference is the 3-5-3 / N-waypoint optimum (certified for N ≤ 4) it started from.
   /// Throws InputError when no trajectory stays within the position ranges.
   [[nodiscard]] Solved solve(const SolveContext& context) const override;

@@ -12,9 +12,6 @@ class Stop final : public Scheme {
  public:
   /// Throws std::invalid_argument on bad waypoints or limits.
   explicit Stop(Input input);
-  [[nodiscard]] const optim::Problem* problem() const override { return nullptr; }
-  [[nodiscard]] std::vector<double> durations(const double* x) const override;
-  [[nodiscard]] trajectory::Trajectory build(const double* x) const override;
   /// Segment k lasts max_j rest_to_rest_time(|Δ_jk|) (at least 1e-9 s when no joint moves).
   [[nodiscard]] Solved solve(const SolveContext& context) const override;
 

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "armtraj/error.hpp"
+
 namespace armtraj::util {
 
 template <class E>
@@ -50,6 +52,15 @@ std::string not_a_name(std::string_view text) {
   std::string s = "value '";
   s.append(text).append("' is not ").append(EnumNames<E>::what).append(", expected ").append(name_list<E>());
   return s;
+}
+
+/// The enum value named `text`; throws InputError "<field>: value 'x' is not …, expected …" naming `field`.
+template <class E>
+E parse_name(std::string_view text, const std::string& field) {
+  if (const auto v = from_string<E>(text)) return *v;
+  std::string message = field;
+  message.append(": ").append(not_a_name<E>(text));
+  throw InputError(message, field);
 }
 
 /// "a, b or c".

@@ -119,25 +119,30 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
 }  // namespace
 
 std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files) {
-  auto j = summary_json(out);
-  j["files"] = files;
-  nlohmann::ordered_json top;
   std::vector<std::string> warnings;
   const auto names = joint_names(out.task);
   for (const auto* r : out.all_results()) {
     const auto w = limit_violation(*r, out.limits, names);
     if (!w.empty()) warnings.push_back(r->optimizer + ": " + w);
   }
-  if (!warnings.empty()) top["warnings"] = warnings;
+  return writers::summary_text(out, files, warnings);
+}
+
+namespace writers {
+std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files,
+                         const std::vector<std::string>& labelled_warnings) {
+  auto j = summary_json(out);
+  j["files"] = files;
+  nlohmann::ordered_json top;
+  if (!labelled_warnings.empty()) top["warnings"] = labelled_warnings;
   for (auto& [k, v] : j.items()) top[k] = v;
   return top.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-namespace writers {
 void write_summary(const Context& c, OutputFolder& f, WriteReport& rep) {
   rep.files = f.files();
   rep.files.push_back("summary.json");
-  rep.summary = summary_text(c.out, rep.files);
+  rep.summary = summary_text(c.out, rep.files, c.labelled);
   f.write("summary.json", rep.summary);
 }
 }  // namespace writers

@@ -15,7 +15,12 @@ struct Context {
   std::vector<std::string> names;
   std::vector<const plan::MethodResult*> results;  ///< out.all_results()
   std::vector<std::string> warnings;               ///< per entry of `results`
+  std::vector<std::string> labelled;  ///< "optimizer: warning" of each result that has one (summary, notes)
 };
+
+/// summary.json's text with the warnings already computed (summary_text() computes them).
+std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files,
+                         const std::vector<std::string>& labelled_warnings);
 
 struct ResultFile {
   const char* output;  ///< which output it belongs to ("csv", …)

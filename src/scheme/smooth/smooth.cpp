@@ -124,14 +124,6 @@ Smooth::Smooth(Input input, SmoothOptions options) : input_(std::move(input)), o
   (void)trajectory::TimeObjective(input_.waypoints, input_.limits);  // validates waypoints and limits
 }
 
-std::vector<double> Smooth::durations(const double*) const {
-  throw std::logic_error("the smooth scheme plans by solve()");
-}
-
-trajectory::Trajectory Smooth::build(const double*) const {
-  throw std::logic_error("the smooth scheme plans by solve()");
-}
-
 Solved Smooth::solve(const SolveContext& context) const {
   const auto& opt = options_;
   const auto& Q = input_.waypoints;

@@ -12,14 +12,6 @@ Stop::Stop(Input input) : input_(std::move(input)) {
   (void)trajectory::TimeObjective(input_.waypoints, input_.limits);  // validates waypoints and limits
 }
 
-std::vector<double> Stop::durations(const double*) const {
-  throw std::logic_error("the stop scheme plans by solve()");
-}
-
-trajectory::Trajectory Stop::build(const double*) const {
-  throw std::logic_error("the stop scheme plans by solve()");
-}
-
 Solved Stop::solve(const SolveContext&) const {
   const auto& W = input_.waypoints;
   const auto& L = input_.limits;
