@@ -143,11 +143,7 @@ int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::str
     prev = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
   }
   const auto pose = robot::pose_from_xyz_rpy({p[0], p[1], p[2]}, {r[0], r[1], r[2]});
-  std::vector<robot::IkSolution> sols;
-  if (robot::has_spherical_wrist(kin))
-    sols = robot::analytic_ik(kin, pose);
-  else if (auto s = robot::numeric_ik(kin, pose, prev))
-    sols.push_back(*s);
+  const auto sols = robot::inverse_kinematics(kin, pose, prev);
   if (sols.empty())
     throw io::InputError(fmt::format("--xyz {} --rpy {}: unreachable pose: no inverse-kinematics solution", xyz, rpy));
   const auto pick = robot::select_solution(sols, prev);

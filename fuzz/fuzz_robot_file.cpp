@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     robot.validate();
     bool moderate = robot.dof() <= 64;
     for (const auto& j : robot.joints)
-      moderate = moderate && std::abs(j.a) < 1e100 && std::abs(j.d) < 1e100 && std::abs(j.lower) < 1e100 &&
+      moderate = moderate && j.placement.translation().norm() < 1e100 && std::abs(j.lower) < 1e100 &&
                  std::abs(j.upper) < 1e100;
     if (moderate) {  // finite, moderate parameters must give a finite pose
       armtraj::robot::Kinematics kin(robot);

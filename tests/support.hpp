@@ -33,21 +33,18 @@ inline int cases(int n) {
 
 inline robot::Robot make_arm(const std::string& name, robot::DhConvention c, const double (&alpha)[6],
                              const double (&a)[6], const double (&d)[6], const double (&offset)[6]) {
-  robot::Robot r;
-  r.name = name;
-  r.convention = c;
+  std::vector<robot::Joint> joints;
+  std::vector<robot::DhParameters> rows;
   for (int i = 0; i < 6; ++i) {
     robot::Joint j;
     j.name = fmt::format("j{}", i + 1);
-    j.alpha = alpha[i];
-    j.a = a[i];
-    j.d = d[i];
-    j.offset = offset[i];
     j.lower = -kPi;
     j.upper = kPi;
-    r.joints.push_back(j);
+    j.max_acceleration = 1.0;
+    joints.push_back(j);
+    rows.push_back({alpha[i], a[i], d[i], offset[i]});
   }
-  return r;
+  return robot::make_dh_robot(name, c, std::move(joints), std::move(rows));
 }
 
 /// PUMA-560-like, standard DH (spherical wrist).
@@ -66,11 +63,10 @@ inline robot::Robot ur5_standard() {
                   {0, -425, -392.25, 0, 0, 0}, {89.159, 0, 0, 109.15, 94.65, 82.3}, {0, 0, 0, 0, 0, 0});
 }
 /// The same numbers read in the other convention.
-inline robot::Robot reread(robot::Robot r) {
-  r.convention =
-      r.convention == robot::DhConvention::Standard ? robot::DhConvention::Modified : robot::DhConvention::Standard;
-  r.name += "_reread";
-  return r;
+inline robot::Robot reread(const robot::Robot& r) {
+  const auto other =
+      r.dh->convention == robot::DhConvention::Standard ? robot::DhConvention::Modified : robot::DhConvention::Standard;
+  return robot::make_dh_robot(r.name + "_reread", other, r.joints, r.dh->rows);
 }
 
 /// Paper Table 3 (joint 5 at C is 0.35 rad, errata item 7): waypoints[j] = {A, B, C, D} of joint j.

@@ -32,8 +32,8 @@ py::array_t<double> vector_array(const Eigen::VectorXd& v) {
   return a;
 }
 
-/// Every IK solution of `pose` inside the ranges: all analytic ones for a spherical wrist, else the numeric
-/// solver's from `near`; sorted by joint distance to `near` (default zeros).
+/// Every IK solution of `pose` inside the ranges (analytic for a spherical wrist, else every one the multi-start
+/// numeric solver finds), sorted by joint distance to `near` (default zeros).
 std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const py::handle& pose, const py::object& near) {
   const auto T = frame(pose);
   const robot::JointVector start =
@@ -41,14 +41,9 @@ std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const py::hand
   std::vector<robot::IkSolution> sols;
   {
     py::gil_scoped_release release;
-    if (robot::has_spherical_wrist(kin))
-      sols = robot::analytic_ik(kin, T);
-    else if (auto s = robot::numeric_ik(kin, T, start))
-      sols.push_back(*s);
+    sols = robot::inverse_kinematics(kin, T, start);
   }
   std::erase_if(sols, [](const auto& s) { return !s.within_limits; });
-  std::sort(sols.begin(), sols.end(),
-            [&](const auto& a, const auto& b) { return (a.q - start).norm() < (b.q - start).norm(); });
   std::vector<py::array_t<double>> out;
   for (const auto& s : sols) out.push_back(vector_array(s.q));
   return out;

@@ -50,7 +50,7 @@ std::vector<trajectory::JointLimits> limits_for(const plan::Task& t, bool safe) 
   if (!safe) return L;
   for (std::size_t j = 0; j < L.size(); ++j) {
     L[j].max_velocity = 0.3 * t.robot.joints[j].max_velocity;
-    L[j].max_acceleration = 0.3 * t.robot.joints[j].max_acceleration;
+    L[j].max_acceleration = 0.3 * t.robot.joints[j].max_acceleration.value_or(L[j].max_acceleration);
   }
   return L;
 }

@@ -105,13 +105,19 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   std::vector<double> v(nj), a(nj), jk(nj, std::numeric_limits<double>::infinity());
   for (std::size_t j = 0; j < nj; ++j) {
     v[j] = t.robot.joints[j].max_velocity;
-    a[j] = t.robot.joints[j].max_acceleration;
+    a[j] = t.robot.joints[j].max_acceleration.value_or(std::numeric_limits<double>::quiet_NaN());
     if (t.robot.joints[j].max_jerk) jk[j] = *t.robot.joints[j].max_jerk;
   }
-  if (!from_robot) {
+  // from_robot: the robot's limits, each key given here overriding them; otherwise velocity and acceleration given.
+  if (!from_robot || lim["velocity"])
     v = per_joint(r, r.required(lim, "limits", "velocity"), "limits.velocity", nj, true);
+  if (!from_robot || lim["acceleration"])
     a = per_joint(r, r.required(lim, "limits", "acceleration"), "limits.acceleration", nj, true);
-  }
+  for (std::size_t j = 0; j < nj; ++j)
+    if (std::isnan(a[j]))
+      r.fail(lim["from_robot"], "limits.from_robot",
+             fmt::format("joint '{}' has no acceleration limit in the robot description, expected limits.acceleration",
+                         t.robot.joints[j].name));
   if (lim["jerk"]) jk = per_joint(r, lim["jerk"], "limits.jerk", nj, true);
   if (lim["smooth_jerk"]) t.smooth_jerk = r.positive(lim["smooth_jerk"], "limits.smooth_jerk");
   t.limits = plan::joint_limits(t.robot, v, a, jk);

@@ -36,24 +36,28 @@ Task random_reliability_task(std::uint64_t seed, double smooth_share) {
   auto I = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(g); };
   Task t;
   t.name = fmt::format("reliability_{}", seed);
-  t.robot.name = t.name;
-  t.robot.convention = I(0, 1) ? robot::DhConvention::Standard : robot::DhConvention::Modified;
+  const auto convention = I(0, 1) ? robot::DhConvention::Standard : robot::DhConvention::Modified;
   const int n = I(1, 7);
+  std::vector<robot::Joint> joints;
+  std::vector<robot::DhParameters> rows;
   for (int j = 0; j < n; ++j) {
     robot::Joint J;
     J.name = fmt::format("j{}", j + 1);
     J.type = I(0, 9) == 0 ? robot::JointType::Prismatic : robot::JointType::Revolute;
-    J.alpha = std::array<double, 3>{0, pi / 2, -pi / 2}[static_cast<std::size_t>(I(0, 2))];
-    J.a = U(0, 400);
-    J.d = U(0, 300);
+    robot::DhParameters dh;
+    dh.alpha = std::array<double, 3>{0, pi / 2, -pi / 2}[static_cast<std::size_t>(I(0, 2))];
+    dh.a = U(0, 400);
+    dh.d = U(0, 300);
     const double half = J.type == robot::JointType::Revolute ? U(0.2, 2 * pi) : U(10, 500);
     const double mid = U(-0.5, 0.5) * half;
     J.lower = mid - half;
     J.upper = mid + half;
     J.max_velocity = J.type == robot::JointType::Revolute ? U(0.3, 3) : U(50, 500);
     J.max_acceleration = J.type == robot::JointType::Revolute ? U(0.3, 4) : U(50, 800);
-    t.robot.joints.push_back(J);
+    joints.push_back(J);
+    rows.push_back(dh);
   }
+  t.robot = robot::make_dh_robot(t.name, convention, std::move(joints), std::move(rows));
   const int waypoints = I(2, 12);
   for (int k = 0; k < waypoints; ++k) {
     std::vector<double> w;
@@ -69,7 +73,7 @@ Task random_reliability_task(std::uint64_t seed, double smooth_share) {
     l.lower = J.lower;
     l.upper = J.upper;
     l.max_velocity = J.max_velocity;
-    l.max_acceleration = J.max_acceleration;
+    l.max_acceleration = *J.max_acceleration;
     if (jerk) l.max_jerk = J.type == robot::JointType::Revolute ? U(2, 40) : U(200, 5000);
     t.limits.push_back(l);
   }

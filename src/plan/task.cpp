@@ -151,19 +151,13 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
       throw InputError(fmt::format("waypoints.start has {} values, expected {}", task.ik_start->size(), task.joints()));
     for (Eigen::Index i = 0; i < n; ++i) prev[i] = (*task.ik_start)[static_cast<std::size_t>(i)];
   }
-  const bool analytic = robot::has_spherical_wrist(kin);
   task.waypoints.clear();
   for (std::size_t k = 0; k < task.cartesian.size(); ++k) {
     const auto& c = task.cartesian[k];
     const auto pose = robot::pose_from_xyz_rpy(c.xyz, c.rpy);
-    std::vector<robot::IkSolution> sols;
-    if (analytic) {
-      sols = robot::analytic_ik(kin, pose);
-    } else {
-      robot::NumericIkOptions o;
-      o.seed = task.settings.seed + k;
-      if (auto s = robot::numeric_ik(kin, pose, prev, o)) sols.push_back(*s);
-    }
+    robot::NumericIkOptions o;
+    o.seed = task.settings.seed + k;
+    const auto sols = robot::inverse_kinematics(kin, pose, prev, o);
     const std::string where = fmt::format("waypoints.cartesian[{}] (xyz [{}, {}, {}] mm, rpy [{}, {}, {}])", k,
                                           c.xyz.x(), c.xyz.y(), c.xyz.z(), c.rpy.x(), c.rpy.y(), c.rpy.z());
     if (sols.empty())

@@ -20,40 +20,76 @@ double wrap(double a) {
   return a <= -kPi ? a + 2 * kPi : a;
 }
 
-/// The arm rewritten in Craig's modified form: T = B · Π_i Rx(α_i)Tx(a_i)Rz(θ_i)Tz(d_i) · Tool,
-/// with the first link's Rx·Tx folded into B. Standard DH row i moves its (a, α) to link i+1.
+/// The arm rewritten in Craig's modified form: T = B · Π_i Rx(α_i)Tx(a_i)Rz(θ_i)Tz(d_i) · Tool with θ_i = q_i +
+/// offset_i and α_1 = a_1 = d_1 = 0 (1-based). Derived from the joint axes at q = 0, whatever the description (DH or
+/// URDF): frame i sits on axis i at the foot of the common normal to axis i+1, x_i along that normal
+/// (docs/method.md §12).
 struct Canonical {
   double alpha[7]{}, a[7]{}, d[7]{}, offset[7]{};  // 1-based
   Frame base = Frame::Identity(), tool = Frame::Identity();
 };
 
-Canonical canonical(const Robot& r) {
-  Canonical c;
-  const auto& J = r.joints;
-  if (r.convention == DhConvention::Modified) {
-    for (int i = 1; i <= 6; ++i) {
-      c.alpha[i] = J[i - 1].alpha;
-      c.a[i] = J[i - 1].a;
-      c.d[i] = J[i - 1].d;
-      c.offset[i] = J[i - 1].offset;
-    }
+/// Common normal from the line (o1, z1) to (o2, z2): its foot on line 1, its foot on line 2 and its unit direction.
+/// For parallel lines the normal through `hint` (a point on line 1) is taken; for coincident lines any perpendicular.
+struct Normal {
+  Eigen::Vector3d foot1, foot2, x;
+};
+Normal common_normal(const Eigen::Vector3d& o1, const Eigen::Vector3d& z1, const Eigen::Vector3d& o2,
+                     const Eigen::Vector3d& z2, const Eigen::Vector3d& hint, double tol) {
+  const Eigen::Vector3d cr = z1.cross(z2);
+  Normal n;
+  if (cr.norm() > 1e-12) {
+    const Eigen::Vector3d w = o1 - o2;
+    const double b = z1.dot(z2), d = z1.dot(w), e = z2.dot(w), den = 1 - b * b;
+    n.foot1 = o1 + ((b * e - d) / den) * z1;
+    n.foot2 = o2 + ((e - b * d) / den) * z2;
   } else {
-    for (int i = 1; i <= 6; ++i) {
-      c.alpha[i] = i == 1 ? 0.0 : J[i - 2].alpha;
-      c.a[i] = i == 1 ? 0.0 : J[i - 2].a;
-      c.d[i] = J[i - 1].d;
-      c.offset[i] = J[i - 1].offset;
-    }
-    c.tool = Frame(Eigen::Translation3d(J[5].a, 0, 0)) * Frame(Eigen::AngleAxisd(J[5].alpha, Eigen::Vector3d::UnitX()));
+    n.foot1 = hint;
+    n.foot2 = o2 + (hint - o2).dot(z2) * z2;
   }
-  c.base = Frame(Eigen::AngleAxisd(c.alpha[1], Eigen::Vector3d::UnitX())) * Frame(Eigen::Translation3d(c.a[1], 0, 0));
-  return c;
+  const Eigen::Vector3d g = n.foot2 - n.foot1;
+  if (g.norm() > tol)
+    n.x = g.normalized();
+  else
+    n.x = cr.norm() > 1e-12 ? Eigen::Vector3d(cr.normalized()) : Eigen::Vector3d(z1.unitOrthogonal());
+  return n;
 }
 
-double length_scale(const Robot& r) {
-  double s = 0;
-  for (const auto& j : r.joints) s += std::abs(j.a) + std::abs(j.d);
-  return std::max(s, 1.0);
+Frame frame_of(const Eigen::Vector3d& x, const Eigen::Vector3d& z, const Eigen::Vector3d& o) {
+  Frame f = Frame::Identity();
+  f.linear().col(0) = x;
+  f.linear().col(1) = z.cross(x);
+  f.linear().col(2) = z;
+  f.translation() = o;
+  return f;
+}
+
+Canonical canonical(const Kinematics& kin) {
+  const auto F = kin.frames(JointVector::Zero(static_cast<Eigen::Index>(kin.dof())));
+  const double tol = 1e-12 * kin.length_scale();
+  const auto z = [&](int i) -> Eigen::Vector3d { return F[static_cast<std::size_t>(i)].linear().col(2); };
+  const auto o = [&](int i) -> Eigen::Vector3d { return F[static_cast<std::size_t>(i)].translation(); };
+  Frame D[7];
+  Eigen::Vector3d hint = o(1), x_prev = Eigen::Vector3d::Zero();
+  for (int i = 1; i <= 5; ++i) {
+    const Normal n = common_normal(o(i), z(i), o(i + 1), z(i + 1), hint, tol);
+    D[i] = frame_of(n.x, z(i), n.foot1);
+    hint = n.foot2;
+    x_prev = n.x;
+  }
+  D[6] = frame_of(x_prev, z(6), hint);
+  Canonical c;
+  c.base = D[1];
+  for (int i = 2; i <= 6; ++i) {
+    const Frame M = D[i - 1].inverse() * D[i];  // = Rx(α)Tx(a)Rz(θ)Tz(d) by construction
+    const Eigen::Matrix3d& R = M.linear();
+    c.alpha[i] = std::atan2(-R(1, 2), R(2, 2));
+    c.offset[i] = std::atan2(-R(0, 1), R(0, 0));
+    c.a[i] = M.translation().x();
+    c.d[i] = -std::sin(c.alpha[i]) * M.translation().y() + std::cos(c.alpha[i]) * M.translation().z();
+  }
+  c.tool = D[6].inverse() * F.back();
+  return c;
 }
 
 /// Real roots in (−π, π] of the trigonometric polynomial of degree ≤ 2 given by f, found from the
@@ -133,24 +169,44 @@ Eigen::Vector3d rot_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rt) {
   return aa.axis() * aa.angle();
 }
 
-/// Shift revolute angles by ±2π towards the range (joints with ranges wider than 2π keep the
-/// representative closest to `ref`).
-void fit_into_range(const Robot& r, JointVector& q, const JointVector* ref) {
-  for (Eigen::Index i = 0; i < q.size(); ++i) {
-    const auto& j = r.joints[static_cast<std::size_t>(i)];
-    if (j.type != JointType::Revolute) continue;
-    double best = q[i], best_cost = 1e300;
-    for (int k = -2; k <= 2; ++k) {
-      const double c = q[i] + 2 * kPi * k;
-      const bool inside = c >= j.lower - 1e-12 && c <= j.upper + 1e-12;
-      const double cost = (inside ? 0.0 : 1e6) + (ref ? std::abs(c - (*ref)[i]) : std::abs(c));
-      if (cost < best_cost) {
-        best_cost = cost;
-        best = c;
-      }
+/// The representative q + 2πk of a rotating joint's value inside its range closest to `ref` (the value closest to
+/// `ref` when no representative is inside).
+double nearest_twin(const Joint& j, double q, double ref) {
+  if (!j.rotates()) return q;
+  const double k0 = std::round((ref - q) / (2 * kPi));
+  double best = q + 2 * kPi * k0, best_cost = 1e300;
+  for (int dk = -3; dk <= 3; ++dk) {
+    const double c = q + 2 * kPi * (k0 + dk);
+    const bool inside = c >= j.lower - 1e-12 && c <= j.upper + 1e-12;
+    const double cost = (inside ? 0.0 : 1e6) + std::abs(c - ref);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = c;
     }
-    q[i] = best;
   }
+  return best;
+}
+
+/// Shift every rotating joint's value by a multiple of 2π into its range, nearest to `ref`.
+void fit_into_range(const Robot& r, JointVector& q, const JointVector& ref) {
+  for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = nearest_twin(r.joints[static_cast<std::size_t>(i)], q[i], ref[i]);
+}
+
+/// Distance between two configurations with rotating joints compared modulo 2π.
+double twin_distance(const Robot& r, const JointVector& a, const JointVector& b) {
+  double d = 0;
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    d = std::max(d,
+                 r.joints[static_cast<std::size_t>(i)].rotates() ? std::abs(wrap(a[i] - b[i])) : std::abs(a[i] - b[i]));
+  return d;
+}
+
+/// Appends `q` unless a solution equal to it modulo 2π is already there.
+void add_distinct(const Kinematics& kin, std::vector<IkSolution>& out, JointVector q, const JointVector& ref) {
+  fit_into_range(kin.robot(), q, ref);
+  for (const auto& s : out)
+    if (twin_distance(kin.robot(), s.q, q) < 1e-7) return;
+  out.push_back({q, kin.within_limits(q)});
 }
 }  // namespace
 
@@ -158,9 +214,9 @@ bool has_spherical_wrist(const Kinematics& kin) {
   const Robot& r = kin.robot();
   if (r.dof() != 6) return false;
   for (const auto& j : r.joints)
-    if (j.type != JointType::Revolute) return false;
-  const Canonical c = canonical(r);
-  const double tol = 1e-9 * length_scale(r);
+    if (!j.rotates()) return false;
+  const Canonical c = canonical(kin);
+  const double tol = 1e-9 * kin.length_scale();
   return std::abs(c.a[5]) < tol && std::abs(c.a[6]) < tol && std::abs(c.d[5]) < tol &&
          std::abs(std::sin(c.alpha[5]) * std::sin(c.alpha[6])) > 1e-9;
 }
@@ -176,9 +232,9 @@ std::vector<IkSolution> analytic_ik(const Kinematics& kin, const Frame& target) 
   if (!has_spherical_wrist(kin))
     throw std::invalid_argument(
         "analytic IK needs a 6R arm with a spherical wrist (a4 = a5 = d5 = 0 in modified form)");
-  const Robot& rb = kin.robot();
-  const Canonical c = canonical(rb);
-  const double L = length_scale(rb);
+  const Canonical c = canonical(kin);
+  const double L = kin.length_scale();
+  const JointVector zero = JointVector::Zero(6);
   const Frame T06 = c.base.inverse() * target * c.tool.inverse();
   const Eigen::Vector3d p = T06.translation() - c.d[6] * T06.linear().col(2);  // wrist centre
 
@@ -262,70 +318,85 @@ std::vector<IkSolution> analytic_ik(const Kinematics& kin, const Frame& target) 
         }
         const auto [ep, er] = pose_error(kin, q, target);
         if (ep > 1e-6 * L || er > 1e-6) continue;
-        fit_into_range(rb, q, nullptr);
-        bool dup = false;
-        for (const auto& s : out) {
-          double dmax = 0;
-          for (int i = 0; i < 6; ++i) dmax = std::max(dmax, std::abs(wrap(s.q[i] - q[i])));
-          dup |= dmax < 1e-7;
-        }
-        if (!dup) out.push_back({q, kin.within_limits(q)});
+        add_distinct(kin, out, q, zero);
       }
     }
   }
   return out;
 }
 
-std::optional<IkSolution> numeric_ik(const Kinematics& kin, const Frame& target, const JointVector& start,
-                                     const NumericIkOptions& opt) {
-  const Robot& rb = kin.robot();
-  const auto n = static_cast<Eigen::Index>(rb.dof());
-  const double w = 1.0 / length_scale(rb);  // position error weight [1/mm]
-  std::mt19937_64 rng(opt.seed);
-  for (int s = 0; s <= opt.restarts; ++s) {
-    JointVector q(n);
-    if (s == 0) {
-      q = start;
+namespace {
+/// One damped-least-squares (Levenberg–Marquardt) descent from q; true when it converged to the target.
+bool descend(const Kinematics& kin, const Frame& target, JointVector& q, const NumericIkOptions& opt) {
+  const auto n = static_cast<Eigen::Index>(kin.dof());
+  const double w = 1.0 / kin.length_scale();  // position error weight [1/mm]
+  auto residual = [&](const JointVector& x) {
+    const Frame T = kin.forward(x);
+    Eigen::Matrix<double, 6, 1> e;
+    e.head<3>() = w * (target.translation() - T.translation());
+    e.tail<3>() = rot_error(T.linear(), target.linear());
+    return e;
+  };
+  double lambda = 1e-3;
+  Eigen::Matrix<double, 6, 1> e = residual(q);
+  for (int it = 0; it < opt.max_iterations; ++it) {
+    if (e.head<3>().norm() / w < opt.position_tol && e.tail<3>().norm() < opt.rotation_tol) break;
+    Jacobian J = kin.jacobian(q);
+    J.topRows<3>() *= w;
+    const Eigen::MatrixXd A = J.transpose() * J + lambda * Eigen::MatrixXd::Identity(n, n);
+    const JointVector qn = q + A.ldlt().solve(J.transpose() * e);
+    const auto en = residual(qn);
+    if (en.squaredNorm() < e.squaredNorm()) {
+      q = qn;
+      e = en;
+      lambda = std::max(lambda / 10, 1e-12);
     } else {
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const auto& j = rb.joints[static_cast<std::size_t>(i)];
-        q[i] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
-      }
-    }
-    double lambda = 1e-3;
-    auto residual = [&](const JointVector& x) {
-      const Frame T = kin.forward(x);
-      Eigen::Matrix<double, 6, 1> e;
-      e.head<3>() = w * (target.translation() - T.translation());
-      e.tail<3>() = rot_error(T.linear(), target.linear());
-      return e;
-    };
-    Eigen::Matrix<double, 6, 1> e = residual(q);
-    for (int it = 0; it < opt.max_iterations; ++it) {
-      if (e.head<3>().norm() / w < opt.position_tol && e.tail<3>().norm() < opt.rotation_tol) break;
-      Jacobian J = kin.jacobian(q);
-      J.topRows<3>() *= w;
-      const Eigen::MatrixXd A = J.transpose() * J + lambda * Eigen::MatrixXd::Identity(n, n);
-      const JointVector dq = A.ldlt().solve(J.transpose() * e);
-      const JointVector qn = q + dq;
-      const auto en = residual(qn);
-      if (en.squaredNorm() < e.squaredNorm()) {
-        q = qn;
-        e = en;
-        lambda = std::max(lambda / 10, 1e-12);
-      } else {
-        lambda = std::min(lambda * 10, 1e6);
-      }
-    }
-    const auto [ep, er] = pose_error(kin, q, target);
-    if (ep < 1e-8 && er < 1e-10) {
-      for (Eigen::Index i = 0; i < n; ++i)
-        if (rb.joints[static_cast<std::size_t>(i)].type == JointType::Revolute) q[i] = wrap(q[i]);
-      fit_into_range(rb, q, &start);
-      return IkSolution{q, kin.within_limits(q)};
+      lambda = std::min(lambda * 10, 1e6);
+      if (lambda >= 1e6) break;  // stuck in a local minimum of the residual
     }
   }
-  return std::nullopt;
+  const auto [ep, er] = pose_error(kin, q, target);
+  return ep < 1e-9 * kin.length_scale() && er < 1e-10;
+}
+
+/// A seeded random configuration inside the ranges ([−π, π] for continuous joints).
+JointVector random_configuration(const Robot& rb, std::mt19937_64& rng) {
+  JointVector q(static_cast<Eigen::Index>(rb.dof()));
+  for (std::size_t i = 0; i < rb.dof(); ++i) {
+    const auto [lo, hi] = rb.joints[i].sampling_range();
+    q[static_cast<Eigen::Index>(i)] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return q;
+}
+}  // namespace
+
+std::vector<IkSolution> numeric_ik(const Kinematics& kin, const Frame& target, const JointVector& start,
+                                   const NumericIkOptions& opt) {
+  std::mt19937_64 rng(opt.seed);
+  std::vector<IkSolution> out;
+  int since_new = 0;
+  for (int s = 0; s <= opt.restarts && since_new < opt.patience; ++s) {
+    JointVector q = s == 0 ? start : random_configuration(kin.robot(), rng);
+    const std::size_t before = out.size();
+    if (descend(kin, target, q, opt)) add_distinct(kin, out, q, start);
+    since_new = out.size() > before ? 0 : since_new + 1;
+  }
+  return out;
+}
+
+std::vector<IkSolution> inverse_kinematics(const Kinematics& kin, const Frame& target, const JointVector& near,
+                                           const NumericIkOptions& opt) {
+  std::vector<IkSolution> sols =
+      has_spherical_wrist(kin) ? analytic_ik(kin, target) : numeric_ik(kin, target, near, opt);
+  for (auto& s : sols) {
+    fit_into_range(kin.robot(), s.q, near);
+    s.within_limits = kin.within_limits(s.q);
+  }
+  std::stable_sort(sols.begin(), sols.end(), [&](const IkSolution& a, const IkSolution& b) {
+    if (a.within_limits != b.within_limits) return a.within_limits;
+    return (a.q - near).norm() < (b.q - near).norm();
+  });
+  return sols;
 }
 
 std::optional<JointVector> select_solution(const std::vector<IkSolution>& solutions, const JointVector& previous) {

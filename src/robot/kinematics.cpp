@@ -1,5 +1,6 @@
 #include "armtraj/robot/kinematics.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -8,51 +9,82 @@
 namespace armtraj::robot {
 
 namespace {
-Frame rot_x(double a) {
-  return Frame(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()));
-}
-Frame rot_z(double a) {
-  return Frame(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()));
-}
-Frame trans(double x, double y, double z) {
-  Frame f = Frame::Identity();
-  f.translation() = Eigen::Vector3d(x, y, z);
-  return f;
-}
-}  // namespace
-
-Frame link_transform(const Joint& j, DhConvention c, double q) {
-  const bool prismatic = j.type == JointType::Prismatic;
-  const double theta = prismatic ? j.offset : q + j.offset;
-  const double d = prismatic ? j.d + q + j.offset : j.d;
-  if (c == DhConvention::Standard) return rot_z(theta) * trans(0, 0, d) * trans(j.a, 0, 0) * rot_x(j.alpha);
-  return rot_x(j.alpha) * trans(j.a, 0, 0) * rot_z(theta) * trans(0, 0, d);
+/// A rotation taking z onto the unit vector `axis` (identity when axis = z).
+Eigen::Matrix3d z_onto(const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
 }
 
-Kinematics::Kinematics(Robot robot) : robot_(std::move(robot)) {
-  robot_.validate();
-}
-
-static void check_size(const JointVector& q, std::size_t n) {
+void check_size(const JointVector& q, std::size_t n) {
   if (static_cast<std::size_t>(q.size()) != n)
     throw std::invalid_argument(fmt::format("joint vector has {} entries, expected {}", q.size(), n));
 }
 
+/// Joint i's motion applied to the running frame (R, p): about or along the local z axis.
+inline void move(Eigen::Matrix3d& R, Eigen::Vector3d& p, bool prismatic, double q) {
+  if (prismatic) {
+    p.noalias() += q * R.col(2);
+    return;
+  }
+  const double c = std::cos(q), s = std::sin(q);
+  const Eigen::Vector3d x = R.col(0);
+  R.col(0) = c * x + s * R.col(1);
+  R.col(1) = c * R.col(1) - s * x;
+}
+}  // namespace
+
+Kinematics::Kinematics(Robot robot) : robot_(std::move(robot)) {
+  robot_.validate();
+  // placement'_i = A_{i−1}^T · placement_i · A_i with A_i turning z onto axis_i; tool' = A_n^T · tool.
+  Eigen::Matrix3d prev = Eigen::Matrix3d::Identity();
+  double length = 0.0;
+  for (const auto& j : robot_.joints) {
+    const Eigen::Matrix3d A = z_onto(j.axis);
+    links_.push_back({prev.transpose() * j.placement.linear() * A, prev.transpose() * j.placement.translation(),
+                      j.type == JointType::Prismatic});
+    length += j.placement.translation().norm();
+    prev = A;
+  }
+  tool_R_ = prev.transpose() * robot_.tool.linear();
+  tool_p_ = prev.transpose() * robot_.tool.translation();
+  length_scale_ = std::max(1.0, length + tool_p_.norm());
+}
+
 Frame Kinematics::forward(const JointVector& q) const {
   check_size(q, dof());
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const Link& L = links_[i];
+    p.noalias() += R * L.p;
+    R = R * L.R;
+    move(R, p, L.prismatic, q[static_cast<Eigen::Index>(i)]);
+  }
   Frame T = Frame::Identity();
-  for (std::size_t i = 0; i < dof(); ++i)
-    T = T * link_transform(robot_.joints[i], robot_.convention, q[static_cast<Eigen::Index>(i)]);
+  T.translation() = p + R * tool_p_;
+  T.linear() = R * tool_R_;
   return T;
 }
 
 std::vector<Frame> Kinematics::frames(const JointVector& q) const {
   check_size(q, dof());
   std::vector<Frame> out;
-  out.reserve(dof() + 1);
+  out.reserve(dof() + 2);
   out.push_back(Frame::Identity());
-  for (std::size_t i = 0; i < dof(); ++i)
-    out.push_back(out.back() * link_transform(robot_.joints[i], robot_.convention, q[static_cast<Eigen::Index>(i)]));
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Frame F = Frame::Identity();
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const Link& L = links_[i];
+    p.noalias() += R * L.p;
+    R = R * L.R;
+    move(R, p, L.prismatic, q[static_cast<Eigen::Index>(i)]);
+    F.linear() = R;
+    F.translation() = p;
+    out.push_back(F);
+  }
+  F.translation() = p + R * tool_p_;
+  F.linear() = R * tool_R_;
+  out.push_back(F);
   return out;
 }
 
@@ -61,15 +93,11 @@ Jacobian Kinematics::jacobian(const JointVector& q) const {
   const Eigen::Vector3d pe = F.back().translation();
   Jacobian J(6, static_cast<Eigen::Index>(dof()));
   for (std::size_t i = 0; i < dof(); ++i) {
-    // Joint i moves about/along the z axis of the frame it rotates: the frame before the link in
-    // the standard convention, and that frame times Rx(α)Tx(a) (before Rz) in the modified one.
-    Frame A = F[i];
-    if (robot_.convention == DhConvention::Modified)
-      A = A * rot_x(robot_.joints[i].alpha) * trans(robot_.joints[i].a, 0, 0);
-    const Eigen::Vector3d z = A.linear().col(2);
-    const Eigen::Vector3d o = A.translation();
+    // Joint i moves about/along the z axis of its own frame (a rotation about z leaves that axis in place).
+    const Eigen::Vector3d z = F[i + 1].linear().col(2);
+    const Eigen::Vector3d o = F[i + 1].translation();
     const auto c = static_cast<Eigen::Index>(i);
-    if (robot_.joints[i].type == JointType::Prismatic) {
+    if (links_[i].prismatic) {
       J.block<3, 1>(0, c) = z;
       J.block<3, 1>(3, c).setZero();
     } else {

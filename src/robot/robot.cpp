@@ -19,24 +19,87 @@ void require_positive(const Joint& j, const char* field, double v) {
     throw std::invalid_argument(
         fmt::format("joint '{}': field '{}' is {}, expected a finite number > 0", j.name, field, v));
 }
+bool finite(const Frame& f) {
+  return f.matrix().allFinite();
+}
+bool rotation(const Frame& f) {
+  return (f.linear() * f.linear().transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-9 &&
+         f.linear().determinant() > 0;
+}
+
+Frame rot_x(double a) {
+  return Frame(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()));
+}
+Frame rot_z(double a) {
+  return Frame(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()));
+}
+Frame trans(double x, double y, double z) {
+  return Frame(Eigen::Translation3d(x, y, z));
+}
+
+/// Link i of a DH table as Pre · motion(q) · Post with the motion about or along z.
+std::pair<Frame, Frame> dh_split(DhConvention c, bool prismatic, const DhParameters& p) {
+  if (c == DhConvention::Standard) {
+    if (prismatic) return {trans(0, 0, p.d + p.offset), trans(p.a, 0, 0) * rot_x(p.alpha)};
+    return {Frame::Identity(), rot_z(p.offset) * trans(0, 0, p.d) * trans(p.a, 0, 0) * rot_x(p.alpha)};
+  }
+  if (prismatic) return {rot_x(p.alpha) * trans(p.a, 0, 0) * trans(0, 0, p.d + p.offset), Frame::Identity()};
+  return {rot_x(p.alpha) * trans(p.a, 0, 0) * rot_z(p.offset), trans(0, 0, p.d)};
+}
 }  // namespace
 
 void Robot::validate() const {
   if (joints.empty()) throw std::invalid_argument("robot has no joints, expected at least 1");
+  if (!finite(tool) || !rotation(tool)) throw std::invalid_argument("robot tool frame is not a finite rigid transform");
   for (const auto& j : joints) {
-    require_finite(j, "alpha", j.alpha);
-    require_finite(j, "a", j.a);
-    require_finite(j, "d", j.d);
-    require_finite(j, "offset", j.offset);
-    require_finite(j, "lower", j.lower);
-    require_finite(j, "upper", j.upper);
+    if (!finite(j.placement) || !rotation(j.placement))
+      throw std::invalid_argument(fmt::format("joint '{}': placement is not a finite rigid transform", j.name));
+    if (!j.axis.allFinite() || std::abs(j.axis.norm() - 1.0) > 1e-9)
+      throw std::invalid_argument(fmt::format("joint '{}': axis [{}, {}, {}] is not a unit vector", j.name, j.axis.x(),
+                                              j.axis.y(), j.axis.z()));
+    if (j.type == JointType::Continuous) {
+      if (j.lower != -INFINITY || j.upper != INFINITY)
+        throw std::invalid_argument(fmt::format("joint '{}': a continuous joint has no range", j.name));
+    } else {
+      require_finite(j, "lower", j.lower);
+      require_finite(j, "upper", j.upper);
+    }
     if (j.lower > j.upper)
       throw std::invalid_argument(
           fmt::format("joint '{}': range lower {} > upper {}, expected lower <= upper", j.name, j.lower, j.upper));
     require_positive(j, "max_velocity", j.max_velocity);
-    require_positive(j, "max_acceleration", j.max_acceleration);
+    if (j.max_acceleration) require_positive(j, "max_acceleration", *j.max_acceleration);
     if (j.max_jerk) require_positive(j, "max_jerk", *j.max_jerk);
   }
+  if (dh && dh->rows.size() != joints.size())
+    throw std::invalid_argument(fmt::format("DH table has {} rows for {} joints", dh->rows.size(), joints.size()));
+}
+
+Robot make_dh_robot(std::string name, DhConvention convention, std::vector<Joint> joints,
+                    std::vector<DhParameters> rows) {
+  if (rows.size() != joints.size())
+    throw std::invalid_argument(fmt::format("DH table has {} rows for {} joints", rows.size(), joints.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& p = rows[i];
+    for (const double v : {p.alpha, p.a, p.d, p.offset})
+      if (!std::isfinite(v))
+        throw std::invalid_argument(
+            fmt::format("joint '{}': DH parameter {}, expected a finite number", joints[i].name, v));
+  }
+  Robot r;
+  r.name = std::move(name);
+  r.source = to_string(convention);
+  Frame post = Frame::Identity();
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const auto [pre, next] = dh_split(convention, joints[i].type == JointType::Prismatic, rows[i]);
+    joints[i].placement = post * pre;
+    joints[i].axis = Eigen::Vector3d::UnitZ();
+    post = next;
+  }
+  r.tool = post;
+  r.joints = std::move(joints);
+  r.dh = DhTable{convention, std::move(rows)};
+  return r;
 }
 
 const char* to_string(DhConvention c) {
@@ -45,32 +108,28 @@ const char* to_string(DhConvention c) {
 
 Robot paper_robot() {
   constexpr double pi = std::numbers::pi;
-  Robot r;
-  r.name = "paper_casting_sorter";
-  r.convention = DhConvention::Standard;
   // Table 1 (α, a, d, θ-offset) with Table 2 (range, max speed, max acceleration).
   struct Row {
     double alpha, a, d, offset, lo, hi, v, acc;
   };
-  const Row rows[6] = {
+  const Row table[6] = {
       {-pi / 2, 32, 80, 0, -1.92, 2.79, 1.48, 0.87}, {0, 108, 0, -pi / 2, -1.75, 1.75, 1.05, 0.78},
       {-pi / 2, 20, 0, 0, -2.09, 1.05, 1.13, 0.78},  {pi / 2, 0, 175, 0, -3.14, 3.14, 3.49, 1.31},
       {-pi / 2, 0, 0, 0, -3.49, 2.09, 3.49, 1.31},   {0, 0, 20, 0, -6.28, 6.28, 7.85, 1.40},
   };
+  std::vector<Joint> joints;
+  std::vector<DhParameters> rows;
   for (int i = 0; i < 6; ++i) {
     Joint j;
     j.name = fmt::format("joint{}", i + 1);
-    j.alpha = rows[i].alpha;
-    j.a = rows[i].a;
-    j.d = rows[i].d;
-    j.offset = rows[i].offset;
-    j.lower = rows[i].lo;
-    j.upper = rows[i].hi;
-    j.max_velocity = rows[i].v;
-    j.max_acceleration = rows[i].acc;
-    r.joints.push_back(j);
+    j.lower = table[i].lo;
+    j.upper = table[i].hi;
+    j.max_velocity = table[i].v;
+    j.max_acceleration = table[i].acc;
+    joints.push_back(j);
+    rows.push_back({table[i].alpha, table[i].a, table[i].d, table[i].offset});
   }
-  return r;
+  return make_dh_robot("paper_casting_sorter", DhConvention::Standard, std::move(joints), std::move(rows));
 }
 
 }  // namespace armtraj::robot

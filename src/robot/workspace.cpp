@@ -17,8 +17,10 @@ Workspace sample_workspace(const Kinematics& kin, const WorkspaceOptions& opt) {
   JointVector q(static_cast<Eigen::Index>(joints.size()));
   std::unordered_set<std::uint64_t> cells;
   for (std::size_t s = 0; s < opt.samples; ++s) {
-    for (std::size_t i = 0; i < joints.size(); ++i)
-      q[static_cast<Eigen::Index>(i)] = std::uniform_real_distribution<double>(joints[i].lower, joints[i].upper)(rng);
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      const auto [lo, hi] = joints[i].sampling_range();
+      q[static_cast<Eigen::Index>(i)] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
     const Eigen::Vector3d p = kin.forward(q).translation();
     ws.points.push_back(p);
     auto cell = [&](double x) {

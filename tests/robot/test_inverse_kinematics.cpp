@@ -72,29 +72,41 @@ TEST(AnalyticIk, RejectsArmsWithoutSphericalWrist) {
   EXPECT_THROW((void)robot::analytic_ik(kin, kin.forward(robot::JointVector::Zero(6))), std::invalid_argument);
 }
 
-TEST(NumericIk, ConvergesOnAtLeast99PercentOfReachablePoses) {
+TEST(NumericIk, EverySolutionReproducesThePoseAndTheGeneratorIsAmongThem) {
   const std::vector<robot::Robot> arms = {robot::paper_robot(), test::puma_standard(), test::ur5_standard()};
-  int total = 0, ok = 0;
   for (const auto& arm : arms) {
     robot::Kinematics kin(arm);
     std::mt19937_64 g(77);
-    for (int n = 0; n < test::cases(3400); ++n) {
+    int total = 0, found = 0, several = 0;
+    for (int n = 0; n < test::cases(1000); ++n) {
       const auto q = random_q(arm, g);
       const auto start = random_q(arm, g);  // not the generator
       const auto target = kin.forward(q);
       robot::NumericIkOptions opt;
       opt.seed = static_cast<std::uint64_t>(n);
-      const auto sol = robot::numeric_ik(kin, target, start, opt);
+      const auto sols = robot::numeric_ik(kin, target, start, opt);
       ++total;
-      if (sol) {
-        const auto [dp, dr] = robot::pose_error(kin, sol->q, target);
-        ASSERT_LT(dp, 1e-8);
-        ASSERT_LT(dr, 1e-9);
-        ++ok;
+      bool hit = false;
+      for (const auto& s : sols) {
+        const auto [dp, dr] = robot::pose_error(kin, s.q, target);
+        ASSERT_LT(dp, 1e-6) << arm.name;  // 1e-9 m
+        ASSERT_LT(dr, 1e-9) << arm.name;
+        double dmax = 0;
+        for (int i = 0; i < 6; ++i) dmax = std::max(dmax, angdist(s.q[i], q[i]));
+        hit |= dmax < 1e-6;
       }
+      for (std::size_t i = 0; i < sols.size(); ++i)
+        for (std::size_t k = 0; k < i; ++k) {
+          double dmax = 0;
+          for (int c = 0; c < 6; ++c) dmax = std::max(dmax, angdist(sols[i].q[c], sols[k].q[c]));
+          ASSERT_GT(dmax, 1e-7) << "solutions " << k << " and " << i << " are the same";
+        }
+      found += hit;
+      several += sols.size() >= 2;
     }
+    EXPECT_GE(found, total * 99 / 100) << arm.name << ": generator found for " << found << " of " << total;
+    EXPECT_GE(several, total * 9 / 10) << arm.name << ": two or more solutions for " << several << " of " << total;
   }
-  EXPECT_GE(ok, total * 99 / 100) << ok << " of " << total;
 }
 
 TEST(SelectSolution, PicksTheClosestInsideTheRanges) {

@@ -18,10 +18,10 @@ namespace {
 KDL::Frame kdl_fk(const robot::Robot& r, const robot::JointVector& q) {
   KDL::Frame T = KDL::Frame::Identity();
   for (std::size_t i = 0; i < r.dof(); ++i) {
-    const auto& j = r.joints[i];
+    const auto& j = r.dh->rows[i];
     const double th = q[static_cast<Eigen::Index>(i)] + j.offset;
-    T = T * (r.convention == robot::DhConvention::Standard ? KDL::Frame::DH(j.a, j.alpha, j.d, th)
-                                                           : KDL::Frame::DH_Craig1989(j.a, j.alpha, j.d, th));
+    T = T * (r.dh->convention == robot::DhConvention::Standard ? KDL::Frame::DH(j.a, j.alpha, j.d, th)
+                                                               : KDL::Frame::DH_Craig1989(j.a, j.alpha, j.d, th));
   }
   return T;
 }
@@ -29,7 +29,7 @@ KDL::Frame kdl_fk(const robot::Robot& r, const robot::JointVector& q) {
 /// A KDL chain for standard DH: each segment rotates about its z then applies DH(a, α, d, offset).
 KDL::Chain kdl_chain_standard(const robot::Robot& r) {
   KDL::Chain c;
-  for (const auto& j : r.joints)
+  for (const auto& j : r.dh->rows)
     c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(j.a, j.alpha, j.d, j.offset)));
   return c;
 }
@@ -83,10 +83,13 @@ TEST(Kinematics, EveryFrameMatchesKdlChain) {
     KDL::JntArray jq(6);
     for (int i = 0; i < 6; ++i) jq(i) = q[i];
     const auto frames = kin.frames(q);
+    ASSERT_EQ(frames.size(), 8u);
     for (int seg = 1; seg <= 6; ++seg) {
+      // KDL segment seg ends where joint seg+1 sits (the end effector for seg 6): a rotation about a joint's own
+      // axis leaves its origin in place.
       KDL::Frame K;
       ASSERT_GE(fk.JntToCart(jq, K, seg), 0);
-      for (int r = 0; r < 3; ++r) ASSERT_NEAR(frames[seg].translation()[r], K.p[r], 1e-9);
+      for (int r = 0; r < 3; ++r) ASSERT_NEAR(frames[static_cast<std::size_t>(seg) + 1].translation()[r], K.p[r], 1e-9);
     }
   }
 }
@@ -100,7 +103,7 @@ TEST(Kinematics, JacobianMatchesKdlAndFiniteDifferences) {
     for (int n = 0; n < test::cases(200); ++n) {
       const auto q = random_q(arm, g);
       const auto J = kin.jacobian(q);
-      if (arm.convention == robot::DhConvention::Standard) {
+      if (arm.dh->convention == robot::DhConvention::Standard) {
         KDL::JntArray jq(6);
         for (int i = 0; i < 6; ++i) jq(i) = q[i];
         KDL::Jacobian K(6);

@@ -38,23 +38,26 @@ TEST(RobotFile, ShippedPaperRobotEqualsTheBuiltIn) {
   const auto r = io::load_robot(std::string(ARMTRAJ_SOURCE_DIR) + "/examples/paper_robot.yaml");
   const auto b = robot::paper_robot();
   ASSERT_EQ(r.dof(), b.dof());
-  EXPECT_EQ(r.convention, b.convention);
+  ASSERT_TRUE(r.dh && b.dh);
+  EXPECT_EQ(r.dh->convention, b.dh->convention);
+  EXPECT_EQ(r.source, "standard");
   for (std::size_t i = 0; i < r.dof(); ++i) {
-    EXPECT_DOUBLE_EQ(r.joints[i].alpha, b.joints[i].alpha);
-    EXPECT_DOUBLE_EQ(r.joints[i].a, b.joints[i].a);
-    EXPECT_DOUBLE_EQ(r.joints[i].d, b.joints[i].d);
-    EXPECT_DOUBLE_EQ(r.joints[i].offset, b.joints[i].offset);
+    EXPECT_DOUBLE_EQ(r.dh->rows[i].alpha, b.dh->rows[i].alpha);
+    EXPECT_DOUBLE_EQ(r.dh->rows[i].a, b.dh->rows[i].a);
+    EXPECT_DOUBLE_EQ(r.dh->rows[i].d, b.dh->rows[i].d);
+    EXPECT_DOUBLE_EQ(r.dh->rows[i].offset, b.dh->rows[i].offset);
+    EXPECT_TRUE(r.joints[i].placement.isApprox(b.joints[i].placement, 1e-15));
     EXPECT_DOUBLE_EQ(r.joints[i].lower, b.joints[i].lower);
     EXPECT_DOUBLE_EQ(r.joints[i].upper, b.joints[i].upper);
     EXPECT_DOUBLE_EQ(r.joints[i].max_velocity, b.joints[i].max_velocity);
-    EXPECT_DOUBLE_EQ(r.joints[i].max_acceleration, b.joints[i].max_acceleration);
+    EXPECT_EQ(r.joints[i].max_acceleration, b.joints[i].max_acceleration);
   }
 }
 
 TEST(RobotFile, ReadsAGoodFileWithPiExpressions) {
   const auto r = io::load_robot(write_tmp("good.yaml", kGood));
   ASSERT_EQ(r.dof(), 2u);
-  EXPECT_DOUBLE_EQ(r.joints[1].alpha, -test::kPi / 2);
+  EXPECT_DOUBLE_EQ(r.dh->rows[1].alpha, -test::kPi / 2);
   ASSERT_TRUE(r.joints[1].max_jerk.has_value());
   EXPECT_DOUBLE_EQ(*r.joints[1].max_jerk, 10);
 }
@@ -117,5 +120,9 @@ TEST(RobotFile, RoundTripThroughYaml) {
   const auto b = robot::paper_robot();
   const auto p = write_tmp("rt.yaml", io::robot_to_yaml(b));
   const auto r = io::load_robot(p);
-  for (std::size_t i = 0; i < r.dof(); ++i) EXPECT_DOUBLE_EQ(r.joints[i].alpha, b.joints[i].alpha);
+  for (std::size_t i = 0; i < r.dof(); ++i) {
+    EXPECT_DOUBLE_EQ(r.dh->rows[i].alpha, b.dh->rows[i].alpha);
+    EXPECT_EQ(r.joints[i].max_acceleration, b.joints[i].max_acceleration);
+    EXPECT_TRUE(r.joints[i].placement.isApprox(b.joints[i].placement, 1e-15));
+  }
 }

@@ -16,9 +16,8 @@ TEST(Workspace, SameSeedSamePointsAndPointsAreFkOfInRangeConfigurations) {
   o.seed = 6;
   const auto c = robot::sample_workspace(kin, o);
   EXPECT_NE(a.points[0], c.points[0]);
-  // reach bound: sum of link lengths and offsets
-  double reach = 0;
-  for (const auto& j : kin.robot().joints) reach += std::abs(j.a) + std::abs(j.d);
+  // reach bound of a revolute chain: the sum of its fixed translations
+  const double reach = kin.length_scale();
   for (const auto& p : a.points) {
     ASSERT_LE(p.norm(), reach + 1e-9);
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(p[k] >= a.min[k] && p[k] <= a.max[k]);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file kinematics.hpp
-/// Forward kinematics (paper eq. 1–2) and the geometric Jacobian of a serial arm, in either DH
-/// convention. Positions in mm, angles in rad.
+/// Forward kinematics (paper eq. 1–2, generalised to any serial chain) and the geometric Jacobian. Positions in mm,
+/// angles in rad.
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -10,14 +10,12 @@
 
 namespace armtraj::robot {
 
-using Frame = Eigen::Isometry3d;
 using JointVector = Eigen::VectorXd;
 using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
-/// Transform of one DH link for joint value q (θ = q + offset, or d = q + offset if prismatic).
-Frame link_transform(const Joint& j, DhConvention c, double q);
-
-/// Constant kinematic model built once from a validated Robot (Pinocchio-style Model).
+/// Constant kinematic model built once from a validated Robot (Pinocchio-style Model). Internally every joint axis is
+/// turned onto z (the rotation that does so is folded into the neighbouring placements), so a joint costs one
+/// sine/cosine pair, a 3×3 product and a 3-vector update (docs/method.md §12).
 class Kinematics {
  public:
   explicit Kinematics(Robot robot);
@@ -25,17 +23,29 @@ class Kinematics {
   [[nodiscard]] const Robot& robot() const { return robot_; }
   [[nodiscard]] std::size_t dof() const { return robot_.dof(); }
 
-  /// End-effector pose in the base frame (paper eq. 2).
+  /// End-effector pose in the base frame (paper eq. 2): Π_i placement_i · motion_i(q_i) · tool.
   [[nodiscard]] Frame forward(const JointVector& q) const;
-  /// Frames 0..n: frames[0] is the base, frames[i] the frame after link i.
+  /// Frames 0..n+1: [0] the base, [i] joint i's frame after its motion (its axis is that frame's z after the
+  /// internal axis turn), [n+1] the end effector.
   [[nodiscard]] std::vector<Frame> frames(const JointVector& q) const;
   /// Geometric Jacobian [v; ω] of the end-effector origin in the base frame (rows: mm/s then rad/s).
   [[nodiscard]] Jacobian jacobian(const JointVector& q) const;
   /// True when every q_i lies inside [lower_i, upper_i] (with absolute tolerance tol).
   [[nodiscard]] bool within_limits(const JointVector& q, double tol = 1e-12) const;
+  /// Sum of the chain's fixed translation lengths [mm] (≥ 1): the scale of IK tolerances.
+  [[nodiscard]] double length_scale() const { return length_scale_; }
 
  private:
+  struct Link {
+    Eigen::Matrix3d R;  ///< placement rotation, axis turned onto z
+    Eigen::Vector3d p;  ///< placement translation [mm]
+    bool prismatic;
+  };
   Robot robot_;
+  std::vector<Link> links_;
+  Eigen::Matrix3d tool_R_;
+  Eigen::Vector3d tool_p_;
+  double length_scale_ = 1.0;
 };
 
 /// Fixed-axis X-Y-Z roll-pitch-yaw: R = Rz(yaw)·Ry(pitch)·Rx(roll), as in ROS.

@@ -1,48 +1,85 @@
 #pragma once
 /// @file robot.hpp
-/// The robot model: Denavit–Hartenberg parameters, joint ranges and joint limits (paper Section 2,
-/// Tables 1–2). Lengths are in millimetres, angles in radians, time in seconds.
+/// The robot model: a serial chain of joints, each a fixed placement followed by a motion about or along a unit
+/// axis (as in Pinocchio or KDL), then a fixed tool frame. Denavit–Hartenberg tables (robot/dh.hpp) and URDF files
+/// (io/urdf_file.hpp) are two descriptions that fill this one model. Lengths in millimetres, angles in radians,
+/// time in seconds.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "armtraj/util/names.hpp"
 
 namespace armtraj::robot {
 
-/// Which DH convention the parameter table uses.
+using Frame = Eigen::Isometry3d;
+
+enum class JointType {
+  Revolute,    ///< rotation about the axis, finite range [rad]
+  Continuous,  ///< rotation about the axis, no range (lower = −∞, upper = +∞)
+  Prismatic,   ///< translation along the axis [mm]
+};
+
+/// Which DH convention a parameter table uses (robot/dh.hpp).
 enum class DhConvention {
   Standard,  ///< frame i = Rz(θ_i)·Tz(d_i)·Tx(a_i)·Rx(α_i); row i holds α_i, a_i, d_i.
   Modified,  ///< Craig's: frame i = Rx(α_{i−1})·Tx(a_{i−1})·Rz(θ_i)·Tz(d_i) (paper eq. 1).
 };
 
-enum class JointType { Revolute, Prismatic };
+/// One DH row. For prismatic joints `offset` is added to d, for revolute ones to θ.
+struct DhParameters {
+  double alpha = 0.0;   ///< link twist [rad] (α_i standard, α_{i−1} modified)
+  double a = 0.0;       ///< link length [mm] (a_i standard, a_{i−1} modified)
+  double d = 0.0;       ///< joint distance [mm] (variable for prismatic joints)
+  double offset = 0.0;  ///< θ (revolute, [rad]) or d (prismatic, [mm]) at q = 0
+};
 
-/// One joint of a serial arm: its DH row, range and kinematic limits.
+/// The DH table a robot was built from (kept so that robot files round-trip).
+struct DhTable {
+  DhConvention convention = DhConvention::Standard;
+  std::vector<DhParameters> rows;
+};
+
+/// One joint of a serial arm: where it sits on its parent, how it moves, its range and limits.
 struct Joint {
   std::string name;  ///< e.g. "joint1"
   JointType type = JointType::Revolute;
-  double alpha = 0.0;                 ///< link twist [rad] (α_i standard, α_{i−1} modified)
-  double a = 0.0;                     ///< link length [mm] (a_i standard, a_{i−1} modified)
-  double d = 0.0;                     ///< joint distance [mm] (variable for prismatic joints)
-  double offset = 0.0;                ///< θ (revolute, [rad]) or d (prismatic, [mm]) at q = 0
-  double lower = -3.141592653589793;  ///< position range lower end [rad] or [mm]
-  double upper = 3.141592653589793;   ///< position range upper end [rad] or [mm]
-  double max_velocity = 1.0;          ///< [rad/s] or [mm/s], > 0
-  double max_acceleration = 1.0;      ///< [rad/s²] or [mm/s²], > 0
-  std::optional<double> max_jerk;     ///< [rad/s³] or [mm/s³], > 0 when given
+  /// Parent joint's frame (after the parent's motion; the base for the first joint) → this joint's frame [mm].
+  Frame placement = Frame::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit motion axis in this joint's frame
+  double lower = -3.141592653589793;                ///< position range lower end [rad] or [mm]
+  double upper = 3.141592653589793;                 ///< position range upper end [rad] or [mm]
+  double max_velocity = 1.0;                        ///< [rad/s] or [mm/s], > 0
+  std::optional<double> max_acceleration;           ///< [rad/s²] or [mm/s²], > 0 when given
+  std::optional<double> max_jerk;                   ///< [rad/s³] or [mm/s³], > 0 when given
+
+  [[nodiscard]] bool rotates() const { return type != JointType::Prismatic; }
+  /// The interval random configurations are drawn from: the range, or [−π, π] for a continuous joint.
+  [[nodiscard]] std::pair<double, double> sampling_range() const {
+    return type == JointType::Continuous ? std::pair{-3.141592653589793, 3.141592653589793} : std::pair{lower, upper};
+  }
 };
 
 /// A serial arm. Plain data; call validate() before use.
 struct Robot {
   std::string name = "robot";
-  DhConvention convention = DhConvention::Standard;
   std::vector<Joint> joints;
+  Frame tool = Frame::Identity();  ///< last joint's frame (after its motion) → end-effector frame [mm]
+  std::optional<DhTable> dh;       ///< the DH table the chain was built from, if any
+  std::string source = "chain";    ///< how the kinematics were given: "standard"/"modified" (DH), "urdf", "chain"
 
   [[nodiscard]] std::size_t dof() const { return joints.size(); }
   /// Throws std::invalid_argument naming the joint, the field, the value and what is expected.
   void validate() const;
 };
+
+/// Builds the chain of a DH table: link i = Pre_i · motion(q_i) · Post_i, placement_i = Post_{i−1}·Pre_i, tool =
+/// Post_n (docs/method.md §12). `joints` supply names, types, ranges and limits; their placement and axis are set.
+Robot make_dh_robot(std::string name, DhConvention convention, std::vector<Joint> joints,
+                    std::vector<DhParameters> rows);
 
 /// The paper's 6-axis casting-sorting arm: Table 1 read as standard DH (see docs/decisions.md,
 /// errata item 5), Table 2 ranges, velocity and acceleration limits.
@@ -55,8 +92,10 @@ const char* to_string(DhConvention c);
 template <>
 struct armtraj::util::EnumNames<armtraj::robot::JointType> {
   static constexpr std::string_view what = "a joint type";
-  static constexpr std::array<std::pair<robot::JointType, std::string_view>, 2> table{
-      {{robot::JointType::Revolute, "revolute"}, {robot::JointType::Prismatic, "prismatic"}}};
+  static constexpr std::array<std::pair<robot::JointType, std::string_view>, 3> table{
+      {{robot::JointType::Revolute, "revolute"},
+       {robot::JointType::Continuous, "continuous"},
+       {robot::JointType::Prismatic, "prismatic"}}};
 };
 
 template <>

@@ -78,8 +78,7 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
                    {"control_period", t.control_period},
                    {"search_box", {t.min_duration, t.max_duration}},
                    {"certify_tolerance", t.certify_tolerance}};
-  j["robot"] = {
-      {"name", t.robot.name}, {"convention", robot::to_string(t.robot.convention)}, {"joints", joint_names(t)}};
+  j["robot"] = {{"name", t.robot.name}, {"convention", t.robot.source}, {"joints", joint_names(t)}};
   j["waypoints"] = t.waypoints;
   if (!t.cartesian.empty()) {
     nlohmann::json c = nlohmann::json::array();
