@@ -21,6 +21,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(urdfdom REQUIRED)  # URDF robots (io/urdf_file); brings console_bridge, links tinyxml
+find_library(ARMTRAJ_TINYXML tinyxml REQUIRED)
 
 set(ARMTRAJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ARMTRAJ_WERROR)
@@ -51,7 +53,8 @@ target_include_directories(armtraj PUBLIC
 target_include_directories(armtraj PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 target_link_libraries(armtraj PUBLIC Eigen3::Eigen
-                      PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+                      PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model
+                              ${console_bridge_LIBRARIES} ${ARMTRAJ_TINYXML})
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 target_compile_definitions(armtraj PRIVATE ARMTRAJ_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

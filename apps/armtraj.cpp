@@ -48,8 +48,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-robot::Robot load_robot_opt(const std::string& path) {
-  return path.empty() ? robot::paper_robot() : io::load_robot(path);
+robot::Robot load_robot_opt(const std::string& path, const io::ChainEnds& ends) {
+  if (path.empty() && !ends.empty()) throw io::InputError("--base/--tip: give the URDF with --robot");
+  return path.empty() ? robot::paper_robot() : io::load_robot(path, ends);
 }
 
 std::string fmt_num(double x, int prec = 4) {
@@ -112,8 +113,8 @@ void print_table(const plan::PlanOutput& out) {
           r.total_time / r.lower_bound);
 }
 
-int cmd_fk(const std::string& robot_file, const std::string& qtext, bool json) {
-  robot::Kinematics kin(load_robot_opt(robot_file));
+int cmd_fk(const std::string& robot_file, const io::ChainEnds& ends, const std::string& qtext, bool json) {
+  robot::Kinematics kin(load_robot_opt(robot_file, ends));
   const auto qv = parse_list("--q", qtext, kin.dof());
   const robot::JointVector q = Eigen::Map<const Eigen::VectorXd>(qv.data(), static_cast<Eigen::Index>(qv.size()));
   const auto T = kin.forward(q);
@@ -133,9 +134,9 @@ int cmd_fk(const std::string& robot_file, const std::string& qtext, bool json) {
   return 0;
 }
 
-int cmd_ik(const std::string& robot_file, const std::string& xyz, const std::string& rpy, const std::string& from,
-           bool json) {
-  robot::Kinematics kin(load_robot_opt(robot_file));
+int cmd_ik(const std::string& robot_file, const io::ChainEnds& ends, const std::string& xyz, const std::string& rpy,
+           const std::string& from, bool json) {
+  robot::Kinematics kin(load_robot_opt(robot_file, ends));
   const auto p = parse_list("--xyz", xyz, 3), r = parse_list("--rpy", rpy, 3);
   robot::JointVector prev = robot::JointVector::Zero(static_cast<Eigen::Index>(kin.dof()));
   if (!from.empty()) {
@@ -176,9 +177,9 @@ io::OutputFolder results_folder(const std::string& given, const std::string& fal
   return io::OutputFolder(out, given.empty() ? fmt::format("results folder {}", out) : "--out " + out);
 }
 
-int cmd_workspace(const std::string& robot_file, std::uint64_t samples, std::uint64_t seed, const std::string& out,
-                  bool json, bool quiet) {
-  robot::Kinematics kin(load_robot_opt(robot_file));
+int cmd_workspace(const std::string& robot_file, const io::ChainEnds& ends, std::uint64_t samples, std::uint64_t seed,
+                  const std::string& out, bool json, bool quiet) {
+  robot::Kinematics kin(load_robot_opt(robot_file, ends));
   io::OutputFolder folder(out, "--out " + out);
   robot::WorkspaceOptions o;
   o.samples = samples;
@@ -496,10 +497,11 @@ int run(int argc, char** argv) {
   }
   cli::check_values(args, c);
   const auto& a = args;
-  if (*c.fk) return cmd_fk(a.robot_file, a.qtext, a.json);
-  if (*c.ik) return cmd_ik(a.robot_file, a.xyz, a.rpy, a.from, a.json);
+  if (*c.fk) return cmd_fk(a.robot_file, a.robot_ends, a.qtext, a.json);
+  if (*c.ik) return cmd_ik(a.robot_file, a.robot_ends, a.xyz, a.rpy, a.from, a.json);
   if (*c.workspace)
-    return cmd_workspace(a.robot_file, cli::parse_count("--samples", a.samples, 1, cli::kMaxWorkspaceSamples),
+    return cmd_workspace(a.robot_file, a.robot_ends,
+                         cli::parse_count("--samples", a.samples, 1, cli::kMaxWorkspaceSamples),
                          cli::parse_count("--seed", a.seed, 0, UINT64_MAX), a.out, a.json, a.quiet);
   if (*c.plan) return cmd_plan(a.plan);
   if (*c.experiment) return cmd_experiment(a.experiment, static_cast<bool>(*c.merge));

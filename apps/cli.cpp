@@ -126,6 +126,15 @@ double parse_number(const std::string& flag, const std::string& text, double lo,
   return v;
 }
 
+namespace {
+/// --robot, --base and --tip: the robot file and, for URDF trees, the chain's end links.
+void add_robot_options(CLI::App* sub, Args& a) {
+  sub->add_option("--robot", a.robot_file, "robot file: DH YAML or URDF (default: the built-in paper arm)");
+  sub->add_option("--base", a.robot_ends.base, "URDF base link of the chain (default: the root)");
+  sub->add_option("--tip", a.robot_ends.tip, "URDF tip link of the chain (default: the only leaf)");
+}
+}  // namespace
+
 Commands define(CLI::App& app, Args& a) {
   Commands c;
   app.set_version_flag("--version", std::string(kVersion));
@@ -133,13 +142,13 @@ Commands define(CLI::App& app, Args& a) {
 
   c.fk = app.add_subcommand("fk", "forward kinematics of one configuration");
   c.fk->add_option("--q", a.qtext, "joint values q1,...,qn [rad]")->required();
-  c.fk->add_option("--robot", a.robot_file, "robot file (default: the built-in paper arm)");
+  add_robot_options(c.fk, a);
   c.fk->add_flag("--json", a.json, "machine-readable output on stdout");
 
   c.ik = app.add_subcommand("ik", "all inverse-kinematics solutions of a pose");
   c.ik->add_option("--xyz", a.xyz, "position x,y,z [mm]")->required();
   c.ik->add_option("--rpy", a.rpy, "fixed-axis roll,pitch,yaw [rad]")->required();
-  c.ik->add_option("--robot", a.robot_file, "robot file (default: the built-in paper arm)");
+  add_robot_options(c.ik, a);
   c.ik->add_option("--from", a.from, "previous configuration for the selection (default zeros)");
   c.ik->add_flag("--json", a.json, "machine-readable output on stdout");
 
@@ -147,7 +156,7 @@ Commands define(CLI::App& app, Args& a) {
   c.workspace->add_option("--samples", a.samples,
                           fmt::format("number of random configurations (1..{})", kMaxWorkspaceSamples));
   c.workspace->add_option("--seed", a.seed, "random seed");
-  c.workspace->add_option("--robot", a.robot_file, "robot file (default: the built-in paper arm)");
+  add_robot_options(c.workspace, a);
   c.workspace->add_option("--out", a.out, "output folder")->default_val("results/workspace");
   c.workspace->add_flag("--json", a.json, "machine-readable output on stdout");
   c.workspace->add_flag("--quiet", a.quiet, "no progress or notes on stderr");

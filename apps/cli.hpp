@@ -8,6 +8,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "armtraj/io/robot_file.hpp"
+
 namespace armtraj::cli {
 
 inline constexpr std::uint64_t kMaxWorkspaceSamples = 10'000'000;
@@ -45,6 +47,7 @@ struct StudyArgs {
 
 struct Args {
   std::string robot_file, qtext, xyz, rpy, from, out;
+  io::ChainEnds robot_ends;  ///< --base / --tip
   bool json = false, quiet = false;
   std::string samples = "30000", seed = "1";
   PlanArgs plan;

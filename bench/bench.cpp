@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "armtraj/io/robot_file.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/planner.hpp"
@@ -176,13 +177,46 @@ static void BM_SchemeObjective(benchmark::State& st, const std::string& name) {
   return true;
 }();
 
+namespace {
+/// 0: the paper arm (DH), 1: the UR5e URDF, 2: the IRB 120 URDF (examples/robots/).
+robot::Robot bench_arm(std::int64_t which) {
+  if (which == 0) return robot::paper_robot();
+  return io::load_robot(std::string(ARMTRAJ_SOURCE_DIR) +
+                        (which == 1 ? "/examples/robots/ur5e.urdf" : "/examples/robots/irb120.urdf"));
+}
+}  // namespace
+
 static void BM_ForwardKinematics(benchmark::State& st) {
-  robot::Kinematics kin(robot::paper_robot());
+  robot::Kinematics kin(bench_arm(st.range(0)));
   robot::JointVector q(6);
   q << 0.1, -0.2, 0.3, 0.4, -0.5, 0.6;
   for (auto _ : st) benchmark::DoNotOptimize(kin.forward(q));
 }
-BENCHMARK(BM_ForwardKinematics);
+BENCHMARK(BM_ForwardKinematics)->DenseRange(0, 2);
+
+static void BM_Jacobian(benchmark::State& st) {
+  robot::Kinematics kin(bench_arm(st.range(0)));
+  robot::JointVector q(6);
+  q << 0.1, -0.2, 0.3, 0.4, -0.5, 0.6;
+  for (auto _ : st) benchmark::DoNotOptimize(kin.jacobian(q));
+}
+BENCHMARK(BM_Jacobian)->DenseRange(0, 1);
+
+/// Every solution of one UR5e pose by the multi-start numeric solver (default options: ≤ 97 starts, patience 48).
+static void BM_NumericIK(benchmark::State& st) {
+  robot::Kinematics kin(bench_arm(1));
+  robot::JointVector q(6);
+  q << 0.1, -1.2, 1.3, -1.4, -1.5, 0.6;
+  const auto T = kin.forward(q);
+  std::size_t found = 0;
+  for (auto _ : st) {
+    const auto s = robot::numeric_ik(kin, T, robot::JointVector::Zero(6));
+    found = s.size();
+    benchmark::DoNotOptimize(s);
+  }
+  st.counters["solutions"] = static_cast<double>(found);
+}
+BENCHMARK(BM_NumericIK)->Unit(benchmark::kMillisecond);
 
 static void BM_AnalyticIK(benchmark::State& st) {
   robot::Kinematics kin(robot::paper_robot());

@@ -23,12 +23,14 @@ armtraj_test(test_robot robot/test_robot_file.cpp robot/test_kinematics.cpp robo
 armtraj_test(test_trajectory trajectory/test_polynomial.cpp trajectory/test_spline353.cpp trajectory/test_multipoint.cpp
              trajectory/test_objective.cpp trajectory/test_trajectory.cpp trajectory/test_scurve.cpp)
 armtraj_test(test_optim optim/test_optimizers.cpp optim/test_certify.cpp optim/test_paper_task.cpp)
-armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp apps/test_golden.cpp apps/test_any_size.cpp)
+armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp apps/test_golden.cpp apps/test_any_size.cpp
+             apps/test_urdf_cli.cpp)
 add_dependencies(test_cli armtraj_cli)
 armtraj_test(test_plan plan/test_planner.cpp)
 armtraj_test(test_experiment experiment/test_experiment.cpp)
 armtraj_test(test_scheme scheme/test_bspline.cpp scheme/test_registry.cpp scheme/test_stop.cpp)
-armtraj_test(test_io io/test_parsers.cpp)
+armtraj_test(test_io io/test_parsers.cpp io/test_urdf_file.cpp)
+target_link_libraries(test_io PRIVATE urdfdom::urdfdom_model)  # the KDL oracle reads the URDF itself
 
 # The C++ example plans the paper task with every scheme (the cycles it prints are checked by their form).
 add_test(NAME Example.PlanPaperTask COMMAND armtraj_example_plan)

@@ -1,7 +1,13 @@
 #include "armtraj/io/robot_file.hpp"
 
+#include "armtraj/error.hpp"
+#include "armtraj/io/urdf_file.hpp"
 #include "io/parse.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -69,9 +75,63 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
   return rb;
 }
 
-robot::Robot load_robot(const std::string& path) {
-  const auto r = YamlReader::from_file(path);
-  return parse_robot(r, r.root(), "");
+namespace {
+std::vector<RobotFormat>& formats() {
+  static std::vector<RobotFormat> f = {
+      {"yaml",
+       {".yaml", ".yml"},
+       false,
+       [](const std::string& path, const ChainEnds&) {
+         const auto r = YamlReader::from_file(path);
+         return parse_robot(r, r.root(), "");
+       }},
+      {"urdf", {".urdf"}, true, [](const std::string& path, const ChainEnds& e) { return load_urdf(path, e); }},
+      {"xacro",
+       {".xacro"},
+       false,
+       [](const std::string& path, const ChainEnds&) -> robot::Robot {
+         throw InputError(fmt::format("{}: a xacro file: expand it first (xacro {} > arm.urdf), then give the .urdf",
+                                      path, std::filesystem::path(path).filename().string()));
+       }},
+  };
+  return f;
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  if (tail.size() > s.size()) return false;
+  return std::equal(tail.rbegin(), tail.rend(), s.rbegin(),
+                    [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+}
+
+const RobotFormat& format_of(const std::string& path) {
+  for (const auto& f : formats())
+    for (const auto& e : f.extensions)
+      if (ends_with(path, e)) return f;
+  // Another name: URDF when the text starts with '<', YAML otherwise.
+  std::ifstream in(path, std::ios::binary);
+  char c = 0;
+  while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {
+  }
+  return formats()[in && c == '<' ? 1 : 0];
+}
+}  // namespace
+
+const std::vector<RobotFormat>& robot_formats() {
+  return formats();
+}
+
+void add_robot_format(RobotFormat format) {
+  const bool taken =
+      std::any_of(formats().begin(), formats().end(), [&](const auto& f) { return f.name == format.name; });
+  util::check_new_entry("robot format", format.name, taken, static_cast<bool>(format.load));
+  formats().push_back(std::move(format));
+}
+
+robot::Robot load_robot(const std::string& path, const ChainEnds& ends) {
+  const RobotFormat& f = format_of(path);
+  if (!ends.empty() && !f.takes_chain_ends)
+    throw InputError(fmt::format("{}: base/tip links apply to URDF files only, this is a {} file", path, f.name));
+  return f.load(path, ends);
 }
 
 robot::Robot load_robot_text(const std::string& text, const std::string& path) {

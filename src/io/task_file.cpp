@@ -49,19 +49,24 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     r.fail(root["name"], "name",
            fmt::format("'{}' is not a valid task name (it names the default results folder)", t.name));
 
-  // robot: "paper" | path | inline mapping
+  // robot: "paper" | path | {file: path, base: link, tip: link} | inline DH mapping
   const YAML::Node rb = r.required(root, "", "robot");
-  if (rb.IsMap()) {
+  const auto relative = [&](const std::string& s) {
+    auto p = std::filesystem::path(s);
+    if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+    return p.string();
+  };
+  if (rb.IsMap() && rb["file"]) {
+    r.check_keys(rb, "robot", {"file", "base", "tip"});
+    ChainEnds ends;
+    if (rb["base"]) ends.base = r.string(rb["base"], "robot.base");
+    if (rb["tip"]) ends.tip = r.string(rb["tip"], "robot.tip");
+    t.robot = load_robot(relative(r.string(rb["file"], "robot.file")), ends);
+  } else if (rb.IsMap()) {
     t.robot = parse_robot(r, rb, "robot");
   } else {
     const std::string s = r.string(rb, "robot");
-    if (s == "paper") {
-      t.robot = robot::paper_robot();
-    } else {
-      auto p = std::filesystem::path(s);
-      if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
-      t.robot = load_robot(p.string());
-    }
+    t.robot = s == "paper" ? robot::paper_robot() : load_robot(relative(s));
   }
   const std::size_t nj = t.robot.dof();
 

@@ -1,4 +1,5 @@
 #include "io/yaml_reader.hpp"
+#include "io/text_file.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -18,7 +19,6 @@
 namespace armtraj::io {
 
 namespace {
-constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
 
 /// Line and column (1-based) of byte `pos` in `text`.
 std::pair<std::size_t, std::size_t> line_col(const std::string& text, std::size_t pos) {
@@ -134,19 +134,7 @@ void check_tree(const YamlReader& r, const YAML::Node& n, const std::string& pat
 }  // namespace
 
 YamlReader YamlReader::from_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(fmt::format("{}: cannot open file (no such regular file)", path));
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot read ({})", path, ec.message()));
-  if (size > kMaxFileBytes)
-    throw InputError(
-        fmt::format("{}: {} bytes, expected at most {} for a robot or task file", path, size, kMaxFileBytes));
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  if (!f.good() && !f.eof()) throw InputError(fmt::format("{}: cannot read", path));
-  return from_text(ss.str(), path);
+  return from_text(read_input_file(path), path);
 }
 
 YamlReader YamlReader::from_text(const std::string& text, const std::string& file) {

@@ -1,6 +1,7 @@
 // Analytic IK returns every solution and they all satisfy FK; numeric IK converges.
 #include <gtest/gtest.h>
 
+#include "armtraj/io/robot_file.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "support.hpp"
 
@@ -14,7 +15,10 @@ double angdist(double a, double b) {
 
 robot::JointVector random_q(const robot::Robot& r, std::mt19937_64& g) {
   robot::JointVector q(6);
-  for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(r.joints[i].lower, r.joints[i].upper)(g);
+  for (int i = 0; i < 6; ++i) {
+    const auto [lo, hi] = r.joints[i].sampling_range();
+    q[i] = std::uniform_real_distribution<double>(lo, hi)(g);
+  }
   return q;
 }
 }  // namespace
@@ -126,3 +130,47 @@ TEST(SelectSolution, PicksTheClosestInsideTheRanges) {
   std::vector<robot::IkSolution> none = {{robot::JointVector::Zero(6), false}};
   EXPECT_FALSE(robot::select_solution(none, robot::JointVector::Zero(6)).has_value());
 }
+
+class ExampleArmIk : public ::testing::TestWithParam<const char*> {};
+
+// 10,000 random reachable poses per example URDF: every solution reproduces the pose to 1e-9 m and 1e-9 rad, the
+// generating configuration is among them (rotating joints modulo 2π) for ≥ 99 %, and an arm without a spherical
+// wrist (UR5e: numeric IK) gets several distinct solutions.
+TEST_P(ExampleArmIk, EverySolutionReproducesThePoseAndContainsTheGenerator) {
+  const robot::Kinematics kin(
+      io::load_robot(std::string(ARMTRAJ_SOURCE_DIR) + "/examples/robots/" + GetParam() + ".urdf"));
+  const bool analytic = robot::has_spherical_wrist(kin);
+  EXPECT_EQ(analytic, std::string(GetParam()) != "ur5e");
+  std::mt19937_64 g(31);
+  int total = 0, found = 0, several = 0;
+  std::size_t solutions = 0;
+  for (int n = 0; n < test::cases(10000); ++n) {
+    const auto q = random_q(kin.robot(), g);
+    const auto target = kin.forward(q);
+    robot::NumericIkOptions opt;
+    opt.seed = static_cast<std::uint64_t>(n);
+    const auto sols = robot::inverse_kinematics(kin, target, robot::JointVector::Zero(6), opt);
+    ++total;
+    bool hit = false;
+    for (const auto& s : sols) {
+      const auto [dp, dr] = robot::pose_error(kin, s.q, target);
+      ASSERT_LT(dp, 1e-6) << GetParam() << " [mm]";
+      ASSERT_LT(dr, 1e-9) << GetParam();
+      double dmax = 0;
+      for (int i = 0; i < 6; ++i) dmax = std::max(dmax, angdist(s.q[i], q[i]));
+      hit |= dmax < 1e-6;
+    }
+    found += hit;
+    several += sols.size() >= 2;
+    solutions += sols.size();
+  }
+  EXPECT_GE(found, total * 99 / 100) << GetParam() << ": generator among the solutions for " << found << " of "
+                                     << total;
+  EXPECT_GE(several, total * 99 / 100) << GetParam() << ": two or more solutions for " << several << " of " << total;
+  RecordProperty("generator_found", found);
+  RecordProperty("mean_solutions_x100", static_cast<int>(100 * solutions / static_cast<std::size_t>(total)));
+  std::printf("%s: generator found %d/%d, mean %.2f solutions\n", GetParam(), found, total,
+              static_cast<double>(solutions) / total);
+}
+
+INSTANTIATE_TEST_SUITE_P(Urdf, ExampleArmIk, ::testing::Values("ur5e", "irb120", "paper_arm"));

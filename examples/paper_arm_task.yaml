@@ -1,0 +1,18 @@
+# The paper's waypoints A–D as end-effector poses, for the paper's arm given as a URDF
+# (examples/robots/paper_arm.urdf, the same arm as examples/paper_robot.yaml). Its wrist is spherical (detected from the
+# joint axes), so each pose is solved analytically; the in-range solution closest to the previous waypoint's is used.
+name: paper_arm_pick_and_place
+robot: robots/paper_arm.urdf
+waypoints:
+  start: [-1.57, -0.79, 0.17, 0.35, 0.52, 0.70]
+  cartesian:
+    - {xyz: [3.492, -105.637, 276.461], rpy: [-1.4215, -0.5805, -3.0505]}
+    - {xyz: [-30.276, 30.556, 328.264], rpy: [0.1248, -0.3287, 1.9809]}
+    - {xyz: [41.31, 26.003, 354.773],   rpy: [0.0393, -0.7775, -2.7559]}
+    - {xyz: [25.496, 162.855, 341.324], rpy: [-1.0253, -0.7962, -0.4425]}
+limits:
+  velocity: 1.5
+  acceleration: 2.0
+optimizers: [gkso]
+seed: 3
+mode: synchronized

@@ -1,0 +1,234 @@
+#include "armtraj/io/urdf_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include <console_bridge/console.h>
+#include <fmt/format.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "armtraj/error.hpp"
+#include "armtraj/util/names.hpp"
+#include "io/text_file.hpp"
+
+namespace armtraj::io {
+
+namespace {
+constexpr double kMillimetresPerMetre = 1000.0;
+
+/// urdfdom reports through console_bridge; the last error is kept for our one-line message instead of printed.
+class Capture : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
+  }
+  std::string first;
+};
+
+[[noreturn]] void fail(const std::string& path, int row, const std::string& what) {
+  if (row > 0) throw InputError(fmt::format("{}:{}: {}", path, row, what));
+  throw InputError(fmt::format("{}: {}", path, what));
+}
+
+/// Line of each <joint name=…> and <link name=…>, for messages; also the checks urdfdom does not make clearly.
+struct Outline {
+  std::map<std::string, int> joint_row, link_row;
+};
+
+Outline outline(const std::string& xml, const std::string& path) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error())
+    fail(path, doc.ErrorRow(), fmt::format("malformed XML: {} (column {})", doc.ErrorDesc(), doc.ErrorCol()));
+  const TiXmlElement* robot = doc.RootElement();
+  if (!robot) fail(path, 0, "no XML element, expected <robot>");
+  const auto xacro = [&](const TiXmlElement* e) {
+    return std::string(e->Value()).rfind("xacro:", 0) == 0 || e->Attribute("xmlns:xacro");
+  };
+  if (xacro(robot))
+    fail(path, robot->Row(), "a xacro file: expand it first (xacro arm.urdf.xacro > arm.urdf), then give the .urdf");
+  if (std::string(robot->Value()) != "robot")
+    fail(path, robot->Row(), fmt::format("root element <{}>, expected <robot>", robot->Value()));
+  Outline o;
+  std::map<std::string, std::string> parent_of;  // child link → joint
+  for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    if (xacro(e)) fail(path, e->Row(), "a xacro element: expand the file with xacro first, then give the .urdf");
+    const char* name = e->Attribute("name");
+    const std::string tag = e->Value();
+    if (tag == "link" && name) o.link_row.emplace(name, e->Row());
+    if (tag != "joint" || !name) continue;
+    o.joint_row.emplace(name, e->Row());
+    const TiXmlElement* child = e->FirstChildElement("child");
+    const char* link = child ? child->Attribute("link") : nullptr;
+    if (!link) continue;  // urdfdom reports the missing child
+    if (const auto it = parent_of.find(link); it != parent_of.end())
+      fail(path, e->Row(),
+           fmt::format("joint '{}': link '{}' is already the child of joint '{}': a closed loop, expected a tree", name,
+                       link, it->second));
+    parent_of.emplace(link, name);
+  }
+  return o;
+}
+
+urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& path) {
+  static std::mutex m;  // console_bridge's handler is process-wide
+  const std::lock_guard<std::mutex> lock(m);
+  Capture capture;
+  console_bridge::useOutputHandler(&capture);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    capture.first = capture.first.empty() ? e.what() : capture.first;
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model)
+    fail(path, 0, fmt::format("not a valid URDF: {}", capture.first.empty() ? "urdfdom rejected it" : capture.first));
+  return model;
+}
+
+robot::Frame frame_of(const urdf::Pose& p) {
+  robot::Frame f = robot::Frame::Identity();
+  f.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  f.translation() = kMillimetresPerMetre * Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return f;
+}
+
+std::string leaves_below(const urdf::LinkConstSharedPtr& l) {
+  std::vector<std::string> out;
+  std::vector<urdf::LinkConstSharedPtr> todo{l};
+  while (!todo.empty()) {
+    const auto x = todo.back();
+    todo.pop_back();
+    if (x->child_links.empty()) out.push_back("'" + x->name + "'");
+    for (const auto& c : x->child_links) todo.push_back(c);
+  }
+  std::sort(out.begin(), out.end());
+  return util::or_list(out);
+}
+
+urdf::LinkConstSharedPtr find_link(const urdf::ModelInterface& model, const std::string& name, const std::string& path,
+                                   const char* what) {
+  auto l = model.getLink(name);
+  if (!l) fail(path, 0, fmt::format("{} link '{}' is not in the file", what, name));
+  return l;
+}
+
+urdf::LinkConstSharedPtr choose_tip(const urdf::LinkConstSharedPtr& base, const std::string& path) {
+  urdf::LinkConstSharedPtr l = base;
+  std::size_t leaves = 0;
+  urdf::LinkConstSharedPtr leaf;
+  std::vector<urdf::LinkConstSharedPtr> todo{base};
+  while (!todo.empty()) {
+    const auto x = todo.back();
+    todo.pop_back();
+    if (x->child_links.empty()) {
+      ++leaves;
+      leaf = x;
+    }
+    for (const auto& c : x->child_links) todo.push_back(c);
+  }
+  if (leaves != 1)
+    fail(path, 0,
+         fmt::format("{} leaf links below '{}', expected one; choose the tip (--tip, or robot.tip in a task file): {}",
+                     leaves, base->name, leaves_below(base)));
+  return leaf;
+}
+
+/// The joints from base to tip, base first.
+std::vector<urdf::JointConstSharedPtr> chain(const urdf::LinkConstSharedPtr& base, urdf::LinkConstSharedPtr tip,
+                                             const std::string& path) {
+  std::vector<urdf::JointConstSharedPtr> joints;
+  for (auto l = tip; l != base; l = l->getParent()) {
+    if (!l->parent_joint)
+      fail(path, 0, fmt::format("tip link '{}' is not below base link '{}'", tip->name, base->name));
+    joints.push_back(l->parent_joint);
+  }
+  std::reverse(joints.begin(), joints.end());
+  return joints;
+}
+
+robot::Joint make_joint(const urdf::Joint& u, const std::string& path, int row) {
+  const auto bad = [&](const std::string& what) { fail(path, row, fmt::format("joint '{}': {}", u.name, what)); };
+  if (u.mimic) bad("a mimic joint (its motion follows another joint), not supported; make it fixed or remove it");
+  robot::Joint j;
+  j.name = u.name;
+  const double scale = u.type == urdf::Joint::PRISMATIC ? kMillimetresPerMetre : 1.0;
+  switch (u.type) {
+    case urdf::Joint::REVOLUTE:
+      j.type = robot::JointType::Revolute;
+      break;
+    case urdf::Joint::CONTINUOUS:
+      j.type = robot::JointType::Continuous;
+      break;
+    case urdf::Joint::PRISMATIC:
+      j.type = robot::JointType::Prismatic;
+      break;
+    default:
+      bad("type floating, planar or unknown, expected revolute, continuous, prismatic or fixed");
+  }
+  const Eigen::Vector3d axis(u.axis.x, u.axis.y, u.axis.z);
+  if (!axis.allFinite() || axis.norm() < 1e-12) bad("<axis> is zero, expected a direction");
+  j.axis = axis.normalized();
+  if (!u.limits) bad("no <limit> element, expected one with velocity (and lower/upper unless continuous)");
+  if (!(u.limits->velocity > 0) || !std::isfinite(u.limits->velocity))
+    bad(fmt::format("<limit velocity> is {}, expected a number > 0", u.limits->velocity));
+  j.max_velocity = scale * u.limits->velocity;
+  if (j.type == robot::JointType::Continuous) {
+    j.lower = -std::numeric_limits<double>::infinity();
+    j.upper = std::numeric_limits<double>::infinity();
+  } else {
+    if (!(u.limits->lower <= u.limits->upper) || !std::isfinite(u.limits->lower) || !std::isfinite(u.limits->upper))
+      bad(fmt::format("<limit lower=\"{}\" upper=\"{}\">, expected finite lower <= upper", u.limits->lower,
+                      u.limits->upper));
+    j.lower = scale * u.limits->lower;
+    j.upper = scale * u.limits->upper;
+  }
+  return j;
+}
+}  // namespace
+
+robot::Robot load_urdf_text(const std::string& xml, const std::string& path, const ChainEnds& ends) {
+  const Outline o = outline(xml, path);
+  const auto model = parse(xml, path);
+  const auto base = ends.base.empty() ? model->getRoot() : find_link(*model, ends.base, path, "base");
+  const auto tip = ends.tip.empty() ? choose_tip(base, path) : find_link(*model, ends.tip, path, "tip");
+  robot::Robot r;
+  r.name = model->getName();
+  r.source = "urdf";
+  robot::Frame fixed = robot::Frame::Identity();
+  for (const auto& u : chain(base, tip, path)) {
+    const auto row = o.joint_row.count(u->name) ? o.joint_row.at(u->name) : 0;
+    const robot::Frame origin = frame_of(u->parent_to_joint_origin_transform);
+    if (u->type == urdf::Joint::FIXED) {
+      fixed = fixed * origin;
+      continue;
+    }
+    robot::Joint j = make_joint(*u, path, row);
+    j.placement = fixed * origin;
+    fixed = robot::Frame::Identity();
+    r.joints.push_back(std::move(j));
+  }
+  if (r.joints.empty())
+    fail(path, 0,
+         fmt::format("no moving joint between base '{}' and tip '{}', expected at least 1", base->name, tip->name));
+  r.tool = fixed;
+  try {
+    r.validate();
+  } catch (const std::invalid_argument& e) {
+    fail(path, 0, e.what());
+  }
+  return r;
+}
+
+robot::Robot load_urdf(const std::string& path, const ChainEnds& ends) {
+  return load_urdf_text(read_input_file(path), path, ends);
+}
+
+}  // namespace armtraj::io

@@ -1,0 +1,153 @@
+// URDF robots through the program: the paper arm's URDF plans exactly as its DH table, the example tasks plan
+// within their limits, and bad URDFs exit 2 with one line naming the file and the element.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/cli_runner.hpp"
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+using namespace armtraj;
+using test::slurp;
+
+namespace {
+std::string example(const std::string& rel) {
+  return (fs::path(ARMTRAJ_SOURCE_DIR) / "examples" / rel).string();
+}
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  if (at == std::string::npos) throw std::runtime_error("'" + from + "' not found");
+  return s.replace(at, from.size(), to);
+}
+}  // namespace
+
+TEST(UrdfCli, PaperArmUrdfPlansExactlyAsItsDhTable) {
+  test::Sandbox sb;
+  const auto task = slurp(example("paper_task.yaml"));
+  sb.write("dh.yaml", replaced(task, "robot: paper ", "robot: " + example("paper_robot.yaml") + " "));
+  sb.write("urdf.yaml", replaced(task, "robot: paper ", "robot: " + example("robots/paper_arm.urdf") + " "));
+  for (const std::string name : {"dh", "urdf"})
+    ASSERT_EQ(
+        test::run(sb, {"plan", "--task", name + ".yaml", "--quiet", "--no-plots", "--optimizer", "gkso", "--out", name})
+            .code,
+        0);
+  for (const std::string file : {"trajectory_gkso.csv", "ros_joint_trajectory_gkso.yaml", "trajectory_baseline.csv"})
+    EXPECT_EQ(slurp(sb.work() / "dh" / file), slurp(sb.work() / "urdf" / file)) << file;
+  auto a = nlohmann::json::parse(slurp(sb.work() / "dh/summary.json"));
+  auto b = nlohmann::json::parse(slurp(sb.work() / "urdf/summary.json"));
+  EXPECT_EQ(a["robot"]["convention"], "standard");
+  EXPECT_EQ(b["robot"]["convention"], "urdf");
+  ASSERT_EQ(a["results"].size(), b["results"].size());
+  for (std::size_t i = 0; i < a["results"].size(); ++i) {
+    EXPECT_EQ(a["results"][i]["total_time"], b["results"][i]["total_time"]);
+    EXPECT_EQ(a["results"][i]["joints"], b["results"][i]["joints"]);
+    EXPECT_NEAR(a["results"][i]["path_length_mm"].get<double>(), b["results"][i]["path_length_mm"].get<double>(), 1e-9);
+  }
+  EXPECT_EQ(a["limits"], b["limits"]);
+}
+
+TEST(UrdfCli, CartesianTasksForEveryExampleArmPlanWithinLimits) {
+  test::Sandbox sb;
+  for (const std::string task : {"ur5e_task.yaml", "irb120_task.yaml", "paper_arm_task.yaml"}) {
+    const auto r = test::run(sb, {"plan", "--task", example(task), "--quiet", "--no-plots", "--method", "stop",
+                                  "--outputs", "json", "--out", task + ".out"});
+    ASSERT_EQ(r.code, 0) << task << ": " << r.err;
+    const auto j = nlohmann::json::parse(slurp(sb.work() / (task + ".out") / "summary.json"));
+    EXPECT_EQ(j["robot"]["convention"], "urdf") << task;
+    ASSERT_EQ(j["cartesian_waypoints"].size(), 4u) << task;
+    for (const auto& c : j["cartesian_waypoints"]) EXPECT_GE(c["ik_solutions"].get<int>(), 2) << task;
+    for (const auto& res : j["results"]) EXPECT_TRUE(res["within_limits"].get<bool>()) << task;
+  }
+}
+
+TEST(UrdfCli, FkAndIkReadUrdfFilesAndTheirChainEnds) {
+  test::Sandbox sb;
+  const auto ur5e = example("robots/ur5e.urdf");
+  auto r = test::run(sb, {"fk", "--robot", ur5e, "--q", "0,0,0,0,0,0", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto p = nlohmann::json::parse(r.out)["position"];
+  // the UR5e's zero pose: x = a2 + a3, y = −(d4 + d6), z = d1 − d5
+  EXPECT_NEAR(p[0].get<double>(), -817.2, 1e-9);
+  EXPECT_NEAR(p[1].get<double>(), -232.9, 1e-9);
+  EXPECT_NEAR(p[2].get<double>(), 62.8, 1e-9);
+  r = test::run(sb, {"fk", "--robot", ur5e, "--tip", "link3", "--q", "0,0,0", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = test::run(sb, {"ik", "--robot", ur5e, "--xyz", "-300,-350,450", "--rpy", "3.141592653589793,0,1.5707963267948966",
+                     "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["solutions"].size(), 8u);  // shoulder × elbow × wrist
+}
+
+TEST(UrdfCli, BadUrdfExitsTwoWithOneLineNamingFileAndElement) {
+  test::Sandbox sb;
+  struct Case {
+    std::string file, xml, expect;
+    std::vector<std::string> extra;
+  };
+  const std::string ab = "<link name=\"a\"/><link name=\"b\"/>";
+  const std::string lim = "<limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>";
+  const std::vector<Case> cases = {
+      {"malformed.urdf", "<robot name=\"x\">\n<link name=\"a\">\n</robot>\n", "malformed.urdf:3: malformed XML", {}},
+      {"unknown_tip.urdf",
+       "<robot name=\"x\">" + ab + "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>" + lim +
+           "</joint></robot>",
+       "tip link 'hand' is not in the file",
+       {"--tip", "hand"}},
+      {"loop.urdf",
+       "<robot name=\"x\">" + ab +
+           "<link name=\"c\"/>\n<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/>"
+           "<child link=\"b\"/>" +
+           lim +
+           "</joint>\n<joint name=\"j2\" type=\"revolute\"><parent link=\"c\"/>"
+           "<child link=\"b\"/>" +
+           lim + "</joint></robot>",
+       "loop.urdf:3: joint 'j2': link 'b' is already the child of joint 'j1': a closed loop",
+       {}},
+      {"mimic.urdf",
+       "<robot name=\"x\">" + ab + "\n<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>" +
+           lim + "<mimic joint=\"k\"/></joint></robot>",
+       "mimic.urdf:2: joint 'j': a mimic joint",
+       {}},
+      {"nolimit.urdf",
+       "<robot name=\"x\">" + ab +
+           "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+           "</joint></robot>",
+       "nolimit.urdf: not a valid URDF: Joint [j] is of type REVOLUTE but it does not specify limits",
+       {}},
+      {"arm.urdf.xacro",
+       "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\" name=\"x\"/>",
+       "arm.urdf.xacro: a xacro file: expand it first",
+       {}},
+      {"hidden_xacro.urdf",
+       "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\" name=\"x\"/>",
+       "hidden_xacro.urdf:1: a xacro file: expand it first",
+       {}},
+  };
+  for (const auto& c : cases) {
+    const auto path = sb.write(c.file, c.xml);
+    std::vector<std::string> args = {"fk", "--robot", path.string(), "--q", "0"};
+    args.insert(args.end(), c.extra.begin(), c.extra.end());
+    const auto r = test::run(sb, args);
+    EXPECT_EQ(r.code, 2) << c.file << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << "expected '" << c.expect << "' in: " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
+TEST(UrdfCli, TaskFileNamesTheChainEndsAndMissingAccelerationIsAnError) {
+  test::Sandbox sb;
+  const auto ur5e = example("robots/ur5e.urdf");
+  const std::string base = "name: t\nrobot: {file: " + ur5e +
+                           ", tip: link3}\nwaypoints:\n  joint:\n"
+                           "    - [0, -1, 1]\n    - [0.5, -1.2, 1.4]\n";
+  sb.write("ok.yaml", base + "limits: {from_robot: true, acceleration: 2}\nmethod: stop\n");
+  auto r = test::run(sb, {"plan", "--task", "ok.yaml", "--quiet", "--outputs", "json", "--out", "ok"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(sb.work() / "ok/summary.json"))["robot"]["joints"].size(), 3u);
+  sb.write("noacc.yaml", base + "limits: {from_robot: true}\nmethod: stop\n");
+  r = test::run(sb, {"plan", "--task", "noacc.yaml", "--quiet", "--out", "noacc"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("limits.from_robot: joint 'joint1' has no acceleration limit"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(sb.work() / "noacc"));
+}

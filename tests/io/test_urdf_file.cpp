@@ -1,0 +1,272 @@
+// URDF import: the example arms against an independent Orocos KDL chain built in this test from urdfdom's data (no
+// armtraj kinematics involved), units, joint types, and one test per kind of bad URDF.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <urdf_parser/urdf_parser.h>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+
+#include "armtraj/error.hpp"
+#include "armtraj/io/robot_file.hpp"
+#include "armtraj/io/urdf_file.hpp"
+#include "armtraj/robot/kinematics.hpp"
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+using namespace armtraj;
+
+namespace {
+fs::path example(const std::string& name) {
+  return fs::path(ARMTRAJ_SOURCE_DIR) / "examples/robots" / (name + ".urdf");
+}
+
+KDL::Frame kdl_frame(const urdf::Pose& p) {
+  return KDL::Frame(KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
+                    KDL::Vector(p.position.x, p.position.y, p.position.z));
+}
+
+/// The chain root → single leaf as KDL segments, the way kdl_parser builds them: each joint at its origin in the
+/// parent link's frame, its axis rotated into that frame (metres).
+KDL::Chain kdl_chain(const std::string& file) {
+  const auto model = urdf::parseURDFFile(file);
+  if (!model) throw std::runtime_error("urdfdom could not read " + file);
+  auto link = model->getRoot();
+  while (!link->child_links.empty()) link = link->child_links.front();
+  std::vector<urdf::JointConstSharedPtr> joints;
+  for (auto l = link; l->parent_joint; l = l->getParent()) joints.push_back(l->parent_joint);
+  KDL::Chain c;
+  for (auto it = joints.rbegin(); it != joints.rend(); ++it) {
+    const auto& u = **it;
+    const KDL::Frame F = kdl_frame(u.parent_to_joint_origin_transform);
+    const KDL::Vector axis = F.M * KDL::Vector(u.axis.x, u.axis.y, u.axis.z);
+    KDL::Joint j(u.name, KDL::Joint::None);
+    if (u.type == urdf::Joint::REVOLUTE || u.type == urdf::Joint::CONTINUOUS)
+      j = KDL::Joint(u.name, F.p, axis, KDL::Joint::RotAxis);
+    else if (u.type == urdf::Joint::PRISMATIC)
+      j = KDL::Joint(u.name, F.p, axis, KDL::Joint::TransAxis);
+    c.addSegment(KDL::Segment(u.child_link_name, j, F));
+  }
+  return c;
+}
+
+robot::JointVector random_q(const robot::Robot& r, std::mt19937_64& g) {
+  robot::JointVector q(static_cast<Eigen::Index>(r.dof()));
+  for (std::size_t i = 0; i < r.dof(); ++i) {
+    const auto [lo, hi] = r.joints[i].sampling_range();
+    q[static_cast<Eigen::Index>(i)] = std::uniform_real_distribution<double>(lo, hi)(g);
+  }
+  return q;
+}
+
+/// The InputError message of loading `xml` as a URDF file named bad.urdf ("" when it loads).
+std::string urdf_error(const std::string& xml, const io::ChainEnds& ends = {}) {
+  try {
+    (void)io::load_urdf_text(xml, "bad.urdf", ends);
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+
+std::string joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child,
+                  const std::string& extra = "") {
+  return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/><origin xyz=\"0.1 0 0.2\" rpy=\"0 0.3 0\"/><axis xyz=\"0 1 0\"/>" + extra + "</joint>\n";
+}
+const std::string kLimit = "<limit lower=\"-1\" upper=\"1\" velocity=\"2\" effort=\"1\"/>";
+std::string links(std::initializer_list<const char*> names) {
+  std::string s;
+  for (const char* n : names) s += std::string("<link name=\"") + n + "\"/>\n";
+  return s;
+}
+}  // namespace
+
+class ExampleUrdf : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ExampleUrdf, ForwardKinematicsAndJacobianMatchAnIndependentKdlChain) {
+  const auto file = example(GetParam()).string();
+  const robot::Kinematics kin(io::load_robot(file));
+  ASSERT_EQ(kin.robot().source, "urdf");
+  const KDL::Chain chain = kdl_chain(file);
+  ASSERT_EQ(chain.getNrOfJoints(), kin.dof());
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::ChainJntToJacSolver jac(chain);
+  std::mt19937_64 g(2024);
+  double worst_m = 0, worst_rot = 0, worst_jac = 0;
+  for (int n = 0; n < test::cases(10000); ++n) {
+    const auto q = random_q(kin.robot(), g);
+    KDL::JntArray jq(kin.dof());
+    for (std::size_t i = 0; i < kin.dof(); ++i) jq(i) = q[static_cast<Eigen::Index>(i)];
+    KDL::Frame K;
+    ASSERT_GE(fk.JntToCart(jq, K), 0);
+    const auto T = kin.forward(q);
+    for (int r = 0; r < 3; ++r) {
+      worst_m = std::max(worst_m, std::abs(T.translation()[r] / 1000 - K.p[r]));
+      for (int c = 0; c < 3; ++c) worst_rot = std::max(worst_rot, std::abs(T.linear()(r, c) - K.M(r, c)));
+    }
+    if (n % 10 == 0) {
+      KDL::Jacobian KJ(kin.dof());
+      ASSERT_GE(jac.JntToJac(jq, KJ), 0);
+      const auto J = kin.jacobian(q);
+      for (int r = 0; r < 6; ++r)
+        for (unsigned c = 0; c < kin.dof(); ++c)
+          worst_jac = std::max(worst_jac, std::abs((r < 3 ? J(r, c) / 1000 : J(r, c)) - KJ(r, c)));
+    }
+  }
+  EXPECT_LT(worst_m, 1e-9) << "position [m]";
+  EXPECT_LT(worst_rot, 1e-12);
+  EXPECT_LT(worst_jac, 1e-9);
+}
+
+TEST_P(ExampleUrdf, JacobianMatchesCentralDifferences) {
+  const robot::Kinematics kin(io::load_robot(example(GetParam()).string()));
+  std::mt19937_64 g(5);
+  for (int n = 0; n < test::cases(200); ++n) {
+    const auto q = random_q(kin.robot(), g);
+    const auto J = kin.jacobian(q);
+    for (Eigen::Index c = 0; c < J.cols(); ++c) {
+      auto qp = q, qm = q;
+      qp[c] += 1e-6;
+      qm[c] -= 1e-6;
+      const auto Tp = kin.forward(qp), Tm = kin.forward(qm);
+      const Eigen::Vector3d dp = (Tp.translation() - Tm.translation()) / 2e-6;
+      const Eigen::AngleAxisd aa(Tp.linear() * Tm.linear().transpose());
+      const Eigen::Vector3d dw = aa.axis() * aa.angle() / 2e-6;
+      for (int r = 0; r < 3; ++r) {
+        ASSERT_NEAR(J(r, c), dp[r], 1e-5 * (1 + std::abs(dp[r])));
+        ASSERT_NEAR(J(r + 3, c), dw[r], 1e-6);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Arms, ExampleUrdf, ::testing::Values("ur5e", "irb120", "paper_arm"));
+
+TEST(Urdf, PaperArmUrdfHasTheForwardKinematicsOfItsDhTable) {
+  const robot::Kinematics urdf(io::load_robot(example("paper_arm").string())), dh(robot::paper_robot());
+  ASSERT_EQ(urdf.dof(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(urdf.robot().joints[i].lower, dh.robot().joints[i].lower);
+    EXPECT_EQ(urdf.robot().joints[i].upper, dh.robot().joints[i].upper);
+    EXPECT_EQ(urdf.robot().joints[i].max_velocity, dh.robot().joints[i].max_velocity);
+    EXPECT_FALSE(urdf.robot().joints[i].max_acceleration.has_value());  // URDF has no acceleration limits
+  }
+  std::mt19937_64 g(3);
+  double worst = 0;
+  for (int n = 0; n < test::cases(10000); ++n) {
+    const auto q = random_q(dh.robot(), g);
+    const auto a = urdf.forward(q), b = dh.forward(q);
+    worst = std::max(worst, (a.translation() - b.translation()).norm() / 1000);
+    ASSERT_LT((a.linear() - b.linear()).norm(), 1e-12);
+  }
+  EXPECT_LT(worst, 1e-9) << "[m]";
+}
+
+TEST(Urdf, MetresBecomeMillimetresAndJointTypesMap) {
+  const std::string xml =
+      "<robot name=\"t\">" + links({"a", "b", "c", "d", "e"}) +
+      joint("slide", "prismatic", "a", "b", "<limit lower=\"-0.1\" upper=\"0.25\" velocity=\"0.5\" effort=\"1\"/>") +
+      joint("fix", "fixed", "b", "c") + joint("spin", "continuous", "c", "d", "<limit velocity=\"3\" effort=\"1\"/>") +
+      joint("tool", "fixed", "d", "e") + "</robot>";
+  const auto r = io::load_urdf_text(xml, "t.urdf");
+  ASSERT_EQ(r.dof(), 2u);
+  EXPECT_EQ(r.joints[0].type, robot::JointType::Prismatic);
+  EXPECT_DOUBLE_EQ(r.joints[0].lower, -100);
+  EXPECT_DOUBLE_EQ(r.joints[0].upper, 250);
+  EXPECT_DOUBLE_EQ(r.joints[0].max_velocity, 500);
+  EXPECT_EQ(r.joints[1].type, robot::JointType::Continuous);
+  EXPECT_EQ(r.joints[1].lower, -INFINITY);
+  EXPECT_EQ(r.joints[1].upper, INFINITY);
+  EXPECT_DOUBLE_EQ(r.joints[1].max_velocity, 3);
+  EXPECT_TRUE(r.joints[1].axis.isApprox(Eigen::Vector3d::UnitY()));
+  // the fixed joints are folded into the next placement and the tool: four origins in all
+  const robot::Kinematics kin(r);
+  const auto T = kin.forward(robot::JointVector::Zero(2));
+  const Eigen::Isometry3d step = Eigen::Translation3d(100, 0, 200) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY());
+  EXPECT_TRUE(T.isApprox(step * step * step * step, 1e-12)) << T.matrix();
+  // a prismatic move of 10 mm along the first joint's y axis
+  robot::JointVector q(2);
+  q << 10, 0;
+  EXPECT_NEAR((kin.forward(q).translation() - T.translation() - step.linear() * Eigen::Vector3d(0, 10, 0)).norm(), 0,
+              1e-9);
+}
+
+TEST(Urdf, ChainEndsChooseTheBranch) {
+  const std::string xml = "<robot name=\"y\">" + links({"root", "m", "left", "right"}) +
+                          joint("j0", "revolute", "root", "m", kLimit) + joint("jl", "revolute", "m", "left", kLimit) +
+                          joint("jr", "revolute", "m", "right", kLimit) + "</robot>";
+  const auto e = urdf_error(xml);
+  EXPECT_NE(e.find("bad.urdf: 2 leaf links below 'root', expected one"), std::string::npos) << e;
+  EXPECT_NE(e.find("'left' or 'right'"), std::string::npos) << e;
+  const auto r = io::load_urdf_text(xml, "y.urdf", {"", "right"});
+  ASSERT_EQ(r.dof(), 2u);
+  EXPECT_EQ(r.joints[1].name, "jr");
+  EXPECT_EQ(io::load_urdf_text(xml, "y.urdf", {"m", "left"}).dof(), 1u);
+  EXPECT_NE(urdf_error(xml, {"left", "right"}).find("tip link 'right' is not below base link 'left'"),
+            std::string::npos);
+  EXPECT_NE(urdf_error(xml, {"", "nope"}).find("tip link 'nope' is not in the file"), std::string::npos);
+  EXPECT_NE(urdf_error(xml, {"nope", ""}).find("base link 'nope' is not in the file"), std::string::npos);
+}
+
+TEST(Urdf, BadFilesNameTheFileAndTheElement) {
+  const std::string two = links({"a", "b"}), three = links({"a", "b", "c"});
+  struct Case {
+    std::string xml, expect;
+  };
+  const std::vector<Case> cases = {
+      {"<robot name=\"x\"><link name=\"a\"></robot>", "bad.urdf:1: malformed XML"},
+      {"", "bad.urdf: malformed XML"},
+      {"<robot name=\"x\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"><xacro:macro name=\"m\"/></robot>",
+       "a xacro file: expand it first"},
+      {"<model name=\"x\"/>", "root element <model>, expected <robot>"},
+      {"<robot name=\"x\">" + three + joint("j1", "revolute", "a", "b", kLimit) +
+           joint("j2", "revolute", "c", "b", kLimit) + "</robot>",
+       "joint 'j2': link 'b' is already the child of joint 'j1': a closed loop"},
+      {"<robot name=\"x\">" + three + joint("j1", "revolute", "a", "b", kLimit) +
+           joint("j2", "revolute", "b", "c", kLimit + "<mimic joint=\"j1\"/>") + "</robot>",
+       "joint 'j2': a mimic joint"},
+      {"<robot name=\"x\">" + two + joint("j1", "revolute", "a", "b") + "</robot>", "j1"},
+      {"<robot name=\"x\">" + two + joint("j1", "continuous", "a", "b") + "</robot>", "joint 'j1': no <limit> element"},
+      {"<robot name=\"x\">" + two + joint("j1", "floating", "a", "b") + "</robot>", "joint 'j1': type floating"},
+      {"<robot name=\"x\">" + two + joint("j1", "fixed", "a", "b") + "</robot>", "no moving joint between base 'a'"},
+      {"<robot name=\"x\">" + two + joint("j1", "revolute", "a", "b", kLimit) +
+           joint("j2", "revolute", "b", "nowhere", kLimit) + "</robot>",
+       "not a valid URDF"},
+  };
+  for (const auto& c : cases) {
+    const auto e = urdf_error(c.xml);
+    EXPECT_EQ(e.rfind("bad.urdf", 0), 0u) << e;
+    EXPECT_NE(e.find(c.expect), std::string::npos) << "expected '" << c.expect << "' in: " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
+TEST(Urdf, RobotFilesAreReadByTheirFormat) {
+  const auto dir = fs::temp_directory_path() / ("armtraj_urdf_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string xml =
+      "<robot name=\"x\">" + links({"a", "b"}) + joint("j1", "revolute", "a", "b", kLimit) + "</robot>";
+  std::ofstream(dir / "arm.xacro") << xml;
+  std::ofstream(dir / "arm.xml") << "  \n" << xml;
+  std::ofstream(dir / "arm.yaml") << "convention: standard\njoints:\n  - {alpha: 0, a: 1, d: 0, range: [-1, 1], "
+                                     "max_velocity: 1}\n";
+  try {
+    (void)io::load_robot((dir / "arm.xacro").string());
+    ADD_FAILURE() << "a .xacro file was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("arm.xacro: a xacro file: expand it first"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(io::load_robot((dir / "arm.xml").string()).source, "urdf");  // sniffed: starts with '<'
+  EXPECT_EQ(io::load_robot((dir / "arm.yaml").string()).source, "standard");
+  try {
+    (void)io::load_robot((dir / "arm.yaml").string(), {"a", ""});
+    ADD_FAILURE() << "base/tip accepted for a YAML robot";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("apply to URDF files only"), std::string::npos) << e.what();
+  }
+  EXPECT_GE(io::robot_formats().size(), 3u);
+  fs::remove_all(dir);
+}
