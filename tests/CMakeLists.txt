@@ -38,6 +38,13 @@ set_tests_properties(Example.PlanPaperTask PROPERTIES TIMEOUT 300
   PASS_REGULAR_EXPRESSION "spline353  cycle 7\\.[0-9]+ s.*within limits: yes.*bspline    cycle 3\\.[0-9]+ s"
   FAIL_REGULAR_EXPRESSION "within limits: no")
 
+# The example URDFs are exactly what their generator writes from the published DH tables.
+find_program(ARMTRAJ_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ARMTRAJ_PYTHON3)
+  add_test(NAME Example.UrdfFilesMatchTheirGenerator
+           COMMAND ${ARMTRAJ_PYTHON3} ${PROJECT_SOURCE_DIR}/examples/robots/dh_to_urdf.py --check)
+endif()
+
 # find_package(armtraj) from an installed tree (release build only: a sanitized library needs sanitized consumers)
 if(NOT ARMTRAJ_SANITIZE)
   add_test(NAME Install.FindPackageAndLink

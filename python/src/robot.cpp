@@ -51,12 +51,17 @@ std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const py::hand
 }  // namespace
 
 void bind_robot(py::module_& m) {
-  py::class_<robot::Kinematics>(m, "Robot", "A serial arm (DH parameters; lengths in mm, angles in rad).")
+  py::class_<robot::Kinematics>(m, "Robot", "A serial arm (DH table or URDF chain; lengths in mm, angles in rad).")
       .def_static(
           "paper", [] { return robot::Kinematics(robot::paper_robot()); }, "The paper's 6-axis casting-sorting arm.")
       .def_static(
-          "from_file", [](const std::string& path) { return robot::Kinematics(io::load_robot(path)); }, py::arg("path"),
-          "A robot file (YAML, docs/file-formats.md); InputError names the file, line and field.")
+          "from_file",
+          [](const std::string& path, const std::string& base, const std::string& tip) {
+            return robot::Kinematics(io::load_robot(path, {base, tip}));
+          },
+          py::arg("path"), py::kw_only(), py::arg("base") = "", py::arg("tip") = "",
+          "A robot file: DH YAML or URDF (docs/file-formats.md); for a URDF tree, base/tip choose the chain "
+          "(default: the root and the only leaf). InputError names the file, line and field or element.")
       .def_property_readonly("name", [](const robot::Kinematics& k) { return k.robot().name; })
       .def_property_readonly("dof", &robot::Kinematics::dof, "number of joints")
       .def_property_readonly("joint_names",

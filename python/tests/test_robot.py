@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import armtraj
+from conftest import SOURCE
 
 
 def rand_q(rng, robot):
@@ -67,3 +68,27 @@ def test_bad_joint_vectors_are_value_errors():
         robot.fk([0, 0])
     with pytest.raises(ValueError, match="4×4"):
         robot.ik(np.eye(3))
+
+
+def test_urdf_robots_load_with_their_chain_ends_and_match_the_cli(cli):
+    path = str(SOURCE / "examples/robots/ur5e.urdf")
+    robot = armtraj.Robot.from_file(path)
+    assert (robot.name, robot.dof) == ("ur5e", 6)
+    np.testing.assert_allclose(robot.fk(np.zeros(6))[:3, 3], [-817.2, -232.9, 62.8], atol=1e-9)
+    code, out, err = cli("fk", "--robot", path, "--q", "0.1,-1,1.2,0,0.5,0", "--json")
+    assert code == 0, err
+    np.testing.assert_allclose(robot.fk([0.1, -1, 1.2, 0, 0.5, 0]), json.loads(out)["matrix"], atol=1e-9)
+    short = armtraj.Robot.from_file(path, tip="link3")
+    assert short.dof == 3
+    with pytest.raises(armtraj.InputError, match="tip link 'hand' is not in the file"):
+        armtraj.Robot.from_file(path, tip="hand")
+
+
+def test_numeric_ik_returns_every_solution_of_a_ur5e_pose():
+    robot = armtraj.Robot.from_file(str(SOURCE / "examples/robots/ur5e.urdf"))
+    q = np.array([0.3, -1.2, 1.4, -1.6, -1.5, 0.4])
+    sols = robot.ik(robot.fk(q), near=q)
+    assert len(sols) >= 2
+    np.testing.assert_allclose(sols[0], q, atol=1e-8)  # the nearest first
+    for s in sols:
+        np.testing.assert_allclose(robot.fk(s), robot.fk(q), atol=1e-8)

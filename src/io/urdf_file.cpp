@@ -72,6 +72,23 @@ Outline outline(const std::string& xml, const std::string& path) {
                        link, it->second));
     parent_of.emplace(link, name);
   }
+  // Each link's parent chain must end at a root: a cycle of joints (a link its own ancestor) is a closed loop.
+  std::map<std::string, std::string> parent_link;  // child link → parent link
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    const TiXmlElement* p = e->FirstChildElement("parent");
+    const TiXmlElement* c = e->FirstChildElement("child");
+    if (p && c && p->Attribute("link") && c->Attribute("link"))
+      parent_link[c->Attribute("link")] = p->Attribute("link");
+  }
+  for (const auto& [child, joint] : parent_of) {
+    std::string l = child;
+    for (std::size_t steps = 0; parent_link.count(l); ++steps) {
+      l = parent_link.at(l);
+      if (l == child || steps > parent_link.size())
+        fail(path, o.joint_row.at(joint),
+             fmt::format("joint '{}': link '{}' is its own ancestor: a closed loop, expected a tree", joint, child));
+    }
+  }
   return o;
 }
 

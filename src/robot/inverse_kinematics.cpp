@@ -23,7 +23,7 @@ double wrap(double a) {
 /// The arm rewritten in Craig's modified form: T = B · Π_i Rx(α_i)Tx(a_i)Rz(θ_i)Tz(d_i) · Tool with θ_i = q_i +
 /// offset_i and α_1 = a_1 = d_1 = 0 (1-based). Derived from the joint axes at q = 0, whatever the description (DH or
 /// URDF): frame i sits on axis i at the foot of the common normal to axis i+1, x_i along that normal
-/// (docs/method.md §12).
+/// (docs/method.md §1).
 struct Canonical {
   double alpha[7]{}, a[7]{}, d[7]{}, offset[7]{};  // 1-based
   Frame base = Frame::Identity(), tool = Frame::Identity();

@@ -7,6 +7,7 @@
 #include "armtraj/io/error.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
+#include "armtraj/io/urdf_file.hpp"
 #include "io/yaml_reader.hpp"
 #include "support.hpp"
 
@@ -61,6 +62,19 @@ TEST(FuzzRegressions, RobotInputsEndInARobotOrAnInputError) {
   ASSERT_GE(files.size(), 3u);
   for (const auto& f : files) {
     const auto r = outcome([&] { io::load_robot_text(test::slurp(f), f.string()).validate(); });
+    if (f.parent_path().parent_path().filename() == "regressions") {
+      EXPECT_NE(r, "ok") << f << " is malformed";
+    } else {
+      EXPECT_EQ(r, "ok") << f;
+    }
+  }
+}
+
+TEST(FuzzRegressions, UrdfInputsEndInARobotOrAnInputError) {
+  const auto files = inputs("urdf_file");
+  ASSERT_GE(files.size(), 4u);
+  for (const auto& f : files) {
+    const auto r = outcome([&] { io::load_urdf_text(test::slurp(f), f.string()).validate(); });
     if (f.parent_path().parent_path().filename() == "regressions") {
       EXPECT_NE(r, "ok") << f << " is malformed";
     } else {

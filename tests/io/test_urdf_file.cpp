@@ -225,6 +225,14 @@ TEST(Urdf, BadFilesNameTheFileAndTheElement) {
       {"<robot name=\"x\">" + three + joint("j1", "revolute", "a", "b", kLimit) +
            joint("j2", "revolute", "c", "b", kLimit) + "</robot>",
        "joint 'j2': link 'b' is already the child of joint 'j1': a closed loop"},
+      {"<robot name=\"x\">" + two + joint("j1", "revolute", "a", "b", kLimit) +
+           joint("j2", "revolute", "b", "b", kLimit) + "</robot>",
+       "joint 'j2': link 'b' is already the child of joint 'j1'"},
+      {"<robot name=\"x\">" + three + joint("j1", "revolute", "a", "a", kLimit) + "</robot>",
+       "joint 'j1': link 'a' is its own ancestor: a closed loop"},
+      {"<robot name=\"x\">" + three + joint("j1", "revolute", "b", "c", kLimit) +
+           joint("j2", "revolute", "c", "b", kLimit) + "</robot>",
+       "is its own ancestor: a closed loop"},
       {"<robot name=\"x\">" + three + joint("j1", "revolute", "a", "b", kLimit) +
            joint("j2", "revolute", "b", "c", kLimit + "<mimic joint=\"j1\"/>") + "</robot>",
        "joint 'j2': a mimic joint"},

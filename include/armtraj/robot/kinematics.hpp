@@ -15,7 +15,7 @@ using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 /// Constant kinematic model built once from a validated Robot (Pinocchio-style Model). Internally every joint axis is
 /// turned onto z (the rotation that does so is folded into the neighbouring placements), so a joint costs one
-/// sine/cosine pair, a 3×3 product and a 3-vector update (docs/method.md §12).
+/// sine/cosine pair, a 3×3 product and a 3-vector update (docs/method.md §1).
 class Kinematics {
  public:
   explicit Kinematics(Robot robot);

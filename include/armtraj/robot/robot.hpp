@@ -77,7 +77,7 @@ struct Robot {
 };
 
 /// Builds the chain of a DH table: link i = Pre_i · motion(q_i) · Post_i, placement_i = Post_{i−1}·Pre_i, tool =
-/// Post_n (docs/method.md §12). `joints` supply names, types, ranges and limits; their placement and axis are set.
+/// Post_n (docs/method.md §1). `joints` supply names, types, ranges and limits; their placement and axis are set.
 Robot make_dh_robot(std::string name, DhConvention convention, std::vector<Joint> joints,
                     std::vector<DhParameters> rows);
 

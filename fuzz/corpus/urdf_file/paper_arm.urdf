@@ -1,0 +1,59 @@
+<?xml version="1.0"?>
+<robot name="paper_arm">
+  <!-- The paper's casting-sorting arm: Table 1 read as standard DH, Table 2 ranges and speeds (the same arm as examples/paper_robot.yaml); written by examples/robots/dh_to_urdf.py -->
+  <link name="base_link" />
+  <link name="link1" />
+  <link name="link2" />
+  <link name="link3" />
+  <link name="link4" />
+  <link name="link5" />
+  <link name="link6" />
+  <link name="tool0" />
+  <joint name="joint1" type="revolute">
+    <parent link="base_link" />
+    <child link="link1" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0 0 1" />
+    <limit lower="-1.92" upper="2.79" velocity="1.48" effort="0" />
+  </joint>
+  <joint name="joint2" type="revolute">
+    <parent link="link1" />
+    <child link="link2" />
+    <origin xyz="0.032 0.0 0.08" rpy="-1.5707963267948966 0.0 0.0" />
+    <axis xyz="0 0 1" />
+    <limit lower="-1.75" upper="1.75" velocity="1.05" effort="0" />
+  </joint>
+  <joint name="joint3" type="revolute">
+    <parent link="link2" />
+    <child link="link3" />
+    <origin xyz="0.0 -0.108 0.0" rpy="0.0 0.0 -1.5707963267948966" />
+    <axis xyz="0 0 1" />
+    <limit lower="-2.09" upper="1.05" velocity="1.13" effort="0" />
+  </joint>
+  <joint name="joint4" type="revolute">
+    <parent link="link3" />
+    <child link="link4" />
+    <origin xyz="0.02 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0" />
+    <axis xyz="0 0 1" />
+    <limit lower="-3.14" upper="3.14" velocity="3.49" effort="0" />
+  </joint>
+  <joint name="joint5" type="revolute">
+    <parent link="link4" />
+    <child link="link5" />
+    <origin xyz="0.0 0.0 0.175" rpy="1.5707963267948966 0.0 0.0" />
+    <axis xyz="0 0 1" />
+    <limit lower="-3.49" upper="2.09" velocity="3.49" effort="0" />
+  </joint>
+  <joint name="joint6" type="revolute">
+    <parent link="link5" />
+    <child link="link6" />
+    <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0" />
+    <axis xyz="0 0 1" />
+    <limit lower="-6.28" upper="6.28" velocity="7.85" effort="0" />
+  </joint>
+  <joint name="flange" type="fixed">
+    <parent link="link6" />
+    <child link="tool0" />
+    <origin xyz="0.0 0.0 0.02" rpy="0.0 0.0 0.0" />
+  </joint>
+</robot>
