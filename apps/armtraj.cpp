@@ -297,7 +297,8 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
   if (slash == std::string::npos) throw io::InputError(fmt::format("--shard '{}': expected k/n, e.g. 1/4", a.shard));
   o.shard_count = parse_count("--shard", a.shard.substr(slash + 1), 1, cli::kMaxSeeds);
   o.shard_index = parse_count("--shard", a.shard.substr(0, slash), 1, o.shard_count);
-  const plan::Task t = task_from(a.task);
+  plan::Task t = task_from(a.task);
+  plan::solve_waypoints(t);  // Cartesian waypoints → joint waypoints once, before every run
   const auto start = std::chrono::steady_clock::now();
   const auto recs = io::run_experiment(t, o, folder, progress);
   folder.commit();

@@ -151,3 +151,15 @@ TEST(UrdfCli, TaskFileNamesTheChainEndsAndMissingAccelerationIsAnError) {
   EXPECT_NE(r.err.find("limits.from_robot: joint 'joint1' has no acceleration limit"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(sb.work() / "noacc"));
 }
+
+TEST(UrdfCli, ExperimentSolvesCartesianWaypointsOfAUrdfTask) {
+  test::Sandbox sb;
+  auto task = replaced(slurp(example("irb120_task.yaml")), "method: smooth", "method: spline353");
+  task = replaced(task, "robot: robots/irb120.urdf", "robot: " + example("robots/irb120.urdf"));
+  sb.write("irb.yaml", task);
+  const auto r =
+      test::run(sb, {"experiment", "--task", "irb.yaml", "--seeds", "1", "--no-plots", "--quiet", "--out", "exp"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(sb.work() / "exp/report.md").find("Task `irb120_pick_and_place`: 4 waypoints, 6 joints"),
+            std::string::npos);
+}
