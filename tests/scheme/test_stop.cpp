@@ -80,3 +80,37 @@ TEST(JerkAwareBound, NoSchemeBeatsItOnRandomTasks) {
   }
   EXPECT_GT(planned, test::cases(40)) << "most draws must plan, or the bound is not compared with anything";
 }
+
+// The smooth method returns the stop trajectory whenever stopping at every waypoint is faster, so it is never slower
+// than the stop baseline (on tasks drawn as in docs/method.md §9's study it often was before).
+TEST(Smooth, NeverSlowerThanStoppingAtEveryWaypoint) {
+  std::mt19937_64 g(21);
+  std::uniform_real_distribution<double> u(0, 1);
+  int fallbacks = 0;
+  for (int c = 0; c < std::max(2, test::cases(8)); ++c) {
+    auto t = plan::paper_task();
+    t.baseline_durations.clear();
+    t.certify = false;
+    t.max_duration = 30;
+    t.waypoints.clear();
+    const std::size_t n = 3 + static_cast<std::size_t>(c % 4);
+    for (std::size_t k = 0; k < n; ++k) {
+      std::vector<double> w;
+      for (const auto& j : t.robot.joints) w.push_back(j.lower + (0.1 + 0.8 * u(g)) * (j.upper - j.lower));
+      t.waypoints.push_back(w);
+    }
+    for (auto& l : t.limits) {
+      l.max_velocity = 0.5 + 1.5 * u(g);
+      l.max_acceleration = 0.5 + 2.5 * u(g);
+    }
+    t.smooth_jerk = 5 + 35 * u(g);
+    t.method = "stop";
+    const auto stop = plan::run_plan(t);
+    t.method = "smooth";
+    const auto smooth = plan::run_plan(t);
+    ASSERT_TRUE(smooth.results.front().within_limits) << "case " << c;
+    EXPECT_LE(smooth.results.front().total_time, stop.results.front().total_time * (1 + 1e-9)) << "case " << c;
+    fallbacks += smooth.results.front().total_time == stop.results.front().total_time;
+  }
+  RecordProperty("stop_chosen", fallbacks);
+}

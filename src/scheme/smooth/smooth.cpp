@@ -3,15 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "armtraj/error.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/gkso.hpp"
 #include "armtraj/optim/nelder_mead.hpp"
 #include "armtraj/scheme/spline353.hpp"
+#include "armtraj/scheme/stop.hpp"
 #include "armtraj/trajectory/multipoint.hpp"
 #include "optim/detail.hpp"
 
@@ -116,6 +117,45 @@ std::vector<double> split_states(const Layout& from, const double* q, const std:
       out.push_back(s.acceleration(h));
     }
   }
+  return out;
+}
+
+/// `s` time-scaled by `k` ≥ 1: durations ×k, c_i ÷ k^i (velocity, acceleration, jerk peaks shrink by k, k², k³).
+Solved time_scaled(const Solved& s, double k) {
+  std::vector<trajectory::JointTrack> tracks;
+  for (std::size_t j = 0; j < s.trajectory.joints(); ++j) {
+    trajectory::JointTrack tr = s.trajectory.joint(j);
+    for (auto& seg : tr.segments) {
+      double f = 1;
+      for (auto& c : seg.c) {
+        c /= f;
+        f *= k;
+      }
+      seg.duration *= k;
+    }
+    tracks.push_back(std::move(tr));
+  }
+  Solved out = s;
+  out.trajectory = trajectory::Trajectory(std::move(tracks));
+  for (auto& d : out.durations) d *= k;
+  return out;
+}
+
+/// The stop trajectory as the smooth result: its peaks sit on the limits, so rounding may put one an ulp over;
+/// it is slowed by 1e-12 relative steps until the exact check passes with no tolerance, as the quintics are.
+Solved strictly_within(Solved stop, const std::vector<trajectory::JointLimits>& limits, double reference,
+                       std::size_t evaluations) {
+  const auto within = [&](const Solved& s) {
+    for (std::size_t j = 0; j < s.trajectory.joints(); ++j)
+      for (const auto& seg : s.trajectory.joint(j).segments)
+        if (!trajectory::within_limits(seg, limits[j])) return false;
+    return true;
+  };
+  Solved out = stop;
+  for (int attempt = 1; attempt <= 20 && !within(out); ++attempt)
+    out = time_scaled(stop, 1 + 1e-12 * attempt * attempt);
+  out.reference = reference;
+  out.evaluations += evaluations;
   return out;
 }
 }  // namespace
@@ -235,8 +275,12 @@ Solved Smooth::solve(const SolveContext& context) const {
     lay.m *= 2;
     best = optimise(lay, cycle(lay, r, S));
   }
-  if (!std::isfinite(best))
-    throw InputError("limits: the smooth method found no trajectory within the position ranges", "limits");
+  // 5. Never slower than stopping at every waypoint (a member of every C2 jerk-limited family through the waypoints):
+  // when the stop trajectory is faster, or the search found nothing inside the ranges, it is the result.
+  Solved stop = Stop(input_).solve(context);
+  const double stop_cycle = std::accumulate(stop.durations.begin(), stop.durations.end(), 0.0);
+  if (!std::isfinite(best) || stop_cycle <= best)
+    return strictly_within(std::move(stop), limits, reference, evaluations);
 
   // 4. Real time, exact verification, and tightening by a hair if rounding put a peak over a limit.
   double T = best * (1 + 1e-12);
