@@ -54,7 +54,13 @@ class Plan:
 
     @property
     def physical_lower_bound(self) -> float:
+        """Bang-bang lower bound of the cycle [s] (ignores jerk)."""
         return self._out.lower_bound
+
+    @property
+    def jerk_lower_bound(self) -> float:
+        """Jerk-aware lower bound of the cycle under the effective limits [s] (docs/method.md §11)."""
+        return self._out.jerk_lower_bound
 
     def __getattr__(self, name):
         return getattr(self.best, name)

@@ -87,6 +87,7 @@ class Plan:
     baseline: Result | None
     task: Task
     physical_lower_bound: float
+    jerk_lower_bound: float
     total_time: float
     segment_times: npt.NDArray[np.float64]
     optimum: float | None

@@ -125,6 +125,7 @@ void bind_plan(py::module_& m) {
                              })
       .def_readonly("task", &plan::PlanOutput::task)
       .def_property_readonly("lower_bound", [](const plan::PlanOutput& p) { return p.bound.cycle; })
+      .def_property_readonly("jerk_lower_bound", [](const plan::PlanOutput& p) { return p.jerk_bound.cycle; })
       .def(
           "sample",
           [](const plan::PlanOutput& p, std::size_t i, const py::object& period) {

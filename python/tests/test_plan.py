@@ -26,6 +26,8 @@ def test_summary_equals_the_cli_for_the_same_task_and_seed(cli, tmp_path, method
     if p.optimum is not None:
         assert p.optimum == best["optimum"] and p.gap == best["gap"]
     assert p.lower_bound == want["physical_lower_bound"]["cycle"]
+    assert p.jerk_lower_bound == want["jerk_lower_bound"]["cycle"]
+    assert p.physical_lower_bound <= p.jerk_lower_bound <= p.total_time
     # and the trajectory files, byte for byte
     assert p.to_ros_yaml() == (tmp_path / "o" / f"ros_joint_trajectory_{p.optimizer}.yaml").read_text()
     p.to_csv(tmp_path / "mine.csv")

@@ -20,7 +20,8 @@ std::vector<std::string> joint_names(const plan::Task& t) {
   return n;
 }
 
-nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
+/// One result; `jerk_bound` is the jerk-aware lower bound of the cycle under the effective limits [s].
+nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, double jerk_bound) {
   nlohmann::json j;
   j["optimizer"] = r.optimizer;
   j["method"] = r.method;
@@ -34,6 +35,7 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t) {
   const auto* s = scheme::find_scheme(r.method);
   if (s && s->own_solver && r.optimizer == s->name) j["reference_353_optimum"] = num(r.reference);
   j["bound_ratio"] = r.lower_bound > 0 ? num(r.total_time / r.lower_bound) : nlohmann::json(nullptr);
+  j["jerk_bound_ratio"] = jerk_bound > 0 ? num(r.total_time / jerk_bound) : nlohmann::json(nullptr);
   j["evaluations"] = r.evaluations;
   j["runtime_ms"] = r.runtime_ms;
   j["within_limits"] = r.within_limits;
@@ -100,9 +102,11 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
   j["limits"] = lim;
   const auto& lb = out.bound;
   j["physical_lower_bound"] = {{"cycle", lb.cycle}, {"joints", lb.joint}};
-  if (!t.baseline_durations.empty()) j["baseline"] = result_json(out.baseline, t);
+  const auto& jb = out.jerk_bound;
+  j["jerk_lower_bound"] = {{"cycle", jb.cycle}, {"joints", jb.joint}};
+  if (!t.baseline_durations.empty()) j["baseline"] = result_json(out.baseline, t, jb.cycle);
   j["results"] = nlohmann::json::array();
-  for (const auto& r : out.results) j["results"].push_back(result_json(r, t));
+  for (const auto& r : out.results) j["results"].push_back(result_json(r, t, jb.cycle));
   nlohmann::json certs = nlohmann::json::array();
   for (const auto& c : out.certificates)
     certs.push_back({{"status", optim::to_string(c.status)},
