@@ -223,12 +223,16 @@ int cmd_workspace(const std::string& robot_file, const io::ChainEnds& ends, std:
   return 0;
 }
 
-plan::Task task_from(const std::string& file) {
-  return file.empty() ? plan::paper_task() : io::load_task(file);
+/// The task file (or the built-in paper task), on the --robot arm when one is given.
+plan::Task task_from(const std::string& file, const std::string& robot_file, const io::ChainEnds& ends) {
+  plan::Task t = file.empty() ? plan::paper_task() : io::load_task(file);
+  if (robot_file.empty() && !ends.empty()) throw io::InputError("--base/--tip: give the URDF with --robot");
+  if (!robot_file.empty()) t = plan::with_robot(std::move(t), io::load_robot(robot_file, ends));
+  return t;
 }
 
 int cmd_plan(const PlanArgs& a) {
-  plan::Task t = task_from(a.task);
+  plan::Task t = task_from(a.task, a.robot_file, a.robot_ends);
   if (a.optimizer != "all") t.optimizers = {a.optimizer};
   if (!a.mode.empty()) t.mode = *util::from_string<plan::Mode>(a.mode);  // CLI11 checked the name
   if (!a.method.empty()) t.method = a.method;
@@ -297,7 +301,7 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
   if (slash == std::string::npos) throw io::InputError(fmt::format("--shard '{}': expected k/n, e.g. 1/4", a.shard));
   o.shard_count = parse_count("--shard", a.shard.substr(slash + 1), 1, cli::kMaxSeeds);
   o.shard_index = parse_count("--shard", a.shard.substr(0, slash), 1, o.shard_count);
-  plan::Task t = task_from(a.task);
+  plan::Task t = task_from(a.task, a.robot_file, a.robot_ends);
   plan::solve_waypoints(t);  // Cartesian waypoints → joint waypoints once, before every run
   const auto start = std::chrono::steady_clock::now();
   const auto recs = io::run_experiment(t, o, folder, progress);

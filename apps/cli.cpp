@@ -104,8 +104,9 @@ std::string default_out(const std::string& name) {
 }
 
 std::string with_flag(const std::string& message, const std::string& field) {
-  static const std::pair<const char*, const char*> flags[] = {
-      {"seeds", "--seeds"}, {"shard", "--shard"}, {"jobs", "--jobs"}, {"outputs", "--outputs"}, {"seed", "--seed"}};
+  static const std::pair<const char*, const char*> flags[] = {{"seeds", "--seeds"}, {"shard", "--shard"},
+                                                              {"jobs", "--jobs"},   {"outputs", "--outputs"},
+                                                              {"seed", "--seed"},   {"robot", "--robot"}};
   for (const auto& [f, flag] : flags)
     if (field == f && message.rfind(field + ":", 0) == 0) return flag + message.substr(field.size());
   return message;
@@ -128,10 +129,10 @@ double parse_number(const std::string& flag, const std::string& text, double lo,
 
 namespace {
 /// --robot, --base and --tip: the robot file and, for URDF trees, the chain's end links.
-void add_robot_options(CLI::App* sub, Args& a) {
-  sub->add_option("--robot", a.robot_file, "robot file: DH YAML or URDF (default: the built-in paper arm)");
-  sub->add_option("--base", a.robot_ends.base, "URDF base link of the chain (default: the root)");
-  sub->add_option("--tip", a.robot_ends.tip, "URDF tip link of the chain (default: the only leaf)");
+void add_robot_options(CLI::App* sub, std::string& file, io::ChainEnds& ends, const char* what) {
+  sub->add_option("--robot", file, std::string("robot file: DH YAML or URDF (default: ") + what + ")");
+  sub->add_option("--base", ends.base, "URDF base link of the chain (default: the root)");
+  sub->add_option("--tip", ends.tip, "URDF tip link of the chain (default: the only leaf)");
 }
 }  // namespace
 
@@ -142,13 +143,13 @@ Commands define(CLI::App& app, Args& a) {
 
   c.fk = app.add_subcommand("fk", "forward kinematics of one configuration");
   c.fk->add_option("--q", a.qtext, "joint values q1,...,qn [rad]")->required();
-  add_robot_options(c.fk, a);
+  add_robot_options(c.fk, a.robot_file, a.robot_ends, "the built-in paper arm");
   c.fk->add_flag("--json", a.json, "machine-readable output on stdout");
 
   c.ik = app.add_subcommand("ik", "all inverse-kinematics solutions of a pose");
   c.ik->add_option("--xyz", a.xyz, "position x,y,z [mm]")->required();
   c.ik->add_option("--rpy", a.rpy, "fixed-axis roll,pitch,yaw [rad]")->required();
-  add_robot_options(c.ik, a);
+  add_robot_options(c.ik, a.robot_file, a.robot_ends, "the built-in paper arm");
   c.ik->add_option("--from", a.from, "previous configuration for the selection (default zeros)");
   c.ik->add_flag("--json", a.json, "machine-readable output on stdout");
 
@@ -156,13 +157,14 @@ Commands define(CLI::App& app, Args& a) {
   c.workspace->add_option("--samples", a.samples,
                           fmt::format("number of random configurations (1..{})", kMaxWorkspaceSamples));
   c.workspace->add_option("--seed", a.seed, "random seed");
-  add_robot_options(c.workspace, a);
+  add_robot_options(c.workspace, a.robot_file, a.robot_ends, "the built-in paper arm");
   c.workspace->add_option("--out", a.out, "output folder")->default_val("results/workspace");
   c.workspace->add_flag("--json", a.json, "machine-readable output on stdout");
   c.workspace->add_flag("--quiet", a.quiet, "no progress or notes on stderr");
 
   c.plan = app.add_subcommand("plan", "plan the task (default: the built-in paper task)");
   c.plan->add_option("--task", a.plan.task, "task file (YAML)");
+  add_robot_options(c.plan, a.plan.robot_file, a.plan.robot_ends, "the task's; ranges from it, limits from the task");
   auto optimizers = optim::optimizer_names();
   optimizers.push_back("all");
   c.plan
@@ -186,6 +188,8 @@ Commands define(CLI::App& app, Args& a) {
   c.experiment =
       app.add_subcommand("experiment", "reproduce the paper's Tables 4-7 and Figures 9 and 11 with many seeds");
   c.experiment->add_option("--task", a.experiment.task, "task file (default: the built-in paper task)");
+  add_robot_options(c.experiment, a.experiment.robot_file, a.experiment.robot_ends,
+                    "the task's; ranges from it, limits from the task");
   c.experiment->add_option("--seeds", a.experiment.seeds, fmt::format("seeds 1..N per cell (N <= {})", kMaxSeeds));
   c.experiment->add_option("--jobs", a.experiment.jobs,
                            "worker threads (default 0: all cores; capped to the cores); results do not depend on it");

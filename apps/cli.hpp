@@ -31,11 +31,13 @@ unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet)
 std::string default_out(const std::string& name);
 
 struct PlanArgs {
-  std::string task, optimizer = "all", mode, method, out, seed, outputs;
+  std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file;
+  io::ChainEnds robot_ends;
   bool json = false, quiet = false, no_plots = false;
 };
 struct ExperimentArgs {
-  std::string task, shard = "1/1", out, seeds = "30", jobs = "0";
+  std::string task, shard = "1/1", out, seeds = "30", jobs = "0", robot_file;
+  io::ChainEnds robot_ends;
   bool quiet = false, no_plots = false;
   std::vector<std::string> merge_dirs;
 };

@@ -140,6 +140,22 @@ Task paper_task() {
   return t;
 }
 
+Task with_robot(Task task, robot::Robot robot) {
+  if (robot.dof() != task.joints())
+    throw InputError(fmt::format("robot: '{}' has {} joints, the task '{}' has {}", robot.name, robot.dof(), task.name,
+                                 task.joints()),
+                     "robot");
+  std::vector<double> v, a, jerk;
+  for (const auto& l : task.limits) {
+    v.push_back(l.max_velocity);
+    a.push_back(l.max_acceleration);
+    jerk.push_back(l.max_jerk);
+  }
+  task.robot = std::move(robot);
+  task.limits = joint_limits(task.robot, v, a, jerk);
+  return task;
+}
+
 std::vector<std::size_t> solve_waypoints(Task& task) {
   std::vector<std::size_t> counts;
   if (task.cartesian.empty()) return counts;

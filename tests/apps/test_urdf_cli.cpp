@@ -31,8 +31,15 @@ TEST(UrdfCli, PaperArmUrdfPlansExactlyAsItsDhTable) {
         test::run(sb, {"plan", "--task", name + ".yaml", "--quiet", "--no-plots", "--optimizer", "gkso", "--out", name})
             .code,
         0);
-  for (const std::string file : {"trajectory_gkso.csv", "ros_joint_trajectory_gkso.yaml", "trajectory_baseline.csv"})
+  // the built-in task with --robot: the same arm again
+  ASSERT_EQ(test::run(sb, {"plan", "--robot", example("robots/paper_arm.urdf"), "--quiet", "--no-plots", "--optimizer",
+                           "gkso", "--out", "flag"})
+                .code,
+            0);
+  for (const std::string file : {"trajectory_gkso.csv", "ros_joint_trajectory_gkso.yaml", "trajectory_baseline.csv"}) {
     EXPECT_EQ(slurp(sb.work() / "dh" / file), slurp(sb.work() / "urdf" / file)) << file;
+    EXPECT_EQ(slurp(sb.work() / "dh" / file), slurp(sb.work() / "flag" / file)) << file;
+  }
   auto a = nlohmann::json::parse(slurp(sb.work() / "dh/summary.json"));
   auto b = nlohmann::json::parse(slurp(sb.work() / "urdf/summary.json"));
   EXPECT_EQ(a["robot"]["convention"], "standard");
@@ -150,6 +157,14 @@ TEST(UrdfCli, TaskFileNamesTheChainEndsAndMissingAccelerationIsAnError) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("limits.from_robot: joint 'joint1' has no acceleration limit"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(sb.work() / "noacc"));
+  // --robot replaces the task's arm; a joint count that does not fit is an error naming the flag
+  r = test::run(sb, {"plan", "--robot", ur5e, "--tip", "link3", "--quiet", "--out", "three"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--robot: 'ur5e' has 3 joints, the task 'paper_task' has 6"), std::string::npos) << r.err;
+  r = test::run(sb, {"plan", "--tip", "link3", "--quiet", "--out", "three"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--base/--tip: give the URDF with --robot"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(sb.work() / "three"));
 }
 
 TEST(UrdfCli, ExperimentSolvesCartesianWaypointsOfAUrdfTask) {

@@ -90,6 +90,10 @@ std::vector<trajectory::JointLimits> effective_limits(const Task& task);
 /// Jerk-limited schemes (smooth, bspline) use |jerk| ≤ 20 rad/s³ (smooth_jerk).
 Task paper_task();
 
+/// The task on another robot with the same number of joints: ranges from `robot`, the task's velocity,
+/// acceleration and jerk limits kept. Throws InputError (field "robot") when the joint counts differ.
+Task with_robot(Task task, robot::Robot robot);
+
 /// Fills task.waypoints from task.cartesian by analytic IK (numeric IK when the arm has no closed
 /// form), picking per waypoint the in-range solution closest to the previous one. Returns per
 /// waypoint the number of solutions found. Throws io::InputError naming an unreachable waypoint.
