@@ -117,17 +117,16 @@ robot::Frame frame_of(const urdf::Pose& p) {
   return f;
 }
 
-std::string leaves_below(const urdf::LinkConstSharedPtr& l) {
-  std::vector<std::string> out;
-  std::vector<urdf::LinkConstSharedPtr> todo{l};
+/// The links without children in the subtree of `l`.
+std::vector<urdf::LinkConstSharedPtr> leaves_below(const urdf::LinkConstSharedPtr& l) {
+  std::vector<urdf::LinkConstSharedPtr> out, todo{l};
   while (!todo.empty()) {
     const auto x = todo.back();
     todo.pop_back();
-    if (x->child_links.empty()) out.push_back("'" + x->name + "'");
+    if (x->child_links.empty()) out.push_back(x);
     for (const auto& c : x->child_links) todo.push_back(c);
   }
-  std::sort(out.begin(), out.end());
-  return util::or_list(out);
+  return out;
 }
 
 urdf::LinkConstSharedPtr find_link(const urdf::ModelInterface& model, const std::string& name, const std::string& path,
@@ -137,25 +136,16 @@ urdf::LinkConstSharedPtr find_link(const urdf::ModelInterface& model, const std:
   return l;
 }
 
+/// The single leaf below `base`; with several, an error listing them.
 urdf::LinkConstSharedPtr choose_tip(const urdf::LinkConstSharedPtr& base, const std::string& path) {
-  urdf::LinkConstSharedPtr l = base;
-  std::size_t leaves = 0;
-  urdf::LinkConstSharedPtr leaf;
-  std::vector<urdf::LinkConstSharedPtr> todo{base};
-  while (!todo.empty()) {
-    const auto x = todo.back();
-    todo.pop_back();
-    if (x->child_links.empty()) {
-      ++leaves;
-      leaf = x;
-    }
-    for (const auto& c : x->child_links) todo.push_back(c);
-  }
-  if (leaves != 1)
-    fail(path, 0,
-         fmt::format("{} leaf links below '{}', expected one; choose the tip (--tip, or robot.tip in a task file): {}",
-                     leaves, base->name, leaves_below(base)));
-  return leaf;
+  const auto leaves = leaves_below(base);
+  if (leaves.size() == 1) return leaves.front();
+  std::vector<std::string> names;
+  for (const auto& l : leaves) names.push_back("'" + l->name + "'");
+  std::sort(names.begin(), names.end());
+  fail(path, 0,
+       fmt::format("{} leaf links below '{}', expected one; choose the tip (--tip, or robot.tip in a task file): {}",
+                   leaves.size(), base->name, util::or_list(names)));
 }
 
 /// The joints from base to tip, base first.
