@@ -12,6 +12,30 @@
 
 using namespace armtraj;
 
+namespace {
+/// The paper arm with n random waypoints (10–90 % of each range) and random limits, drawn as in the 40-task study
+/// (docs/method.md §9): velocity 0.5–2 rad/s, acceleration 0.5–3 rad/s², jerk 5–40 rad/s³.
+plan::Task random_paper_arm_task(std::mt19937_64& g, std::size_t n) {
+  std::uniform_real_distribution<double> u(0, 1);
+  auto t = plan::paper_task();
+  t.baseline_durations.clear();
+  t.certify = false;
+  t.max_duration = 30;
+  t.waypoints.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    std::vector<double> w;
+    for (const auto& j : t.robot.joints) w.push_back(j.lower + (0.1 + 0.8 * u(g)) * (j.upper - j.lower));
+    t.waypoints.push_back(w);
+  }
+  for (auto& l : t.limits) {
+    l.max_velocity = 0.5 + 1.5 * u(g);
+    l.max_acceleration = 0.5 + 2.5 * u(g);
+  }
+  t.smooth_jerk = 5 + 35 * u(g);
+  return t;
+}
+}  // namespace
+
 TEST(Stop, PaperTaskStopsAtEveryWaypointInTheSlowestJointsMinimalTime) {
   auto t = plan::paper_task();
   t.method = "stop";
@@ -42,28 +66,12 @@ TEST(Stop, PaperTaskStopsAtEveryWaypointInTheSlowestJointsMinimalTime) {
 
 TEST(JerkAwareBound, NoSchemeBeatsItOnRandomTasks) {
   std::mt19937_64 g(9);
-  std::uniform_real_distribution<double> u(0, 1);
   int planned = 0;
   for (int c = 0; c < test::cases(40); ++c) {
-    auto t = plan::paper_task();
-    t.baseline_durations.clear();
+    auto t = random_paper_arm_task(g, 2 + static_cast<std::size_t>(c % 4));
     t.optimizers = {"gkso"};
     t.settings.iterations = 20;
-    t.settings.population = 20;
-    t.certify = false;  // the bound is compared with every cycle, certified or not
-    t.waypoints.clear();
-    const std::size_t n = 2 + static_cast<std::size_t>(c % 4);
-    for (std::size_t k = 0; k < n; ++k) {
-      std::vector<double> w;
-      for (const auto& j : t.robot.joints) w.push_back(j.lower + (0.1 + 0.8 * u(g)) * (j.upper - j.lower));
-      t.waypoints.push_back(w);
-    }
-    for (auto& l : t.limits) {
-      l.max_velocity = 0.5 + 1.5 * u(g);
-      l.max_acceleration = 0.5 + 2.5 * u(g);
-    }
-    t.smooth_jerk = 5 + 35 * u(g);
-    t.max_duration = 30;
+    t.settings.population = 20;  // the bound is compared with every cycle, certified or not
     for (const std::string m : {"stop", "bspline", "spline353"}) {
       t.method = m;
       try {
@@ -85,25 +93,9 @@ TEST(JerkAwareBound, NoSchemeBeatsItOnRandomTasks) {
 // than the stop baseline (on tasks drawn as in docs/method.md §9's study it often was before).
 TEST(Smooth, NeverSlowerThanStoppingAtEveryWaypoint) {
   std::mt19937_64 g(21);
-  std::uniform_real_distribution<double> u(0, 1);
   int fallbacks = 0;
   for (int c = 0; c < std::max(2, test::cases(8)); ++c) {
-    auto t = plan::paper_task();
-    t.baseline_durations.clear();
-    t.certify = false;
-    t.max_duration = 30;
-    t.waypoints.clear();
-    const std::size_t n = 3 + static_cast<std::size_t>(c % 4);
-    for (std::size_t k = 0; k < n; ++k) {
-      std::vector<double> w;
-      for (const auto& j : t.robot.joints) w.push_back(j.lower + (0.1 + 0.8 * u(g)) * (j.upper - j.lower));
-      t.waypoints.push_back(w);
-    }
-    for (auto& l : t.limits) {
-      l.max_velocity = 0.5 + 1.5 * u(g);
-      l.max_acceleration = 0.5 + 2.5 * u(g);
-    }
-    t.smooth_jerk = 5 + 35 * u(g);
+    auto t = random_paper_arm_task(g, 3 + static_cast<std::size_t>(c % 4));
     t.method = "stop";
     const auto stop = plan::run_plan(t);
     t.method = "smooth";
