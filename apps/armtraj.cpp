@@ -90,14 +90,16 @@ void print_table(const plan::PlanOutput& out) {
     fmt::print("physical lower bound of the cycle (bang-bang, per joint): {} s\n",
                fmt_num(out.results.front().lower_bound));
   if (out.jerk_bound.cycle > out.bound.cycle)
-    fmt::print("jerk-aware lower bound under the limits planned with: {} s (best cycle / bound: {:.3f})\n",
-               fmt_num(out.jerk_bound.cycle),
-               std::min_element(
-                   out.results.begin(), out.results.end(),
-                   [](const auto& a, const auto& b) {
-                     return a.total_time < b.total_time;
-                   })->total_time /
-                   out.jerk_bound.cycle);
+    fmt::print(
+        "lower bound with jerk and shared arrival times, under the limits planned with: {} s "
+        "(best cycle / bound: {:.3f})\n",
+        fmt_num(out.jerk_bound.cycle),
+        std::min_element(
+            out.results.begin(), out.results.end(),
+            [](const auto& a, const auto& b) {
+              return a.total_time < b.total_time;
+            })->total_time /
+            out.jerk_bound.cycle);
   for (const auto& r : out.results)
     if (!std::isfinite(r.optimum) && std::isfinite(r.optimum_lower))
       fmt::print(

@@ -42,6 +42,76 @@ LowerBound runs_bound(const Task& task, const std::vector<trajectory::JointLimit
   }
   return lb;
 }
+
+/// The greedy profile from rest: jerk +J until q̈ = A_p = min(A, √(JV)), hold, then −J so that q̇ reaches V
+/// exactly as q̈ reaches 0, then cruise at V. Every admissible motion from rest has
+/// q̈(t) ≤ min(A, J t, √(2J(V − q̇))) (it must still be able to stop accelerating before exceeding V), so its
+/// velocity — and its displacement — never exceed this profile's at any instant. Returns that largest displacement
+/// after time t [rad or mm].
+double greedy_displacement(double t, double V, double A, double J) {
+  if (!std::isfinite(J)) {
+    const double t1 = V / A;
+    return t <= t1 ? A * t * t / 2 : V * V / (2 * A) + V * (t - t1);
+  }
+  const double ap = std::min(A, std::sqrt(J * V)), tj = ap / J, t2 = std::max(0.0, (V - ap * ap / J) / ap);
+  const double v1 = J * tj * tj / 2, x1 = J * tj * tj * tj / 6;
+  if (t <= tj) return J * t * t * t / 6;
+  if (t <= tj + t2) {
+    const double u = t - tj;
+    return x1 + v1 * u + ap * u * u / 2;
+  }
+  const double v2 = v1 + ap * t2, x2 = x1 + v1 * t2 + ap * t2 * t2 / 2;
+  const double u = std::min(t - tj - t2, tj);
+  const double x3 = x2 + v2 * u + ap * u * u / 2 - J * u * u * u / 6;
+  return x3 + V * std::max(0.0, t - 2 * tj - t2);
+}
+
+}  // namespace
+
+/// The largest t whose greedy displacement is still below d, by bisection (so rounding only lowers the bound).
+double rest_to_reach_time(double d, const trajectory::JointLimits& L) {
+  if (!(d > 0)) return 0.0;
+  const double V = L.max_velocity, A = L.max_acceleration, J = L.max_jerk;
+  double lo = 0, hi = d / V + V / A + (std::isfinite(J) ? 2 * A / J : 0.0) + 1.0;
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (greedy_displacement(mid, V, A, J) < d ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+namespace {
+/// Synchronized arrivals (docs/method.md §11): every joint passes waypoint k at the same time t_k. From rest at
+/// waypoint 0, t_k ≥ rest_to_reach_time of every joint's displacement to waypoint k, and
+/// t_m − t_i ≥ |Δq_j| / v_j between any two waypoints; symmetrically (time reversal) towards the rest at the end.
+/// The earliest arrivals E_k and the shortest remainders R_k follow by a longest-path recursion; the cycle is at
+/// least max_k E_k + R_k.
+double synchronized_bound(const Task& task, const std::vector<trajectory::JointLimits>& limits) {
+  const auto& W = task.waypoints;
+  const std::size_t n = W.size(), nj = task.joints();
+  const auto reach = [&](std::size_t a, std::size_t b) {  // from rest at waypoint a to waypoint b, worst joint
+    double t = 0;
+    for (std::size_t j = 0; j < nj; ++j) t = std::max(t, rest_to_reach_time(std::abs(W[b][j] - W[a][j]), limits[j]));
+    return t;
+  };
+  const auto cruise = [&](std::size_t a, std::size_t b) {
+    double t = 0;
+    for (std::size_t j = 0; j < nj; ++j) t = std::max(t, std::abs(W[b][j] - W[a][j]) / limits[j].max_velocity);
+    return t;
+  };
+  std::vector<double> E(n, 0.0), R(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k) {
+    E[k] = reach(0, k);
+    for (std::size_t i = 1; i < k; ++i) E[k] = std::max(E[k], E[i] + cruise(i, k));
+  }
+  for (std::size_t k = n - 1; k-- > 0;) {
+    R[k] = reach(n - 1, k);
+    for (std::size_t m = k + 1; m + 1 < n; ++m) R[k] = std::max(R[k], R[m] + cruise(k, m));
+  }
+  double T = 0;
+  for (std::size_t k = 0; k < n; ++k) T = std::max(T, E[k] + R[k]);
+  return T;
+}
 }  // namespace
 
 LowerBound physical_lower_bound(const Task& task) {
@@ -49,7 +119,10 @@ LowerBound physical_lower_bound(const Task& task) {
 }
 
 LowerBound jerk_aware_lower_bound(const Task& task) {
-  return runs_bound(task, effective_limits(task), true);
+  const auto limits = effective_limits(task);
+  LowerBound lb = runs_bound(task, limits, true);
+  if (task.mode == Mode::Synchronized) lb.cycle = std::max(lb.cycle, synchronized_bound(task, limits));
+  return lb;
 }
 
 }  // namespace armtraj::plan

@@ -60,7 +60,10 @@ TEST(Stop, PaperTaskStopsAtEveryWaypointInTheSlowestJointsMinimalTime) {
   }
   EXPECT_NEAR(r.total_time, total, 1e-12);
   EXPECT_NEAR(r.total_time, 4.697, 5e-4) << "the published figure of a jerk-limited generator stopping at each one";
-  EXPECT_NEAR(out.jerk_bound.cycle, 2.83, 1e-12);
+  EXPECT_NEAR(out.jerk_bound.joint[0], 2.83, 1e-12);  // joint 1 alone, A to D at rest
+  // shared arrivals: reaching B takes joint 6 (1.05 rad from rest) 0.1 + 0.65 + 0.1 + (1.05 − 0.6375)/1.5 s, and the
+  // rest from B takes joint 1 (2.19 rad to rest) 0.85 + (2.19 − 0.6375)/1.5 s
+  EXPECT_NEAR(out.jerk_bound.cycle, 0.85 + 0.4125 / 1.5 + 0.85 + 1.5525 / 1.5, 1e-9);
   EXPECT_GE(r.total_time, out.jerk_bound.cycle);
 }
 
@@ -102,7 +105,37 @@ TEST(Smooth, NeverSlowerThanStoppingAtEveryWaypoint) {
     const auto smooth = plan::run_plan(t);
     ASSERT_TRUE(smooth.results.front().within_limits) << "case " << c;
     EXPECT_LE(smooth.results.front().total_time, stop.results.front().total_time * (1 + 1e-9)) << "case " << c;
+    EXPECT_GE(smooth.results.front().total_time, smooth.jerk_bound.cycle * (1 - 1e-12)) << "case " << c;
     fallbacks += smooth.results.front().total_time == stop.results.front().total_time;
   }
   RecordProperty("stop_chosen", fallbacks);
+}
+
+// rest_to_reach_time against a second algorithm: the fastest-accelerating motion integrated step by step
+// (q̈ = min(A, J t, √(2J(V − q̇))), Euler, 1 µs), and against its closed form past the acceleration phase.
+TEST(JerkAwareBound, RestToReachTimeMatchesTheGreedyMotionIntegrated) {
+  std::mt19937_64 g(4);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int c = 0; c < test::cases(40); ++c) {
+    trajectory::JointLimits L;
+    L.max_velocity = 0.3 + 2 * u(g);
+    L.max_acceleration = 0.3 + 3 * u(g);
+    L.max_jerk = c % 5 == 0 ? INFINITY : 2 + 40 * u(g);
+    const double D = 0.01 + 3 * u(g);
+    const double dt = 1e-6, V = L.max_velocity, A = L.max_acceleration, J = L.max_jerk;
+    double t = 0, x = 0, v = 0;
+    while (x < D) {
+      const double a = std::min({A, J * t, std::sqrt(std::max(0.0, 2 * J * (V - v)))});
+      x += v * dt + a * dt * dt / 2;
+      v = std::min(V, v + a * dt);
+      t += dt;
+    }
+    const double bound = plan::rest_to_reach_time(D, L);
+    EXPECT_NEAR(bound, t, 2e-5) << "case " << c;
+    const double ta = V / A + (std::isfinite(J) ? A / J : 0.0);  // rest-to-rest acceleration time, A reached
+    if (V >= A * A / J && D >= V * ta / 2) {
+      EXPECT_NEAR(bound, D / V + ta / 2, 1e-12) << "case " << c;
+    }
+    EXPECT_LE(bound, trajectory::rest_to_rest_time(D, V, A, J));
+  }
 }

@@ -20,10 +20,18 @@ double rest_to_rest_time(double distance, double v, double a);
 
 LowerBound physical_lower_bound(const Task& task);
 
+/// A lower bound on the time [s] a joint starting at rest (q̇ = q̈ = 0) needs to first be `distance` away, in any
+/// state, under L's velocity, acceleration and (possibly infinite) jerk limits: the inverse of the largest
+/// displacement any admissible motion can reach in a given time (docs/method.md §11). For distances past the
+/// acceleration phase it is D/V + (V/A + A/J)/2 — half the acceleration time of the rest-to-rest profile.
+double rest_to_reach_time(double distance, const trajectory::JointLimits& L);
+
 /// The same under the limits the task's scheme plans with (effective_limits), jerk-aware: a joint whose
 /// waypoints form one monotone run starts and ends at rest with zero acceleration, so its time is at least the
-/// third-order rest-to-rest time (trajectory/scurve.hpp); other joints keep the bang-bang bound of their runs.
-/// No trajectory within those limits is faster (docs/method.md §11). Paper task, jerk 20: 2.830 s (joint 1).
+/// third-order rest-to-rest time (trajectory/scurve.hpp); other joints keep the bang-bang bound of their runs
+/// (`joint`). In synchronized mode the cycle also accounts for the shared arrival times: at least the earliest
+/// arrival at some waypoint plus the shortest remainder from it, each over the worst joint (docs/method.md §11).
+/// No trajectory within those limits is faster.
 LowerBound jerk_aware_lower_bound(const Task& task);
 
 }  // namespace armtraj::plan
