@@ -178,3 +178,25 @@ TEST(UrdfCli, ExperimentSolvesCartesianWaypointsOfAUrdfTask) {
   EXPECT_NE(slurp(sb.work() / "exp/report.md").find("Task `irb120_pick_and_place`: 4 waypoints, 6 joints"),
             std::string::npos);
 }
+
+TEST(UrdfCli, ContinuousJointsPlanWithoutARange) {
+  test::Sandbox sb;
+  sb.write("cont.urdf",
+           "<robot name=\"cont\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
+           "<joint name=\"spin\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/>"
+           "<limit velocity=\"2\" effort=\"1\"/></joint>"
+           "<joint name=\"arm\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><origin xyz=\"0.3 0 0\"/>"
+           "<axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint></robot>");
+  sb.write("cont.yaml",
+           "name: cont\nrobot: cont.urdf\nwaypoints:\n  joint:\n    - [0, 0]\n    - [4, 0.5]\n    - [-3, -0.5]\n"
+           "limits: {from_robot: true, acceleration: 3, jerk: 30}\noptimizers: [gkso]\n");
+  for (const std::string method : {"spline353", "stop", "bspline"}) {
+    const auto r = test::run(
+        sb, {"plan", "--task", "cont.yaml", "--method", method, "--quiet", "--outputs", "json,csv", "--out", method});
+    ASSERT_EQ(r.code, 0) << method << ": " << r.err;
+    const auto j = nlohmann::json::parse(slurp(sb.work() / method / "summary.json"));
+    EXPECT_TRUE(j["limits"][0]["range"][0].is_null()) << "an unbounded range is written as null, never as inf";
+    EXPECT_DOUBLE_EQ(j["limits"][1]["range"][1].get<double>(), 1.0);
+    for (const auto& res : j["results"]) EXPECT_TRUE(res["within_limits"].get<bool>()) << method;
+  }
+}
