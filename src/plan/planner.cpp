@@ -17,7 +17,7 @@ namespace armtraj::plan {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void fill_joint_reports(MethodResult& r, const std::vector<std::vector<double>>& durations) {
+void fill_joint_reports(MethodResult& r, const std::vector<std::vector<double>>& durations, const Task& task) {
   const auto peaks = trajectory::exact_peaks(r.trajectory);
   r.joints.clear();
   for (std::size_t j = 0; j < durations.size(); ++j) {
@@ -25,6 +25,7 @@ void fill_joint_reports(MethodResult& r, const std::vector<std::vector<double>>&
     jr.segment_times = durations[j];
     for (double x : durations[j]) jr.total_time += x;
     jr.peaks = peaks[j];
+    jr.wind_up = trajectory::wind_up(r.trajectory.joint(j), joint_path(task, j), durations[j]);
     r.joints.push_back(jr);
   }
   r.total_time = r.trajectory.duration();
@@ -184,7 +185,7 @@ MethodResult plan_baseline(const Task& task, const std::vector<trajectory::Joint
   b.mode = task.mode;
   std::vector<std::vector<double>> d(task.joints(), task.baseline_durations);
   b.trajectory = build_trajectory(task, d);
-  fill_joint_reports(b, d);
+  fill_joint_reports(b, d, task);
   b.within_limits = check_limits(limits, b);
   b.optimum = b.gap = kNaN;
   for (auto& j : b.joints) j.optimum = j.gap = kNaN;
@@ -205,7 +206,7 @@ MethodResult plan_own(const Task& task, const scheme::Entry& entry, const std::v
   r.method = entry.name;
   r.mode = Mode::Synchronized;
   r.trajectory = std::move(solved.trajectory);
-  fill_joint_reports(r, std::vector<std::vector<double>>(task.joints(), solved.durations));
+  fill_joint_reports(r, std::vector<std::vector<double>>(task.joints(), solved.durations), task);
   r.optimum = r.gap = kNaN;
   r.reference = solved.reference;
   r.evaluations = solved.evaluations;
@@ -283,7 +284,7 @@ MethodResult optimize(const Task& task, const std::string& name, const std::vect
     }
   }
   r.trajectory = trajectory::Trajectory(std::move(tracks));
-  fill_joint_reports(r, durations);
+  fill_joint_reports(r, durations, task);
   r.within_limits = check_limits(limits, r);
   if (!r.within_limits)
     throw std::runtime_error(fmt::format("internal: {} returned durations that fail the exact limit check", name));

@@ -98,4 +98,49 @@ std::vector<Extrema> exact_peaks(const Trajectory& traj) {
   return out;
 }
 
+namespace {
+/// Largest s·(q(t1) − q(t2)) over t1 < t2 in [ta, tb]: the track at every segment end and critical time in between.
+double drawdown(const JointTrack& track, double ta, double tb, double s) {
+  std::vector<double> times = {ta, tb};
+  double start = 0, crit[9];
+  for (const auto& seg : track.segments) {
+    const double end = start + seg.duration;
+    if (end > ta && start < tb) {
+      times.push_back(std::clamp(start, ta, tb));
+      times.push_back(std::clamp(end, ta, tb));
+      const int n = critical_times(seg, crit);
+      for (int i = 0; i < n; ++i)
+        if (start + crit[i] > ta && start + crit[i] < tb) times.push_back(start + crit[i]);
+    }
+    start = end;
+  }
+  std::sort(times.begin(), times.end());
+  double best = -std::numeric_limits<double>::infinity(), worst = 0, q, qd, qdd;
+  for (const double t : times) {
+    track.at(t, q, qd, qdd);
+    best = std::max(best, s * q);
+    worst = std::max(worst, best - s * q);
+  }
+  return worst;
+}
+}  // namespace
+
+double wind_up(const JointTrack& track, const std::vector<double>& waypoints,
+               const std::vector<double>& segment_times) {
+  double out = 0, t = 0, run_start = 0;
+  int dir = 0;
+  for (std::size_t k = 0; k + 1 < waypoints.size(); ++k) {
+    const double d = waypoints[k + 1] - waypoints[k];
+    const int s = d > 0 ? 1 : (d < 0 ? -1 : 0);
+    if (s != 0 && dir != 0 && s != dir) {  // the run ends at waypoint k
+      out = std::max(out, drawdown(track, run_start, t, dir));
+      run_start = t;
+    }
+    if (s != 0) dir = s;
+    t += segment_times.at(k);
+  }
+  if (dir != 0) out = std::max(out, drawdown(track, run_start, t, dir));
+  return out;
+}
+
 }  // namespace armtraj::trajectory

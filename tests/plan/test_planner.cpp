@@ -176,3 +176,51 @@ TEST(Planner, CertificatesOfLongTasksDoNotDependOnMachineLoad) {
   EXPECT_EQ(quiet.results[0].optimum_lower, busy.results[0].optimum_lower);
   EXPECT_EQ(quiet.results[0].total_time, busy.results[0].total_time);
 }
+
+// Wind-up (motion against a monotone run of the waypoints) against dense sampling of every scheme's trajectory on
+// the paper task, and against hand values: the 3, 8, 3 s baseline's joint 2 goes from B (−1.05 rad) down to its
+// overshoot minimum inside the increasing run B→C→D; the stop trajectory never moves backwards.
+TEST(Planner, WindUpIsExactAgainstDenseSampling) {
+  for (const std::string m : {"spline353", "bspline", "smooth", "stop"}) {
+    auto t = plan::paper_task();
+    t.method = m;
+    t.optimizers = {"gkso"};
+    t.settings.iterations = 15;
+    t.certify = false;
+    const auto out = plan::run_plan(t);
+    std::vector<const plan::MethodResult*> all = {&out.results.front()};
+    if (m == "spline353") all.push_back(&out.baseline);
+    for (const auto* r : all)
+      for (std::size_t j = 0; j < t.joints(); ++j) {
+        const auto W = plan::joint_path(t, j);
+        const auto& times = r->joints[j].segment_times;
+        // the runs: [start time, end time, direction], split where the waypoints reverse
+        std::vector<std::array<double, 3>> runs;
+        double tk = 0;
+        for (std::size_t k = 0; k + 1 < W.size(); ++k) {
+          const double dir = W[k + 1] > W[k] ? 1 : (W[k + 1] < W[k] ? -1 : 0);
+          if (dir != 0 && (runs.empty() || runs.back()[2] != dir)) runs.push_back({tk, tk, dir});
+          tk += times[k];
+          if (!runs.empty()) runs.back()[1] = tk;
+        }
+        double sampled = 0;
+        for (const auto& [ta, tb, dir] : runs) {
+          double best = -1e300, q, qd, qdd;
+          for (double s = ta;; s = std::min(tb, s + 1e-4)) {
+            r->trajectory.joint(j).at(s, q, qd, qdd);
+            best = std::max(best, dir * q);
+            sampled = std::max(sampled, best - dir * q);
+            if (s >= tb) break;
+          }
+        }
+        EXPECT_GE(r->joints[j].wind_up, sampled - 1e-12) << m << " " << r->optimizer << " joint " << j + 1;
+        EXPECT_LE(r->joints[j].wind_up, sampled + 1e-5) << m << " " << r->optimizer << " joint " << j + 1;
+        if (m == "stop") {
+          EXPECT_LE(r->joints[j].wind_up, 1e-12) << "joint " << j + 1;
+        }
+      }
+    if (m == "spline353") {
+      EXPECT_NEAR(out.baseline.joints[1].wind_up, -1.05 - out.baseline.joints[1].peaks.q_min, 1e-12);
+    }
+  }
+}

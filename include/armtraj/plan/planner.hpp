@@ -28,6 +28,7 @@ struct JointReport {
   double optimum_upper = std::numeric_limits<double>::quiet_NaN();  ///< best feasible total known [s]
   double gap = std::numeric_limits<double>::quiet_NaN();  ///< total_time − optimum_lower ≥ 0 [s]; NaN if unbounded
   trajectory::Extrema peaks;                              ///< exact peaks of the joint's trajectory
+  double wind_up = 0;  ///< largest motion against a monotone run of its waypoints (trajectory::wind_up) [rad]
 };
 
 struct MethodResult {

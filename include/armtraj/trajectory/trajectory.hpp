@@ -43,4 +43,11 @@ class Trajectory {
 /// Per joint, the exact peaks over all segments (Extrema merged).
 std::vector<Extrema> exact_peaks(const Trajectory& traj);
 
+/// Wind-up of one joint [rad or mm]: its largest motion against the direction of a monotone run of its waypoints —
+/// over the time from a run's first to its last waypoint, max over t1 < t2 of s·(q(t1) − q(t2)), s the run's
+/// direction (runs split where the waypoints reverse; repeated values do not split them). `waypoints[k]` is the
+/// joint's k-th waypoint, `segment_times[k]` the time from waypoint k to k+1 [s]. Exact: q is monotone between the
+/// segments' ends and critical times, where it is evaluated. 0 for a joint that never moves backwards.
+double wind_up(const JointTrack& track, const std::vector<double>& waypoints, const std::vector<double>& segment_times);
+
 }  // namespace armtraj::trajectory

@@ -41,6 +41,7 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, dou
   j["within_limits"] = r.within_limits;
   j["path_length_mm"] = r.path_length_mm;
   j["joints"] = nlohmann::json::array();
+  double wind_up = 0;  // the largest over joints
   for (std::size_t k = 0; k < r.joints.size(); ++k) {
     const auto& jr = r.joints[k];
     nlohmann::json x;
@@ -55,8 +56,11 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, dou
                   {"jerk", jr.peaks.j_abs},
                   {"position_min", jr.peaks.q_min},
                   {"position_max", jr.peaks.q_max}};
+    x["wind_up"] = jr.wind_up;
+    wind_up = std::max(wind_up, jr.wind_up);
     j["joints"].push_back(x);
   }
+  j["wind_up"] = wind_up;
   j["convergence"] = r.convergence;
   j["first_iteration_best"] = r.first_iteration_best;
   return j;
