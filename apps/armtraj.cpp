@@ -337,19 +337,25 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
   std::string f =
       "# random tasks of `armtraj study-smooth`: cycle [s] of the smooth method, reference = optimal 3-5-3 / "
       "N-waypoint timing under the same limits\n";
-  f += "task,waypoints,cycle,reference,bound,cycle_over_bound,cycle_over_reference,within_limits\n";
-  std::vector<double> rb, rr;
-  std::size_t violations = 0, slower = 0, with_ref = 0;
+  f += "task,waypoints,cycle,reference,bound,cycle_over_bound,cycle_over_reference,within_limits,stop_cycle,"
+       "jerk_bound,cycle_over_jerk_bound,wind_up\n";
+  std::vector<double> rb, rr, rj;
+  std::size_t violations = 0, slower = 0, with_ref = 0, slower_than_stop = 0, wound = 0, below_bound = 0;
   for (const auto& r : rows) {
-    f += fmt::format("{},{},{},{},{},{},{},{}\n", r.task, r.waypoints, r.cycle, r.reference, r.bound, r.cycle / r.bound,
-                     r.cycle / r.reference, r.within_limits);
+    f += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", r.task, r.waypoints, r.cycle, r.reference, r.bound,
+                     r.cycle / r.bound, r.cycle / r.reference, r.within_limits, r.stop_cycle, r.jerk_bound,
+                     r.cycle / r.jerk_bound, r.wind_up);
     rb.push_back(r.cycle / r.bound);
+    rj.push_back(r.cycle / r.jerk_bound);
     if (std::isfinite(r.reference)) {
       rr.push_back(r.cycle / r.reference);
       ++with_ref;
       slower += r.cycle > r.reference * (1 + 1e-9);
     }
     violations += !r.within_limits;
+    slower_than_stop += r.cycle > r.stop_cycle * (1 + 1e-9);
+    wound += r.wind_up > 1e-9;
+    below_bound += r.cycle < r.jerk_bound * (1 - 1e-12);
   }
   auto q = [](const std::vector<double>& v, double p) { return util::quantile(v, p); };
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
@@ -359,21 +365,26 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
       {"violations", violations},
       {"slower_than_reference", slower},
       {"with_reference", with_ref},
+      {"slower_than_stop", slower_than_stop},
+      {"below_jerk_bound", below_bound},
+      {"wind_up_tasks", wound},
       {"cycle_over_bound",
        {{"median", num(q(rb, 0.5))}, {"q1", num(q(rb, 0.25))}, {"q3", num(q(rb, 0.75))}, {"max", num(q(rb, 1.0))}}},
+      {"cycle_over_jerk_bound", {{"median", num(q(rj, 0.5))}, {"max", num(q(rj, 1.0))}}},
       {"cycle_over_reference", {{"median", num(q(rr, 0.5))}, {"max", num(q(rr, 1.0))}}}};
   folder.write("smooth_study.csv", f);
   folder.write("summary.json", dump(j) + "\n");
   folder.commit();
   if (!quiet)
     fmt::print(
-        "smooth study: {} random tasks; limit violations: {}; slower than the 3-5-3/N-waypoint reference: {} of {}\n"
-        "cycle / physical bound: median {:.3f} (quartiles {:.3f}–{:.3f}, max {:.3f}); cycle / reference: median "
-        "{:.3f}, max {:.3f}\n"
+        "smooth study: {} random tasks; limit violations: {}; slower than the 3-5-3/N-waypoint reference: {} of {}; "
+        "slower than stop: {}; below the lower bound: {}; with wind-up: {}\n"
+        "cycle / physical bound: median {:.3f} (quartiles {:.3f}–{:.3f}, max {:.3f}); cycle / bound with jerk and "
+        "shared arrivals: median {:.3f}, max {:.3f}; cycle / reference: median {:.3f}, max {:.3f}\n"
         "wrote {}/smooth_study.csv and summary.json\n",
-        tasks, violations, slower, with_ref, q(rb, 0.5), q(rb, 0.25), q(rb, 0.75), q(rb, 1.0), q(rr, 0.5), q(rr, 1.0),
-        folder.path().string());
-  return violations == 0 && slower == 0 ? 0 : 1;
+        tasks, violations, slower, with_ref, slower_than_stop, below_bound, wound, q(rb, 0.5), q(rb, 0.25), q(rb, 0.75),
+        q(rb, 1.0), q(rj, 0.5), q(rj, 1.0), q(rr, 0.5), q(rr, 1.0), folder.path().string());
+  return violations == 0 && slower == 0 && slower_than_stop == 0 && below_bound == 0 ? 0 : 1;
 }
 
 nlohmann::json counts_json(const plan::ReliabilityCounts& c) {

@@ -1,5 +1,7 @@
 #include "armtraj/plan/smooth_study.hpp"
 
+#include "armtraj/scheme/stop.hpp"
+
 #include <random>
 
 #include <fmt/format.h>
@@ -45,14 +47,22 @@ std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt,
         optim::detail::Stopwatch clock;
         const scheme::Smooth s(scheme_input(t, {}, limits), opt.smooth);
         const auto r = s.solve({t.settings, t.certify_tolerance});
+        const double ms = clock.ms();
         const auto peaks = trajectory::exact_peaks(r.trajectory);
+        const auto stop = scheme::Stop(scheme_input(t, {}, limits)).solve({t.settings, t.certify_tolerance});
+        double wind_up = 0;
+        for (std::size_t j = 0; j < t.joints(); ++j)
+          wind_up = std::max(wind_up, trajectory::wind_up(r.trajectory.joint(j), joint_path(t, j), r.durations));
         rows[i] = {i,
                    t.waypoints.size(),
                    r.trajectory.duration(),
                    r.reference,
                    physical_lower_bound(t).cycle,
-                   clock.ms(),
-                   peaks_within(peaks, limits, 0.0)};
+                   ms,
+                   peaks_within(peaks, limits, 0.0),
+                   stop.trajectory.duration(),
+                   jerk_aware_lower_bound(t).cycle,
+                   wind_up};
       },
       [&](std::size_t d) {
         if (progress && (d % 50 == 0 || d == opt.tasks)) progress(fmt::format("{} / {} tasks", d, opt.tasks));

@@ -2,7 +2,8 @@
 /// @file smooth_study.hpp
 /// The smooth scheme on random tasks (4–8 waypoints uniform in 80 % of each joint's range,
 /// |q̇| ≤ U(0.5, 3), |q̈| ≤ U(0.5, 4) per joint, jerk U(5, 40) rad/s³), task i drawn from seed + i:
-/// violations, cycle against the 3-5-3 reference and the physical bound (`armtraj study-smooth`).
+/// violations, cycle against the 3-5-3 reference, the stop baseline and both lower bounds, wind-up
+/// (`armtraj study-smooth`).
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -23,6 +24,9 @@ struct SmoothStudyRow {
   std::size_t task = 0, waypoints = 0;
   double cycle = 0, reference = 0, bound = 0, runtime_ms = 0;
   bool within_limits = false;
+  double stop_cycle = 0;  ///< the `stop` baseline's cycle [s]
+  double jerk_bound = 0;  ///< lower bound with jerk and shared arrival times (plan/bound.hpp) [s]
+  double wind_up = 0;     ///< largest wind-up over the joints (trajectory::wind_up) [rad]
 };
 /// Task i of the study.
 Task random_smooth_task(std::uint64_t seed);
