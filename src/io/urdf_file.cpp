@@ -55,7 +55,8 @@ Outline outline(const std::string& xml, const std::string& path) {
   if (std::string(robot->Value()) != "robot")
     fail(path, robot->Row(), fmt::format("root element <{}>, expected <robot>", robot->Value()));
   Outline o;
-  std::map<std::string, std::string> parent_of;  // child link → joint
+  std::map<std::string, std::string> parent_of;    // child link → joint
+  std::map<std::string, std::string> parent_link;  // child link → parent link
   for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
     if (xacro(e)) fail(path, e->Row(), "a xacro element: expand the file with xacro first, then give the .urdf");
     const char* name = e->Attribute("name");
@@ -71,15 +72,10 @@ Outline outline(const std::string& xml, const std::string& path) {
            fmt::format("joint '{}': link '{}' is already the child of joint '{}': a closed loop, expected a tree", name,
                        link, it->second));
     parent_of.emplace(link, name);
+    const TiXmlElement* parent = e->FirstChildElement("parent");
+    if (parent && parent->Attribute("link")) parent_link.emplace(link, parent->Attribute("link"));
   }
   // Each link's parent chain must end at a root: a cycle of joints (a link its own ancestor) is a closed loop.
-  std::map<std::string, std::string> parent_link;  // child link → parent link
-  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
-    const TiXmlElement* p = e->FirstChildElement("parent");
-    const TiXmlElement* c = e->FirstChildElement("child");
-    if (p && c && p->Attribute("link") && c->Attribute("link"))
-      parent_link[c->Attribute("link")] = p->Attribute("link");
-  }
   for (const auto& [child, joint] : parent_of) {
     std::string l = child;
     for (std::size_t steps = 0; parent_link.count(l); ++steps) {

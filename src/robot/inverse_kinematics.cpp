@@ -210,15 +210,24 @@ void add_distinct(const Kinematics& kin, std::vector<IkSolution>& out, JointVect
 }
 }  // namespace
 
-bool has_spherical_wrist(const Kinematics& kin) {
+namespace {
+/// The Craig parameters when the arm is 6R with a spherical wrist (a4 = a5 = d5 = 0, axes 4–6 not parallel).
+std::optional<Canonical> spherical_wrist(const Kinematics& kin) {
   const Robot& r = kin.robot();
-  if (r.dof() != 6) return false;
+  if (r.dof() != 6) return std::nullopt;
   for (const auto& j : r.joints)
-    if (!j.rotates()) return false;
+    if (!j.rotates()) return std::nullopt;
   const Canonical c = canonical(kin);
   const double tol = 1e-9 * kin.length_scale();
-  return std::abs(c.a[5]) < tol && std::abs(c.a[6]) < tol && std::abs(c.d[5]) < tol &&
-         std::abs(std::sin(c.alpha[5]) * std::sin(c.alpha[6])) > 1e-9;
+  if (std::abs(c.a[5]) < tol && std::abs(c.a[6]) < tol && std::abs(c.d[5]) < tol &&
+      std::abs(std::sin(c.alpha[5]) * std::sin(c.alpha[6])) > 1e-9)
+    return c;
+  return std::nullopt;
+}
+}  // namespace
+
+bool has_spherical_wrist(const Kinematics& kin) {
+  return spherical_wrist(kin).has_value();
 }
 
 std::pair<double, double> pose_error(const Kinematics& kin, const JointVector& q, const Frame& target) {
@@ -229,10 +238,11 @@ std::pair<double, double> pose_error(const Kinematics& kin, const JointVector& q
 }
 
 std::vector<IkSolution> analytic_ik(const Kinematics& kin, const Frame& target) {
-  if (!has_spherical_wrist(kin))
+  const auto wrist = spherical_wrist(kin);  // the Craig parameters, derived once
+  if (!wrist)
     throw std::invalid_argument(
         "analytic IK needs a 6R arm with a spherical wrist (a4 = a5 = d5 = 0 in modified form)");
-  const Canonical c = canonical(kin);
+  const Canonical& c = *wrist;
   const double L = kin.length_scale();
   const JointVector zero = JointVector::Zero(6);
   const Frame T06 = c.base.inverse() * target * c.tool.inverse();
