@@ -1,0 +1,108 @@
+#pragma once
+/// @file jerk_profile.hpp
+/// The third-order state-to-state motion of one joint (docs/method.md §12): from (p0, v0, a0) to (p1, v1, a1)
+/// under |q̇| ≤ V, |q̈| ≤ A, |jerk| ≤ J (J = +∞: acceleration may jump), as at most seven constant-jerk phases.
+///
+/// The family solved is the one time-optimal profiles of the UDDU/UDUD kind belong to when their acceleration
+/// passes through zero: a time-optimal velocity change from (v0, a0) to (vp, 0) (eq. 12.1), a cruise at the peak
+/// velocity vp, and a time-optimal velocity change from (vp, 0) to (v1, a1). For each vp the no-cruise distance
+/// d(vp) and time t(vp) are closed forms; the cruise covers D − d(vp) at vp. The solver evaluates the family on a
+/// fixed grid of vp (plus the zero-cruise roots d(vp) = D, found by the Illinois method), which gives
+///  - the minimal duration (the fastest grid or root member), and
+///  - every duration the family can take, as a union of intervals: between two members the duration is continuous
+///    in vp, so a duration T between theirs is met by the vp solving d(vp) + vp·(T − t(vp)) = D (bisection).
+/// In monotone mode (the default) vp and the velocity throughout keep the sign of D: the joint never moves
+/// against its direction, so it cannot wind up and stays between its end positions. Every profile returned has
+/// been checked against the limits phase by phase; its end state is the target up to rounding.
+#include <array>
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include "armtraj/trajectory/polynomial.hpp"
+
+namespace armtraj::trajectory {
+
+/// Position [rad], velocity [rad/s], acceleration [rad/s²] of one joint.
+struct KinState {
+  double p = 0, v = 0, a = 0;
+};
+
+/// One constant-jerk phase; `a` is its starting acceleration (a jump from the previous phase's end only when J = ∞).
+struct Phase {
+  double duration = 0, jerk = 0, a = 0;
+};
+
+/// A motion of one joint as consecutive constant-jerk phases from `start`.
+struct Profile {
+  KinState start;
+  std::array<Phase, 7> phases{};
+  std::size_t count = 0;
+  [[nodiscard]] double duration() const;
+  /// The state after every phase (exact integration of the cubic pieces).
+  [[nodiscard]] KinState end() const;
+  /// The phases as cubic segments (zero-length phases dropped), appended to `out`.
+  void append_segments(std::vector<Segment>& out) const;
+};
+
+enum class ProfileStatus {
+  Ok,
+  InvalidLimits,   ///< a limit is NaN or not positive
+  InvalidState,    ///< a boundary state is not finite, or its |v| > V or |a| > A
+  NoMotion,        ///< no profile of the family joins the states (monotone mode: not without moving backwards)
+  DurationBlocked  ///< the family cannot take the requested duration
+};
+std::string_view name(ProfileStatus s);
+
+/// The minimal-duration profile and the durations the family can take, for one pair of states.
+class JerkSegment {
+ public:
+  /// Evaluates the family (about 40 closed-form members). `monotone`: vp and q̇ keep the sign of p1 − p0.
+  JerkSegment(const KinState& from, const KinState& to, double max_velocity, double max_acceleration,
+              double max_jerk, bool monotone = true);
+  [[nodiscard]] ProfileStatus status() const { return status_; }
+  /// The minimal duration [s] (+∞ unless status() is Ok).
+  [[nodiscard]] double min_duration() const { return t_min_; }
+  /// True when the family contains a member lasting exactly `duration` (up to the intervals' end rounding).
+  [[nodiscard]] bool admits(double duration) const;
+  /// The smallest duration ≥ `duration` the family can take (+∞ if none).
+  [[nodiscard]] double next_admitted(double duration) const;
+  /// The intervals of durations [s] the family can take, sorted and disjoint: [lower, upper] for i < intervals().
+  [[nodiscard]] std::size_t intervals() const { return n_intervals_; }
+  [[nodiscard]] std::array<double, 2> interval(std::size_t i) const { return intervals_[i]; }
+  /// The minimal-duration profile (status must be Ok).
+  [[nodiscard]] Profile fastest() const;
+  /// A profile lasting exactly `duration`; `status` (if given) says why none was found (then the profile is empty).
+  [[nodiscard]] Profile with_duration(double duration, ProfileStatus* status = nullptr) const;
+
+  /// Capacity of the family's grid (members evaluated) and of the duration intervals: no allocation per segment.
+  static constexpr std::size_t kMembers = 128;
+
+ private:
+  struct Member {
+    double vp = 0, d = 0, t = 0;  // peak velocity, no-cruise distance and time (mirrored: D ≥ 0)
+    double T = 0;                 // duration with the cruise that completes D (+∞ at vp = 0 when d < D)
+    bool shape_ok = false;        // velocity within the limits (and of one sign in monotone mode)
+    bool valid = false;           // shape_ok and cruise ≥ 0
+  };
+  [[nodiscard]] Profile build(double vp, double cruise) const;
+  [[nodiscard]] Member member(double vp) const;
+  [[nodiscard]] double root(Member lo, Member hi) const;
+  [[nodiscard]] bool crosses(const Member& a, const Member& b) const;
+  void refine(const Member& a, const Member& b, int depth);
+  void add_interval(double lo, double hi);
+  void evaluate();
+
+  KinState from_, to_;
+  double V_, A_, J_, sign_ = 1, D_ = 0;  // mirrored problem: D_ = sign_·(p1 − p0) ≥ 0 (monotone mode)
+  bool monotone_;
+  ProfileStatus status_ = ProfileStatus::Ok;
+  double t_min_ = 0;
+  std::size_t best_ = 0;
+  std::array<Member, kMembers> members_{};  // sorted by vp
+  std::size_t n_members_ = 0;
+  std::array<std::array<double, 2>, 3 * kMembers> intervals_{};
+  std::size_t n_intervals_ = 0;
+};
+
+}  // namespace armtraj::trajectory

@@ -1,0 +1,359 @@
+#include "armtraj/trajectory/jerk_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace armtraj::trajectory {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kLinear = 24;     // vp = V·i/24, i = 1..24
+constexpr std::size_t kGeometric = 20;  // vp = V/24 · 2^−k, k = 1..20 (durations up to ~10⁶× the cruise time at V)
+
+/// Appends a phase unless it is empty (an infinite jerk only ever comes with a zero duration).
+void push(Profile& p, double duration, double jerk, double a) {
+  if (duration > 0) p.phases[p.count++] = {duration, std::isfinite(jerk) ? jerk : 0.0, a};
+}
+
+/// Velocity extremes of the profile (at phase ends and where a constant-jerk phase's acceleration crosses 0).
+void velocity_range(const Profile& p, double& lo, double& hi) {
+  double v = p.start.v;
+  lo = hi = v;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    const auto& ph = p.phases[i];
+    if (ph.jerk != 0) {
+      const double tz = -ph.a / ph.jerk;
+      if (tz > 0 && tz < ph.duration) {
+        const double vz = v + ph.a * tz + ph.jerk * tz * tz / 2;
+        lo = std::min(lo, vz);
+        hi = std::max(hi, vz);
+      }
+    }
+    v += ph.a * ph.duration + ph.jerk * ph.duration * ph.duration / 2;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+}
+}  // namespace
+
+std::string_view name(ProfileStatus s) {
+  switch (s) {
+    case ProfileStatus::Ok: return "ok";
+    case ProfileStatus::InvalidLimits: return "invalid limits";
+    case ProfileStatus::InvalidState: return "boundary state outside the limits";
+    case ProfileStatus::NoMotion: return "no motion of the family joins the states";
+    case ProfileStatus::DurationBlocked: return "duration not reachable by the family";
+  }
+  return "unknown";
+}
+
+double Profile::duration() const {
+  double T = 0;
+  for (std::size_t i = 0; i < count; ++i) T += phases[i].duration;
+  return T;
+}
+
+KinState Profile::end() const {
+  KinState s = start;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& ph = phases[i];
+    const double h = ph.duration;
+    s.p += s.v * h + ph.a * h * h / 2 + ph.jerk * h * h * h / 6;
+    s.v += ph.a * h + ph.jerk * h * h / 2;
+    s.a = ph.a + ph.jerk * h;
+  }
+  return s;
+}
+
+void Profile::append_segments(std::vector<Segment>& out) const {
+  KinState s = start;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& ph = phases[i];
+    Segment seg;
+    seg.duration = ph.duration;
+    seg.c = {s.p, s.v, ph.a / 2, ph.jerk / 6, 0, 0};
+    out.push_back(seg);
+    const double h = ph.duration;
+    s.p += s.v * h + ph.a * h * h / 2 + ph.jerk * h * h * h / 6;
+    s.v += ph.a * h + ph.jerk * h * h / 2;
+  }
+}
+
+JerkSegment::JerkSegment(const KinState& from, const KinState& to, double V, double A, double J, bool monotone)
+    : from_(from), to_(to), V_(V), A_(A), J_(J), monotone_(monotone), t_min_(kInf) {
+  if (!(V > 0) || !(A > 0) || !(J > 0) || !std::isfinite(V) || !std::isfinite(A)) {
+    status_ = ProfileStatus::InvalidLimits;
+    return;
+  }
+  const auto bad = [&](const KinState& s) {
+    return !std::isfinite(s.p) || !std::isfinite(s.v) || !std::isfinite(s.a) || std::abs(s.v) > V * (1 + 1e-12) ||
+           std::abs(s.a) > A * (1 + 1e-12);
+  };
+  if (bad(from) || bad(to)) {
+    status_ = ProfileStatus::InvalidState;
+    return;
+  }
+  sign_ = to.p < from.p ? -1.0 : 1.0;
+  D_ = sign_ * (to.p - from.p);
+  evaluate();
+}
+
+/// The family member of peak velocity vp (mirrored coordinates) with a cruise of `cruise` seconds, in real
+/// coordinates: velocity change (v0, a0) → (vp, 0), cruise, velocity change (vp, 0) → (v1, a1), each the
+/// time-optimal second-order motion of the acceleration (eq. 12.1: peak b = √((2J·w + b_end²)/2), clipped at A
+/// with a hold of (w − (2A² − b_end²)/(2J))/A).
+Profile JerkSegment::build(double vp, double cruise) const {
+  const double s = sign_, v0 = s * from_.v, a0 = s * from_.a, v1 = s * to_.v, a1 = s * to_.a;
+  const double A = A_, J = J_;
+  const bool jerk_limited = std::isfinite(J);
+  Profile p;
+  p.start = from_;
+  // departure (v0, a0) → (vp, 0)
+  {
+    const double dv = vp - v0;
+    if (!jerk_limited) {
+      push(p, std::abs(dv) / A, 0, s * (dv < 0 ? -A : A));
+    } else {
+      const double dir = dv >= a0 * std::abs(a0) / (2 * J) ? 1.0 : -1.0;
+      const double b0 = dir * a0, w = dir * dv;
+      double b = std::sqrt(std::max(0.0, (2 * J * w + b0 * b0) / 2)), hold = 0;
+      if (b > A) {
+        b = A;
+        hold = std::max(0.0, (w - (2 * A * A - b0 * b0) / (2 * J)) / A);
+      }
+      push(p, std::max(0.0, (b - b0) / J), s * dir * J, s * a0);
+      push(p, hold, 0, s * dir * b);
+      push(p, b / J, -s * dir * J, s * dir * b);
+    }
+  }
+  push(p, cruise, 0, 0);
+  // arrival (vp, 0) → (v1, a1)
+  {
+    const double dv = v1 - vp;
+    if (!jerk_limited) {
+      push(p, std::abs(dv) / A, 0, s * (dv < 0 ? -A : A));
+    } else {
+      const double dir = dv >= a1 * std::abs(a1) / (2 * J) ? 1.0 : -1.0;
+      const double b1 = dir * a1, w = dir * dv;
+      double b = std::sqrt(std::max(0.0, (2 * J * w + b1 * b1) / 2)), hold = 0;
+      if (b > A) {
+        b = A;
+        hold = std::max(0.0, (w - (2 * A * A - b1 * b1) / (2 * J)) / A);
+      }
+      push(p, b / J, s * dir * J, 0);
+      push(p, hold, 0, s * dir * b);
+      push(p, std::max(0.0, (b - b1) / J), -s * dir * J, s * dir * b);
+    }
+  }
+  return p;
+}
+
+JerkSegment::Member JerkSegment::member(double vp) const {
+  Member m;
+  m.vp = vp;
+  const Profile p = build(vp, 0);
+  m.t = p.duration();
+  m.d = sign_ * (p.end().p - from_.p);
+  double lo = 0, hi = 0;
+  velocity_range(p, lo, hi);
+  lo *= sign_;
+  hi *= sign_;
+  if (sign_ < 0) std::swap(lo, hi);
+  const double tol = 1e-12 * V_;
+  m.shape_ok = hi <= V_ + tol && lo >= -V_ - tol && (!monotone_ || lo >= -tol);
+  const double scale = 1e-13 * std::max({1.0, D_, std::abs(m.d)});
+  if (vp > 0) {
+    m.T = m.t + std::max(0.0, D_ - m.d) / vp;
+    m.valid = m.shape_ok && m.d <= D_ + scale;
+  } else if (vp < 0) {
+    m.T = m.t + std::max(0.0, m.d - D_) / -vp;
+    m.valid = m.shape_ok && m.d >= D_ - scale;
+  } else {  // vp = 0: stopping and waiting covers d only
+    m.T = std::abs(m.d - D_) <= scale ? m.t : kInf;
+    m.valid = m.shape_ok;
+  }
+  return m;
+}
+
+/// The peak velocity in (lo.vp, hi.vp) where the no-cruise distance equals D (Illinois method), returned on the
+/// side whose member is valid (the cruise that completes D is ≥ 0).
+double JerkSegment::root(Member lo, Member hi) const {
+  double flo = lo.d - D_, fhi = hi.d - D_;
+  int side = 0;
+  for (int it = 0; it < 100 && hi.vp - lo.vp > 1e-15 * V_; ++it) {
+    const double x = (lo.vp * fhi - hi.vp * flo) / (fhi - flo);
+    const double mid = (x > lo.vp && x < hi.vp) ? x : 0.5 * (lo.vp + hi.vp);
+    const Member m = member(mid);
+    const double f = m.d - D_;
+    if (f == 0) return mid;
+    if ((f < 0) == (flo < 0)) {
+      lo = m;
+      flo = f;
+      if (side == -1) fhi /= 2;
+      side = -1;
+    } else {
+      hi = m;
+      fhi = f;
+      if (side == 1) flo /= 2;
+      side = 1;
+    }
+  }
+  return member(lo.vp).valid ? lo.vp : hi.vp;
+}
+
+bool JerkSegment::crosses(const Member& a, const Member& b) const {
+  return a.shape_ok && b.shape_ok && ((a.d - D_) < 0) != ((b.d - D_) < 0);
+}
+
+/// Inserts the members strictly between grid neighbours a and b that the duration intervals need: the root of
+/// d(vp) = D where the cruise changes sign, and, where both are valid but d(vp) may bulge past D in between
+/// (judged from the midpoint and the three points' parabola), the midpoint and the bulge's roots, recursively.
+void JerkSegment::refine(const Member& a, const Member& b, int depth) {
+  if (n_members_ + 4 > kMembers) return;
+  if (crosses(a, b)) {
+    members_[n_members_++] = member(root(a, b));
+    return;
+  }
+  if (!a.valid || !b.valid || depth > 8) return;
+  const Member mid = member(0.5 * (a.vp + b.vp));
+  // the parabola through (−1, a.d), (0, mid.d), (1, b.d): an interior maximum only when concave (c < 0) and its
+  // vertex −slope/c lies inside; then the bulge may pass D (the margin |c| covers the parabola's error)
+  const double c = a.d - 2 * mid.d + b.d, slope = (b.d - a.d) / 2;
+  const bool interior = c < 0 && std::abs(slope) < -c;
+  if (mid.valid && (!interior || mid.d - slope * slope / (2 * c) + std::abs(c) < D_)) return;
+  refine(a, mid, depth + 1);
+  if (n_members_ < kMembers) members_[n_members_++] = mid;
+  refine(mid, b, depth + 1);
+}
+
+void JerkSegment::add_interval(double lo, double hi) {
+  if (n_intervals_ < intervals_.size()) intervals_[n_intervals_++] = {lo, hi};
+}
+
+void JerkSegment::evaluate() {
+  // The grid: 0, geometric towards 0, linear up to V; mirrored to negative vp outside monotone mode.
+  std::array<double, kMembers> grid{};
+  std::size_t n = 0;
+  const double unit = V_ / static_cast<double>(kLinear);
+  if (!monotone_) {
+    for (std::size_t i = kLinear; i >= 1; --i) grid[n++] = -unit * static_cast<double>(i);
+    for (std::size_t k = 1; k <= kGeometric; ++k) grid[n++] = -unit * std::ldexp(1.0, -static_cast<int>(k));
+  }
+  grid[n++] = 0;
+  for (std::size_t k = kGeometric; k >= 1; --k) grid[n++] = unit * std::ldexp(1.0, -static_cast<int>(k));
+  for (std::size_t i = 1; i <= kLinear; ++i) grid[n++] = unit * static_cast<double>(i);
+  std::sort(grid.begin(), grid.begin() + static_cast<std::ptrdiff_t>(n));
+
+  // Members, with the zero-cruise roots inserted between the grid members that bracket one.
+  n_members_ = 0;
+  Member prev;
+  for (std::size_t i = 0; i < n && n_members_ + 4 <= kMembers; ++i) {
+    const Member m = member(grid[i]);
+    if (i > 0) refine(prev, m, 0);
+    if (n_members_ < kMembers) members_[n_members_++] = m;
+    prev = m;
+  }
+  // Durations: between two consecutive valid members every duration between theirs (continuity in vp);
+  // a valid member alone gives its own; stopping at vp = 0 with nothing left to cover gives [t, ∞).
+  n_intervals_ = 0;
+  for (std::size_t i = 0; i < n_members_; ++i) {
+    const Member& m = members_[i];
+    if (!m.valid) continue;
+    if (m.T < t_min_) {
+      t_min_ = m.T;
+      best_ = i;
+    }
+    if (m.vp == 0 && std::isfinite(m.T)) add_interval(m.T, kInf);
+    if (std::isfinite(m.T)) add_interval(m.T, m.T);
+    if (i + 1 < n_members_ && members_[i + 1].valid)
+      add_interval(std::min(m.T, members_[i + 1].T), std::max(m.T, members_[i + 1].T));
+  }
+  if (!std::isfinite(t_min_)) {
+    status_ = ProfileStatus::NoMotion;
+    n_intervals_ = 0;
+    return;
+  }
+  // sort and merge
+  std::sort(intervals_.begin(), intervals_.begin() + static_cast<std::ptrdiff_t>(n_intervals_));
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < n_intervals_; ++i) {
+    if (w > 0 && intervals_[i][0] <= intervals_[w - 1][1])
+      intervals_[w - 1][1] = std::max(intervals_[w - 1][1], intervals_[i][1]);
+    else
+      intervals_[w++] = intervals_[i];
+  }
+  n_intervals_ = w;
+}
+
+bool JerkSegment::admits(double duration) const {
+  for (std::size_t i = 0; i < n_intervals_; ++i)
+    if (duration >= intervals_[i][0] && duration <= intervals_[i][1]) return true;
+  return false;
+}
+
+double JerkSegment::next_admitted(double duration) const {
+  for (std::size_t i = 0; i < n_intervals_; ++i)
+    if (duration <= intervals_[i][1]) return std::max(duration, intervals_[i][0]);
+  return kInf;
+}
+
+Profile JerkSegment::fastest() const {
+  const Member& m = members_[best_];
+  return build(m.vp, m.T - m.t);
+}
+
+Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
+  const auto fail = [&](ProfileStatus s) {
+    if (status) *status = s;
+    return Profile{};
+  };
+  if (status_ != ProfileStatus::Ok) return fail(status_);
+  if (!(T >= t_min_) || !std::isfinite(T)) return fail(ProfileStatus::DurationBlocked);
+  const double tol = 1e-9 * std::max(1.0, D_);
+  // d(vp) + vp·(T − t(vp)) − D: the distance error of the member of vp whose cruise makes the duration T.
+  const auto g = [&](const Member& m) { return m.d + m.vp * (T - m.t) - D_; };
+  const auto accept = [&](const Member& m, Profile& out) {
+    if (!m.shape_ok || T - m.t < -1e-12 * T) return false;
+    const Profile p = build(m.vp, std::max(0.0, T - m.t));
+    const KinState e = p.end();
+    const bool ok = std::abs(e.p - to_.p) <= tol && std::abs(e.v - to_.v) <= 1e-9 * V_ &&
+                    (!std::isfinite(J_) || std::abs(e.a - to_.a) <= 1e-9 * A_);
+    if (ok) out = p;
+    return ok;
+  };
+  Profile out;
+  for (std::size_t i = 0; i < n_members_; ++i) {
+    const Member& a = members_[i];
+    if (!a.valid) continue;
+    if (a.T == T && accept(a, out)) break;
+    if (a.vp == 0 && std::isfinite(a.T) && T >= a.T && accept(a, out)) break;  // stop, wait, go
+    if (i + 1 >= n_members_ || !members_[i + 1].valid) continue;
+    const Member& b = members_[i + 1];
+    if (T < std::min(a.T, b.T) || T > std::max(a.T, b.T)) continue;
+    Member lo = a, hi = b;
+    double glo = g(lo);
+    for (int it = 0; it < 200 && hi.vp - lo.vp > 1e-16 * V_; ++it) {
+      const Member m = member(0.5 * (lo.vp + hi.vp));
+      if (m.vp <= lo.vp || m.vp >= hi.vp) break;
+      const double gm = g(m);
+      if ((gm < 0) == (glo < 0)) {
+        lo = m;
+        glo = gm;
+      } else {
+        hi = m;
+      }
+    }
+    if (accept(std::abs(glo) <= std::abs(g(hi)) ? lo : hi, out) || accept(lo, out) || accept(hi, out)) break;
+  }
+  if (out.count == 0 && !(D_ == 0 && from_.v == 0 && from_.a == 0 && to_.v == 0 && to_.a == 0))
+    return fail(ProfileStatus::DurationBlocked);
+  if (out.count == 0) {  // no motion at all: hold for T
+    out.start = from_;
+    push(out, T, 0, 0);
+  }
+  if (status) *status = ProfileStatus::Ok;
+  return out;
+}
+
+}  // namespace armtraj::trajectory

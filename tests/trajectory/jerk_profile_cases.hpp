@@ -1,0 +1,120 @@
+#pragma once
+// One random case of the third-order state-to-state solver (trajectory/jerk_profile.hpp), shared by the test
+// (10^5 cases in `make test`) and the long run (`make soak`, 10^7 cases in shards). Case i is drawn from seed i:
+// random limits (J = ∞ in 10 %), distance, boundary states within the limits (of the motion's sign in monotone
+// mode, 80 %), then the fastest profile (outside monotone mode it must exist unless a state is doomed) and profiles of three longer durations. A case passes when every profile
+// reaches the target state within 1e-8, keeps every limit within 1e-12 relative on the exact peaks of its cubic
+// pieces, lasts what was asked within 1e-12 relative, stays between the end positions in monotone mode, and when a
+// duration is refused exactly where the family's duration intervals say so.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "armtraj/trajectory/jerk_profile.hpp"
+
+namespace armtraj::test {
+
+struct JerkCaseResult {
+  bool ok = true;
+  bool no_motion = false;  ///< the family has no member (a clear status, not a failure)
+  std::string failure;
+};
+
+inline std::string check_profile(const trajectory::Profile& p, const trajectory::KinState& to, double V, double A,
+                                 double J, bool monotone, double duration) {
+  std::vector<trajectory::Segment> segs;
+  p.append_segments(segs);
+  trajectory::JointLimits lim;
+  lim.max_velocity = V;
+  lim.max_acceleration = A;
+  lim.max_jerk = J;
+  // chain the cubic pieces (independent of the solver's own integration)
+  double q = p.start.p, v = p.start.v, a = p.start.a, T = 0;
+  const double lo = std::min(p.start.p, to.p) - 1e-9, hi = std::max(p.start.p, to.p) + 1e-9;
+  for (const auto& s : segs) {
+    if (std::abs(s.position(0) - q) > 1e-12 * (1 + std::abs(q))) return "position jump between phases";
+    if (std::abs(s.velocity(0) - v) > 1e-12 * (1 + V)) return "velocity jump between phases";
+    if (std::isfinite(J) && std::abs(s.acceleration(0) - a) > 1e-12 * (1 + A)) return "acceleration jump";
+    if (!trajectory::within_limits(s, lim, 1e-12)) return "a limit exceeded";
+    if (monotone) {
+      const auto e = trajectory::extrema(s);
+      if (e.q_min < lo || e.q_max > hi) return fmt::format("left [{}, {}]: [{}, {}]", lo, hi, e.q_min, e.q_max);
+    }
+    q = s.position(s.duration);
+    v = s.velocity(s.duration);
+    a = s.acceleration(s.duration);
+    T += s.duration;
+  }
+  if (std::abs(q - to.p) > 1e-8) return fmt::format("ends at p = {} instead of {}", q, to.p);
+  if (std::abs(v - to.v) > 1e-8) return fmt::format("ends at v = {} instead of {}", v, to.v);
+  if (std::isfinite(J) && !segs.empty() && std::abs(a - to.a) > 1e-8)
+    return fmt::format("ends at a = {} instead of {}", a, to.a);
+  if (std::abs(T - duration) > 1e-12 * std::max(1.0, duration))
+    return fmt::format("lasts {} instead of {}", T, duration);
+  return {};
+}
+
+inline JerkCaseResult jerk_profile_case(std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g);
+  const double J = u(g) < 0.1 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
+  const double D = u(g) < 0.05 ? 0.0 : 6 * u(g) - 3;
+  const bool monotone = u(g) < 0.8;
+  const double s = D < 0 ? -1 : 1;
+  const auto state = [&](double p) {
+    trajectory::KinState st{p, 0, 0};
+    if (u(g) >= 0.2) st.v = monotone ? s * V * u(g) : V * (2 * u(g) - 1);
+    if (u(g) >= 0.3 && std::isfinite(J)) st.a = A * (2 * u(g) - 1);
+    return st;
+  };
+  const double p0 = 4 * u(g) - 2;
+  const auto from = state(p0), to = state(p0 + D);
+  const std::string what = fmt::format("case {}: V {} A {} J {} monotone {} from ({}, {}, {}) to ({}, {}, {})", seed, V,
+                                       A, J, monotone, from.p, from.v, from.a, to.p, to.v, to.a);
+  JerkCaseResult r;
+  const trajectory::JerkSegment seg(from, to, V, A, J, monotone);
+  if (seg.status() == trajectory::ProfileStatus::NoMotion) {
+    r.no_motion = true;
+    // Outside monotone mode the family joins every pair of states that are not doomed: a start whose
+    // acceleration, ramped to 0 at the jerk limit, carries the velocity past V (or a target reached that way).
+    const auto doomed = [&](const trajectory::KinState& st, double dir) {
+      return std::isfinite(J) && std::abs(st.v + dir * st.a * std::abs(st.a) / (2 * J)) > V;
+    };
+    if (!monotone && !doomed(from, 1) && !doomed(to, -1)) {
+      r.ok = false;
+      r.failure = what + ": no motion found for states that are not doomed";
+    }
+    return r;
+  }
+  if (seg.status() != trajectory::ProfileStatus::Ok) {
+    r.ok = false;
+    r.failure = what + ": status " + std::string(trajectory::name(seg.status()));
+    return r;
+  }
+  const double tmin = seg.min_duration();
+  std::string f = check_profile(seg.fastest(), to, V, A, J, monotone, tmin);
+  const double stretch[3] = {0, 0.5 * u(g), 5 * u(g)};
+  for (int i = 0; i < 3 && f.empty(); ++i) {
+    const double T = tmin * (1 + stretch[i]) + (i == 2 ? u(g) : 0.0);
+    trajectory::ProfileStatus st{};
+    const auto p = seg.with_duration(T, &st);
+    if (st == trajectory::ProfileStatus::Ok)
+      f = check_profile(p, to, V, A, J, monotone, T);
+    else if (seg.admits(T))
+      f = fmt::format("duration {} admitted but refused: {}", T, trajectory::name(st));
+    if (!f.empty()) f = fmt::format("duration {} (min {}): {}", T, tmin, f);
+  }
+  if (!f.empty()) {
+    r.ok = false;
+    r.failure = what + ": " + f;
+  }
+  return r;
+}
+
+}  // namespace armtraj::test
