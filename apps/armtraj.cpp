@@ -238,6 +238,7 @@ int cmd_plan(const PlanArgs& a) {
   if (a.optimizer != "all") t.optimizers = {a.optimizer};
   if (!a.mode.empty()) t.mode = *util::from_string<plan::Mode>(a.mode);  // CLI11 checked the name
   if (!a.method.empty()) t.method = a.method;
+  if (!a.wind_up.empty()) t.allow_wind_up = a.wind_up == "allow";
   if (const auto* s = scheme::find_scheme(t.method); s && s->synchronized_only) t.mode = plan::Mode::Synchronized;
   io::WriteOptions wo;
   if (!t.outputs.empty()) wo.outputs = {t.outputs.begin(), t.outputs.end()};
@@ -322,31 +323,35 @@ int cmd_experiment(const ExperimentArgs& a, bool merge) {
   return 0;
 }
 
-int cmd_study(const std::string& tasks_text, const std::string& seed_text, const std::string& jobs_text,
-              const std::string& out_arg, bool quiet) {
+int cmd_study(const cli::Args& a) {
   plan::SmoothStudyOptions o;
-  o.tasks = parse_count("--tasks", tasks_text, 1, cli::kMaxStudyTasks);
-  o.seed = parse_count("--seed", seed_text, 0, std::uint64_t{1} << 62);
-  o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", jobs_text, 0, 1'000'000), quiet);
-  io::OutputFolder folder = results_folder(out_arg, "results/smooth_study");
-  const std::size_t tasks = o.tasks;
-  const std::uint64_t seed = o.seed;
+  o.tasks = parse_count("--tasks", a.study_tasks, 1, cli::kMaxStudyTasks);
+  o.seed = parse_count("--seed", a.study_seed, 0, std::uint64_t{1} << 62);
+  o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", a.study_jobs, 0, 1'000'000), a.study_quiet);
+  o.distribution = a.study_distribution == "paper" ? plan::StudyDistribution::Paper : plan::StudyDistribution::Wide;
+  o.allow_wind_up = a.study_wind_up == "allow";
+  o.reference = !a.study_no_reference;
+  const bool quiet = a.study_quiet;
+  io::OutputFolder folder = results_folder(a.study_out, "results/smooth_study");
   const auto rows = plan::smooth_study(o, [&](const std::string& s) {
     if (!quiet) fmt::print(stderr, "[armtraj] {}\n", s);
   });
-  std::string f =
-      "# random tasks of `armtraj study-smooth`: cycle [s] of the smooth method, reference = optimal 3-5-3 / "
-      "N-waypoint timing under the same limits\n";
-  f += "task,waypoints,cycle,reference,bound,cycle_over_bound,cycle_over_reference,within_limits,stop_cycle,"
-       "jerk_bound,cycle_over_jerk_bound,wind_up\n";
-  std::vector<double> rb, rr, rj;
+  std::string f = fmt::format(
+      "# random tasks of `armtraj study-smooth` ({} distribution, wind-up {}): cycles [s]; reference = 3-5-3 / "
+      "N-waypoint optimum under the same limits; bound = bang-bang per joint; jerk_bound = with jerk and shared "
+      "arrivals; runtime_ms = planning time of smooth\n",
+      a.study_distribution, a.study_wind_up);
+  f += "task,joints,waypoints,cycle,reference,bound,cycle_over_bound,cycle_over_reference,within_limits,stop_cycle,"
+       "jerk_bound,cycle_over_jerk_bound,wind_up,runtime_ms\n";
+  std::vector<double> rb, rr, rj, ms;
   std::size_t violations = 0, slower = 0, with_ref = 0, slower_than_stop = 0, wound = 0, below_bound = 0;
   for (const auto& r : rows) {
-    f += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", r.task, r.waypoints, r.cycle, r.reference, r.bound,
-                     r.cycle / r.bound, r.cycle / r.reference, r.within_limits, r.stop_cycle, r.jerk_bound,
-                     r.cycle / r.jerk_bound, r.wind_up);
+    f += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", r.task, r.joints, r.waypoints, r.cycle,
+                     r.reference, r.bound, r.cycle / r.bound, r.cycle / r.reference, r.within_limits, r.stop_cycle,
+                     r.jerk_bound, r.cycle / r.jerk_bound, r.wind_up, r.runtime_ms);
     rb.push_back(r.cycle / r.bound);
     rj.push_back(r.cycle / r.jerk_bound);
+    if (r.waypoints <= 6) ms.push_back(r.runtime_ms);
     if (std::isfinite(r.reference)) {
       rr.push_back(r.cycle / r.reference);
       ++with_ref;
@@ -360,8 +365,10 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
   auto q = [](const std::vector<double>& v, double p) { return util::quantile(v, p); };
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   nlohmann::json j = {
-      {"tasks", tasks},
-      {"seed", seed},
+      {"tasks", o.tasks},
+      {"seed", o.seed},
+      {"distribution", a.study_distribution},
+      {"wind_up", a.study_wind_up},
       {"violations", violations},
       {"slower_than_reference", slower},
       {"with_reference", with_ref},
@@ -371,20 +378,23 @@ int cmd_study(const std::string& tasks_text, const std::string& seed_text, const
       {"cycle_over_bound",
        {{"median", num(q(rb, 0.5))}, {"q1", num(q(rb, 0.25))}, {"q3", num(q(rb, 0.75))}, {"max", num(q(rb, 1.0))}}},
       {"cycle_over_jerk_bound", {{"median", num(q(rj, 0.5))}, {"max", num(q(rj, 1.0))}}},
-      {"cycle_over_reference", {{"median", num(q(rr, 0.5))}, {"max", num(q(rr, 1.0))}}}};
+      {"cycle_over_reference", {{"median", num(q(rr, 0.5))}, {"max", num(q(rr, 1.0))}}},
+      {"runtime_ms_up_to_6_waypoints", {{"median", num(q(ms, 0.5))}, {"max", num(q(ms, 1.0))}}}};
   folder.write("smooth_study.csv", f);
   folder.write("summary.json", dump(j) + "\n");
   folder.commit();
   if (!quiet)
     fmt::print(
-        "smooth study: {} random tasks; limit violations: {}; slower than the 3-5-3/N-waypoint reference: {} of {}; "
-        "slower than stop: {}; below the lower bound: {}; with wind-up: {}\n"
-        "cycle / physical bound: median {:.3f} (quartiles {:.3f}–{:.3f}, max {:.3f}); cycle / bound with jerk and "
-        "shared arrivals: median {:.3f}, max {:.3f}; cycle / reference: median {:.3f}, max {:.3f}\n"
-        "wrote {}/smooth_study.csv and summary.json\n",
-        tasks, violations, slower, with_ref, slower_than_stop, below_bound, wound, q(rb, 0.5), q(rb, 0.25), q(rb, 0.75),
-        q(rb, 1.0), q(rj, 0.5), q(rj, 1.0), q(rr, 0.5), q(rr, 1.0), folder.path().string());
-  return violations == 0 && slower == 0 && slower_than_stop == 0 && below_bound == 0 ? 0 : 1;
+        "smooth study: {} random tasks ({}, wind-up {}); limit violations: {}; with wind-up: {}; slower than stop: {}; "
+        "slower than the 3-5-3/N-waypoint reference: {} of {}; below the lower bound: {}\n"
+        "cycle / bang-bang bound: median {:.3f} (quartiles {:.3f}-{:.3f}, max {:.3f}); cycle / bound with jerk and "
+        "shared arrivals: median {:.3f}, max {:.3f}; cycle / reference: median {:.3f}, max {:.3f}; planning time "
+        "(N <= 6): median {:.2f} ms\nwrote {}/smooth_study.csv and summary.json\n",
+        o.tasks, a.study_distribution, a.study_wind_up, violations, wound, slower_than_stop, slower, with_ref,
+        below_bound, q(rb, 0.5), q(rb, 0.25), q(rb, 0.75), q(rb, 1.0), q(rj, 0.5), q(rj, 1.0), q(rr, 0.5), q(rr, 1.0),
+        q(ms, 0.5), folder.path().string());
+  const bool wind_up_ok = o.allow_wind_up || wound == 0;
+  return violations == 0 && slower == 0 && slower_than_stop == 0 && below_bound == 0 && wind_up_ok ? 0 : 1;
 }
 
 nlohmann::json counts_json(const plan::ReliabilityCounts& c) {
@@ -524,7 +534,7 @@ int run(int argc, char** argv) {
   if (*c.plan) return cmd_plan(a.plan);
   if (*c.experiment) return cmd_experiment(a.experiment, static_cast<bool>(*c.merge));
   if (*c.reliability) return cmd_reliability(a.reliability, static_cast<bool>(*c.reliability_merge));
-  if (*c.study) return cmd_study(a.study_tasks, a.study_seed, a.study_jobs, a.study_out, a.study_quiet);
+  if (*c.study) return cmd_study(a);
   return 2;
 }
 

@@ -177,6 +177,9 @@ Commands define(CLI::App& app, Args& a) {
   for (const auto& s : scheme::schemes()) methods.push_back(s.name);
   c.plan->add_option("--method", a.plan.method, fmt::format("trajectory scheme: {}", fmt::join(methods, " | ")))
       ->check(CLI::IsMember(methods));
+  c.plan
+      ->add_option("--wind-up", a.plan.wind_up, "smooth: forbid (default) or allow passing reversal waypoints at speed")
+      ->check(CLI::IsMember({"allow", "forbid"}));
   c.plan->add_option("--outputs", a.plan.outputs,
                      "comma-separated outputs to write: csv, ros, json, plots (default: all; plots adds csv)");
   c.plan->add_option("--seed", a.plan.seed, "seed of every optimizer (overrides the task's)");
@@ -206,12 +209,19 @@ Commands define(CLI::App& app, Args& a) {
 
   c.study = app.add_subcommand(
       "study-smooth",
-      "the smooth method on random tasks: violations, cycle against the 3-5-3 reference and the physical bound");
+      "the smooth method on random tasks: violations, wind-up, cycle against stop, 3-5-3 and both lower bounds");
   c.study->add_option("--tasks", a.study_tasks, "number of random tasks");
   c.study->add_option("--seed", a.study_seed, "task i is drawn from seed + i");
   c.study->add_option("--jobs", a.study_jobs, "worker threads (default 0: all cores; capped to the cores)");
   c.study->add_option("--out", a.study_out, "output folder (default results/smooth_study)");
   c.study->add_flag("--quiet", a.study_quiet, "no progress and no summary");
+  c.study
+      ->add_option("--distribution", a.study_distribution,
+                   "wide (1-7 joints, 2-12 waypoints) or paper (paper arm, 3-6 waypoints)")
+      ->check(CLI::IsMember({"wide", "paper"}));
+  c.study->add_option("--wind-up", a.study_wind_up, "forbid (default) or allow, as plan's --wind-up")
+      ->check(CLI::IsMember({"allow", "forbid"}));
+  c.study->add_flag("--no-reference", a.study_no_reference, "skip the 3-5-3 / N-waypoint optimum of every task");
 
   auto& r = a.reliability;
   c.reliability =

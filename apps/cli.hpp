@@ -31,7 +31,7 @@ unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet)
 std::string default_out(const std::string& name);
 
 struct PlanArgs {
-  std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file;
+  std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file, wind_up;
   io::ChainEnds robot_ends;
   bool json = false, quiet = false, no_plots = false;
 };
@@ -54,8 +54,9 @@ struct Args {
   std::string samples = "30000", seed = "1";
   PlanArgs plan;
   ExperimentArgs experiment;
-  std::string study_tasks = "1000", study_seed = "1", study_jobs = "0", study_out;
-  bool study_quiet = false;
+  std::string study_tasks = "1000", study_seed = "1", study_jobs = "0", study_out, study_distribution = "wide",
+              study_wind_up = "forbid";
+  bool study_quiet = false, study_no_reference = false;
   StudyArgs reliability;
 };
 

@@ -29,7 +29,7 @@ armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp apps/test_golden.cp
 add_dependencies(test_cli armtraj_cli)
 armtraj_test(test_plan plan/test_planner.cpp)
 armtraj_test(test_experiment experiment/test_experiment.cpp)
-armtraj_test(test_scheme scheme/test_bspline.cpp scheme/test_registry.cpp scheme/test_stop.cpp)
+armtraj_test(test_scheme scheme/test_bspline.cpp scheme/test_registry.cpp scheme/test_stop.cpp scheme/test_smooth.cpp)
 armtraj_test(test_io io/test_parsers.cpp io/test_urdf_file.cpp)
 target_link_libraries(test_io PRIVATE urdfdom::urdfdom_model)  # the KDL oracle reads the URDF itself
 

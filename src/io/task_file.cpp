@@ -39,10 +39,10 @@ plan::Task load_task_text(const std::string& text, const std::string& path) {
 
 plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
-  r.check_keys(
-      root, "",
-      {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method", "control_period",
-       "baseline_durations", "search", "certify_tolerance", "certify", "max_samples", "outputs"});
+  r.check_keys(root, "",
+               {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
+                "control_period", "baseline_durations", "search", "certify_tolerance", "certify", "max_samples",
+                "outputs", "wind_up", "start", "end"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (t.name.empty() || t.name == "." || t.name == ".." || t.name.find('/') != std::string::npos)
@@ -172,6 +172,22 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     else
       r.fail(root["method"], "method",
              fmt::format("value '{}' is not a method, expected {}", m, scheme::scheme_list()));
+  }
+  if (root["wind_up"]) {
+    const auto w = r.string(root["wind_up"], "wind_up");
+    if (w != "allow" && w != "forbid")
+      r.fail(root["wind_up"], "wind_up", fmt::format("value '{}', expected allow or forbid", w));
+    t.allow_wind_up = w == "allow";
+  }
+  for (const char* key : {"start", "end"}) {
+    if (!root[key]) continue;
+    const YAML::Node st = root[key];
+    r.check_keys(st, key, {"velocity", "acceleration"});
+    std::vector<double> v(nj, 0.0), a(nj, 0.0);
+    if (st["velocity"]) v = r.numbers(st["velocity"], fmt::format("{}.velocity", key), nj);
+    if (st["acceleration"]) a = r.numbers(st["acceleration"], fmt::format("{}.acceleration", key), nj);
+    auto& out = std::string_view(key) == "start" ? t.start_state : t.end_state;
+    for (std::size_t j = 0; j < nj; ++j) out.push_back({v[j], a[j]});
   }
   if (root["control_period"]) t.control_period = r.positive(root["control_period"], "control_period");
   const std::size_t nw = t.cartesian.empty() ? t.waypoints.size() : t.cartesian.size();

@@ -71,6 +71,30 @@ void Task::check() const {
             fmt::format("waypoints[{}] joint {} is {} rad, outside its range [{}, {}]", k, j + 1, q, J.lower, J.upper));
     }
   }
+  for (const auto* st : {&start_state, &end_state}) {
+    if (st->empty()) continue;
+    const char* key = st == &start_state ? "start" : "end";
+    if (st->size() != n)
+      throw std::invalid_argument(fmt::format("{}: {} joints given, expected {}", key, st->size(), n));
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto& L = limits.at(j);
+      const double v = (*st)[j][0], a = (*st)[j][1];
+      if (!(std::abs(v) <= L.max_velocity))
+        throw std::invalid_argument(fmt::format("{}.velocity joint {} is {} rad/s, expected |v| <= {} (its limit)", key,
+                                                j + 1, v, L.max_velocity));
+      if (!(std::abs(a) <= L.max_acceleration))
+        throw std::invalid_argument(fmt::format("{}.acceleration joint {} is {} rad/s², expected |a| <= {} (its limit)",
+                                                key, j + 1, a, L.max_acceleration));
+    }
+  }
+  const auto moving = [](const std::vector<std::array<double, 2>>& st) {
+    return std::any_of(st.begin(), st.end(), [](const auto& x) { return x[0] != 0 || x[1] != 0; });
+  };
+  if (moving(start_state) || moving(end_state))
+    if (const auto* s = scheme::find_scheme(method); s && !s->moving_ends)
+      throw std::invalid_argument(
+          fmt::format("{}: the {} method plans from and to rest, expected method smooth for a moving start or end",
+                      moving(start_state) ? "start" : "end", method));
   if (n > kMaxJoints) throw std::invalid_argument(fmt::format("robot: {} joints, expected at most {}", n, kMaxJoints));
   if (waypoints.size() > kMaxWaypoints)
     throw std::invalid_argument(

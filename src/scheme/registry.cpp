@@ -10,8 +10,9 @@ std::vector<Entry>& builtin_schemes() {
   static std::vector<Entry> r = {
       {"spline353", "3-5-3 / N-waypoint", "cubic-quintic-cubic (N = 4) and its N-waypoint scheme; durations optimised",
        false, false, false, [](Input in) { return std::make_unique<Spline353>(in); }},
-      {"smooth", "smooth (C2 quintic)", "quintics with free interior velocities and accelerations, jerk-limited", true,
-       true, true, [](Input in) { return std::make_unique<Smooth>(std::move(in)); }},
+      {"smooth", "smooth (jerk-limited, time-optimal)",
+       "third-order segments between searched waypoint states, synchronized, no wind-up", true, true, true,
+       [](Input in) { return std::make_unique<Smooth>(std::move(in)); }, true},
       {"bspline", "quintic B-spline (C4)", "C4 quintic B-spline through the waypoints; knot intervals optimised", false,
        false, true, [](Input in) { return std::make_unique<BSpline>(in); }},
       {"stop", "stop at every waypoint", "time-optimal jerk-limited rest-to-rest through every waypoint (baseline)",

@@ -35,15 +35,52 @@ void velocity_range(const Profile& p, double& lo, double& hi) {
     hi = std::max(hi, v);
   }
 }
+/// Position extremes of phases [first, last) of `p`, integrated from state (q, v) at the start of phase `first`
+/// (at phase ends and where a phase's velocity crosses 0: roots of v + a·t + j·t²/2).
+void position_range(const Profile& p, std::size_t first, std::size_t last, double q, double v, double& lo, double& hi) {
+  lo = std::min(lo, q);
+  hi = std::max(hi, q);
+  for (std::size_t i = first; i < last; ++i) {
+    const auto& ph = p.phases[i];
+    const double h = ph.duration;
+    const auto at = [&](double t) { return q + v * t + ph.a * t * t / 2 + ph.jerk * t * t * t / 6; };
+    double roots[2];
+    int n = 0;
+    if (ph.jerk == 0) {
+      if (ph.a != 0) roots[n++] = -v / ph.a;
+    } else {
+      const double disc = ph.a * ph.a - 2 * ph.jerk * v;
+      if (disc >= 0) {
+        const double r = std::sqrt(disc);
+        roots[n++] = (-ph.a - r) / ph.jerk;
+        roots[n++] = (-ph.a + r) / ph.jerk;
+      }
+    }
+    for (int r = 0; r < n; ++r)
+      if (roots[r] > 0 && roots[r] < h) {
+        lo = std::min(lo, at(roots[r]));
+        hi = std::max(hi, at(roots[r]));
+      }
+    q = at(h);
+    v += ph.a * h + ph.jerk * h * h / 2;
+    lo = std::min(lo, q);
+    hi = std::max(hi, q);
+  }
+}
 }  // namespace
 
 std::string_view name(ProfileStatus s) {
   switch (s) {
-    case ProfileStatus::Ok: return "ok";
-    case ProfileStatus::InvalidLimits: return "invalid limits";
-    case ProfileStatus::InvalidState: return "boundary state outside the limits";
-    case ProfileStatus::NoMotion: return "no motion of the family joins the states";
-    case ProfileStatus::DurationBlocked: return "duration not reachable by the family";
+    case ProfileStatus::Ok:
+      return "ok";
+    case ProfileStatus::InvalidLimits:
+      return "invalid limits";
+    case ProfileStatus::InvalidState:
+      return "boundary state outside the limits";
+    case ProfileStatus::NoMotion:
+      return "no motion of the family joins the states";
+    case ProfileStatus::DurationBlocked:
+      return "duration not reachable by the family";
   }
   return "unknown";
 }
@@ -80,9 +117,18 @@ void Profile::append_segments(std::vector<Segment>& out) const {
   }
 }
 
-JerkSegment::JerkSegment(const KinState& from, const KinState& to, double V, double A, double J, bool monotone)
-    : from_(from), to_(to), V_(V), A_(A), J_(J), monotone_(monotone), t_min_(kInf) {
-  if (!(V > 0) || !(A > 0) || !(J > 0) || !std::isfinite(V) || !std::isfinite(A)) {
+JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLimits& lim, bool monotone)
+    : from_(from),
+      to_(to),
+      V_(lim.max_velocity),
+      A_(lim.max_acceleration),
+      J_(lim.max_jerk),
+      lower_(lim.lower),
+      upper_(lim.upper),
+      monotone_(monotone),
+      t_min_(kInf) {
+  const double V = V_, A = A_, J = J_;
+  if (!(V > 0) || !(A > 0) || !(J > 0) || !std::isfinite(V) || !std::isfinite(A) || !(lower_ <= upper_)) {
     status_ = ProfileStatus::InvalidLimits;
     return;
   }
@@ -90,7 +136,7 @@ JerkSegment::JerkSegment(const KinState& from, const KinState& to, double V, dou
     return !std::isfinite(s.p) || !std::isfinite(s.v) || !std::isfinite(s.a) || std::abs(s.v) > V * (1 + 1e-12) ||
            std::abs(s.a) > A * (1 + 1e-12);
   };
-  if (bad(from) || bad(to)) {
+  if (bad(from) || bad(to) || (!monotone && (from.p < lower_ || from.p > upper_ || to.p < lower_ || to.p > upper_))) {
     status_ = ProfileStatus::InvalidState;
     return;
   }
@@ -127,6 +173,7 @@ Profile JerkSegment::build(double vp, double cruise) const {
       push(p, b / J, -s * dir * J, s * dir * b);
     }
   }
+  p.departure = p.count;
   push(p, cruise, 0, 0);
   // arrival (vp, 0) → (v1, a1)
   {
@@ -162,6 +209,22 @@ JerkSegment::Member JerkSegment::member(double vp) const {
   if (sign_ < 0) std::swap(lo, hi);
   const double tol = 1e-12 * V_;
   m.shape_ok = hi <= V_ + tol && lo >= -V_ - tol && (!monotone_ || lo >= -tol);
+  if (m.shape_ok && !monotone_ && (std::isfinite(lower_) || std::isfinite(upper_))) {
+    // The departure runs from the start; the arrival ends at the target whatever the cruise, so its positions are
+    // those of the no-cruise profile shifted by the distance the cruise covers, (D − d) in mirrored coordinates.
+    double qlo = kInf, qhi = -kInf;
+    position_range(p, 0, p.departure, from_.p, from_.v, qlo, qhi);
+    KinState mid = p.start;
+    for (std::size_t i = 0; i < p.departure; ++i) {
+      const auto& ph = p.phases[i];
+      const double h = ph.duration;
+      mid.p += mid.v * h + ph.a * h * h / 2 + ph.jerk * h * h * h / 6;
+      mid.v += ph.a * h + ph.jerk * h * h / 2;
+    }
+    position_range(p, p.departure, p.count, mid.p + sign_ * (D_ - m.d), mid.v, qlo, qhi);
+    const double ptol = 1e-12 * std::max(1.0, std::abs(lower_) + std::abs(upper_));
+    m.shape_ok = qlo >= lower_ - ptol && qhi <= upper_ + ptol;
+  }
   const double scale = 1e-13 * std::max({1.0, D_, std::abs(m.d)});
   if (vp > 0) {
     m.T = m.t + std::max(0.0, D_ - m.d) / vp;

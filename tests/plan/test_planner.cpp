@@ -1,5 +1,5 @@
-// The planner: physical bound, synchronized and per-joint plans against their certificates, the
-// smooth method's guarantees on the paper task and on random tasks.
+// The planner: physical bound, synchronized and per-joint plans against their certificates (the smooth method's
+// guarantees are in tests/scheme/test_smooth.cpp).
 #include <atomic>
 #include <random>
 #include <thread>
@@ -9,49 +9,10 @@
 #include "armtraj/io/error.hpp"
 #include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/planner.hpp"
-#include "armtraj/plan/smooth_study.hpp"
-#include "armtraj/scheme/smooth.hpp"
 #include "support.hpp"
+#include "trajectory_checks.hpp"
 
 using namespace armtraj;
-
-namespace {
-/// Dense-sample check of a trajectory against limits (independent of the root-based check).
-void expect_samples_within(const trajectory::Trajectory& tr, const std::vector<trajectory::JointLimits>& L) {
-  for (const auto& s : tr.sample(0.0005))
-    for (std::size_t j = 0; j < L.size(); ++j) {
-      ASSERT_LE(std::abs(s.qd[j]), L[j].max_velocity * (1 + 1e-9));
-      ASSERT_LE(std::abs(s.qdd[j]), L[j].max_acceleration * (1 + 1e-9));
-      ASSERT_GE(s.q[j], L[j].lower - 1e-12);
-      ASSERT_LE(s.q[j], L[j].upper + 1e-12);
-    }
-}
-/// Rest at both ends, C2 at every segment junction, and every waypoint hit at its arrival time
-/// (the cumulative segment_times); a span may consist of several polynomial pieces.
-void expect_c2_and_waypoints(const trajectory::Trajectory& tr, const std::vector<std::vector<double>>& W,
-                             const std::vector<double>& segment_times) {
-  for (std::size_t j = 0; j < tr.joints(); ++j) {
-    const auto& segs = tr.joint(j).segments;
-    ASSERT_GE(segs.size(), W.size() - 1);
-    EXPECT_EQ(segs.front().velocity(0), 0.0);
-    EXPECT_EQ(segs.front().acceleration(0), 0.0);
-    EXPECT_NEAR(segs.back().velocity(segs.back().duration), 0.0, 1e-9);
-    EXPECT_NEAR(segs.back().acceleration(segs.back().duration), 0.0, 1e-9);
-    for (std::size_t k = 0; k + 1 < segs.size(); ++k) {
-      EXPECT_NEAR(segs[k].position(segs[k].duration), segs[k + 1].position(0), 1e-9);
-      EXPECT_NEAR(segs[k].velocity(segs[k].duration), segs[k + 1].velocity(0), 1e-9);
-      EXPECT_NEAR(segs[k].acceleration(segs[k].duration), segs[k + 1].acceleration(0), 1e-9);
-    }
-    double t = 0;
-    for (std::size_t k = 0; k < W.size(); ++k) {
-      double q, qd, qdd;
-      tr.joint(j).at(t, q, qd, qdd);
-      EXPECT_NEAR(q, W[k][j], 1e-9) << "joint " << j + 1 << " waypoint " << k;
-      if (k + 1 < W.size()) t += segment_times[k];
-    }
-  }
-}
-}  // namespace
 
 TEST(Bound, RestToRestTimeIsBangBang) {
   EXPECT_DOUBLE_EQ(plan::rest_to_rest_time(1.0, 1.5, 2.0), 2 * std::sqrt(0.5));     // triangular: D < v²/a
@@ -78,8 +39,8 @@ TEST(Planner, SynchronizedPlansAreWithinTheirCertificates) {
     EXPECT_GE(r.gap, 0.0);
     EXPECT_LE(r.optimum_upper, out.certificates[0].upper);
     EXPECT_LE(r.optimum_upper - r.optimum_lower, out.task.certify_tolerance);
-    expect_samples_within(r.trajectory, out.task.limits);
-    expect_c2_and_waypoints(r.trajectory, out.task.waypoints, r.joints[0].segment_times);
+    test::expect_samples_within(r.trajectory, out.task.limits);
+    test::expect_c2_and_waypoints(r.trajectory, out.task.waypoints, r.joints[0].segment_times);
     EXPECT_GE(r.total_time, r.lower_bound);
   }
   EXPECT_FALSE(out.baseline.within_limits) << "3, 8, 3 s: joint 2's quintic overshoots its range";
@@ -98,55 +59,13 @@ TEST(Planner, PerJointPlansHoldAndMatchTheirCertificates) {
     slowest = std::max(slowest, r.joints[j].total_time);
   }
   EXPECT_DOUBLE_EQ(r.total_time, slowest);
-  expect_samples_within(r.trajectory, t.limits);
+  test::expect_samples_within(r.trajectory, t.limits);
 }
 
 TEST(Planner, InfeasibleLimitsAreAnInputError) {
   auto t = plan::paper_task();
   t.max_duration = 0.3;
   EXPECT_THROW((void)plan::run_plan(t), io::InputError);
-}
-
-TEST(Smooth, PaperTaskIsC2WithinAllLimitsAndBeats353) {
-  auto t = plan::paper_task();
-  t.method = "smooth";
-  const auto out = plan::run_plan(t);
-  const auto& r = out.results.front();
-  const auto& L = out.limits;
-  EXPECT_EQ(r.optimizer, "smooth");
-  EXPECT_TRUE(r.within_limits);
-  for (const auto& jr : r.joints) {
-    EXPECT_LE(jr.peaks.j_abs, 20.0);
-    EXPECT_LE(jr.peaks.v_abs, 1.5);
-    EXPECT_LE(jr.peaks.a_abs, 2.0);
-  }
-  expect_samples_within(r.trajectory, L);
-  expect_c2_and_waypoints(r.trajectory, out.task.waypoints, r.joints[0].segment_times);
-  EXPECT_LE(r.total_time, r.reference) << "never slower than the optimal 3-5-3 of the same limits";
-  EXPECT_TRUE(std::isnan(r.optimum));
-  EXPECT_GE(r.total_time, r.lower_bound);
-  EXPECT_LE(r.total_time, 3.45) << "issue target: ≤ 1.25 × the 2.77 s bound";
-  EXPECT_LE(r.total_time, 1.25 * r.lower_bound);
-}
-
-TEST(Smooth, RandomTasksNeverViolateAndNeverLoseTo353) {
-  scheme::SmoothOptions fast;  // the guarantees hold at any effort; keep the test quick
-  fast.outer_evaluations = 40;
-  fast.inner_evaluations = 150;
-  fast.polish_rounds = 1;
-  fast.refinements = 0;
-  for (int n = 0; n < armtraj::test::cases(15); ++n) {
-    auto t = plan::random_smooth_task(1000 + static_cast<std::uint64_t>(n));  // the study's generator
-    const auto L = plan::effective_limits(t);
-    const auto r = scheme::Smooth(plan::scheme_input(t, {}, L), fast).solve({t.settings, t.certify_tolerance});
-    ASSERT_TRUE(plan::peaks_within(trajectory::exact_peaks(r.trajectory), L, 0.0));
-    expect_samples_within(r.trajectory, L);
-    expect_c2_and_waypoints(r.trajectory, t.waypoints, r.durations);
-    if (std::isfinite(r.reference)) {
-      ASSERT_LE(r.trajectory.duration(), r.reference * (1 + 1e-9));
-    }
-    ASSERT_GE(r.trajectory.duration(), plan::physical_lower_bound(t).cycle * (1 - 1e-12));
-  }
 }
 
 TEST(Planner, CertificatesOfLongTasksDoNotDependOnMachineLoad) {

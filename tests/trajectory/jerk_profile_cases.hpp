@@ -2,10 +2,11 @@
 // One random case of the third-order state-to-state solver (trajectory/jerk_profile.hpp), shared by the test
 // (10^5 cases in `make test`) and the long run (`make soak`, 10^7 cases in shards). Case i is drawn from seed i:
 // random limits (J = ∞ in 10 %), distance, boundary states within the limits (of the motion's sign in monotone
-// mode, 80 %), then the fastest profile (outside monotone mode it must exist unless a state is doomed) and profiles of three longer durations. A case passes when every profile
-// reaches the target state within 1e-8, keeps every limit within 1e-12 relative on the exact peaks of its cubic
-// pieces, lasts what was asked within 1e-12 relative, stays between the end positions in monotone mode, and when a
-// duration is refused exactly where the family's duration intervals say so.
+// mode, 80 %), then the fastest profile (outside monotone mode and with no range it must
+// exist unless a state is doomed); half the non-monotone cases also have a position range and profiles of three longer
+// durations. A case passes when every profile reaches the target state within 1e-8, keeps every limit within 1e-12
+// relative on the exact peaks of its cubic pieces, lasts what was asked within 1e-12 relative, stays between the end
+// positions in monotone mode, and when a duration is refused exactly where the family's duration intervals say so.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -25,14 +26,23 @@ struct JerkCaseResult {
   std::string failure;
 };
 
-inline std::string check_profile(const trajectory::Profile& p, const trajectory::KinState& to, double V, double A,
-                                 double J, bool monotone, double duration) {
-  std::vector<trajectory::Segment> segs;
-  p.append_segments(segs);
+inline trajectory::JointLimits limits(double V, double A, double J,
+                                      double lower = -std::numeric_limits<double>::infinity(),
+                                      double upper = std::numeric_limits<double>::infinity()) {
   trajectory::JointLimits lim;
   lim.max_velocity = V;
   lim.max_acceleration = A;
   lim.max_jerk = J;
+  lim.lower = lower;
+  lim.upper = upper;
+  return lim;
+}
+
+inline std::string check_profile(const trajectory::Profile& p, const trajectory::KinState& to,
+                                 const trajectory::JointLimits& lim, bool monotone, double duration) {
+  std::vector<trajectory::Segment> segs;
+  p.append_segments(segs);
+  const double V = lim.max_velocity, A = lim.max_acceleration, J = lim.max_jerk;
   // chain the cubic pieces (independent of the solver's own integration)
   double q = p.start.p, v = p.start.v, a = p.start.a, T = 0;
   const double lo = std::min(p.start.p, to.p) - 1e-9, hi = std::max(p.start.p, to.p) + 1e-9;
@@ -40,7 +50,7 @@ inline std::string check_profile(const trajectory::Profile& p, const trajectory:
     if (std::abs(s.position(0) - q) > 1e-12 * (1 + std::abs(q))) return "position jump between phases";
     if (std::abs(s.velocity(0) - v) > 1e-12 * (1 + V)) return "velocity jump between phases";
     if (std::isfinite(J) && std::abs(s.acceleration(0) - a) > 1e-12 * (1 + A)) return "acceleration jump";
-    if (!trajectory::within_limits(s, lim, 1e-12)) return "a limit exceeded";
+    if (!trajectory::within_limits(s, lim, 1e-12)) return "a limit exceeded (velocity, acceleration, jerk or range)";
     if (monotone) {
       const auto e = trajectory::extrema(s);
       if (e.q_min < lo || e.q_max > hi) return fmt::format("left [{}, {}]: [{}, {}]", lo, hi, e.q_min, e.q_max);
@@ -75,10 +85,17 @@ inline JerkCaseResult jerk_profile_case(std::uint64_t seed) {
   };
   const double p0 = 4 * u(g) - 2;
   const auto from = state(p0), to = state(p0 + D);
-  const std::string what = fmt::format("case {}: V {} A {} J {} monotone {} from ({}, {}, {}) to ({}, {}, {})", seed, V,
-                                       A, J, monotone, from.p, from.v, from.a, to.p, to.v, to.a);
+  // outside monotone mode, half the cases have a position range a little wider than the end positions
+  auto lim = limits(V, A, J);
+  if (!monotone && u(g) < 0.5) {
+    lim.lower = std::min(from.p, to.p) - u(g);
+    lim.upper = std::max(from.p, to.p) + u(g);
+  }
+  const std::string what =
+      fmt::format("case {}: V {} A {} J {} range [{}, {}] monotone {} from ({}, {}, {}) to ({}, {}, {})", seed, V, A, J,
+                  lim.lower, lim.upper, monotone, from.p, from.v, from.a, to.p, to.v, to.a);
   JerkCaseResult r;
-  const trajectory::JerkSegment seg(from, to, V, A, J, monotone);
+  const trajectory::JerkSegment seg(from, to, lim, monotone);
   if (seg.status() == trajectory::ProfileStatus::NoMotion) {
     r.no_motion = true;
     // Outside monotone mode the family joins every pair of states that are not doomed: a start whose
@@ -86,7 +103,7 @@ inline JerkCaseResult jerk_profile_case(std::uint64_t seed) {
     const auto doomed = [&](const trajectory::KinState& st, double dir) {
       return std::isfinite(J) && std::abs(st.v + dir * st.a * std::abs(st.a) / (2 * J)) > V;
     };
-    if (!monotone && !doomed(from, 1) && !doomed(to, -1)) {
+    if (!monotone && !std::isfinite(lim.lower) && !doomed(from, 1) && !doomed(to, -1)) {
       r.ok = false;
       r.failure = what + ": no motion found for states that are not doomed";
     }
@@ -98,14 +115,14 @@ inline JerkCaseResult jerk_profile_case(std::uint64_t seed) {
     return r;
   }
   const double tmin = seg.min_duration();
-  std::string f = check_profile(seg.fastest(), to, V, A, J, monotone, tmin);
+  std::string f = check_profile(seg.fastest(), to, lim, monotone, tmin);
   const double stretch[3] = {0, 0.5 * u(g), 5 * u(g)};
   for (int i = 0; i < 3 && f.empty(); ++i) {
     const double T = tmin * (1 + stretch[i]) + (i == 2 ? u(g) : 0.0);
     trajectory::ProfileStatus st{};
     const auto p = seg.with_duration(T, &st);
     if (st == trajectory::ProfileStatus::Ok)
-      f = check_profile(p, to, V, A, J, monotone, T);
+      f = check_profile(p, to, lim, monotone, T);
     else if (seg.admits(T))
       f = fmt::format("duration {} admitted but refused: {}", T, trajectory::name(st));
     if (!f.empty()) f = fmt::format("duration {} (min {}): {}", T, tmin, f);

@@ -33,7 +33,7 @@ TEST(JerkProfile, RestToRestIsTheClosedFormOptimum) {
     const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g);
     const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
     const double D = (u(g) < 0.5 ? -1 : 1) * std::pow(10.0, 4 * u(g) - 3);
-    const trajectory::JerkSegment s({0.3, 0, 0}, {0.3 + D, 0, 0}, V, A, J);
+    const trajectory::JerkSegment s({0.3, 0, 0}, {0.3 + D, 0, 0}, test::limits(V, A, J));
     ASSERT_EQ(s.status(), trajectory::ProfileStatus::Ok);
     const double closed = trajectory::rest_to_rest_time(D, V, A, J);
     ASSERT_NEAR(s.min_duration(), closed, 1e-9 * closed) << "V " << V << " A " << A << " J " << J << " D " << D;
@@ -43,9 +43,9 @@ TEST(JerkProfile, RestToRestIsTheClosedFormOptimum) {
 
 TEST(JerkProfile, MovingAgainstTheDirectionIsNoMotionInMonotoneMode) {
   // moving away from the target at full speed cannot reach it without reversing
-  const trajectory::JerkSegment s({0, -1, 0}, {1, 0, 0}, 1, 1, 10);
+  const trajectory::JerkSegment s({0, -1, 0}, {1, 0, 0}, test::limits(1, 1, 10));
   EXPECT_EQ(s.status(), trajectory::ProfileStatus::NoMotion);
-  const trajectory::JerkSegment free({0, -1, 0}, {1, 0, 0}, 1, 1, 10, false);
+  const trajectory::JerkSegment free({0, -1, 0}, {1, 0, 0}, test::limits(1, 1, 10), false);
   ASSERT_EQ(free.status(), trajectory::ProfileStatus::Ok);
   const auto p = free.fastest();
   const auto e = p.end();
@@ -56,7 +56,7 @@ TEST(JerkProfile, MovingAgainstTheDirectionIsNoMotionInMonotoneMode) {
 
 TEST(JerkProfile, TooFastForALongSegmentIsBlocked) {
   // arriving at speed over a short distance: stopping needs more than D, so long durations are blocked
-  const trajectory::JerkSegment s({0, 1, 0}, {0.1, 1, 0}, 1, 1, 10);
+  const trajectory::JerkSegment s({0, 1, 0}, {0.1, 1, 0}, test::limits(1, 1, 10));
   ASSERT_EQ(s.status(), trajectory::ProfileStatus::Ok);
   EXPECT_NEAR(s.min_duration(), 0.1, 1e-9) << "cruise at V";
   EXPECT_FALSE(s.admits(10.0));
@@ -67,8 +67,10 @@ TEST(JerkProfile, TooFastForALongSegmentIsBlocked) {
 }
 
 TEST(JerkProfile, BadInputHasAStatus) {
-  EXPECT_EQ(trajectory::JerkSegment({0, 2, 0}, {1, 0, 0}, 1, 1, 10).status(), trajectory::ProfileStatus::InvalidState);
-  EXPECT_EQ(trajectory::JerkSegment({0, 0, 0}, {1, 0, 0}, 0, 1, 10).status(), trajectory::ProfileStatus::InvalidLimits);
-  EXPECT_EQ(trajectory::JerkSegment({0, 0, 0}, {std::nan(""), 0, 0}, 1, 1, 10).status(),
+  EXPECT_EQ(trajectory::JerkSegment({0, 2, 0}, {1, 0, 0}, test::limits(1, 1, 10)).status(),
+            trajectory::ProfileStatus::InvalidState);
+  EXPECT_EQ(trajectory::JerkSegment({0, 0, 0}, {1, 0, 0}, test::limits(0, 1, 10)).status(),
+            trajectory::ProfileStatus::InvalidLimits);
+  EXPECT_EQ(trajectory::JerkSegment({0, 0, 0}, {std::nan(""), 0, 0}, test::limits(1, 1, 10)).status(),
             trajectory::ProfileStatus::InvalidState);
 }

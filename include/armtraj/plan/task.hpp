@@ -2,6 +2,7 @@
 /// @file task.hpp
 /// A planning task: robot, waypoints, limits, optimizers and their settings (the problem, kept apart
 /// from the algorithm and the result). The paper's sorting task is built in.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +66,13 @@ struct Task {
   /// Jerk limit [rad/s³] that jerk-limited schemes (smooth, bspline) apply to joints without one (task key
   /// smooth_jerk; built-in task: 20).
   std::optional<double> smooth_jerk;
+  /// Smooth method: let a joint pass a waypoint where it reverses at speed, overshooting it within its range
+  /// (task key wind_up: allow); the default forbids it (within a monotone run of its waypoints a joint never
+  /// moves against the run's direction).
+  bool allow_wind_up = false;
+  /// Per joint (velocity [rad/s], acceleration [rad/s²]) at the first / last waypoint (task keys start, end);
+  /// empty = at rest. Only the smooth method plans from or to a moving state.
+  std::vector<std::array<double, 2>> start_state, end_state;
 
   [[nodiscard]] std::size_t joints() const { return robot.dof(); }
   /// Throws InputError naming the task field and the value.

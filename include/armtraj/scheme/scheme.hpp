@@ -11,6 +11,7 @@
 /// The registry lists every scheme by name; task files (`method:`), the CLI (`--method`), the planner, the
 /// experiment and the benchmarks read it. A new scheme is one source file plus one line in
 /// src/scheme/registry.cpp (or add_scheme() at run time).
+#include <array>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -24,12 +25,17 @@
 
 namespace armtraj::scheme {
 
-/// What a scheme plans: one group of joints through N ≥ 2 waypoints, at rest at both ends.
+/// What a scheme plans: one group of joints through N ≥ 2 waypoints, at rest at both ends unless start/end say.
 struct Input {
   std::vector<std::vector<double>> waypoints;   ///< waypoints[j][k]: joint j of the group at waypoint k [rad]
   std::vector<trajectory::JointLimits> limits;  ///< per joint of the group
   double min_duration = 0.05;                   ///< search-box lower end where no bound follows [s]
   double max_duration = 10.0;                   ///< search-box upper end [s]
+  /// Per joint of the group (velocity, acceleration) at the first / last waypoint; empty: at rest. Only schemes
+  /// that plan state to state (smooth) take them; the others reject a non-empty one.
+  std::vector<std::array<double, 2>> start, end;
+  /// Smooth: let joints pass a waypoint where they reverse at speed and overshoot it (wind-up), within their ranges.
+  bool allow_wind_up = false;
   [[nodiscard]] std::size_t joints() const { return limits.size(); }
   [[nodiscard]] std::size_t points() const { return waypoints.empty() ? 0 : waypoints.front().size(); }
 };
@@ -76,6 +82,7 @@ struct Entry {
   bool synchronized_only = false;  ///< every joint shares one timing (per-joint mode does not apply)
   bool jerk_limited = false;       ///< applies the task's default jerk to joints without a jerk limit
   std::function<std::unique_ptr<Scheme>(Input)> make;
+  bool moving_ends = false;  ///< plans from and to moving states (Input::start, Input::end)
 };
 
 /// Every scheme: the built-in ones, then those added (in the order added).

@@ -1,33 +1,35 @@
 #pragma once
 /// @file smooth.hpp
-/// The smooth scheme (docs/method.md §9): synchronized quintic segments through N ≥ 2 waypoints whose
-/// interior velocities and accelerations are decision variables, optimised with the durations under
-/// position, velocity, acceleration and jerk limits, rest at both ends, every limit verified exactly.
+/// The smooth scheme (docs/method.md §12): synchronized, jerk-limited, near time-optimal motion through N ≥ 2
+/// waypoints with free waypoint velocities and accelerations, every limit verified exactly, no wind-up.
 ///
-/// Time scaling reduces the problem: write the trajectory in normalised time σ = t/T with segment
-/// fractions r (Σr = 1) and normalised interior states w = q̇·T, α = q̈·T². The path's σ-derivative
-/// peaks V, A, J (exact, from roots) do not depend on T, and q̇ = q'/T, q̈ = q''/T², jerk = q'''/T³, so
-/// the shortest T for a shape is the closed form T = max_j max(V_j/v_j, √(A_j/a_j), ∛(J_j/j_j)).
-/// For fixed r the joints decouple; each joint's states are refined by Nelder–Mead on its T_j, and r by
-/// an outer Nelder–Mead on max_j T_j. The search starts from the optimal 3-5-3 / N-waypoint timing of
-/// the same task (a member of the quintic family), so the result is never slower than it.
+/// Each joint moves between consecutive waypoint states by the third-order state-to-state family of
+/// trajectory/jerk_profile.hpp (in monotone mode: the joint never moves against the direction of its segment, so
+/// it cannot wind up and stays between its waypoints, hence inside its range). For given waypoint states, segment
+/// k lasts the smallest duration every joint's family admits at or above the slowest joint's minimum (exact
+/// synchronization; durations a joint cannot take are skipped). The waypoint states are found by a deterministic
+/// pattern search on Σ durations: it starts at rest at every waypoint (the `stop` baseline, so the result is never
+/// slower than stopping) and tries, per waypoint and joint, velocity and acceleration steps from half their range
+/// down to 2^-levels of it, keeping every step that shortens the two segments around the waypoint. Results depend
+/// on the input and the evaluation budget only, never on the clock. With no jerk limit the accelerations are free
+/// to jump and only the velocities are searched (the acceleration-limited problem).
+#include <cstddef>
+
 #include "armtraj/scheme/scheme.hpp"
 
 namespace armtraj::scheme {
 
 struct SmoothOptions {
-  int outer_evaluations = 160;  ///< Nelder–Mead evaluations over the segment fractions
-  int inner_evaluations = 500;  ///< Nelder–Mead evaluations per joint per outer evaluation
-  int polish_rounds = 3;        ///< alternations of inner and outer refinement per family
-  int refinements = 1;          ///< times every piece is split in two (richer C2 family) after the first pass
+  int levels = 16;                       ///< step sizes 2^-1 … 2^-levels of each state's range
+  int sweeps = 6;                        ///< at most this many sweeps over the waypoints per step size
+  std::size_t max_evaluations = 400000;  ///< budget of trial moves (each re-solves two segments of one joint)
 };
 
 class Smooth final : public Scheme {
  public:
-  /// Throws std::invalid_argument on bad waypoints or limits.
+  /// Throws std::invalid_argument on bad waypoints, limits or boundary states.
   explicit Smooth(Input input, SmoothOptions options = {});
-  /// Plans; Solved::reference is the 3-5-3 / N-waypoint optimum (certified for N ≤ 4) it started from.
-  /// Throws InputError when no trajectory stays within the position ranges.
+  /// Plans. Throws InputError when a boundary state cannot be joined to its neighbouring waypoint.
   [[nodiscard]] Solved solve(const SolveContext& context) const override;
 
  private:

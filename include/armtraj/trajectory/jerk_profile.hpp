@@ -38,6 +38,7 @@ struct Profile {
   KinState start;
   std::array<Phase, 7> phases{};
   std::size_t count = 0;
+  std::size_t departure = 0;  ///< phases before the cruise (the velocity change to the peak velocity)
   [[nodiscard]] double duration() const;
   /// The state after every phase (exact integration of the cubic pieces).
   [[nodiscard]] KinState end() const;
@@ -57,9 +58,9 @@ std::string_view name(ProfileStatus s);
 /// The minimal-duration profile and the durations the family can take, for one pair of states.
 class JerkSegment {
  public:
-  /// Evaluates the family (about 40 closed-form members). `monotone`: vp and q̇ keep the sign of p1 − p0.
-  JerkSegment(const KinState& from, const KinState& to, double max_velocity, double max_acceleration,
-              double max_jerk, bool monotone = true);
+  /// Evaluates the family (about 50 closed-form members) under `limits` (velocity, acceleration, jerk; outside
+  /// monotone mode also the position range [lower, upper]). `monotone`: vp and q̇ keep the sign of p1 − p0.
+  JerkSegment(const KinState& from, const KinState& to, const JointLimits& limits, bool monotone = true);
   [[nodiscard]] ProfileStatus status() const { return status_; }
   /// The minimal duration [s] (+∞ unless status() is Ok).
   [[nodiscard]] double min_duration() const { return t_min_; }
@@ -94,7 +95,7 @@ class JerkSegment {
   void evaluate();
 
   KinState from_, to_;
-  double V_, A_, J_, sign_ = 1, D_ = 0;  // mirrored problem: D_ = sign_·(p1 − p0) ≥ 0 (monotone mode)
+  double V_, A_, J_, lower_, upper_, sign_ = 1, D_ = 0;  // mirrored problem: D_ = sign_·(p1 − p0) ≥ 0 (monotone mode)
   bool monotone_;
   ProfileStatus status_ = ProfileStatus::Ok;
   double t_min_ = 0;

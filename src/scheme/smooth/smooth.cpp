@@ -8,116 +8,89 @@
 
 #include <fmt/format.h>
 
-#include "armtraj/optim/certify.hpp"
-#include "armtraj/optim/gkso.hpp"
-#include "armtraj/optim/nelder_mead.hpp"
-#include "armtraj/scheme/spline353.hpp"
+#include "armtraj/error.hpp"
 #include "armtraj/scheme/stop.hpp"
-#include "armtraj/trajectory/multipoint.hpp"
-#include "optim/detail.hpp"
+#include "armtraj/trajectory/jerk_profile.hpp"
+#include "armtraj/trajectory/objective.hpp"
 
 namespace armtraj::scheme {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Moves of one waypoint state per trial, in units of the step: along v, along a, and the diagonals (the minimal
+/// durations have kinks where a profile changes its kind; a diagonal step passes where axis steps stall).
+constexpr double kMoves[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+constexpr double kTau = 0.0;
+constexpr double kInside = 4e-12;  // relative margin of the planned limits  // [s] temperature of the segment cost at
+                                   // the first level (halved with the step)
+using trajectory::JerkSegment;
+using trajectory::KinState;
 
-/// Knots of the piecewise quintic in normalised time: every waypoint span k is split into m pieces
-/// of equal duration r_k/m. Knot g (0 ≤ g ≤ P = (n−1)m) is waypoint g/m when g mod m = 0 (position
-/// fixed; velocity and acceleration free inside, zero at both ends); other knots have free position,
-/// velocity and acceleration. A joint's state vector lists, for g = 1..P−1, (w, α) at waypoints and
-/// (q, w, α) elsewhere (σ-units: w = dq/dσ, α = d²q/dσ²).
-struct Layout {
-  std::size_t n = 0, m = 1;
-  [[nodiscard]] std::size_t pieces() const { return (n - 1) * m; }
-  [[nodiscard]] std::size_t size() const { return 2 * (n - 2) + 3 * (n - 1) * (m - 1); }
-  /// State of knot g: position, w, α.
-  void knot(const double* q, const double* st, std::size_t g, double& p, double& w, double& a) const {
-    const std::size_t P = pieces();
-    if (g == 0 || g == P) {
-      p = q[g / m];
-      w = a = 0;
-      return;
-    }
-    // offset of knot g in the state vector
-    const std::size_t waypoint_knots = (g - 1) / m;  // knots 1..g−1 that are waypoints (2 states each)
-    const std::size_t off = 3 * (g - 1) - waypoint_knots;
-    if (g % m == 0) {
-      p = q[g / m];
-      w = st[off];
-      a = st[off + 1];
-    } else {
-      p = st[off];
-      w = st[off + 1];
-      a = st[off + 2];
-    }
-  }
-  [[nodiscard]] trajectory::Segment piece(const double* q, const std::vector<double>& r, const double* st,
-                                          std::size_t g) const {
-    double p0, w0, a0, p1, w1, a1;
-    knot(q, st, g, p0, w0, a0);
-    knot(q, st, g + 1, p1, w1, a1);
-    return trajectory::quintic(p0, p1, w0, w1, a0, a1, r[g / m] / static_cast<double>(m));
-  }
+double sign_of(double x) {
+  return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0);
+}
+
+/// How a joint may pass an interior waypoint without winding up (docs/method.md §12.3).
+enum class Pass {
+  Through,  ///< both neighbouring segments go the same way s: s·v ∈ [0, V], a free
+  Turn,     ///< the joint reverses here: v = 0, a points back (s_in·a ≤ 0)
+  Rest,     ///< a neighbouring segment does not move: v = a = 0
+  Free      ///< wind-up allowed: v ∈ [−V, V], a ∈ [−A, A]
 };
 
-/// Shortest total time T for one joint's shape: σ-peaks V, A, J scale as 1/T, 1/T², 1/T³
-/// (+∞ when the shape leaves the position range, which does not scale with T).
-double joint_time(const Layout& lay, const double* q, const std::vector<double>& r, const double* st,
-                  const trajectory::JointLimits& L) {
-  double V = 0, A = 0, J = 0;
-  for (std::size_t g = 0; g < lay.pieces(); ++g) {
-    const auto e = trajectory::peaks(lay.piece(q, r, st, g), L.lower, L.upper);
-    if (!e.in_range) return kInf;
-    V = std::max(V, e.v_abs);
-    A = std::max(A, e.a_abs);
-    J = std::max(J, e.j_abs);
+/// The search's view of one joint: its waypoint states, free coordinates and segment families.
+struct JointPlan {
+  std::vector<KinState> states;  // per waypoint
+  std::vector<Pass> pass;        // per waypoint (ends: Rest, unused)
+  std::vector<double> dir;       // per waypoint: s_in for Through/Turn
+  std::vector<JerkSegment> segments;
+  trajectory::JointLimits lim;
+};
+
+/// The state of waypoint k from its coordinates x = (x_v, x_a) ∈ [0, 1] × [−1, 1] (Turn: x_a ∈ [0, 1]).
+KinState state_of(const JointPlan& jp, std::size_t k, double p, double xv, double xa) {
+  const auto& L = jp.lim;
+  const double A = std::isfinite(L.max_jerk) ? L.max_acceleration : 0.0;  // no jerk limit: a is irrelevant, 0
+  switch (jp.pass[k]) {
+    case Pass::Through:
+      return {p, jp.dir[k] * xv * L.max_velocity, xa * A};
+    case Pass::Turn:
+      return {p, 0, -jp.dir[k] * xa * A};
+    case Pass::Free:
+      return {p, xv * L.max_velocity, xa * A};
+    case Pass::Rest:
+      break;
   }
-  double T = std::max(V / L.max_velocity, std::sqrt(A / L.max_acceleration));
-  if (std::isfinite(L.max_jerk)) T = std::max(T, std::cbrt(J / L.max_jerk));
-  return T;
+  return {p, 0, 0};
 }
 
-std::vector<double> fractions(const std::vector<double>& u) {  // softmax with u_0 = 0
-  std::vector<double> r(u.size() + 1);
-  double mx = 0;
-  for (double x : u) mx = std::max(mx, x);
-  r[0] = std::exp(-mx);
-  double s = r[0];
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    r[i + 1] = std::exp(u[i] - mx);
-    s += r[i + 1];
+JerkSegment family(const KinState& a, const KinState& b, const trajectory::JointLimits& L, bool free_ends,
+                   bool monotone) {
+  JerkSegment s(a, b, L, monotone);
+  if (free_ends && s.status() == trajectory::ProfileStatus::NoMotion)  // a given end state that must reverse
+    return JerkSegment(a, b, L, false);
+  return s;
+}
+
+/// The smallest duration ≥ the slowest joint's minimum that every joint's family admits (+∞ if none).
+double synchronized(const std::vector<const JerkSegment*>& segs) {
+  double T = 0;
+  for (const auto* s : segs) {
+    if (s->status() != trajectory::ProfileStatus::Ok) return kInf;
+    T = std::max(T, s->min_duration());
   }
-  for (auto& x : r) x /= s;
-  return r;
-}
-
-std::vector<double> logits(const std::vector<double>& r) {
-  std::vector<double> u;
-  for (std::size_t i = 1; i < r.size(); ++i) u.push_back(std::log(r[i] / r[0]));
-  return u;
-}
-
-/// The same trajectory with every piece split in two (the halves of a quintic are quintics with
-/// the midpoint state), so refinement starts exactly where the coarser family ended.
-std::vector<double> split_states(const Layout& from, const double* q, const std::vector<double>& r, const double* st) {
-  Layout to{from.n, 2 * from.m};
-  std::vector<double> out;
-  for (std::size_t g = 1; g < to.pieces(); ++g) {
-    if (g % 2 == 0) {  // an old knot
-      double p, w, a;
-      from.knot(q, st, g / 2, p, w, a);
-      if (g % to.m != 0) out.push_back(p);
-      out.push_back(w);
-      out.push_back(a);
-    } else {  // midpoint of old piece (g − 1)/2
-      const auto s = from.piece(q, r, st, (g - 1) / 2);
-      const double h = s.duration / 2;
-      out.push_back(s.position(h));
-      out.push_back(s.velocity(h));
-      out.push_back(s.acceleration(h));
+  for (int round = 0; round < 256 && std::isfinite(T); ++round) {
+    bool moved = false;
+    for (const auto* s : segs) {
+      const double t = s->next_admitted(T);
+      if (t > T) {
+        T = t;
+        moved = true;
+      }
     }
+    if (!moved) return T;
   }
-  return out;
+  return kInf;
 }
 
 /// `s` time-scaled by `k` ≥ 1: durations ×k, c_i ÷ k^i (velocity, acceleration, jerk peaks shrink by k, k², k³).
@@ -141,177 +114,217 @@ Solved time_scaled(const Solved& s, double k) {
   return out;
 }
 
-/// The stop trajectory as the smooth result: its peaks sit on the limits, so rounding may put one an ulp over;
-/// it is slowed by 1e-12 relative steps until the exact check passes with no tolerance, as the quintics are.
-Solved strictly_within(Solved stop, const std::vector<trajectory::JointLimits>& limits, double reference,
-                       std::size_t evaluations) {
-  const auto within = [&](const Solved& s) {
-    for (std::size_t j = 0; j < s.trajectory.joints(); ++j)
-      for (const auto& seg : s.trajectory.joint(j).segments)
+/// Peaks of profiles that sit on a limit may be an ulp over after conversion to polynomials: the result is slowed
+/// by 1e-12 relative steps until the exact check passes with no tolerance (time scaling keeps the path).
+Solved strictly_within(const Solved& s, const std::vector<trajectory::JointLimits>& limits) {
+  const auto within = [&](const Solved& x) {
+    for (std::size_t j = 0; j < x.trajectory.joints(); ++j)
+      for (const auto& seg : x.trajectory.joint(j).segments)
         if (!trajectory::within_limits(seg, limits[j])) return false;
     return true;
   };
-  Solved out = stop;
-  for (int attempt = 1; attempt <= 20 && !within(out); ++attempt)
-    out = time_scaled(stop, 1 + 1e-12 * attempt * attempt);
-  out.reference = reference;
-  out.evaluations += evaluations;
+  Solved out = s;
+  for (int attempt = 1; attempt <= 20 && !within(out); ++attempt) out = time_scaled(s, 1 + 1e-12 * attempt * attempt);
   return out;
 }
+
+class Search {
+ public:
+  Search(const Input& in, const SmoothOptions& opt) : in_(in), opt_(opt), n_(in.points()), nj_(in.joints()) {
+    plans_.resize(nj_);
+    coords_.assign(nj_ * n_ * 2, 0.0);
+    for (std::size_t j = 0; j < nj_; ++j) setup(j);
+    T_.resize(n_ - 1);
+    for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
+  }
+
+  /// Pattern search over the waypoint coordinates; returns the evaluations spent.
+  std::size_t run() {
+    std::size_t evals = 0;
+    for (int level = 1; level <= opt_.levels; ++level) {
+      const double h = std::ldexp(1.0, -level);
+      tau_ = level < opt_.levels ? kTau * h : 0.0;
+      for (int sweep = 0; sweep < opt_.sweeps; ++sweep) {
+        bool improved = false;
+        for (std::size_t k = 1; k + 1 < n_; ++k)
+          for (std::size_t j = 0; j < nj_; ++j)
+            for (const auto& m : kMoves) {
+              if (evals >= opt_.max_evaluations) return evals;
+              const int r = try_move(j, k, m[0] * h, m[1] * h);
+              evals += r >= 0;
+              improved = improved || r == 1;
+            }
+        if (!improved) break;
+      }
+    }
+    return evals;
+  }
+
+  [[nodiscard]] double cycle() const { return std::accumulate(T_.begin(), T_.end(), 0.0); }
+  [[nodiscard]] const std::vector<double>& durations() const { return T_; }
+
+  /// The trajectory of the current states. A duration a joint's family admits but its exact-duration solve refuses
+  /// (an interval end off by rounding) is moved to the next duration all admit; false when that fails 8 times.
+  bool build(Solved& out) {
+    std::vector<trajectory::JointTrack> tracks(nj_);
+    for (std::size_t k = 0; k + 1 < n_; ++k) {
+      std::vector<trajectory::Profile> ps(nj_);
+      bool ok = false;
+      for (int attempt = 0; attempt < 8 && !ok; ++attempt) {
+        ok = true;
+        for (std::size_t j = 0; j < nj_ && ok; ++j) {
+          trajectory::ProfileStatus st{};
+          ps[j] = plans_[j].segments[k].with_duration(T_[k], &st);
+          ok = st == trajectory::ProfileStatus::Ok;
+        }
+        if (!ok) {
+          std::vector<const JerkSegment*> segs;
+          for (const auto& jp : plans_) segs.push_back(&jp.segments[k]);
+          const double T = T_[k] * (1 + 1e-9);
+          double t = T;
+          for (int r = 0; r < 64; ++r)
+            for (const auto* s : segs) t = std::max(t, s->next_admitted(t));
+          if (!std::isfinite(t)) return false;
+          T_[k] = t;
+        }
+      }
+      if (!ok) return false;
+      for (std::size_t j = 0; j < nj_; ++j) ps[j].append_segments(tracks[j].segments);
+    }
+    out.trajectory = trajectory::Trajectory(std::move(tracks));
+    out.durations = T_;
+    return true;
+  }
+
+ private:
+  void setup(std::size_t j) {
+    auto& jp = plans_[j];
+    const auto& q = in_.waypoints[j];
+    // Planned a hair inside the limits, so that rounding in the polynomial pieces never puts a peak over one.
+    jp.lim = in_.limits[j];
+    jp.lim.max_velocity *= 1 - kInside;
+    jp.lim.max_acceleration *= 1 - kInside;
+    jp.lim.max_jerk *= 1 - kInside;
+    jp.states.resize(n_);
+    jp.pass.assign(n_, Pass::Rest);
+    jp.dir.assign(n_, 0.0);
+    for (std::size_t k = 0; k < n_; ++k) {
+      jp.states[k] = {q[k], 0, 0};
+      if (k == 0 || k + 1 == n_) continue;
+      const double si = sign_of(q[k] - q[k - 1]), so = sign_of(q[k + 1] - q[k]);
+      if (si != 0 && si == so) jp.pass[k] = Pass::Through;
+      if (si != 0 && so == -si) jp.pass[k] = Pass::Turn;
+      if (in_.allow_wind_up) jp.pass[k] = Pass::Free;
+      jp.dir[k] = si;
+    }
+    if (!in_.start.empty()) jp.states[0] = {q[0], in_.start[j][0], in_.start[j][1]};
+    if (!in_.end.empty()) jp.states[n_ - 1] = {q[n_ - 1], in_.end[j][0], in_.end[j][1]};
+    for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments.push_back(segment(j, k, jp.states[k], jp.states[k + 1]));
+  }
+
+  [[nodiscard]] JerkSegment segment(std::size_t j, std::size_t k, const KinState& a, const KinState& b) const {
+    const bool free_ends = (k == 0 && !in_.start.empty()) || (k + 2 == n_ && !in_.end.empty());
+    return family(a, b, plans_[j].lim, free_ends, !in_.allow_wind_up);
+  }
+
+  /// Duration of segment k with joint `jx`'s family replaced by `alt` (jx = nj_: none replaced).
+  [[nodiscard]] double duration_of(std::size_t k, std::size_t jx, const JerkSegment* alt) const {
+    std::vector<const JerkSegment*>& segs = scratch_;
+    segs.clear();
+    for (std::size_t j = 0; j < nj_; ++j) segs.push_back(j == jx ? alt : &plans_[j].segments[k]);
+    return synchronized(segs);
+  }
+
+  /// The cost of segment k lasting T: T + τ·log Σ_j exp((t_j − T)/τ), t_j the joints' minimal durations (joint
+  /// jx's replaced by alt's when given). A smooth stand-in for the max: where joints tie on the slowest time, making
+  /// one of them faster already pays, so the next move on another can shorten the segment. τ → 0 over the levels.
+  [[nodiscard]] double cost(std::size_t k, std::size_t jx, const JerkSegment* alt, double T) const {
+    if (tau_ <= 0) return T;
+    double sum = 0;
+    for (std::size_t j = 0; j < nj_; ++j) {
+      const double t = (j == jx && alt ? alt : &plans_[j].segments[k])->min_duration();
+      sum += std::exp((t - T) / tau_);
+    }
+    return T + tau_ * std::log(sum);
+  }
+
+  /// Tries coordinate c (0: velocity, 1: acceleration) of joint j at waypoint k moved by d. Returns 1 when kept,
+  /// 0 when tried and dropped, −1 when there was nothing to try (fixed coordinate or at its bound).
+  int try_move(std::size_t j, std::size_t k, double dv, double da) {
+    auto& jp = plans_[j];
+    if (jp.pass[k] == Pass::Rest) return -1;
+    if (dv != 0 && jp.pass[k] == Pass::Turn) return -1;
+    if (da != 0 && !std::isfinite(jp.lim.max_jerk)) return -1;
+    double* x = &coords_[(j * n_ + k) * 2];
+    const double vlo = jp.pass[k] == Pass::Free ? -1.0 : 0.0, alo = jp.pass[k] == Pass::Turn ? 0.0 : -1.0;
+    const double nv = std::clamp(x[0] + dv, vlo, 1.0), na = std::clamp(x[1] + da, alo, 1.0);
+    if (nv == x[0] && na == x[1]) return -1;
+    const KinState s = state_of(jp, k, jp.states[k].p, nv, na);
+    const JerkSegment before = segment(j, k - 1, jp.states[k - 1], s);
+    const JerkSegment after = segment(j, k, s, jp.states[k + 1]);
+    if (before.status() != trajectory::ProfileStatus::Ok || after.status() != trajectory::ProfileStatus::Ok) return 0;
+    const double t0 = duration_of(k - 1, j, &before), t1 = duration_of(k, j, &after);
+    if (!std::isfinite(t0 + t1)) return 0;
+    const double gain = cost(k - 1, j, nullptr, T_[k - 1]) + cost(k, j, nullptr, T_[k]) - cost(k - 1, j, &before, t0) -
+                        cost(k, j, &after, t1);
+    if (!(gain > 1e-13 * (T_[k - 1] + T_[k]))) return 0;
+    x[0] = nv;
+    x[1] = na;
+    jp.states[k] = s;
+    jp.segments[k - 1] = before;
+    jp.segments[k] = after;
+    T_[k - 1] = t0;
+    T_[k] = t1;
+    return 1;
+  }
+
+  const Input& in_;
+  const SmoothOptions& opt_;
+  std::size_t n_, nj_;
+  std::vector<JointPlan> plans_;
+  std::vector<double> coords_;  // (joint, waypoint, {v, a})
+  std::vector<double> T_;
+  double tau_ = 0;  // [s], temperature of cost()
+  mutable std::vector<const JerkSegment*> scratch_;
+};
 }  // namespace
 
 Smooth::Smooth(Input input, SmoothOptions options) : input_(std::move(input)), options_(options) {
   (void)trajectory::TimeObjective(input_.waypoints, input_.limits);  // validates waypoints and limits
+  const auto check = [&](const std::vector<std::array<double, 2>>& s, const char* what) {
+    if (s.empty()) return;
+    if (s.size() != input_.joints())
+      throw std::invalid_argument(fmt::format("{}: {} joints given, expected {}", what, s.size(), input_.joints()));
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      const auto& L = input_.limits[j];
+      if (!(std::abs(s[j][0]) <= L.max_velocity) || !(std::abs(s[j][1]) <= L.max_acceleration))
+        throw std::invalid_argument(fmt::format("{}: joint {} state ({}, {}) outside |v| ≤ {}, |a| ≤ {}", what, j + 1,
+                                                s[j][0], s[j][1], L.max_velocity, L.max_acceleration));
+    }
+  };
+  check(input_.start, "start_state");
+  check(input_.end, "end_state");
 }
 
 Solved Smooth::solve(const SolveContext& context) const {
-  const auto& opt = options_;
-  const auto& Q = input_.waypoints;
-  const auto& limits = input_.limits;
-  const std::size_t n = input_.points(), nj = input_.joints();
-
-  // 1. Reference: the optimal timing of the N-waypoint scheme under the same limits.
-  const Spline353 reference_scheme(input_);
-  const auto& tp = reference_scheme.time_problem();
-  optim::CertifyOptions co;
-  co.tolerance = context.certify_tolerance;
-  // Certified for up to 4 waypoints; beyond, GKSO's best (the general certificate is too slow here).
-  const auto cert = n <= 4 ? reference_scheme.certify(co) : optim::Certificate{};
-  std::vector<double> t_ref;
-  double reference = kInf;
-  std::size_t evaluations = 0;
-  if ((cert.status == optim::Certificate::Status::Certified || cert.status == optim::Certificate::Status::Budget) &&
-      !cert.x.empty()) {
-    t_ref = cert.x;
-    reference = cert.upper;
-  } else if (cert.status == optim::Certificate::Status::Unsupported) {
-    optim::Settings s = context.settings;
-    s.iterations = std::max<std::size_t>(s.iterations, 200);
-    const auto res = optim::Gkso(s).run(tp);
-    evaluations += res.evaluations;
-    if (std::isfinite(res.best_f)) {
-      t_ref = res.best_x;
-      reference = res.best_f;
+  Search search(input_, options_);
+  if (!std::isfinite(search.cycle()))
+    throw InputError("start_state: a joint cannot join its given start or end state to the neighbouring waypoint",
+                     "start_state");
+  Solved out;
+  out.evaluations = search.run();
+  if (!search.build(out)) throw std::logic_error("smooth: a synchronized duration was admitted but not built");
+  if (input_.start.empty() && input_.end.empty()) out = strictly_within(out, input_.limits);  // keeps moving ends
+  // Never slower than stopping at every waypoint (the search starts there; this guards rounding in the families).
+  if (input_.start.empty() && input_.end.empty()) {
+    Solved stop = Stop(input_).solve(context);
+    if (stop.trajectory.duration() < out.trajectory.duration()) {
+      const std::size_t evals = out.evaluations;
+      out = strictly_within(stop, input_.limits);
+      out.evaluations = evals;
     }
   }
-
-  // 2. Initial shape (one quintic per span) from the reference, or equal fractions at rest.
-  Layout lay{n, 1};
-  std::vector<double> r;
-  std::vector<std::vector<double>> S(nj);
-  if (!t_ref.empty()) {
-    double T0 = 0;
-    for (double t : t_ref) T0 += t;
-    for (double t : t_ref) r.push_back(t / T0);
-    for (std::size_t j = 0; j < nj; ++j)
-      for (std::size_t k = 1; k + 1 < n; ++k) {
-        double v, a;
-        trajectory::multipoint_junction_state(Q[j].data(), t_ref.data(), n, k, v, a);
-        S[j].push_back(v * T0);
-        S[j].push_back(a * T0 * T0);
-      }
-  } else {
-    r.assign(n - 1, 1.0 / static_cast<double>(n - 1));
-    for (auto& s : S) s.assign(lay.size(), 0.0);
-  }
-
-  auto cycle = [&](const Layout& L, const std::vector<double>& rr, const std::vector<std::vector<double>>& SS) {
-    double T = 0;
-    for (std::size_t j = 0; j < nj; ++j) T = std::max(T, joint_time(L, Q[j].data(), rr, SS[j].data(), limits[j]));
-    return T;
-  };
-  // Inner: refine each joint's states for fractions rr (in place); returns the cycle time.
-  auto refine_states = [&](const Layout& L, const std::vector<double>& rr, std::vector<std::vector<double>>& SS,
-                           int budget) {
-    double T = 0;
-    for (std::size_t j = 0; j < nj; ++j) {
-      if (SS[j].empty()) {
-        T = std::max(T, joint_time(L, Q[j].data(), rr, nullptr, limits[j]));
-        continue;
-      }
-      optim::NelderMeadOptions o;
-      o.max_evaluations = budget;
-      o.initial_step = 0.05 * (1 + std::abs(Q[j].back() - Q[j].front()));
-      const auto res = optim::nelder_mead(
-          [&](const std::vector<double>& x) { return joint_time(L, Q[j].data(), rr, x.data(), limits[j]); }, SS[j], o);
-      evaluations += static_cast<std::size_t>(res.evaluations);
-      SS[j] = res.x;
-      T = std::max(T, res.f);
-    }
-    return T;
-  };
-  // Alternating refinement of the states (inner) and of the fractions (outer).
-  auto optimise = [&](const Layout& L, double best) {
-    for (int round = 0; round < opt.polish_rounds; ++round) {
-      best = std::min(best, refine_states(L, r, S, opt.inner_evaluations));
-      if (n < 3) break;
-      const auto S0 = S;
-      optim::NelderMeadOptions o;
-      o.max_evaluations = opt.outer_evaluations;
-      o.initial_step = 0.2;
-      const auto res = optim::nelder_mead(
-          [&](const std::vector<double>& u) {
-            auto SS = S0;
-            return refine_states(L, fractions(u), SS, opt.inner_evaluations / 4);
-          },
-          logits(r), o);
-      auto SS = S0;
-      const auto r_new = fractions(res.x);
-      const double T_new = refine_states(L, r_new, SS, opt.inner_evaluations);
-      if (T_new < best) {
-        best = T_new;
-        r = r_new;
-        S = SS;
-      }
-    }
-    return best;
-  };
-
-  double best = cycle(lay, r, S);
-  if (n > 2) best = optimise(lay, best);
-  // 3. Richer family: two quintic pieces per span, starting from the same trajectory.
-  for (int level = 0; level < opt.refinements && n > 2; ++level) {
-    for (std::size_t j = 0; j < nj; ++j) S[j] = split_states(lay, Q[j].data(), r, S[j].data());
-    lay.m *= 2;
-    best = optimise(lay, cycle(lay, r, S));
-  }
-  // 5. Never slower than stopping at every waypoint (a member of every C2 jerk-limited family through the waypoints):
-  // when the stop trajectory is faster, or the search found nothing inside the ranges, it is the result.
-  Solved stop = Stop(input_).solve(context);
-  const double stop_cycle = std::accumulate(stop.durations.begin(), stop.durations.end(), 0.0);
-  if (!std::isfinite(best) || stop_cycle <= best)
-    return strictly_within(std::move(stop), limits, reference, evaluations);
-
-  // 4. Real time, exact verification, and tightening by a hair if rounding put a peak over a limit.
-  double T = best * (1 + 1e-12);
-  std::vector<trajectory::JointTrack> tracks;
-  for (int attempt = 0; attempt < 20; ++attempt) {
-    tracks.clear();
-    bool ok = true;
-    for (std::size_t j = 0; j < nj; ++j) {
-      trajectory::JointTrack tr;
-      for (std::size_t g = 0; g < lay.pieces(); ++g) {
-        auto seg = lay.piece(Q[j].data(), r, S[j].data(), g);
-        double f = 1;  // σ → t = σ·T: c_i ← c_i / T^i
-        for (std::size_t i = 0; i < 6; ++i) {
-          seg.c[i] /= f;
-          f *= T;
-        }
-        seg.duration *= T;
-        ok = ok && trajectory::within_limits(seg, limits[j]);
-        tr.segments.push_back(seg);
-      }
-      tracks.push_back(std::move(tr));
-    }
-    if (ok) break;
-    T *= 1 + 1e-9;
-  }
-  Solved res;
-  res.trajectory = trajectory::Trajectory(std::move(tracks));
-  for (double f : r) res.durations.push_back(f * T);
-  res.reference = reference;
-  res.evaluations = evaluations;
-  return res;
+  return out;
 }
 
 }  // namespace armtraj::scheme

@@ -1,0 +1,171 @@
+// The smooth scheme: on the paper task and on random tasks of both study distributions every limit holds (exact
+// peaks and dense samples), the trajectory is C2 through every waypoint at its time, no joint winds up, the cycle
+// lies between the jerk-aware lower bound and the stop baseline; against closed forms where the optimum is known
+// (two waypoints; one joint cruising through monotone waypoints); deterministic; moving start and end states.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "armtraj/error.hpp"
+#include "armtraj/plan/bound.hpp"
+#include "armtraj/plan/planner.hpp"
+#include "armtraj/plan/smooth_study.hpp"
+#include "armtraj/scheme/smooth.hpp"
+#include "armtraj/scheme/spline353.hpp"
+#include "armtraj/scheme/stop.hpp"
+#include "armtraj/trajectory/scurve.hpp"
+#include "support.hpp"
+#include "trajectory_checks.hpp"
+
+using namespace armtraj;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+scheme::Solved solve(const plan::Task& t) {
+  return scheme::Smooth(plan::scheme_input(t, {}, plan::effective_limits(t))).solve({t.settings, t.certify_tolerance});
+}
+
+double stop_cycle(const plan::Task& t) {
+  return scheme::Stop(plan::scheme_input(t, {}, plan::effective_limits(t)))
+      .solve({t.settings, t.certify_tolerance})
+      .trajectory.duration();
+}
+
+/// Every check that holds for any task: limits (exact and sampled), C2 through the waypoints, no wind-up (unless
+/// allowed), stop ≥ cycle ≥ jerk-aware bound.
+void expect_sound(const plan::Task& t, const scheme::Solved& r, const std::vector<bool>& may_wind_up = {}) {
+  const auto L = plan::effective_limits(t);
+  ASSERT_TRUE(plan::peaks_within(trajectory::exact_peaks(r.trajectory), L, 0.0)) << t.name;
+  test::expect_samples_within(r.trajectory, L);
+  const bool jerk_limited = std::all_of(L.begin(), L.end(), [](const auto& l) { return std::isfinite(l.max_jerk); });
+  if (t.start_state.empty() && t.end_state.empty() && jerk_limited)  // no jerk limit: the acceleration jumps
+    test::expect_c2_and_waypoints(r.trajectory, t.waypoints, r.durations);
+  if (!t.allow_wind_up)
+    for (std::size_t j = 0; j < t.joints(); ++j)
+      if (may_wind_up.empty() || !may_wind_up[j])
+      ASSERT_LE(trajectory::wind_up(r.trajectory.joint(j), plan::joint_path(t, j), r.durations), 1e-9)
+          << t.name << " joint " << j + 1;
+  if (t.start_state.empty() && t.end_state.empty()) {
+    ASSERT_LE(r.trajectory.duration(), stop_cycle(t) * (1 + 1e-9)) << t.name;  // both may be slowed by ~1e-12
+    ASSERT_GE(r.trajectory.duration(), plan::jerk_aware_lower_bound(t).cycle * (1 - 1e-12)) << t.name;
+  }
+}
+}  // namespace
+
+TEST(Smooth, PaperTaskIsSoundAndFarAheadOfStopAnd353) {
+  auto t = plan::paper_task();
+  t.method = "smooth";
+  const auto r = solve(t);
+  expect_sound(t, r);
+  const scheme::Spline353 s353(plan::scheme_input(t, {}, plan::effective_limits(t)));
+  optim::CertifyOptions co;
+  const auto cert = s353.certify(co);
+  ASSERT_EQ(cert.status, optim::Certificate::Status::Certified);
+  EXPECT_LT(r.trajectory.duration(), 0.55 * cert.lower) << "the 3-5-3 optimum is more than 1.8 × slower";
+  EXPECT_LT(r.trajectory.duration(), 0.8 * stop_cycle(t)) << "passing waypoints at speed buys over 20 %";
+}
+
+TEST(Smooth, AllowingWindUpIsFasterAndStaysInRange) {
+  auto t = plan::paper_task();
+  t.method = "smooth";
+  const double forbid = solve(t).trajectory.duration();
+  t.allow_wind_up = true;
+  const auto r = solve(t);
+  expect_sound(t, r);
+  EXPECT_LT(r.trajectory.duration(), forbid);
+}
+
+TEST(Smooth, TwoWaypointsTakeTheSlowestJointsRestToRestOptimum) {
+  std::mt19937_64 g(3);
+  for (int c = 0; c < test::cases(200); ++c) {
+    auto t = plan::random_smooth_task(g(), plan::StudyDistribution::Wide);
+    t.waypoints.resize(2);
+    if (c % 4 == 0)  // the acceleration-limited problem
+      for (auto& l : t.limits) l.max_jerk = kInf;
+    t.smooth_jerk.reset();
+    if (t.waypoints[0] == t.waypoints[1]) continue;
+    const auto r = solve(t);
+    expect_sound(t, r);
+    double slowest = 0;
+    for (std::size_t j = 0; j < t.joints(); ++j) {
+      const auto& l = t.limits[j];
+      slowest = std::max(slowest, trajectory::rest_to_rest_time(t.waypoints[1][j] - t.waypoints[0][j], l.max_velocity,
+                                                                l.max_acceleration, l.max_jerk));
+    }
+    ASSERT_NEAR(r.trajectory.duration(), slowest, 1e-9 * slowest) << t.name;
+  }
+}
+
+TEST(Smooth, OneJointCruisesThroughMonotoneWaypoints) {
+  // Far apart, increasing waypoints: the optimum is the rest-to-rest motion over the whole distance, passing each
+  // waypoint at full speed with zero acceleration (a member of the searched states: v = V, a = 0).
+  for (const double J : {20.0, kInf}) {
+    scheme::Input in;
+    in.waypoints = {{0.0, 2.0, 3.5, 6.0}};
+    trajectory::JointLimits l;
+    l.lower = -10;
+    l.upper = 10;
+    l.max_velocity = 1;
+    l.max_acceleration = 2;
+    l.max_jerk = J;
+    in.limits = {l};
+    const auto r = scheme::Smooth(in).solve({});
+    const double whole = trajectory::rest_to_rest_time(6.0, 1, 2, J);
+    EXPECT_NEAR(r.trajectory.duration(), whole, 1e-9 * whole) << "J " << J;
+  }
+}
+
+TEST(Smooth, RandomTasksOfBothDistributionsAreSound) {
+  for (const auto d : {plan::StudyDistribution::Wide, plan::StudyDistribution::Paper})
+    for (int c = 0; c < test::cases(30); ++c) {
+      auto t = plan::random_smooth_task(500 + static_cast<std::uint64_t>(c), d);
+      t.allow_wind_up = c % 3 == 2;
+      expect_sound(t, solve(t));
+    }
+}
+
+TEST(Smooth, SameInputSameBytes) {
+  auto t = plan::random_smooth_task(77, plan::StudyDistribution::Paper);
+  const auto a = solve(t);
+  t.settings.seed = 12345;  // the method draws nothing: no seed, no clock decides its result
+  const auto b = solve(t);
+  ASSERT_EQ(a.durations, b.durations);
+  ASSERT_EQ(a.evaluations, b.evaluations);
+  for (std::size_t j = 0; j < a.trajectory.joints(); ++j) {
+    const auto &sa = a.trajectory.joint(j).segments, &sb = b.trajectory.joint(j).segments;
+    ASSERT_EQ(sa.size(), sb.size());
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      ASSERT_EQ(sa[i].c, sb[i].c);
+      ASSERT_EQ(sa[i].duration, sb[i].duration);
+    }
+  }
+}
+
+TEST(Smooth, MovingStartAndEndStatesAreKept) {
+  auto t = plan::paper_task();
+  t.method = "smooth";
+  for (std::size_t j = 0; j < t.joints(); ++j) {
+    const double s = t.waypoints[1][j] > t.waypoints[0][j] ? 1.0 : -1.0;
+    t.start_state.push_back({(j % 2 ? -0.4 : 0.6) * s, 0.5});  // joint 2, 4, 6 start moving away from B
+    t.end_state.push_back({0.0, j % 3 == 0 ? -0.3 : 0.0});
+  }
+  const auto r = solve(t);
+  std::vector<bool> away(t.joints());  // a joint that starts moving away from B must first turn back
+  for (std::size_t j = 0; j < t.joints(); ++j) away[j] = j % 2 == 1;
+  expect_sound(t, r, away);
+  const auto first = r.trajectory.at(0), last = r.trajectory.at(r.trajectory.duration());
+  for (std::size_t j = 0; j < t.joints(); ++j) {
+    EXPECT_NEAR(first.q[j], t.waypoints[0][j], 1e-12);
+    EXPECT_NEAR(first.qd[j], t.start_state[j][0], 1e-12);
+    EXPECT_NEAR(first.qdd[j], t.start_state[j][1], 1e-12);
+    const auto& segs = r.trajectory.joint(j).segments;
+    EXPECT_NEAR(segs.back().position(segs.back().duration), t.waypoints.back()[j], 1e-8);
+    EXPECT_NEAR(segs.back().velocity(segs.back().duration), t.end_state[j][0], 1e-8);
+    EXPECT_NEAR(segs.back().acceleration(segs.back().duration), t.end_state[j][1], 1e-8);
+  }
+  t.method = "spline353";
+  EXPECT_THROW(t.validate(), InputError) << "only smooth plans from a moving start";
+}
