@@ -10,6 +10,7 @@
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/scheme/scheme.hpp"
+#include "armtraj/trajectory/jerk_profile.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
 
 using namespace armtraj;
@@ -115,10 +116,12 @@ static void BM_CertifySynchronized(benchmark::State& st) {
 }
 BENCHMARK(BM_CertifySynchronized)->Unit(benchmark::kMillisecond);
 
-/// The smooth scheme on the paper task (jerk ≤ 20 rad/s³): the issue target for planning time.
+/// The smooth scheme on the paper task (jerk ≤ 20 rad/s³): the issue target for planning time. Argument 1: wind-up
+/// allowed (task key wind_up: allow).
 static void BM_SmoothPaperTask(benchmark::State& st) {
   auto t = paper();
   t.method = "smooth";
+  t.allow_wind_up = st.range(0) == 1;
   const auto s = scheme::find_scheme("smooth")->make(plan::scheme_input(t, {}, plan::effective_limits(t)));
   double cycle = 0;
   for (auto _ : st) {
@@ -128,7 +131,56 @@ static void BM_SmoothPaperTask(benchmark::State& st) {
   }
   st.counters["cycle_s"] = cycle;
 }
-BENCHMARK(BM_SmoothPaperTask)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// The smooth scheme on N waypoints × 6 joints of the paper arm (waypoints uniform in 80 % of the ranges, seed 5,
+/// the paper task's limits): cost growth in N.
+static void BM_SmoothWaypoints(benchmark::State& st) {
+  auto t = paper();
+  t.method = "smooth";
+  std::mt19937_64 g(5);
+  t.waypoints.clear();
+  for (std::int64_t k = 0; k < st.range(0); ++k) {
+    std::vector<double> w;
+    for (const auto& j : t.robot.joints)
+      w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
+    t.waypoints.push_back(w);
+  }
+  const auto s = scheme::find_scheme("smooth")->make(plan::scheme_input(t, {}, plan::effective_limits(t)));
+  double cycle = 0;
+  for (auto _ : st) {
+    const auto r = s->solve({t.settings, t.certify_tolerance});
+    cycle = r.trajectory.duration();
+    benchmark::DoNotOptimize(r);
+  }
+  st.counters["cycle_s"] = cycle;
+}
+BENCHMARK(BM_SmoothWaypoints)->Arg(4)->Arg(12)->Arg(50)->Unit(benchmark::kMillisecond);
+
+/// The core solver: one segment's family (minimal duration and duration intervals) for 256 random state pairs of
+/// the paper task's limits; argument 1 = monotone mode, 0 = free (with the position range).
+static void BM_JerkSegment(benchmark::State& st) {
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  const bool monotone = st.range(0) == 1;
+  trajectory::JointLimits L;
+  L.max_velocity = 1.5;
+  L.max_acceleration = 2;
+  L.max_jerk = 20;
+  L.lower = -3;
+  L.upper = 3;
+  std::vector<std::array<trajectory::KinState, 2>> cases;
+  for (int i = 0; i < 256; ++i) {
+    const double D = 2 * u(g) - 1, s = D < 0 ? -1 : 1;
+    cases.push_back({trajectory::KinState{0, monotone ? s * u(g) : 2 * u(g) - 1, 2 * u(g) - 1},
+                     trajectory::KinState{D, monotone ? s * u(g) : 2 * u(g) - 1, 2 * u(g) - 1}});
+  }
+  for (auto _ : st)
+    for (const auto& c : cases)
+      benchmark::DoNotOptimize(trajectory::JerkSegment(c[0], c[1], L, monotone).min_duration());
+  st.SetItemsProcessed(st.iterations() * 256);
+}
+BENCHMARK(BM_JerkSegment)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 /// Every registered scheme: the planner end to end on the paper task (synchronized; no baseline, no
 /// certificate, GKSO 50 × 50 where the scheme is searched by optimizers). Registered from the scheme registry.

@@ -23,7 +23,7 @@ inline void expect_samples_within(const trajectory::Trajectory& tr, const std::v
 /// Rest at both ends, C2 at every segment junction, and every waypoint hit at its arrival time
 /// (the cumulative segment_times); a span may consist of several polynomial pieces.
 inline void expect_c2_and_waypoints(const trajectory::Trajectory& tr, const std::vector<std::vector<double>>& W,
-                             const std::vector<double>& segment_times) {
+                                    const std::vector<double>& segment_times) {
   for (std::size_t j = 0; j < tr.joints(); ++j) {
     const auto& segs = tr.joint(j).segments;
     ASSERT_GE(segs.size(), W.size() - 1);

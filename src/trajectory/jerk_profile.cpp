@@ -16,25 +16,32 @@ void push(Profile& p, double duration, double jerk, double a) {
   if (duration > 0) p.phases[p.count++] = {duration, std::isfinite(jerk) ? jerk : 0.0, a};
 }
 
-/// Velocity extremes of the profile (at phase ends and where a constant-jerk phase's acceleration crosses 0).
-void velocity_range(const Profile& p, double& lo, double& hi) {
-  double v = p.start.v;
+/// One pass over the profile: its duration, end position, and velocity extremes (at phase ends and where a
+/// constant-jerk phase's acceleration crosses 0).
+void sweep(const Profile& p, double& T, double& q_end, double& lo, double& hi) {
+  double q = p.start.p, v = p.start.v;
+  T = 0;
   lo = hi = v;
   for (std::size_t i = 0; i < p.count; ++i) {
     const auto& ph = p.phases[i];
+    const double h = ph.duration;
     if (ph.jerk != 0) {
       const double tz = -ph.a / ph.jerk;
-      if (tz > 0 && tz < ph.duration) {
+      if (tz > 0 && tz < h) {
         const double vz = v + ph.a * tz + ph.jerk * tz * tz / 2;
         lo = std::min(lo, vz);
         hi = std::max(hi, vz);
       }
     }
-    v += ph.a * ph.duration + ph.jerk * ph.duration * ph.duration / 2;
+    q += v * h + ph.a * h * h / 2 + ph.jerk * h * h * h / 6;
+    v += ph.a * h + ph.jerk * h * h / 2;
+    T += h;
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
+  q_end = q;
 }
+
 /// Position extremes of phases [first, last) of `p`, integrated from state (q, v) at the start of phase `first`
 /// (at phase ends and where a phase's velocity crosses 0: roots of v + a·t + j·t²/2).
 void position_range(const Profile& p, std::size_t first, std::size_t last, double q, double v, double& lo, double& hi) {
@@ -145,65 +152,59 @@ JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLi
   evaluate();
 }
 
-/// The family member of peak velocity vp (mirrored coordinates) with a cruise of `cruise` seconds, in real
-/// coordinates: velocity change (v0, a0) → (vp, 0), cruise, velocity change (vp, 0) → (v1, a1), each the
-/// time-optimal second-order motion of the acceleration (eq. 12.1: peak b = √((2J·w + b_end²)/2), clipped at A
-/// with a hold of (w − (2A² − b_end²)/(2J))/A).
+/// Appends the time-optimal velocity change (v0, a0) → (vt, at) in mirrored coordinates (×s for real ones): the
+/// acceleration ramps at the jerk limit to a peak b and back to at, holding at A if b would pass it (eq. 12.1:
+/// b = √(J·w + (b0² + bt²)/2), hold (w − (2A² − b0² − bt²)/(2J))/A, with w = dir·(vt − v0), b0 = dir·a0,
+/// bt = dir·at, dir = +1 when vt − v0 is at least the change of a direct ramp a0 → at). No jerk limit: one phase at
+/// ±A.
+void JerkSegment::change(Profile& p, double v0, double a0, double vt, double at) const {
+  const double s = sign_, A = A_, J = J_, dv = vt - v0;
+  if (!std::isfinite(J)) {
+    push(p, std::abs(dv) / A, 0, s * (dv < 0 ? -A : A));
+    return;
+  }
+  const double dir = dv >= (a0 + at) * std::abs(at - a0) / (2 * J) ? 1.0 : -1.0;
+  const double b0 = dir * a0, bt = dir * at, w = dir * dv;
+  double b = std::sqrt(std::max(0.0, J * w + (b0 * b0 + bt * bt) / 2)), hold = 0;
+  if (b > A) {
+    b = A;
+    hold = std::max(0.0, (w - (2 * A * A - b0 * b0 - bt * bt) / (2 * J)) / A);
+  }
+  push(p, std::max(0.0, (b - b0) / J), s * dir * J, s * a0);
+  push(p, hold, 0, s * dir * b);
+  push(p, std::max(0.0, (b - bt) / J), -s * dir * J, s * dir * b);
+}
+
+/// Family A, the member of peak velocity vp (mirrored) with a cruise of `cruise` seconds, in real coordinates:
+/// velocity change (v0, a0) → (vp, 0), cruise, velocity change (vp, 0) → (v1, a1).
 Profile JerkSegment::build(double vp, double cruise) const {
-  const double s = sign_, v0 = s * from_.v, a0 = s * from_.a, v1 = s * to_.v, a1 = s * to_.a;
-  const double A = A_, J = J_;
-  const bool jerk_limited = std::isfinite(J);
+  const double s = sign_;
   Profile p;
   p.start = from_;
-  // departure (v0, a0) → (vp, 0)
-  {
-    const double dv = vp - v0;
-    if (!jerk_limited) {
-      push(p, std::abs(dv) / A, 0, s * (dv < 0 ? -A : A));
-    } else {
-      const double dir = dv >= a0 * std::abs(a0) / (2 * J) ? 1.0 : -1.0;
-      const double b0 = dir * a0, w = dir * dv;
-      double b = std::sqrt(std::max(0.0, (2 * J * w + b0 * b0) / 2)), hold = 0;
-      if (b > A) {
-        b = A;
-        hold = std::max(0.0, (w - (2 * A * A - b0 * b0) / (2 * J)) / A);
-      }
-      push(p, std::max(0.0, (b - b0) / J), s * dir * J, s * a0);
-      push(p, hold, 0, s * dir * b);
-      push(p, b / J, -s * dir * J, s * dir * b);
-    }
-  }
+  change(p, s * from_.v, s * from_.a, vp, 0);
   p.departure = p.count;
   push(p, cruise, 0, 0);
-  // arrival (vp, 0) → (v1, a1)
-  {
-    const double dv = v1 - vp;
-    if (!jerk_limited) {
-      push(p, std::abs(dv) / A, 0, s * (dv < 0 ? -A : A));
-    } else {
-      const double dir = dv >= a1 * std::abs(a1) / (2 * J) ? 1.0 : -1.0;
-      const double b1 = dir * a1, w = dir * dv;
-      double b = std::sqrt(std::max(0.0, (2 * J * w + b1 * b1) / 2)), hold = 0;
-      if (b > A) {
-        b = A;
-        hold = std::max(0.0, (w - (2 * A * A - b1 * b1) / (2 * J)) / A);
-      }
-      push(p, b / J, s * dir * J, 0);
-      push(p, hold, 0, s * dir * b);
-      push(p, std::max(0.0, (b - b1) / J), -s * dir * J, s * dir * b);
-    }
-  }
+  change(p, vp, 0, s * to_.v, s * to_.a);
   return p;
 }
 
-JerkSegment::Member JerkSegment::member(double vp) const {
-  Member m;
-  m.vp = vp;
-  const Profile p = build(vp, 0);
-  m.t = p.duration();
-  m.d = sign_ * (p.end().p - from_.p);
-  double lo = 0, hi = 0;
-  velocity_range(p, lo, hi);
+/// Family B, the one-sign member whose acceleration turns at am (mirrored) without passing 0 in between: velocity
+/// change (v0, a0) → (vm, am), then one ramp am → a1 at the jerk limit (vm = v1 − (am + a1)·|a1 − am|/(2J)).
+Profile JerkSegment::build_one_sign(double am) const {
+  const double s = sign_, J = J_, v1 = s * to_.v, a1 = s * to_.a;
+  Profile p;
+  p.start = from_;
+  change(p, s * from_.v, s * from_.a, v1 - (am + a1) * std::abs(a1 - am) / (2 * J), am);
+  p.departure = p.count;
+  push(p, std::abs(a1 - am) / J, s * (a1 >= am ? J : -J), s * am);
+  return p;
+}
+
+/// Duration, distance and shape check of a member's no-cruise profile.
+void JerkSegment::shape(const Profile& p, Member& m) const {
+  double lo = 0, hi = 0, q_end = 0;
+  sweep(p, m.t, q_end, lo, hi);
+  m.d = sign_ * (q_end - from_.p);
   lo *= sign_;
   hi *= sign_;
   if (sign_ < 0) std::swap(lo, hi);
@@ -225,6 +226,12 @@ JerkSegment::Member JerkSegment::member(double vp) const {
     const double ptol = 1e-12 * std::max(1.0, std::abs(lower_) + std::abs(upper_));
     m.shape_ok = qlo >= lower_ - ptol && qhi <= upper_ + ptol;
   }
+}
+
+JerkSegment::Member JerkSegment::member(double vp) const {
+  Member m;
+  m.vp = vp;
+  shape(build(vp, 0), m);
   const double scale = 1e-13 * std::max({1.0, D_, std::abs(m.d)});
   if (vp > 0) {
     m.T = m.t + std::max(0.0, D_ - m.d) / vp;
@@ -239,15 +246,25 @@ JerkSegment::Member JerkSegment::member(double vp) const {
   return m;
 }
 
-/// The peak velocity in (lo.vp, hi.vp) where the no-cruise distance equals D (Illinois method), returned on the
-/// side whose member is valid (the cruise that completes D is ≥ 0).
+JerkSegment::Member JerkSegment::member_one_sign(double am) const {
+  Member m;
+  m.vp = am;
+  m.one_sign = true;
+  shape(build_one_sign(am), m);
+  m.T = m.t;
+  m.valid = m.shape_ok && std::abs(m.d - D_) <= 1e-11 * std::max(1.0, D_);
+  return m;
+}
+
+/// The parameter in (lo.vp, hi.vp) where the no-cruise distance equals D (Illinois method), returned on the side
+/// whose member is valid (family A: the cruise that completes D is ≥ 0).
 double JerkSegment::root(Member lo, Member hi) const {
   double flo = lo.d - D_, fhi = hi.d - D_;
   int side = 0;
   for (int it = 0; it < 100 && hi.vp - lo.vp > 1e-15 * V_; ++it) {
     const double x = (lo.vp * fhi - hi.vp * flo) / (fhi - flo);
     const double mid = (x > lo.vp && x < hi.vp) ? x : 0.5 * (lo.vp + hi.vp);
-    const Member m = member(mid);
+    const Member m = lo.one_sign ? member_one_sign(mid) : member(mid);
     const double f = m.d - D_;
     if (f == 0) return mid;
     if ((f < 0) == (flo < 0)) {
@@ -262,6 +279,7 @@ double JerkSegment::root(Member lo, Member hi) const {
       side = 1;
     }
   }
+  if (lo.one_sign) return std::abs(lo.d - D_) <= std::abs(hi.d - D_) ? lo.vp : hi.vp;
   return member(lo.vp).valid ? lo.vp : hi.vp;
 }
 
@@ -332,6 +350,29 @@ void JerkSegment::evaluate() {
     if (i + 1 < n_members_ && members_[i + 1].valid)
       add_interval(std::min(m.T, members_[i + 1].T), std::max(m.T, members_[i + 1].T));
   }
+  // Family B (jerk-limited only): the turning acceleration am on a grid over [−A, A]; each root of d(am) = D is a
+  // member reaching the target, with its own duration (an isolated point among the durations).
+  n_one_sign_ = 0;
+  if (std::isfinite(J_)) {
+    constexpr std::size_t kTurns = 16;
+    Member prev_b;
+    for (std::size_t i = 0; i <= kTurns; ++i) {
+      const Member m = member_one_sign(A_ * (2.0 * static_cast<double>(i) / kTurns - 1));
+      if (i > 0 && crosses(prev_b, m) && n_one_sign_ < one_sign_.size()) {
+        const Member r = member_one_sign(root(prev_b, m));
+        if (r.valid) one_sign_[n_one_sign_++] = r;
+      }
+      prev_b = m;
+    }
+    for (std::size_t i = 0; i < n_one_sign_; ++i) {
+      add_interval(one_sign_[i].T, one_sign_[i].T);
+      if (one_sign_[i].T < t_min_) {
+        t_min_ = one_sign_[i].T;
+        best_ = i;
+        best_one_sign_ = true;
+      }
+    }
+  }
   if (!std::isfinite(t_min_)) {
     status_ = ProfileStatus::NoMotion;
     n_intervals_ = 0;
@@ -362,6 +403,7 @@ double JerkSegment::next_admitted(double duration) const {
 }
 
 Profile JerkSegment::fastest() const {
+  if (best_one_sign_) return build_one_sign(one_sign_[best_].vp);
   const Member& m = members_[best_];
   return build(m.vp, m.T - m.t);
 }
@@ -386,7 +428,16 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     return ok;
   };
   Profile out;
-  for (std::size_t i = 0; i < n_members_; ++i) {
+  for (std::size_t i = 0; i < n_one_sign_; ++i)  // an isolated duration of family B
+    if (one_sign_[i].T == T) {
+      const Profile p = build_one_sign(one_sign_[i].vp);
+      const KinState e = p.end();
+      if (std::abs(e.p - to_.p) <= tol && std::abs(e.v - to_.v) <= 1e-9 * V_ && std::abs(e.a - to_.a) <= 1e-9 * A_) {
+        out = p;
+        break;
+      }
+    }
+  for (std::size_t i = 0; i < n_members_ && out.count == 0; ++i) {
     const Member& a = members_[i];
     if (!a.valid) continue;
     if (a.T == T && accept(a, out)) break;

@@ -46,8 +46,8 @@ void expect_sound(const plan::Task& t, const scheme::Solved& r, const std::vecto
   if (!t.allow_wind_up)
     for (std::size_t j = 0; j < t.joints(); ++j)
       if (may_wind_up.empty() || !may_wind_up[j])
-      ASSERT_LE(trajectory::wind_up(r.trajectory.joint(j), plan::joint_path(t, j), r.durations), 1e-9)
-          << t.name << " joint " << j + 1;
+        ASSERT_LE(trajectory::wind_up(r.trajectory.joint(j), plan::joint_path(t, j), r.durations), 1e-9)
+            << t.name << " joint " << j + 1;
   if (t.start_state.empty() && t.end_state.empty()) {
     ASSERT_LE(r.trajectory.duration(), stop_cycle(t) * (1 + 1e-9)) << t.name;  // both may be slowed by ~1e-12
     ASSERT_GE(r.trajectory.duration(), plan::jerk_aware_lower_bound(t).cycle * (1 - 1e-12)) << t.name;

@@ -22,6 +22,7 @@ namespace armtraj::scheme {
 struct SmoothOptions {
   int levels = 16;                       ///< step sizes 2^-1 … 2^-levels of each state's range
   int sweeps = 6;                        ///< at most this many sweeps over the waypoints per step size
+  int passes = 1;                        ///< runs of the step schedule (pass p starts at step 2^-(p+1))
   std::size_t max_evaluations = 400000;  ///< budget of trial moves (each re-solves two segments of one joint)
 };
 

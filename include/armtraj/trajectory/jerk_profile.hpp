@@ -81,13 +81,19 @@ class JerkSegment {
 
  private:
   struct Member {
-    double vp = 0, d = 0, t = 0;  // peak velocity, no-cruise distance and time (mirrored: D ≥ 0)
+    double vp = 0, d = 0, t = 0;  // parameter (A: peak velocity, B: turning acceleration), no-cruise distance and
+                                  // time (mirrored: D ≥ 0)
     double T = 0;                 // duration with the cruise that completes D (+∞ at vp = 0 when d < D)
     bool shape_ok = false;        // velocity within the limits (and of one sign in monotone mode)
-    bool valid = false;           // shape_ok and cruise ≥ 0
+    bool valid = false;           // shape_ok and cruise ≥ 0 (B: and d = D)
+    bool one_sign = false;        // a member of family B
   };
+  void change(Profile& p, double v0, double a0, double vt, double at) const;
   [[nodiscard]] Profile build(double vp, double cruise) const;
+  [[nodiscard]] Profile build_one_sign(double am) const;
+  void shape(const Profile& p, Member& m) const;
   [[nodiscard]] Member member(double vp) const;
+  [[nodiscard]] Member member_one_sign(double am) const;
   [[nodiscard]] double root(Member lo, Member hi) const;
   [[nodiscard]] bool crosses(const Member& a, const Member& b) const;
   void refine(const Member& a, const Member& b, int depth);
@@ -102,6 +108,9 @@ class JerkSegment {
   std::size_t best_ = 0;
   std::array<Member, kMembers> members_{};  // sorted by vp
   std::size_t n_members_ = 0;
+  std::array<Member, 16> one_sign_{};  // family B members that reach the target (isolated durations)
+  std::size_t n_one_sign_ = 0;
+  bool best_one_sign_ = false;
   std::array<std::array<double, 2>, 3 * kMembers> intervals_{};
   std::size_t n_intervals_ = 0;
 };

@@ -20,7 +20,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Moves of one waypoint state per trial, in units of the step: along v, along a, and the diagonals (the minimal
 /// durations have kinks where a profile changes its kind; a diagonal step passes where axis steps stall).
 constexpr double kMoves[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
-constexpr double kTau = 0.0;
 constexpr double kInside = 4e-12;  // relative margin of the planned limits  // [s] temperature of the segment cost at
                                    // the first level (halved with the step)
 using trajectory::JerkSegment;
@@ -141,23 +140,40 @@ class Search {
   /// Pattern search over the waypoint coordinates; returns the evaluations spent.
   std::size_t run() {
     std::size_t evals = 0;
-    for (int level = 1; level <= opt_.levels; ++level) {
-      const double h = std::ldexp(1.0, -level);
-      tau_ = level < opt_.levels ? kTau * h : 0.0;
-      for (int sweep = 0; sweep < opt_.sweeps; ++sweep) {
-        bool improved = false;
-        for (std::size_t k = 1; k + 1 < n_; ++k)
-          for (std::size_t j = 0; j < nj_; ++j)
-            for (const auto& m : kMoves) {
-              if (evals >= opt_.max_evaluations) return evals;
-              const int r = try_move(j, k, m[0] * h, m[1] * h);
-              evals += r >= 0;
-              improved = improved || r == 1;
-            }
-        if (!improved) break;
+    for (int pass = 0; pass < opt_.passes; ++pass)
+      for (int level = 1 + pass; level <= opt_.levels; ++level) {
+        const double h = std::ldexp(1.0, -level);
+        for (int sweep = 0; sweep < opt_.sweeps; ++sweep) {
+          bool improved = false;
+          for (std::size_t k = 1; k + 1 < n_; ++k)
+            for (std::size_t j = 0; j < nj_; ++j)
+              for (const auto& m : kMoves) {
+                if (evals >= opt_.max_evaluations) return evals;
+                const int r = try_move(j, k, m[0] * h, m[1] * h);
+                evals += r >= 0;
+                improved = improved || r == 1;
+              }
+          if (!improved) break;
+        }
       }
-    }
     return evals;
+  }
+
+  /// Lets every joint pass its interior waypoints in any state (wind-up allowed): the same states in the free
+  /// coordinates, every segment's family re-evaluated in free mode (a superset: no duration gets longer).
+  void allow_wind_up() {
+    free_ = true;
+    for (std::size_t j = 0; j < nj_; ++j) {
+      auto& jp = plans_[j];
+      for (std::size_t k = 1; k + 1 < n_; ++k) {
+        double* x = &coords_[(j * n_ + k) * 2];
+        if (jp.pass[k] == Pass::Through) x[0] *= jp.dir[k];
+        if (jp.pass[k] == Pass::Turn) x[1] *= -jp.dir[k];
+        jp.pass[k] = Pass::Free;
+      }
+      for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
+    }
+    for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
   }
 
   [[nodiscard]] double cycle() const { return std::accumulate(T_.begin(), T_.end(), 0.0); }
@@ -214,7 +230,6 @@ class Search {
       const double si = sign_of(q[k] - q[k - 1]), so = sign_of(q[k + 1] - q[k]);
       if (si != 0 && si == so) jp.pass[k] = Pass::Through;
       if (si != 0 && so == -si) jp.pass[k] = Pass::Turn;
-      if (in_.allow_wind_up) jp.pass[k] = Pass::Free;
       jp.dir[k] = si;
     }
     if (!in_.start.empty()) jp.states[0] = {q[0], in_.start[j][0], in_.start[j][1]};
@@ -224,7 +239,7 @@ class Search {
 
   [[nodiscard]] JerkSegment segment(std::size_t j, std::size_t k, const KinState& a, const KinState& b) const {
     const bool free_ends = (k == 0 && !in_.start.empty()) || (k + 2 == n_ && !in_.end.empty());
-    return family(a, b, plans_[j].lim, free_ends, !in_.allow_wind_up);
+    return family(a, b, plans_[j].lim, free_ends, !free_);
   }
 
   /// Duration of segment k with joint `jx`'s family replaced by `alt` (jx = nj_: none replaced).
@@ -233,19 +248,6 @@ class Search {
     segs.clear();
     for (std::size_t j = 0; j < nj_; ++j) segs.push_back(j == jx ? alt : &plans_[j].segments[k]);
     return synchronized(segs);
-  }
-
-  /// The cost of segment k lasting T: T + τ·log Σ_j exp((t_j − T)/τ), t_j the joints' minimal durations (joint
-  /// jx's replaced by alt's when given). A smooth stand-in for the max: where joints tie on the slowest time, making
-  /// one of them faster already pays, so the next move on another can shorten the segment. τ → 0 over the levels.
-  [[nodiscard]] double cost(std::size_t k, std::size_t jx, const JerkSegment* alt, double T) const {
-    if (tau_ <= 0) return T;
-    double sum = 0;
-    for (std::size_t j = 0; j < nj_; ++j) {
-      const double t = (j == jx && alt ? alt : &plans_[j].segments[k])->min_duration();
-      sum += std::exp((t - T) / tau_);
-    }
-    return T + tau_ * std::log(sum);
   }
 
   /// Tries coordinate c (0: velocity, 1: acceleration) of joint j at waypoint k moved by d. Returns 1 when kept,
@@ -260,14 +262,20 @@ class Search {
     const double nv = std::clamp(x[0] + dv, vlo, 1.0), na = std::clamp(x[1] + da, alo, 1.0);
     if (nv == x[0] && na == x[1]) return -1;
     const KinState s = state_of(jp, k, jp.states[k].p, nv, na);
+    const double now = T_[k - 1] + T_[k];
     const JerkSegment before = segment(j, k - 1, jp.states[k - 1], s);
+    if (before.status() != trajectory::ProfileStatus::Ok) return 0;
+    const double t0 = duration_of(k - 1, j, &before);
+    // segment k lasts at least the other joints' minimal durations: no gain possible → no need to solve it
+    double others = 0;
+    for (std::size_t i = 0; i < nj_; ++i)
+      if (i != j) others = std::max(others, plans_[i].segments[k].min_duration());
+    if (!(now - t0 - others > 1e-13 * now)) return 0;
     const JerkSegment after = segment(j, k, s, jp.states[k + 1]);
-    if (before.status() != trajectory::ProfileStatus::Ok || after.status() != trajectory::ProfileStatus::Ok) return 0;
-    const double t0 = duration_of(k - 1, j, &before), t1 = duration_of(k, j, &after);
+    if (after.status() != trajectory::ProfileStatus::Ok) return 0;
+    const double t1 = duration_of(k, j, &after);
     if (!std::isfinite(t0 + t1)) return 0;
-    const double gain = cost(k - 1, j, nullptr, T_[k - 1]) + cost(k, j, nullptr, T_[k]) - cost(k - 1, j, &before, t0) -
-                        cost(k, j, &after, t1);
-    if (!(gain > 1e-13 * (T_[k - 1] + T_[k]))) return 0;
+    if (!(now - t0 - t1 > 1e-13 * now)) return 0;
     x[0] = nv;
     x[1] = na;
     jp.states[k] = s;
@@ -284,7 +292,7 @@ class Search {
   std::vector<JointPlan> plans_;
   std::vector<double> coords_;  // (joint, waypoint, {v, a})
   std::vector<double> T_;
-  double tau_ = 0;  // [s], temperature of cost()
+  bool free_ = false;  // wind-up allowed: every segment's family in free mode (with the position range)
   mutable std::vector<const JerkSegment*> scratch_;
 };
 }  // namespace
@@ -313,6 +321,10 @@ Solved Smooth::solve(const SolveContext& context) const {
                      "start_state");
   Solved out;
   out.evaluations = search.run();
+  if (input_.allow_wind_up) {  // continue from the best motion without wind-up
+    search.allow_wind_up();
+    out.evaluations += search.run();
+  }
   if (!search.build(out)) throw std::logic_error("smooth: a synchronized duration was admitted but not built");
   if (input_.start.empty() && input_.end.empty()) out = strictly_within(out, input_.limits);  // keeps moving ends
   // Never slower than stopping at every waypoint (the search starts there; this guards rounding in the families).
