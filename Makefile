@@ -11,7 +11,7 @@ FUZZ_SECONDS ?= 60
 
 PYTHON ?= /usr/bin/python3
 
-.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke style format bench docs clean python
+.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke style format bench docs clean python soak
 
 deps:
 	@missing=""; for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -68,6 +68,16 @@ fuzz: fuzz-build
 # The smoke run of `make test`: 20 s per harness.
 fuzz-smoke: fuzz-build
 	fuzz/run.sh 20
+
+# The long run of the state-to-state solver: SOAK_CASES random cases (default 10^7) in JOBS shards, then the
+# results-folder kill/race loops. `make test` runs the first 10^5 cases.
+SOAK_CASES ?= 10000000
+soak: build
+	@per=$$(( ($(SOAK_CASES) + $(JOBS) - 1) / $(JOBS) )); pids=""; \
+	for k in $$(seq 0 $$(( $(JOBS) - 1 ))); do \
+	  ./$(BUILD)/release/tests/armtraj_soak_jerk $$(( k * per )) $$per & pids="$$pids $$!"; \
+	done; fail=0; for p in $$pids; do wait $$p || fail=1; done; exit $$fail
+	tests/soak/output_folders.sh
 
 bench: build
 	./$(BUILD)/release/bench/armtraj_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

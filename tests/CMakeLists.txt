@@ -53,3 +53,9 @@ if(NOT ARMTRAJ_SANITIZE)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
   set_tests_properties(Install.FindPackageAndLink PROPERTIES TIMEOUT 300 DEPENDS "")
 endif()
+
+# The long run of the state-to-state solver (`make soak`, not a ctest).
+add_executable(armtraj_soak_jerk soak/jerk_profile_soak.cpp)
+target_link_libraries(armtraj_soak_jerk PRIVATE armtraj::armtraj fmt::fmt)
+target_include_directories(armtraj_soak_jerk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(armtraj_soak_jerk PRIVATE ${ARMTRAJ_WARNINGS} -Wno-conversion)

@@ -75,6 +75,11 @@ void bind_task(py::module_& m) {
       .def_readwrite("control_period", &plan::Task::control_period, "[s]")
       .def_readwrite("certify", &plan::Task::certify)
       .def_readwrite("smooth_jerk", &plan::Task::smooth_jerk, "[rad/s³] for jerk-limited schemes, or None")
+      .def_readwrite("allow_wind_up", &plan::Task::allow_wind_up,
+                     "smooth: pass reversal waypoints at speed (overshooting them within the ranges)")
+      .def_readwrite("start_state", &plan::Task::start_state,
+                     "smooth: per joint [velocity rad/s, acceleration rad/s²] at the first waypoint ([] = rest)")
+      .def_readwrite("end_state", &plan::Task::end_state, "smooth: the same at the last waypoint ([] = rest)")
       .def_property(
           "mode", [](const plan::Task& t) { return std::string(plan::to_string(t.mode)); },
           [](plan::Task& t, const std::string& s) { t.mode = util::parse_name<plan::Mode>(s, "mode"); })

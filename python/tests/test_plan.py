@@ -86,15 +86,24 @@ def test_a_task_built_in_python_plans_like_the_same_task_file(cli, tmp_path):
         json.loads(b.summary_json()), ("runtime_ms", "files", "name"))
 
 
+def twelve_waypoint_task():
+    """The paper arm through 12 seeded random waypoints (80 % of each range), the paper task's limits."""
+    r = armtraj.Robot.paper().joint_ranges
+    w = np.random.default_rng(4).uniform(0.8 * r[:, 0], 0.8 * r[:, 1], size=(12, 6))
+    return armtraj.Task(armtraj.Robot.paper(), w, 1.5, [2.0] * 6, smooth_jerk=20, name="twelve")
+
+
 def test_the_gil_is_released_while_planning():
-    # While C++ plans (~0.6 s), the main thread keeps running: with the GIL held it would stall for the whole
-    # call, so the longest pause between two of its steps bounds how much of the call held the GIL.
+    # While C++ plans (12 waypoints, wind-up allowed: ~0.2 s), the main thread keeps running: with the GIL held it
+    # would stall for the whole call, so the longest pause between two of its steps bounds how much held the GIL.
     done = threading.Event()
     span = {}
+    task = twelve_waypoint_task()
+    task.allow_wind_up = True
 
     def work():
         span["start"] = time.perf_counter()
-        armtraj.plan(armtraj.Task.paper(), method="smooth")
+        armtraj.plan(task, method="smooth")
         span["end"] = time.perf_counter()
         done.set()
 
@@ -107,3 +116,21 @@ def test_the_gil_is_released_while_planning():
     th.join()
     assert ticks > 1000
     assert longest < 0.25 * (span["end"] - span["start"]), "the main thread stalled while C++ planned"
+
+
+def test_smooth_wind_up_and_moving_end_states():
+    task = armtraj.Task.paper()
+    forbid = armtraj.plan(task, method="smooth")
+    task.allow_wind_up = True
+    allow = armtraj.plan(task, method="smooth")
+    assert allow.within_limits and forbid.within_limits
+    assert allow.total_time < forbid.total_time < 0.8 * armtraj.plan(armtraj.Task.paper(), method="stop").total_time
+    task.allow_wind_up = False
+    task.start_state = [[0.3 * (1 if b > a else -1), 0.0] for a, b in zip(task.waypoints[0], task.waypoints[1])]
+    moving = armtraj.plan(task, method="smooth")
+    t, q, qd, qdd = moving.sample(period=0.01)
+    np.testing.assert_allclose(qd[0], [s[0] for s in task.start_state], atol=1e-12)
+    np.testing.assert_allclose(qd[-1], 0, atol=1e-9)
+    assert moving.total_time < forbid.total_time, "a start already moving towards B arrives sooner"
+    with pytest.raises(armtraj.InputError, match="start"):
+        armtraj.plan(task, method="spline353")

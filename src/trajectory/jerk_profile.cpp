@@ -283,8 +283,10 @@ double JerkSegment::root(Member lo, Member hi) const {
   return member(lo.vp).valid ? lo.vp : hi.vp;
 }
 
+/// True when d − D changes sign strictly between a and b (a member already at a root, |d − D| ≤ 1e-13·D, does not).
 bool JerkSegment::crosses(const Member& a, const Member& b) const {
-  return a.shape_ok && b.shape_ok && ((a.d - D_) < 0) != ((b.d - D_) < 0);
+  const double tol = 1e-13 * std::max(1.0, D_), fa = a.d - D_, fb = b.d - D_;
+  return a.shape_ok && b.shape_ok && ((fa < -tol && fb > tol) || (fa > tol && fb < -tol));
 }
 
 /// Inserts the members strictly between grid neighbours a and b that the duration intervals need: the root of
@@ -292,17 +294,27 @@ bool JerkSegment::crosses(const Member& a, const Member& b) const {
 /// (judged from the midpoint and the three points' parabola), the midpoint and the bulge's roots, recursively.
 void JerkSegment::refine(const Member& a, const Member& b, int depth) {
   if (n_members_ + 4 > kMembers) return;
-  if (crosses(a, b)) {
-    members_[n_members_++] = member(root(a, b));
+  if (depth > 8) return;
+  if (crosses(a, b)) {  // the root, and what lies on either side of it (a bulge may touch the valid side)
+    const Member r = member(root(a, b));
+    refine(a, r, depth + 1);
+    if (n_members_ < kMembers) members_[n_members_++] = r;
+    refine(r, b, depth + 1);
     return;
   }
-  if (!a.valid || !b.valid || depth > 8) return;
+  if (!a.shape_ok || !b.shape_ok) return;
+  const double tol = 1e-13 * std::max(1.0, D_);
+  if (!a.valid && !b.valid) return;  // both past D: a valid dip in between is not looked for (only optimality)
   const Member mid = member(0.5 * (a.vp + b.vp));
-  // the parabola through (−1, a.d), (0, mid.d), (1, b.d): an interior maximum only when concave (c < 0) and its
-  // vertex −slope/c lies inside; then the bulge may pass D (the margin |c| covers the parabola's error)
-  const double c = a.d - 2 * mid.d + b.d, slope = (b.d - a.d) / 2;
-  const bool interior = c < 0 && std::abs(slope) < -c;
-  if (mid.valid && (!interior || mid.d - slope * slope / (2 * c) + std::abs(c) < D_)) return;
+  if (a.valid != b.valid) {  // a root next to a member past D: split where a valid stretch lies in between
+    if (!(mid.valid && std::abs(mid.d - D_) > tol)) return;
+  } else {
+    // both valid: the parabola through (−1, a.d), (0, mid.d), (1, b.d) has an interior maximum only when concave
+    // (c < 0) with its vertex −slope/c inside; then the bulge may pass D (the margin |c| covers its error)
+    const double c = a.d - 2 * mid.d + b.d, slope = (b.d - a.d) / 2;
+    const bool interior = c < 0 && std::abs(slope) < -c;
+    if (mid.valid && (!interior || mid.d - slope * slope / (2 * c) + std::abs(c) < D_)) return;
+  }
   refine(a, mid, depth + 1);
   if (n_members_ < kMembers) members_[n_members_++] = mid;
   refine(mid, b, depth + 1);

@@ -1,16 +1,18 @@
 #pragma once
 /// @file jerk_profile.hpp
-/// The third-order state-to-state motion of one joint (docs/method.md §12): from (p0, v0, a0) to (p1, v1, a1)
+/// The third-order state-to-state motion of one joint (docs/method.md §12.1): from (p0, v0, a0) to (p1, v1, a1)
 /// under |q̇| ≤ V, |q̈| ≤ A, |jerk| ≤ J (J = +∞: acceleration may jump), as at most seven constant-jerk phases.
 ///
-/// The family solved is the one time-optimal profiles of the UDDU/UDUD kind belong to when their acceleration
-/// passes through zero: a time-optimal velocity change from (v0, a0) to (vp, 0) (eq. 12.1), a cruise at the peak
-/// velocity vp, and a time-optimal velocity change from (vp, 0) to (v1, a1). For each vp the no-cruise distance
-/// d(vp) and time t(vp) are closed forms; the cruise covers D − d(vp) at vp. The solver evaluates the family on a
-/// fixed grid of vp (plus the zero-cruise roots d(vp) = D, found by the Illinois method), which gives
-///  - the minimal duration (the fastest grid or root member), and
-///  - every duration the family can take, as a union of intervals: between two members the duration is continuous
-///    in vp, so a duration T between theirs is met by the vp solving d(vp) + vp·(T − t(vp)) = D (bisection).
+/// Two families (time-optimal profiles are jerk bang-bang with at most two switches plus arcs at ±A or ±V):
+///  A. the acceleration passes through zero: a time-optimal velocity change from (v0, a0) to (vp, 0) (eq. 12.1), a
+///     cruise at the peak velocity vp, and a time-optimal velocity change from (vp, 0) to (v1, a1);
+///  B. one sign: a velocity change to (vm, am), the acceleration turning at am without reaching zero, then one ramp
+///     at the jerk limit to a1 (isolated durations).
+/// For each vp (am) the no-cruise distance d and time t are closed forms. The solver evaluates the families on
+/// fixed grids plus the roots d = D (Illinois method), which gives
+///  - the minimal duration (the fastest member), and
+///  - every duration the family can take, as a union of intervals: between two valid members of A the duration is
+///    continuous in vp, so a duration T between theirs is met by the vp solving d(vp) + vp·(T − t(vp)) = D.
 /// In monotone mode (the default) vp and the velocity throughout keep the sign of D: the joint never moves
 /// against its direction, so it cannot wind up and stays between its end positions. Every profile returned has
 /// been checked against the limits phase by phase; its end state is the target up to rounding.
@@ -79,7 +81,7 @@ class JerkSegment {
   /// Capacity of the family's grid (members evaluated) and of the duration intervals: no allocation per segment.
   static constexpr std::size_t kMembers = 128;
 
- private:
+ public:
   struct Member {
     double vp = 0, d = 0, t = 0;  // parameter (A: peak velocity, B: turning acceleration), no-cruise distance and
                                   // time (mirrored: D ≥ 0)
