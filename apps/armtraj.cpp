@@ -108,11 +108,9 @@ void print_table(const plan::PlanOutput& out) {
           r.optimizer, fmt_num(r.optimum_lower), fmt_num(r.optimum_upper), fmt_num(r.gap));
   for (const auto& r : out.results)
     if (std::isfinite(r.reference))
-      fmt::print(
-          "{}: cycle {} s = {:.3f} × the optimal 3-5-3 cycle under the same limits ({} s), {:.3f} × the physical "
-          "bound\n",
-          r.optimizer, fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference),
-          r.total_time / r.lower_bound);
+      fmt::print("{}: cycle {} s = {:.3f} × stopping at every waypoint ({} s); wind-up {}\n", r.optimizer,
+                 fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference),
+                 out.task.allow_wind_up ? "allowed" : "none (no joint moves against a run of its waypoints)");
 }
 
 int cmd_fk(const std::string& robot_file, const io::ChainEnds& ends, const std::string& qtext, bool json) {

@@ -85,7 +85,9 @@ void bind_plan(py::module_& m) {
           [](const plan::MethodResult& r) { return py::make_tuple(maybe(r.optimum_lower), maybe(r.optimum_upper)); },
           "(lower, upper): the optimal cycle lies within [s] (None when no certificate applies)")
       .def_readonly("lower_bound", &plan::MethodResult::lower_bound, "physical lower bound of the cycle [s]")
-      .def_property_readonly("reference", [](const plan::MethodResult& r) { return maybe(r.reference); })
+      .def_property_readonly(
+          "reference", [](const plan::MethodResult& r) { return maybe(r.reference); },
+          "smooth: the stop baseline's cycle [s] (stopping at every waypoint), or None")
       .def_readonly("within_limits", &plan::MethodResult::within_limits, "every limit holds (exact check)")
       .def_readonly("evaluations", &plan::MethodResult::evaluations)
       .def_readonly("runtime_ms", &plan::MethodResult::runtime_ms, "optimizer wall time [ms]")

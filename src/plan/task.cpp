@@ -80,11 +80,11 @@ void Task::check() const {
       const auto& L = limits.at(j);
       const double v = (*st)[j][0], a = (*st)[j][1];
       if (!(std::abs(v) <= L.max_velocity))
-        throw std::invalid_argument(fmt::format("{}.velocity joint {} is {} rad/s, expected |v| <= {} (its limit)", key,
-                                                j + 1, v, L.max_velocity));
+        throw std::invalid_argument(
+            fmt::format("{}.velocity joint {} is {} rad/s, expected |v| <= {}", key, j + 1, v, L.max_velocity));
       if (!(std::abs(a) <= L.max_acceleration))
-        throw std::invalid_argument(fmt::format("{}.acceleration joint {} is {} rad/s², expected |a| <= {} (its limit)",
-                                                key, j + 1, a, L.max_acceleration));
+        throw std::invalid_argument(fmt::format("{}.acceleration joint {} is {} rad/s^2, expected |a| <= {}", key,
+                                                j + 1, a, L.max_acceleration));
     }
   }
   const auto moving = [](const std::vector<std::array<double, 2>>& st) {

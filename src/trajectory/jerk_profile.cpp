@@ -9,7 +9,7 @@ namespace armtraj::trajectory {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kLinear = 24;     // vp = V·i/24, i = 1..24
-constexpr std::size_t kGeometric = 20;  // vp = V/24 · 2^−k, k = 1..20 (durations up to ~10⁶× the cruise time at V)
+constexpr std::size_t kGeometric = 20;  // vp = V/24 · 2^−k, k = 1..20 (durations ~10⁶× the cruise time at V)
 
 /// Appends a phase unless it is empty (an infinite jerk only ever comes with a zero duration).
 void push(Profile& p, double duration, double jerk, double a) {
@@ -154,9 +154,9 @@ JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLi
 
 /// Appends the time-optimal velocity change (v0, a0) → (vt, at) in mirrored coordinates (×s for real ones): the
 /// acceleration ramps at the jerk limit to a peak b and back to at, holding at A if b would pass it (eq. 12.1:
-/// b = √(J·w + (b0² + bt²)/2), hold (w − (2A² − b0² − bt²)/(2J))/A, with w = dir·(vt − v0), b0 = dir·a0,
-/// bt = dir·at, dir = +1 when vt − v0 is at least the change of a direct ramp a0 → at). No jerk limit: one phase at
-/// ±A.
+/// b = √(J·w + (b0² + bt²)/2), hold (w − (2A² − b0² − bt²)/(2J))/A, with w = dir·(vt − v0),
+/// b0 = dir·a0, bt = dir·at, dir = +1 when vt − v0 is at least the change of a direct ramp a0 → at).
+/// No jerk limit: one phase at ±A.
 void JerkSegment::change(Profile& p, double v0, double a0, double vt, double at) const {
   const double s = sign_, A = A_, J = J_, dv = vt - v0;
   if (!std::isfinite(J)) {
@@ -210,7 +210,8 @@ void JerkSegment::shape(const Profile& p, Member& m) const {
   if (sign_ < 0) std::swap(lo, hi);
   const double tol = 1e-12 * V_;
   m.shape_ok = hi <= V_ + tol && lo >= -V_ - tol && (!monotone_ || lo >= -tol);
-  if (m.shape_ok && !monotone_ && (std::isfinite(lower_) || std::isfinite(upper_))) {
+  // A profile whose velocity keeps the sign of D moves monotonically between the two (in-range) end positions.
+  if (m.shape_ok && !monotone_ && lo < -tol && (std::isfinite(lower_) || std::isfinite(upper_))) {
     // The departure runs from the start; the arrival ends at the target whatever the cruise, so its positions are
     // those of the no-cruise profile shifted by the distance the cruise covers, (D − d) in mirrored coordinates.
     double qlo = kInf, qhi = -kInf;
@@ -283,7 +284,7 @@ double JerkSegment::root(Member lo, Member hi) const {
   return member(lo.vp).valid ? lo.vp : hi.vp;
 }
 
-/// True when d − D changes sign strictly between a and b (a member already at a root, |d − D| ≤ 1e-13·D, does not).
+/// True when d − D changes sign strictly between a and b (a member at a root, |d − D| ≤ 1e-13·D, does not).
 bool JerkSegment::crosses(const Member& a, const Member& b) const {
   const double tol = 1e-13 * std::max(1.0, D_), fa = a.d - D_, fb = b.d - D_;
   return a.shape_ok && b.shape_ok && ((fa < -tol && fb > tol) || (fa > tol && fb < -tol));

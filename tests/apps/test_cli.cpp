@@ -333,6 +333,40 @@ TEST(CliBadInput, LimitsNoDurationCanSatisfy) {
   const auto p = write("infeasible.yaml", replace(paper_task_text(), "max_duration: 10", "max_duration: 0.3"));
   expect_input_error("plan --task " + p.string(), "no segment durations");
 }
+TEST(CliBadInput, SmoothWindUpAndMovingEnds) {
+  auto bad =
+      write("windup.yaml", replace(paper_task_text(), "method: spline353", "method: smooth\nwind_up: sometimes"));
+  expect_input_error("plan --task " + bad.string(), "wind_up: value 'sometimes', expected allow or forbid");
+  expect_input_error("plan --method smooth --wind-up maybe", "--wind-up");
+  const std::string moving = "start:\n  velocity: [0.1, 0, 0, 0, 0, 0]\n";
+  bad = write("start_count.yaml",
+              replace(paper_task_text(), "method: spline353", "method: smooth\nstart:\n  velocity: [0.1, 0]"));
+  expect_input_error("plan --task " + bad.string(), "start.velocity");
+  bad = write("start_fast.yaml", replace(paper_task_text(), "method: spline353",
+                                         "method: smooth\nstart:\n  velocity: [9, 0, 0, 0, 0, 0]"));
+  expect_input_error("plan --task " + bad.string(), "start.velocity joint 1 is 9 rad/s, expected |v| <= 1.5");
+  bad = write("start_353.yaml", replace(paper_task_text(), "method: spline353", "method: spline353\n" + moving));
+  expect_input_error("plan --task " + bad.string(), "start: the spline353 method plans from and to rest");
+}
+TEST(Cli, SmoothPlansFromAMovingStartAndWithWindUpAllowed) {
+  const auto p =
+      write("moving.yaml", replace(paper_task_text(), "method: spline353",
+                                   "method: smooth\nwind_up: allow\nstart:\n  velocity: [0.2, 0, 0, 0, 0, 0]"));
+  const auto out = scratch() / "moving_out";
+  fs::remove_all(out);
+  const CliRun r = run("plan --quiet --task " + p.string() + " --outputs json,csv --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  const auto& res = j["results"].back();
+  EXPECT_EQ(res["method"], "smooth");
+  EXPECT_TRUE(res["within_limits"].get<bool>());
+  std::ifstream csv(out / "trajectory_smooth.csv");
+  std::string line;
+  std::getline(csv, line);
+  while (line.rfind('#', 0) == 0 || line.rfind("t,", 0) == 0) std::getline(csv, line);
+  EXPECT_EQ(line.rfind("0,", 0), 0u) << line;
+  EXPECT_NE(line.find(",0.2,"), std::string::npos) << "joint 1 starts at 0.2 rad/s: " << line;
+}
 TEST(CliBadInput, UnknownOptimizerInFileAndFlag) {
   const auto p = write("optimizer.yaml", replace(paper_task_text(), "[gkso, pso, ipso]", "[gkso, sa]"));
   expect_input_error("plan --task " + p.string(), "unknown optimizer 'sa'");

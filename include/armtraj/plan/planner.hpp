@@ -44,8 +44,8 @@ struct MethodResult {
   double optimum_upper = std::numeric_limits<double>::quiet_NaN();
   double gap = std::numeric_limits<double>::quiet_NaN();  ///< total_time − optimum_lower ≥ 0 [s]
   double lower_bound = 0;  ///< physical lower bound of the cycle (bang-bang, plan/bound.hpp) [s]
-  /// Schemes with their own solver: the figure they measure themselves against (smooth: the optimal 3-5-3 /
-  /// N-waypoint cycle under the same limits it started from) [s]; NaN otherwise.
+  /// Schemes with their own solver: the figure they measure themselves against (smooth: the cycle of the `stop`
+  /// baseline, stopping at every waypoint, under the same limits) [s]; NaN otherwise.
   double reference = std::numeric_limits<double>::quiet_NaN();
   std::size_t evaluations = 0;
   double runtime_ms = 0;  ///< optimizer wall time [ms] (the only non-deterministic figure)

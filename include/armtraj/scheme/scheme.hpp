@@ -51,7 +51,7 @@ struct Solved {
   trajectory::Trajectory trajectory;
   std::vector<double> durations;  ///< segment durations, shared by every joint of the group [s]
   std::size_t evaluations = 0;    ///< objective evaluations spent
-  /// A figure the scheme measures itself against (smooth: the 3-5-3 optimum it starts from) [s]; NaN if none.
+  /// A figure the scheme measures itself against (smooth: the `stop` baseline's cycle) [s]; NaN if none.
   double reference = std::numeric_limits<double>::quiet_NaN();
 };
 

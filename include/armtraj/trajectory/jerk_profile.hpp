@@ -1,7 +1,8 @@
 #pragma once
 /// @file jerk_profile.hpp
 /// The third-order state-to-state motion of one joint (docs/method.md §12.1): from (p0, v0, a0) to (p1, v1, a1)
-/// under |q̇| ≤ V, |q̈| ≤ A, |jerk| ≤ J (J = +∞: acceleration may jump), as at most seven constant-jerk phases.
+/// under |q̇| ≤ V, |q̈| ≤ A, |jerk| ≤ J (J = +∞: the acceleration may jump), as at most seven constant-jerk
+/// phases.
 ///
 /// Two families (time-optimal profiles are jerk bang-bang with at most two switches plus arcs at ±A or ±V):
 ///  A. the acceleration passes through zero: a time-optimal velocity change from (v0, a0) to (vp, 0) (eq. 12.1), a
@@ -103,7 +104,8 @@ class JerkSegment {
   void evaluate();
 
   KinState from_, to_;
-  double V_, A_, J_, lower_, upper_, sign_ = 1, D_ = 0;  // mirrored problem: D_ = sign_·(p1 − p0) ≥ 0 (monotone mode)
+  // mirrored problem: D_ = sign_·(p1 − p0) ≥ 0
+  double V_, A_, J_, lower_, upper_, sign_ = 1, D_ = 0;
   bool monotone_;
   ProfileStatus status_ = ProfileStatus::Ok;
   double t_min_ = 0;

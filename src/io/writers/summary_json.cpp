@@ -33,7 +33,7 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, dou
   j["optimum_interval"] = {num(r.optimum_lower), num(r.optimum_upper)};
   j["lower_bound"] = r.lower_bound;
   const auto* s = scheme::find_scheme(r.method);
-  if (s && s->own_solver && r.optimizer == s->name) j["reference_353_optimum"] = num(r.reference);
+  if (s && s->own_solver && r.optimizer == s->name) j["stop_cycle"] = num(r.reference);
   j["bound_ratio"] = r.lower_bound > 0 ? num(r.total_time / r.lower_bound) : nlohmann::json(nullptr);
   j["jerk_bound_ratio"] = jerk_bound > 0 ? num(r.total_time / jerk_bound) : nlohmann::json(nullptr);
   j["evaluations"] = r.evaluations;

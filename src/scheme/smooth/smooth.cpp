@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -129,7 +130,7 @@ Solved strictly_within(const Solved& s, const std::vector<trajectory::JointLimit
 
 class Search {
  public:
-  Search(const Input& in, const SmoothOptions& opt) : in_(in), opt_(opt), n_(in.points()), nj_(in.joints()) {
+  Search(const Input& in, const SmoothOptions& opt) : in_(&in), opt_(&opt), n_(in.points()), nj_(in.joints()) {
     plans_.resize(nj_);
     coords_.assign(nj_ * n_ * 2, 0.0);
     for (std::size_t j = 0; j < nj_; ++j) setup(j);
@@ -137,18 +138,19 @@ class Search {
     for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
   }
 
-  /// Pattern search over the waypoint coordinates; returns the evaluations spent.
-  std::size_t run() {
+  /// Pattern search over the waypoint coordinates with steps 2^-first_level … 2^-last_level; returns the
+  /// evaluations spent.
+  std::size_t run(int first_level, int last_level) {
     std::size_t evals = 0;
-    for (int pass = 0; pass < opt_.passes; ++pass)
-      for (int level = 1 + pass; level <= opt_.levels; ++level) {
+    for (int pass = 0; pass < opt_->passes; ++pass)
+      for (int level = first_level + pass; level <= last_level; ++level) {
         const double h = std::ldexp(1.0, -level);
-        for (int sweep = 0; sweep < opt_.sweeps; ++sweep) {
+        for (int sweep = 0; sweep < opt_->sweeps; ++sweep) {
           bool improved = false;
           for (std::size_t k = 1; k + 1 < n_; ++k)
             for (std::size_t j = 0; j < nj_; ++j)
               for (const auto& m : kMoves) {
-                if (evals >= opt_.max_evaluations) return evals;
+                if (evals >= opt_->max_evaluations) return evals;
                 const int r = try_move(j, k, m[0] * h, m[1] * h);
                 evals += r >= 0;
                 improved = improved || r == 1;
@@ -174,6 +176,31 @@ class Search {
       for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
     }
     for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
+  }
+
+  /// Free mode: moves every interior state to a random point of its range (drawn from g); false, leaving the
+  /// states as they were, when the new states cannot be synchronized.
+  bool scatter(std::mt19937_64& g) {
+    const auto saved_plans = plans_;
+    const auto saved_coords = coords_;
+    const auto saved_T = T_;
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t j = 0; j < nj_; ++j) {
+      auto& jp = plans_[j];
+      for (std::size_t k = 1; k + 1 < n_; ++k) {
+        double* x = &coords_[(j * n_ + k) * 2];
+        x[0] = u(g);
+        x[1] = std::isfinite(jp.lim.max_jerk) ? u(g) : 0.0;
+        jp.states[k] = state_of(jp, k, jp.states[k].p, x[0], x[1]);
+      }
+      for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
+    }
+    for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
+    if (std::isfinite(cycle())) return true;
+    plans_ = saved_plans;
+    coords_ = saved_coords;
+    T_ = saved_T;
+    return false;
   }
 
   [[nodiscard]] double cycle() const { return std::accumulate(T_.begin(), T_.end(), 0.0); }
@@ -215,9 +242,9 @@ class Search {
  private:
   void setup(std::size_t j) {
     auto& jp = plans_[j];
-    const auto& q = in_.waypoints[j];
+    const auto& q = in_->waypoints[j];
     // Planned a hair inside the limits, so that rounding in the polynomial pieces never puts a peak over one.
-    jp.lim = in_.limits[j];
+    jp.lim = in_->limits[j];
     jp.lim.max_velocity *= 1 - kInside;
     jp.lim.max_acceleration *= 1 - kInside;
     jp.lim.max_jerk *= 1 - kInside;
@@ -232,13 +259,13 @@ class Search {
       if (si != 0 && so == -si) jp.pass[k] = Pass::Turn;
       jp.dir[k] = si;
     }
-    if (!in_.start.empty()) jp.states[0] = {q[0], in_.start[j][0], in_.start[j][1]};
-    if (!in_.end.empty()) jp.states[n_ - 1] = {q[n_ - 1], in_.end[j][0], in_.end[j][1]};
+    if (!in_->start.empty()) jp.states[0] = {q[0], in_->start[j][0], in_->start[j][1]};
+    if (!in_->end.empty()) jp.states[n_ - 1] = {q[n_ - 1], in_->end[j][0], in_->end[j][1]};
     for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments.push_back(segment(j, k, jp.states[k], jp.states[k + 1]));
   }
 
   [[nodiscard]] JerkSegment segment(std::size_t j, std::size_t k, const KinState& a, const KinState& b) const {
-    const bool free_ends = (k == 0 && !in_.start.empty()) || (k + 2 == n_ && !in_.end.empty());
+    const bool free_ends = (k == 0 && !in_->start.empty()) || (k + 2 == n_ && !in_->end.empty());
     return family(a, b, plans_[j].lim, free_ends, !free_);
   }
 
@@ -286,8 +313,8 @@ class Search {
     return 1;
   }
 
-  const Input& in_;
-  const SmoothOptions& opt_;
+  const Input* in_;
+  const SmoothOptions* opt_;
   std::size_t n_, nj_;
   std::vector<JointPlan> plans_;
   std::vector<double> coords_;  // (joint, waypoint, {v, a})
@@ -306,7 +333,7 @@ Smooth::Smooth(Input input, SmoothOptions options) : input_(std::move(input)), o
     for (std::size_t j = 0; j < s.size(); ++j) {
       const auto& L = input_.limits[j];
       if (!(std::abs(s[j][0]) <= L.max_velocity) || !(std::abs(s[j][1]) <= L.max_acceleration))
-        throw std::invalid_argument(fmt::format("{}: joint {} state ({}, {}) outside |v| ≤ {}, |a| ≤ {}", what, j + 1,
+        throw std::invalid_argument(fmt::format("{}: joint {} state ({}, {}) outside |v| <= {}, |a| <= {}", what, j + 1,
                                                 s[j][0], s[j][1], L.max_velocity, L.max_acceleration));
     }
   };
@@ -320,10 +347,24 @@ Solved Smooth::solve(const SolveContext& context) const {
     throw InputError("start_state: a joint cannot join its given start or end state to the neighbouring waypoint",
                      "start_state");
   Solved out;
-  out.evaluations = search.run();
-  if (input_.allow_wind_up) {  // continue from the best motion without wind-up
+  const int levels = options_.levels;
+  out.evaluations = search.run(1, levels);
+  if (input_.allow_wind_up) {
+    // Continue from the best motion without wind-up; then search coarsely from scattered states (seeded) and
+    // refine whichever start is best.
     search.allow_wind_up();
-    out.evaluations += search.run();
+    out.evaluations += search.run(1, levels);
+    const int coarse = std::min(levels, options_.coarse_levels);
+    std::mt19937_64 g(context.settings.seed);
+    Search best = search;
+    for (int start = 0; start < options_.starts; ++start) {
+      Search other = search;
+      if (!other.scatter(g)) continue;
+      out.evaluations += other.run(1, coarse);
+      if (other.cycle() < best.cycle()) best = std::move(other);
+    }
+    out.evaluations += best.run(coarse + 1, levels);
+    if (best.cycle() < search.cycle()) search = std::move(best);
   }
   if (!search.build(out)) throw std::logic_error("smooth: a synchronized duration was admitted but not built");
   if (input_.start.empty() && input_.end.empty()) out = strictly_within(out, input_.limits);  // keeps moving ends
@@ -335,6 +376,7 @@ Solved Smooth::solve(const SolveContext& context) const {
       out = strictly_within(stop, input_.limits);
       out.evaluations = evals;
     }
+    out.reference = stop.trajectory.duration();  // what passing the waypoints at speed buys
   }
   return out;
 }
