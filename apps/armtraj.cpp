@@ -89,11 +89,13 @@ void print_table(const plan::PlanOutput& out) {
   if (!out.results.empty())
     fmt::print("physical lower bound of the cycle (bang-bang, per joint): {} s\n",
                fmt_num(out.results.front().lower_bound));
+  const auto* scheme = scheme::find_scheme(out.task.method);
+  const bool no_wind_up = scheme && scheme->no_wind_up && !out.task.allow_wind_up;
   if (out.jerk_bound.cycle > out.bound.cycle)
     fmt::print(
-        "lower bound with jerk and shared arrival times, under the limits planned with: {} s "
+        "lower bound with jerk and shared arrival times{}, under the limits planned with: {} s "
         "(best cycle / bound: {:.3f})\n",
-        fmt_num(out.jerk_bound.cycle),
+        no_wind_up ? " (and rest where a joint reverses: no wind-up)" : "", fmt_num(out.jerk_bound.cycle),
         std::min_element(
             out.results.begin(), out.results.end(),
             [](const auto& a, const auto& b) {

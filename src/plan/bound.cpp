@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "armtraj/scheme/scheme.hpp"
 #include "armtraj/trajectory/scurve.hpp"
 
 namespace armtraj::plan {
@@ -114,14 +115,69 @@ double synchronized_bound(const Task& task, const std::vector<trajectory::JointL
 }
 }  // namespace
 
+namespace {
+bool moving_ends(const Task& task) {
+  for (const auto* st : {&task.start_state, &task.end_state})
+    for (const auto& x : *st)
+      if (x[0] != 0 || x[1] != 0) return true;
+  return false;
+}
+
+/// A moving start or end: each joint at least covers its path at its velocity limit.
+LowerBound path_bound(const Task& task, const std::vector<trajectory::JointLimits>& limits) {
+  LowerBound lb;
+  for (std::size_t j = 0; j < task.joints(); ++j) {
+    double path = 0;
+    for (std::size_t k = 0; k + 1 < task.waypoints.size(); ++k)
+      path += std::abs(task.waypoints[k + 1][j] - task.waypoints[k][j]);
+    lb.joint.push_back(path / limits[j].max_velocity);
+    lb.cycle = std::max(lb.cycle, lb.joint.back());
+  }
+  return lb;
+}
+
+/// Without wind-up (docs/method.md §12.5) a joint is at rest in velocity at the ends, where it reverses and next to
+/// a segment it does not move in. Segment k lasts at least, for every joint, the bang-bang time over its distance D
+/// with those ends (any acceleration, so no jerk limit is assumed): 2√(D/a) or D/v + v/a between two such points,
+/// √(2D/a) or D/v + v/(2a) from or to one, D/v otherwise; the cycle is at least the sum over segments.
+double segment_floors(const Task& task, const std::vector<trajectory::JointLimits>& limits) {
+  const auto& W = task.waypoints;
+  const std::size_t n = W.size();
+  const auto at_rest = [&](std::size_t j, std::size_t k) {
+    if (k == 0 || k + 1 == n) return true;
+    const double si = W[k][j] - W[k - 1][j], so = W[k + 1][j] - W[k][j];
+    return si == 0 || so == 0 || (si > 0) != (so > 0);
+  };
+  double cycle = 0;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    double T = 0;
+    for (std::size_t j = 0; j < task.joints(); ++j) {
+      const double D = std::abs(W[k + 1][j] - W[k][j]), v = limits[j].max_velocity, a = limits[j].max_acceleration;
+      const int rests = static_cast<int>(at_rest(j, k)) + static_cast<int>(at_rest(j, k + 1));
+      double t = D / v;
+      if (rests == 2) t = rest_to_rest_time(D, v, a);
+      if (rests == 1) t = D <= v * v / (2 * a) ? std::sqrt(2 * D / a) : D / v + v / (2 * a);
+      T = std::max(T, t);
+    }
+    cycle += T;
+  }
+  return cycle;
+}
+}  // namespace
+
 LowerBound physical_lower_bound(const Task& task) {
+  if (moving_ends(task)) return path_bound(task, task.limits);
   return runs_bound(task, task.limits, false);
 }
 
 LowerBound jerk_aware_lower_bound(const Task& task) {
   const auto limits = effective_limits(task);
+  if (moving_ends(task)) return path_bound(task, limits);
   LowerBound lb = runs_bound(task, limits, true);
   if (task.mode == Mode::Synchronized) lb.cycle = std::max(lb.cycle, synchronized_bound(task, limits));
+  const auto* s = scheme::find_scheme(task.method);
+  if (task.mode == Mode::Synchronized && s && s->no_wind_up && !task.allow_wind_up)
+    lb.cycle = std::max(lb.cycle, segment_floors(task, limits));
   return lb;
 }
 

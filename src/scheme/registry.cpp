@@ -12,11 +12,11 @@ std::vector<Entry>& builtin_schemes() {
        false, false, false, [](Input in) { return std::make_unique<Spline353>(in); }},
       {"smooth", "smooth (jerk-limited, time-optimal)",
        "third-order segments between searched waypoint states, synchronized, no wind-up", true, true, true,
-       [](Input in) { return std::make_unique<Smooth>(std::move(in)); }, true},
+       [](Input in) { return std::make_unique<Smooth>(std::move(in)); }, true, true},
       {"bspline", "quintic B-spline (C4)", "C4 quintic B-spline through the waypoints; knot intervals optimised", false,
        false, true, [](Input in) { return std::make_unique<BSpline>(in); }},
       {"stop", "stop at every waypoint", "time-optimal jerk-limited rest-to-rest through every waypoint (baseline)",
-       true, true, true, [](Input in) { return std::make_unique<Stop>(std::move(in)); }},
+       true, true, true, [](Input in) { return std::make_unique<Stop>(std::move(in)); }, false, true},
   };
   return r;
 }

@@ -310,11 +310,22 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
   if (a.valid != b.valid) {  // a root next to a member past D: split where a valid stretch lies in between
     if (!(mid.valid && std::abs(mid.d - D_) > tol)) return;
   } else {
-    // both valid: the parabola through (−1, a.d), (0, mid.d), (1, b.d) has an interior maximum only when concave
-    // (c < 0) with its vertex −slope/c inside; then the bulge may pass D (the margin |c| covers its error)
+    const bool ra = std::abs(a.d - D_) <= tol, rb = std::abs(b.d - D_) <= tol;
+    if (ra || rb) {  // a root at an end: d may rise past D right beside it, too close for the parabola to see
+      const Member probe = member(ra ? a.vp + (b.vp - a.vp) / 64 : b.vp - (b.vp - a.vp) / 64);
+      if (!probe.valid) {
+        refine(a, probe, depth + 1);
+        if (n_members_ < kMembers) members_[n_members_++] = probe;
+        refine(probe, b, depth + 1);
+        return;
+      }
+    }
+    // both valid: the parabola through (−1, a.d), (0, mid.d), (1, b.d), concave (c < 0) with its vertex −slope/c
+    // within 1.5 half-cells, estimates a bulge's top; the cell is kept whole when there is no bulge or its top
+    // stays below D by more than the parabola's error, taken as |c|
     const double c = a.d - 2 * mid.d + b.d, slope = (b.d - a.d) / 2;
-    const bool interior = c < 0 && std::abs(slope) < -c;
-    if (mid.valid && (!interior || mid.d - slope * slope / (2 * c) + std::abs(c) < D_)) return;
+    const bool bulge = c < 0 && std::abs(slope) < -1.5 * c;  // else d is monotone here: its top is a valid end
+    if (mid.valid && (!bulge || mid.d - slope * slope / (2 * c) + std::abs(c) < D_)) return;
   }
   refine(a, mid, depth + 1);
   if (n_members_ < kMembers) members_[n_members_++] = mid;
@@ -440,6 +451,22 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     if (ok) out = p;
     return ok;
   };
+  // Bisection on g between members a and b whose durations bracket T.
+  const auto bisect = [&](Member lo, Member hi, Profile& result) {
+    double glo = g(lo);
+    for (int it = 0; it < 200 && hi.vp - lo.vp > 1e-16 * V_; ++it) {
+      const Member m = member(0.5 * (lo.vp + hi.vp));
+      if (m.vp <= lo.vp || m.vp >= hi.vp) break;
+      const double gm = g(m);
+      if ((gm < 0) == (glo < 0)) {
+        lo = m;
+        glo = gm;
+      } else {
+        hi = m;
+      }
+    }
+    return accept(std::abs(glo) <= std::abs(g(hi)) ? lo : hi, result) || accept(lo, result) || accept(hi, result);
+  };
   Profile out;
   for (std::size_t i = 0; i < n_one_sign_; ++i)  // an isolated duration of family B
     if (one_sign_[i].T == T) {
@@ -458,20 +485,16 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     if (i + 1 >= n_members_ || !members_[i + 1].valid) continue;
     const Member& b = members_[i + 1];
     if (T < std::min(a.T, b.T) || T > std::max(a.T, b.T)) continue;
-    Member lo = a, hi = b;
-    double glo = g(lo);
-    for (int it = 0; it < 200 && hi.vp - lo.vp > 1e-16 * V_; ++it) {
-      const Member m = member(0.5 * (lo.vp + hi.vp));
-      if (m.vp <= lo.vp || m.vp >= hi.vp) break;
-      const double gm = g(m);
-      if ((gm < 0) == (glo < 0)) {
-        lo = m;
-        glo = gm;
-      } else {
-        hi = m;
-      }
+    if (bisect(a, b, out)) break;
+    // The cell's interior failed (d may touch D inside it): look at it on a finer grid of members.
+    constexpr int kSplit = 16;
+    Member prev = a;
+    for (int q = 1; q <= kSplit && out.count == 0; ++q) {
+      const Member m = q == kSplit ? b : member(a.vp + (b.vp - a.vp) * q / kSplit);
+      if (prev.valid && m.valid && T >= std::min(prev.T, m.T) && T <= std::max(prev.T, m.T)) (void)bisect(prev, m, out);
+      prev = m;
     }
-    if (accept(std::abs(glo) <= std::abs(g(hi)) ? lo : hi, out) || accept(lo, out) || accept(hi, out)) break;
+    if (out.count != 0) break;
   }
   if (out.count == 0 && !(D_ == 0 && from_.v == 0 && from_.a == 0 && to_.v == 0 && to_.a == 0))
     return fail(ProfileStatus::DurationBlocked);

@@ -31,7 +31,10 @@ double rest_to_reach_time(double distance, const trajectory::JointLimits& L);
 /// third-order rest-to-rest time (trajectory/scurve.hpp); other joints keep the bang-bang bound of their runs
 /// (`joint`). In synchronized mode the cycle also accounts for the shared arrival times: at least the earliest
 /// arrival at some waypoint plus the shortest remainder from it, each over the worst joint (docs/method.md §11).
-/// No trajectory within those limits is faster.
+/// For schemes that never wind up (smooth unless wind_up: allow, stop) also the sum over segments of the slowest
+/// joint's bang-bang time with the ends where it must be at rest (segment_floors, docs/method.md §12.5). With a
+/// moving start or end both bounds fall back to each joint's path length over its velocity limit.
+/// No trajectory within those limits (and of that kind) is faster.
 LowerBound jerk_aware_lower_bound(const Task& task);
 
 }  // namespace armtraj::plan

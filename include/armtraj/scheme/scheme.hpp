@@ -83,6 +83,7 @@ struct Entry {
   bool jerk_limited = false;       ///< applies the task's default jerk to joints without a jerk limit
   std::function<std::unique_ptr<Scheme>(Input)> make;
   bool moving_ends = false;  ///< plans from and to moving states (Input::start, Input::end)
+  bool no_wind_up = false;   ///< never moves a joint against a run of its waypoints unless Input::allow_wind_up
 };
 
 /// Every scheme: the built-in ones, then those added (in the order added).
