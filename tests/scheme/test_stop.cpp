@@ -1,5 +1,7 @@
 // The stop scheme and the jerk-aware lower bound: every segment is the slowest joint's time-optimal rest-to-rest
 // motion, every joint at rest at every waypoint; on random tasks every scheme's cycle is at least the bound.
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -63,7 +65,12 @@ TEST(Stop, PaperTaskStopsAtEveryWaypointInTheSlowestJointsMinimalTime) {
   EXPECT_NEAR(out.jerk_bound.joint[0], 2.83, 1e-12);  // joint 1 alone, A to D at rest
   // shared arrivals: reaching B takes joint 6 (1.05 rad from rest) 0.1 + 0.65 + 0.1 + (1.05 − 0.6375)/1.5 s, and the
   // rest from B takes joint 1 (2.19 rad to rest) 0.85 + (2.19 − 0.6375)/1.5 s
-  EXPECT_NEAR(out.jerk_bound.cycle, 0.85 + 0.4125 / 1.5 + 0.85 + 1.5525 / 1.5, 1e-9);
+  const double shared = 0.85 + 0.4125 / 1.5 + 0.85 + 1.5525 / 1.5;
+  // stop never winds up, so the segment floors apply too: joint 6 from rest at A to rest at B (1.05 rad, bang-bang
+  // triangle 2√(D/a)), joint 1 from B to C at its velocity limit, joint 4 from rest at C to rest at D
+  const double floors = 2 * std::sqrt(1.05 / 2) + 1.40 / 1.5 + 2 * std::sqrt(0.61 / 2);
+  EXPECT_NEAR(out.jerk_bound.cycle, std::max(shared, floors), 1e-9);
+  EXPECT_GT(floors, shared);
   EXPECT_GE(r.total_time, out.jerk_bound.cycle);
 }
 
