@@ -56,6 +56,9 @@ class Task:
     control_period: float
     certify: bool
     smooth_jerk: float | None
+    allow_wind_up: bool  # smooth: pass reversal waypoints at speed
+    start_state: list[list[float]]  # smooth: per joint [velocity, acceleration] at the first waypoint; [] = rest
+    end_state: list[list[float]]  # the same at the last waypoint
     waypoints: npt.NDArray[np.float64]
     joints: int
     robot: Robot
@@ -71,7 +74,7 @@ class Result:
     gap: float | None
     optimum_interval: tuple[float | None, float | None]
     lower_bound: float
-    reference: float | None
+    reference: float | None  # smooth: the stop baseline's cycle [s]
     within_limits: bool
     evaluations: int
     runtime_ms: float
