@@ -116,12 +116,8 @@ static void BM_CertifySynchronized(benchmark::State& st) {
 }
 BENCHMARK(BM_CertifySynchronized)->Unit(benchmark::kMillisecond);
 
-/// The smooth scheme on the paper task (jerk ≤ 20 rad/s³): the issue target for planning time. Argument 1: wind-up
-/// allowed (task key wind_up: allow).
-static void BM_SmoothPaperTask(benchmark::State& st) {
-  auto t = paper();
-  t.method = "smooth";
-  t.allow_wind_up = st.range(0) == 1;
+/// Plans task t with the smooth scheme in every iteration; the cycle as a counter.
+static void run_smooth(benchmark::State& st, const plan::Task& t) {
   const auto s = scheme::find_scheme("smooth")->make(plan::scheme_input(t, {}, plan::effective_limits(t)));
   double cycle = 0;
   for (auto _ : st) {
@@ -130,6 +126,15 @@ static void BM_SmoothPaperTask(benchmark::State& st) {
     benchmark::DoNotOptimize(r);
   }
   st.counters["cycle_s"] = cycle;
+}
+
+/// The smooth scheme on the paper task (jerk ≤ 20 rad/s³): the issue target for planning time. Argument 1: wind-up
+/// allowed (task key wind_up: allow).
+static void BM_SmoothPaperTask(benchmark::State& st) {
+  auto t = paper();
+  t.method = "smooth";
+  t.allow_wind_up = st.range(0) == 1;
+  run_smooth(st, t);
 }
 BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
@@ -146,14 +151,7 @@ static void BM_SmoothWaypoints(benchmark::State& st) {
       w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
     t.waypoints.push_back(w);
   }
-  const auto s = scheme::find_scheme("smooth")->make(plan::scheme_input(t, {}, plan::effective_limits(t)));
-  double cycle = 0;
-  for (auto _ : st) {
-    const auto r = s->solve({t.settings, t.certify_tolerance});
-    cycle = r.trajectory.duration();
-    benchmark::DoNotOptimize(r);
-  }
-  st.counters["cycle_s"] = cycle;
+  run_smooth(st, t);
 }
 BENCHMARK(BM_SmoothWaypoints)->Arg(4)->Arg(12)->Arg(50)->Unit(benchmark::kMillisecond);
 

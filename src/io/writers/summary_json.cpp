@@ -86,6 +86,10 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
                    {"certify_tolerance", t.certify_tolerance}};
   j["robot"] = {{"name", t.robot.name}, {"convention", t.robot.source}, {"joints", joint_names(t)}};
   j["waypoints"] = t.waypoints;
+  if (const auto* s = scheme::find_scheme(t.method); s && s->no_wind_up)
+    j["wind_up"] = t.allow_wind_up ? "allow" : "forbid";
+  if (!t.start_state.empty()) j["start_state"] = t.start_state;  // per joint [velocity, acceleration]
+  if (!t.end_state.empty()) j["end_state"] = t.end_state;
   if (!t.cartesian.empty()) {
     nlohmann::json c = nlohmann::json::array();
     for (std::size_t k = 0; k < t.cartesian.size(); ++k)
