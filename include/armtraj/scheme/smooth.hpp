@@ -20,7 +20,7 @@
 namespace armtraj::scheme {
 
 struct SmoothOptions {
-  int levels = 16;                       ///< step sizes 2^-1 … 2^-levels of each state's range
+  int levels = 12;                       ///< step sizes 2^-1 … 2^-levels of each state's range
   int sweeps = 6;                        ///< at most this many sweeps over the waypoints per step size
   int starts = 16;                       ///< wind-up allowed: further searches from random states (seeded)
   int coarse_levels = 8;                 ///< step sizes of those searches before the best is refined
