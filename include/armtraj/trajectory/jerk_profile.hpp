@@ -82,7 +82,7 @@ class JerkSegment {
   /// Capacity of the family's grid (members evaluated) and of the duration intervals: no allocation per segment.
   static constexpr std::size_t kMembers = 128;
 
- public:
+ private:
   struct Member {
     double vp = 0, d = 0, t = 0;  // parameter (A: peak velocity, B: turning acceleration), no-cruise distance and
                                   // time (mirrored: D ≥ 0)
