@@ -183,11 +183,11 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     if (!root[key]) continue;
     const YAML::Node st = root[key];
     r.check_keys(st, key, {"velocity", "acceleration"});
-    std::vector<double> v(nj, 0.0), a(nj, 0.0);
-    if (st["velocity"]) v = r.numbers(st["velocity"], fmt::format("{}.velocity", key), nj);
-    if (st["acceleration"]) a = r.numbers(st["acceleration"], fmt::format("{}.acceleration", key), nj);
+    std::vector<double> vel(nj, 0.0), acc(nj, 0.0);
+    if (st["velocity"]) vel = r.numbers(st["velocity"], fmt::format("{}.velocity", key), nj);
+    if (st["acceleration"]) acc = r.numbers(st["acceleration"], fmt::format("{}.acceleration", key), nj);
     auto& out = std::string_view(key) == "start" ? t.start_state : t.end_state;
-    for (std::size_t j = 0; j < nj; ++j) out.push_back({v[j], a[j]});
+    for (std::size_t j = 0; j < nj; ++j) out.push_back({vel[j], acc[j]});
   }
   if (root["control_period"]) t.control_period = r.positive(root["control_period"], "control_period");
   const std::size_t nw = t.cartesian.empty() ? t.waypoints.size() : t.cartesian.size();

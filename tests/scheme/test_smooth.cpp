@@ -43,11 +43,13 @@ void expect_sound(const plan::Task& t, const scheme::Solved& r, const std::vecto
   const bool jerk_limited = std::all_of(L.begin(), L.end(), [](const auto& l) { return std::isfinite(l.max_jerk); });
   if (t.start_state.empty() && t.end_state.empty() && jerk_limited)  // no jerk limit: the acceleration jumps
     test::expect_c2_and_waypoints(r.trajectory, t.waypoints, r.durations);
-  if (!t.allow_wind_up)
-    for (std::size_t j = 0; j < t.joints(); ++j)
-      if (may_wind_up.empty() || !may_wind_up[j])
-        ASSERT_LE(trajectory::wind_up(r.trajectory.joint(j), plan::joint_path(t, j), r.durations), 1e-9)
-            << t.name << " joint " << j + 1;
+  if (!t.allow_wind_up) {
+    for (std::size_t j = 0; j < t.joints(); ++j) {
+      if (!may_wind_up.empty() && may_wind_up[j]) continue;
+      ASSERT_LE(trajectory::wind_up(r.trajectory.joint(j), plan::joint_path(t, j), r.durations), 1e-9)
+          << t.name << " joint " << j + 1;
+    }
+  }
   if (t.start_state.empty() && t.end_state.empty()) {
     ASSERT_LE(r.trajectory.duration(), stop_cycle(t) * (1 + 1e-9)) << t.name;  // both may be slowed by ~1e-12
     ASSERT_GE(r.trajectory.duration(), plan::jerk_aware_lower_bound(t).cycle * (1 - 1e-12)) << t.name;

@@ -25,7 +25,7 @@ struct SmoothOptions {
   int starts = 16;                       ///< wind-up allowed: further searches from random states (seeded)
   int coarse_levels = 8;                 ///< step sizes of those searches before the best is refined
   int passes = 1;                        ///< runs of the step schedule (pass p starts at step 2^-(p+1))
-  std::size_t max_evaluations = 400000;  ///< budget of trial moves (each re-solves two segments of one joint)
+  std::size_t max_evaluations = 400000;  ///< trial moves per search run (each re-solves ≤ 2 segments of one joint)
 };
 
 class Smooth final : public Scheme {
