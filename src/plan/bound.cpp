@@ -116,13 +116,6 @@ double synchronized_bound(const Task& task, const std::vector<trajectory::JointL
 }  // namespace
 
 namespace {
-bool moving_ends(const Task& task) {
-  for (const auto* st : {&task.start_state, &task.end_state})
-    for (const auto& x : *st)
-      if (x[0] != 0 || x[1] != 0) return true;
-  return false;
-}
-
 /// A moving start or end: each joint at least covers its path at its velocity limit.
 LowerBound path_bound(const Task& task, const std::vector<trajectory::JointLimits>& limits) {
   LowerBound lb;
@@ -166,13 +159,13 @@ double segment_floors(const Task& task, const std::vector<trajectory::JointLimit
 }  // namespace
 
 LowerBound physical_lower_bound(const Task& task) {
-  if (moving_ends(task)) return path_bound(task, task.limits);
+  if (task.moving_ends()) return path_bound(task, task.limits);
   return runs_bound(task, task.limits, false);
 }
 
 LowerBound jerk_aware_lower_bound(const Task& task) {
   const auto limits = effective_limits(task);
-  if (moving_ends(task)) return path_bound(task, limits);
+  if (task.moving_ends()) return path_bound(task, limits);
   LowerBound lb = runs_bound(task, limits, true);
   if (task.mode == Mode::Synchronized) lb.cycle = std::max(lb.cycle, synchronized_bound(task, limits));
   const auto* s = scheme::find_scheme(task.method);

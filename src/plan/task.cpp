@@ -44,6 +44,13 @@ std::vector<trajectory::JointLimits> effective_limits(const Task& task) {
   return L;
 }
 
+bool Task::moving_ends(int which) const {
+  const auto moving = [](const std::vector<std::array<double, 2>>& st) {
+    return std::any_of(st.begin(), st.end(), [](const auto& x) { return x[0] != 0 || x[1] != 0; });
+  };
+  return (which != 1 && moving(start_state)) || (which != 0 && moving(end_state));
+}
+
 void Task::validate() const {
   try {
     check();
@@ -87,14 +94,11 @@ void Task::check() const {
                                                 j + 1, a, L.max_acceleration));
     }
   }
-  const auto moving = [](const std::vector<std::array<double, 2>>& st) {
-    return std::any_of(st.begin(), st.end(), [](const auto& x) { return x[0] != 0 || x[1] != 0; });
-  };
-  if (moving(start_state) || moving(end_state))
+  if (moving_ends())
     if (const auto* s = scheme::find_scheme(method); s && !s->moving_ends)
       throw std::invalid_argument(
           fmt::format("{}: the {} method plans from and to rest, expected method smooth for a moving start or end",
-                      moving(start_state) ? "start" : "end", method));
+                      moving_ends(0) ? "start" : "end", method));
   if (n > kMaxJoints) throw std::invalid_argument(fmt::format("robot: {} joints, expected at most {}", n, kMaxJoints));
   if (waypoints.size() > kMaxWaypoints)
     throw std::invalid_argument(

@@ -98,9 +98,9 @@ double Profile::duration() const {
   return T;
 }
 
-KinState Profile::end() const {
+KinState Profile::after(std::size_t n) const {
   KinState s = start;
-  for (std::size_t i = 0; i < count; ++i) {
+  for (std::size_t i = 0; i < std::min(n, count); ++i) {
     const auto& ph = phases[i];
     const double h = ph.duration;
     s.p += s.v * h + ph.a * h * h / 2 + ph.jerk * h * h * h / 6;
@@ -216,13 +216,7 @@ void JerkSegment::shape(const Profile& p, Member& m) const {
     // those of the no-cruise profile shifted by the distance the cruise covers, (D − d) in mirrored coordinates.
     double qlo = kInf, qhi = -kInf;
     position_range(p, 0, p.departure, from_.p, from_.v, qlo, qhi);
-    KinState mid = p.start;
-    for (std::size_t i = 0; i < p.departure; ++i) {
-      const auto& ph = p.phases[i];
-      const double h = ph.duration;
-      mid.p += mid.v * h + ph.a * h * h / 2 + ph.jerk * h * h * h / 6;
-      mid.v += ph.a * h + ph.jerk * h * h / 2;
-    }
+    const KinState mid = p.after(p.departure);
     position_range(p, p.departure, p.count, mid.p + sign_ * (D_ - m.d), mid.v, qlo, qhi);
     const double ptol = 1e-12 * std::max(1.0, std::abs(lower_) + std::abs(upper_));
     m.shape_ok = qlo >= lower_ - ptol && qhi <= upper_ + ptol;
@@ -440,14 +434,17 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
   if (status_ != ProfileStatus::Ok) return fail(status_);
   if (!(T >= t_min_) || !std::isfinite(T)) return fail(ProfileStatus::DurationBlocked);
   const double tol = 1e-9 * std::max(1.0, D_);
+  const auto reaches = [&](const Profile& p) {  // the target state, up to the solves' rounding
+    const KinState e = p.end();
+    return std::abs(e.p - to_.p) <= tol && std::abs(e.v - to_.v) <= 1e-9 * V_ &&
+           (!std::isfinite(J_) || std::abs(e.a - to_.a) <= 1e-9 * A_);
+  };
   // d(vp) + vp·(T − t(vp)) − D: the distance error of the member of vp whose cruise makes the duration T.
   const auto g = [&](const Member& m) { return m.d + m.vp * (T - m.t) - D_; };
   const auto accept = [&](const Member& m, Profile& out) {
     if (!m.shape_ok || T - m.t < -1e-12 * T) return false;
     const Profile p = build(m.vp, std::max(0.0, T - m.t));
-    const KinState e = p.end();
-    const bool ok = std::abs(e.p - to_.p) <= tol && std::abs(e.v - to_.v) <= 1e-9 * V_ &&
-                    (!std::isfinite(J_) || std::abs(e.a - to_.a) <= 1e-9 * A_);
+    const bool ok = reaches(p);
     if (ok) out = p;
     return ok;
   };
@@ -469,14 +466,11 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
   };
   Profile out;
   for (std::size_t i = 0; i < n_one_sign_; ++i)  // an isolated duration of family B
-    if (one_sign_[i].T == T) {
-      const Profile p = build_one_sign(one_sign_[i].vp);
-      const KinState e = p.end();
-      if (std::abs(e.p - to_.p) <= tol && std::abs(e.v - to_.v) <= 1e-9 * V_ && std::abs(e.a - to_.a) <= 1e-9 * A_) {
+    if (one_sign_[i].T == T)
+      if (const Profile p = build_one_sign(one_sign_[i].vp); reaches(p)) {
         out = p;
         break;
       }
-    }
   for (std::size_t i = 0; i < n_members_ && out.count == 0; ++i) {
     const Member& a = members_[i];
     if (!a.valid) continue;

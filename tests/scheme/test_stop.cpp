@@ -70,7 +70,7 @@ TEST(Stop, PaperTaskStopsAtEveryWaypointInTheSlowestJointsMinimalTime) {
   // triangle 2√(D/a)), joint 1 from B to C at its velocity limit, joint 4 from rest at C to rest at D
   const double floors = 2 * std::sqrt(1.05 / 2) + 1.40 / 1.5 + 2 * std::sqrt(0.61 / 2);
   EXPECT_NEAR(out.jerk_bound.cycle, std::max(shared, floors), 1e-9);
-  EXPECT_GT(floors, shared);
+  EXPECT_GT(out.jerk_bound.cycle, shared + 0.4) << "stop never winds up: the floors raise the bound";
   EXPECT_GE(r.total_time, out.jerk_bound.cycle);
 }
 

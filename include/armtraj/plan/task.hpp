@@ -75,6 +75,8 @@ struct Task {
   std::vector<std::array<double, 2>> start_state, end_state;
 
   [[nodiscard]] std::size_t joints() const { return robot.dof(); }
+  /// True when start_state or end_state has a non-zero velocity or acceleration (`which`: 0 start, 1 end, 2 either).
+  [[nodiscard]] bool moving_ends(int which = 2) const;
   /// Throws InputError naming the task field and the value.
   void validate() const;
 

@@ -24,7 +24,6 @@ struct SmoothOptions {
   int sweeps = 6;                        ///< at most this many sweeps over the waypoints per step size
   int starts = 16;                       ///< wind-up allowed: further searches from random states (seeded)
   int coarse_levels = 8;                 ///< step sizes of those searches before the best is refined
-  int passes = 1;                        ///< runs of the step schedule (pass p starts at step 2^-(p+1))
   std::size_t max_evaluations = 400000;  ///< trial moves per search run (each re-solves ≤ 2 segments of one joint)
 };
 

@@ -43,8 +43,10 @@ struct Profile {
   std::size_t count = 0;
   std::size_t departure = 0;  ///< phases before the cruise (the velocity change to the peak velocity)
   [[nodiscard]] double duration() const;
-  /// The state after every phase (exact integration of the cubic pieces).
-  [[nodiscard]] KinState end() const;
+  /// The state after the first `phases` phases (exact integration of the cubic pieces).
+  [[nodiscard]] KinState after(std::size_t phases) const;
+  /// The state after every phase.
+  [[nodiscard]] KinState end() const { return after(count); }
   /// The phases as cubic segments (zero-length phases dropped), appended to `out`.
   void append_segments(std::vector<Segment>& out) const;
 };

@@ -21,8 +21,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Moves of one waypoint state per trial, in units of the step: along v, along a, and the diagonals (the minimal
 /// durations have kinks where a profile changes its kind; a diagonal step passes where axis steps stall).
 constexpr double kMoves[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
-constexpr double kInside = 4e-12;  // relative margin of the planned limits  // [s] temperature of the segment cost at
-                                   // the first level (halved with the step)
+constexpr double kInside = 4e-12;  // relative margin of the planned limits
 using trajectory::JerkSegment;
 using trajectory::KinState;
 
@@ -72,9 +71,9 @@ JerkSegment family(const KinState& a, const KinState& b, const trajectory::Joint
   return s;
 }
 
-/// The smallest duration ≥ the slowest joint's minimum that every joint's family admits (+∞ if none).
-double synchronized(const std::vector<const JerkSegment*>& segs) {
-  double T = 0;
+/// The smallest duration ≥ max(from, the slowest joint's minimum) that every joint's family admits (+∞ if none).
+double synchronized(const std::vector<const JerkSegment*>& segs, double from = 0) {
+  double T = from;
   for (const auto* s : segs) {
     if (s->status() != trajectory::ProfileStatus::Ok) return kInf;
     T = std::max(T, s->min_duration());
@@ -142,22 +141,21 @@ class Search {
   /// evaluations spent.
   std::size_t run(int first_level, int last_level) {
     std::size_t evals = 0;
-    for (int pass = 0; pass < opt_->passes; ++pass)
-      for (int level = first_level + pass; level <= last_level; ++level) {
-        const double h = std::ldexp(1.0, -level);
-        for (int sweep = 0; sweep < opt_->sweeps; ++sweep) {
-          bool improved = false;
-          for (std::size_t k = 1; k + 1 < n_; ++k)
-            for (std::size_t j = 0; j < nj_; ++j)
-              for (const auto& m : kMoves) {
-                if (evals >= opt_->max_evaluations) return evals;
-                const int r = try_move(j, k, m[0] * h, m[1] * h);
-                evals += r >= 0;
-                improved = improved || r == 1;
-              }
-          if (!improved) break;
-        }
+    for (int level = first_level; level <= last_level; ++level) {
+      const double h = std::ldexp(1.0, -level);
+      for (int sweep = 0; sweep < opt_->sweeps; ++sweep) {
+        bool improved = false;
+        for (std::size_t k = 1; k + 1 < n_; ++k)
+          for (std::size_t j = 0; j < nj_; ++j)
+            for (const auto& m : kMoves) {
+              if (evals >= opt_->max_evaluations) return evals;
+              const int r = try_move(j, k, m[0] * h, m[1] * h);
+              evals += r >= 0;
+              improved = improved || r == 1;
+            }
+        if (!improved) break;
       }
+    }
     return evals;
   }
 
@@ -178,12 +176,9 @@ class Search {
     for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
   }
 
-  /// Free mode: moves every interior state to a random point of its range (drawn from g); false, leaving the
-  /// states as they were, when the new states cannot be synchronized.
+  /// Free mode: moves every interior state to a random point of its range (drawn from g); false when the new
+  /// states cannot be synchronized (the caller drops this search then).
   bool scatter(std::mt19937_64& g) {
-    const auto saved_plans = plans_;
-    const auto saved_coords = coords_;
-    const auto saved_T = T_;
     std::uniform_real_distribution<double> u(-1, 1);
     for (std::size_t j = 0; j < nj_; ++j) {
       auto& jp = plans_[j];
@@ -196,15 +191,10 @@ class Search {
       for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
     }
     for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
-    if (std::isfinite(cycle())) return true;
-    plans_ = saved_plans;
-    coords_ = saved_coords;
-    T_ = saved_T;
-    return false;
+    return std::isfinite(cycle());
   }
 
   [[nodiscard]] double cycle() const { return std::accumulate(T_.begin(), T_.end(), 0.0); }
-  [[nodiscard]] const std::vector<double>& durations() const { return T_; }
 
   /// The trajectory of the current states. A duration a joint's family admits but its exact-duration solve refuses
   /// (an interval end off by rounding) is moved to the next duration all admit, 1e-9, 4e-9, … relative later;
@@ -222,14 +212,10 @@ class Search {
           ok = st == trajectory::ProfileStatus::Ok;
         }
         if (!ok) {
-          std::vector<const JerkSegment*> segs;
-          for (const auto& jp : plans_) segs.push_back(&jp.segments[k]);
-          const double T = T_[k] * (1 + 1e-9 * std::pow(4.0, attempt));
-          double t = T;
-          for (int r = 0; r < 64; ++r)
-            for (const auto* s : segs) t = std::max(t, s->next_admitted(t));
-          if (!std::isfinite(t)) return false;
-          T_[k] = t;
+          scratch_.clear();
+          for (const auto& jp : plans_) scratch_.push_back(&jp.segments[k]);
+          T_[k] = synchronized(scratch_, T_[k] * (1 + 1e-9 * std::pow(4.0, attempt)));
+          if (!std::isfinite(T_[k])) return false;
         }
       }
       if (!ok) return false;
@@ -367,26 +353,19 @@ Solved Smooth::solve(const SolveContext& context) const {
     out.evaluations += best.run(coarse + 1, levels);
     if (best.cycle() < search.cycle()) search = std::move(best);
   }
-  if (!search.build(out)) {
-    // Not seen in 10,000-task studies; if the families' intervals ever disagree with their exact solves, stopping
-    // at every waypoint is still a valid answer.
-    if (!input_.start.empty() || !input_.end.empty())
-      throw std::logic_error("smooth: a synchronized duration was admitted but not built");
-    const std::size_t evals = out.evaluations;
-    out = strictly_within(Stop(input_).solve(context), input_.limits);
-    out.evaluations = evals;
+  const bool built = search.build(out);
+  if (!input_.start.empty() || !input_.end.empty()) {  // moving ends: no stop baseline, no time scaling
+    if (!built) throw std::logic_error("smooth: a synchronized duration was admitted but not built");
+    return out;
   }
-  if (input_.start.empty() && input_.end.empty()) out = strictly_within(out, input_.limits);  // keeps moving ends
-  // Never slower than stopping at every waypoint (the search starts there; this guards rounding in the families).
-  if (input_.start.empty() && input_.end.empty()) {
-    Solved stop = Stop(input_).solve(context);
-    if (stop.trajectory.duration() < out.trajectory.duration()) {
-      const std::size_t evals = out.evaluations;
-      out = strictly_within(stop, input_.limits);
-      out.evaluations = evals;
-    }
-    out.reference = stop.trajectory.duration();  // what passing the waypoints at speed buys
-  }
+  // Never slower than stopping at every waypoint (the search starts there; this guards rounding in the families,
+  // and answers should their intervals ever disagree with their exact solves — not seen in 10,000-task studies).
+  const Solved stop = Stop(input_).solve(context);
+  const std::size_t evals = out.evaluations;
+  if (built) out = strictly_within(out, input_.limits);
+  if (!built || stop.trajectory.duration() < out.trajectory.duration()) out = strictly_within(stop, input_.limits);
+  out.evaluations = evals;
+  out.reference = stop.trajectory.duration();  // what passing the waypoints at speed buys
   return out;
 }
 
