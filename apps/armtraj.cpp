@@ -130,7 +130,7 @@ int cmd_fk(const std::string& robot_file, const io::ChainEnds& ends, const std::
   if (json) {
     std::cout << dump(j) << '\n';
   } else {
-    fmt::print("position [mm]: {:.6f} {:.6f} {:.6f}\nrpy [rad]:     {:.9f} {:.9f} {:.9f}\n", p.x(), p.y(), p.z(),
+    fmt::print("position [m]: {:.9f} {:.9f} {:.9f}\nrpy [rad]:    {:.9f} {:.9f} {:.9f}\n", p.x(), p.y(), p.z(),
                rpy.x(), rpy.y(), rpy.z());
   }
   return 0;
@@ -187,7 +187,7 @@ int cmd_workspace(const std::string& robot_file, const io::ChainEnds& ends, std:
   o.samples = samples;
   o.seed = seed;
   const auto ws = robot::sample_workspace(kin, o);
-  std::string csv = "# Monte Carlo workspace: end-effector origin [mm]\nx,y,z\n";
+  std::string csv = "# Monte Carlo workspace: end-effector origin: x, y, z [m]\nx,y,z\n";
   for (const auto& p : ws.points) csv += fmt::format("{},{},{}\n", p.x(), p.y(), p.z());
   folder.write("workspace.csv", csv);
   if (io::have_gnuplot()) {
@@ -195,7 +195,7 @@ int cmd_workspace(const std::string& robot_file, const io::ChainEnds& ends, std:
         "set datafile separator ','\nset terminal pngcairo size 1200,1000 noenhanced\nset output 'workspace.png'\n" +
         fmt::format("set title {}\n", io::gnuplot_string(fmt::format("{} workspace: {} random configurations (seed {})",
                                                                      kin.robot().name, samples, seed))) +
-        "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset zlabel 'z [mm]'\nset view 60,30\nset ticslevel 0\n"
+        "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset zlabel 'z [m]'\nset view 60,30\nset ticslevel 0\n"
         "splot 'workspace.csv' using 1:2:3 with dots lc rgb '#1f77b4' notitle\n";
     if (!io::render_gnuplot(folder, "workspace.gp", gp, {"workspace.png"}, false) && !quiet)
       fmt::print(stderr, "armtraj: gnuplot failed: workspace.png not drawn; the CSV is written\n");
@@ -208,18 +208,18 @@ int cmd_workspace(const std::string& robot_file, const io::ChainEnds& ends, std:
   nlohmann::json j;
   j["samples"] = samples;
   j["seed"] = seed;
-  j["bounds_mm"] = {{"min", {ws.min.x(), ws.min.y(), ws.min.z()}}, {"max", {ws.max.x(), ws.max.y(), ws.max.z()}}};
-  j["volume_mm3"] = ws.volume_mm3;
-  j["volume_method"] = fmt::format("occupied {} mm voxels", o.voxel);
+  j["bounds_m"] = {{"min", {ws.min.x(), ws.min.y(), ws.min.z()}}, {"max", {ws.max.x(), ws.max.y(), ws.max.z()}}};
+  j["volume_m3"] = ws.volume_m3;
+  j["volume_method"] = fmt::format("occupied {} m voxels", o.voxel);
   j["directory"] = dir.string();
   j["files"] = folder.files();
   if (json) {
     std::cout << dump(j) << '\n';
   } else {
     fmt::print("workspace of '{}': {} samples, seed {}\n", kin.robot().name, samples, seed);
-    fmt::print("  x [{:.1f}, {:.1f}] mm, y [{:.1f}, {:.1f}] mm, z [{:.1f}, {:.1f}] mm\n", ws.min.x(), ws.max.x(),
+    fmt::print("  x [{:.4f}, {:.4f}] m, y [{:.4f}, {:.4f}] m, z [{:.4f}, {:.4f}] m\n", ws.min.x(), ws.max.x(),
                ws.min.y(), ws.max.y(), ws.min.z(), ws.max.z());
-    fmt::print("  volume ≈ {:.4g} mm³ ({} occupied {} mm voxels)\n", ws.volume_mm3, ws.voxels, o.voxel);
+    fmt::print("  volume ≈ {:.4g} m³ ({} occupied {} m voxels)\n", ws.volume_m3, ws.voxels, o.voxel);
     for (const auto& f : folder.files()) fmt::print("  wrote {}\n", (dir / f).string());
   }
   return 0;
@@ -239,6 +239,7 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.mode.empty()) t.mode = *util::from_string<plan::Mode>(a.mode);  // CLI11 checked the name
   if (!a.method.empty()) t.method = a.method;
   if (!a.wind_up.empty()) t.allow_wind_up = a.wind_up == "allow";
+  if (!a.ros_period.empty()) t.ros_period = cli::ros_period("--ros-period", a.ros_period);
   if (const auto* s = scheme::find_scheme(t.method); s && s->synchronized_only) t.mode = plan::Mode::Synchronized;
   io::WriteOptions wo;
   if (!t.outputs.empty()) wo.outputs = {t.outputs.begin(), t.outputs.end()};

@@ -10,7 +10,9 @@
 #include <fmt/ranges.h>
 
 #include "armtraj/io/error.hpp"
+#include "armtraj/io/number.hpp"
 #include "armtraj/optim/optimizer.hpp"
+#include "armtraj/plan/task.hpp"
 #include "armtraj/scheme/scheme.hpp"
 #include "armtraj/version.hpp"
 
@@ -67,20 +69,25 @@ std::vector<double> parse_list(const std::string& flag, const std::string& text,
     start = c + 1;
   }
   for (const auto& item : items) {
-    try {
-      std::size_t used = 0;
-      const double x = std::stod(item, &used);
-      if (item.empty() || used != item.size() || !std::isfinite(x) || std::isspace(static_cast<unsigned char>(item[0])))
-        throw std::invalid_argument(item);
-      v.push_back(x);
-    } catch (...) {
-      throw io::InputError(fmt::format("{} '{}': '{}' is not a finite number, expected {}comma-separated numbers", flag,
-                                       text, item, expected ? fmt::format("{} ", expected) : std::string()));
-    }
+    const auto x = io::parse_number(item);
+    if (!x)
+      throw io::InputError(fmt::format(
+          "{} '{}': '{}' is not a finite number, expected {}comma-separated numbers (such as 0.5, -2e-3, pi/2)", flag,
+          text, item, expected ? fmt::format("{} ", expected) : std::string()));
+    v.push_back(*x);
   }
   if (expected != 0 && v.size() != expected)
     throw io::InputError(fmt::format("{} '{}': {} values, expected {}", flag, text, v.size(), expected));
   return v;
+}
+
+double ros_period(const std::string& flag, const std::string& text) {
+  if (text == "knots") return 0.0;
+  const auto v = io::parse_number(text);
+  if (!v || *v < plan::kMinPeriod || *v > plan::kMaxDuration)
+    throw io::InputError(fmt::format("{} '{}': expected knots or a period of {} to {} s", flag, text, plan::kMinPeriod,
+                                     plan::kMaxDuration));
+  return *v;
 }
 
 /// Worker threads: 0 = all cores; more than the machine has are capped (results do not depend on it).
@@ -147,7 +154,7 @@ Commands define(CLI::App& app, Args& a) {
   c.fk->add_flag("--json", a.json, "machine-readable output on stdout");
 
   c.ik = app.add_subcommand("ik", "all inverse-kinematics solutions of a pose");
-  c.ik->add_option("--xyz", a.xyz, "position x,y,z [mm]")->required();
+  c.ik->add_option("--xyz", a.xyz, "position x,y,z [m]")->required();
   c.ik->add_option("--rpy", a.rpy, "fixed-axis roll,pitch,yaw [rad]")->required();
   add_robot_options(c.ik, a.robot_file, a.robot_ends, "the built-in paper arm");
   c.ik->add_option("--from", a.from, "previous configuration for the selection (default zeros)");
@@ -183,6 +190,8 @@ Commands define(CLI::App& app, Args& a) {
   c.plan->add_option("--outputs", a.plan.outputs,
                      "comma-separated outputs to write: csv, ros, json, plots (default: all; plots adds csv)");
   c.plan->add_option("--seed", a.plan.seed, "seed of every optimizer (overrides the task's)");
+  c.plan->add_option("--ros-period", a.plan.ros_period,
+                     "time between the ROS file's points [s] (default 0.008), or knots: the piece ends only");
   c.plan->add_option("--out", a.plan.out, "output folder (default results/<task name>/)");
   c.plan->add_flag("--json", a.plan.json, "print summary.json on stdout");
   c.plan->add_flag("--quiet", a.plan.quiet, "no progress and no table");
@@ -252,6 +261,7 @@ void check_values(const Args& a, const Commands& c) {
     (void)parse_count("--seed", a.seed, 0, UINT64_MAX);
   }
   if (*c.plan && !a.plan.seed.empty()) (void)parse_count("--seed", a.plan.seed, 0, std::uint64_t{1} << 62);
+  if (*c.plan && !a.plan.ros_period.empty()) (void)ros_period("--ros-period", a.plan.ros_period);
   if (*c.experiment && !*c.merge) {
     (void)parse_count("--seeds", a.experiment.seeds, 1, kMaxSeeds,
                       " (each seed runs every optimizer in every configuration)");

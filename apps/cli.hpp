@@ -31,7 +31,7 @@ unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet)
 std::string default_out(const std::string& name);
 
 struct PlanArgs {
-  std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file, wind_up;
+  std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file, wind_up, ros_period;
   io::ChainEnds robot_ends;
   bool json = false, quiet = false, no_plots = false;
 };
@@ -69,6 +69,8 @@ struct Commands {
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& flag, const std::string& text, std::uint64_t max);
 /// A number in [lo, hi] (InputError naming the flag).
 double parse_number(const std::string& flag, const std::string& text, double lo, double hi);
+/// --ros-period: "knots" (0) or a period [s] within the task's period bounds.
+double ros_period(const std::string& flag, const std::string& text);
 
 /// The message of a library InputError with its task field named as the flag that sets it, when the
 /// message starts with a field this command line has a flag for ("seeds: 0, …" → "--seeds: 0, …").

@@ -2,10 +2,12 @@
 # DH rows from Table 1, read as STANDARD DH (frame i = Rz(θ_i)·Tz(d_i)·Tx(a_i)·Rx(α_i)):
 # read as modified DH the arm is degenerate (rank-5 Jacobian everywhere; docs/decisions.md, D1).
 # Ranges, maximum speeds and accelerations from Table 2 (its "rad²/s" means rad/s²).
-# Units: lengths mm, angles rad, velocities rad/s, accelerations rad/s², jerks rad/s³.
+# Units: lengths in mm as Table 1 gives them (length_unit: mm; the default is metres), angles rad, velocities
+# rad/s, accelerations rad/s², jerks rad/s³.
 # Angles accept numbers or the forms pi, -pi/2, 2*pi.
 name: paper_casting_sorter
 convention: standard          # standard | modified
+length_unit: mm               # m (default) | mm: a, d (and a prismatic joint's values) in millimetres
 joints:
   - {name: joint1, type: revolute, alpha: -pi/2, a: 32,  d: 80,  offset: 0,     range: [-1.92, 2.79], max_velocity: 1.48, max_acceleration: 0.87}
   - {name: joint2, type: revolute, alpha: 0,     a: 108, d: 0,   offset: -pi/2, range: [-1.75, 1.75], max_velocity: 1.05, max_acceleration: 0.78}

@@ -1,6 +1,6 @@
 """armtraj: time-optimal, smooth joint trajectories for industrial robot arms.
 
-Units: rad, rad/s, rad/s², rad/s³, s; lengths in mm.
+Units: rad, rad/s, rad/s², rad/s³, s; lengths in m (SI, as ROS REP 103).
 
     import armtraj
     task = armtraj.Task.paper()                       # or armtraj.Task.from_file("task.yaml")

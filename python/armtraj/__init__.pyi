@@ -19,8 +19,8 @@ class Robot:
     name: str
     dof: int
     joint_names: list[str]
-    joint_ranges: npt.NDArray[np.float64]  # (dof, 2) [rad or mm]
-    def fk(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # 4×4, mm
+    joint_ranges: npt.NDArray[np.float64]  # (dof, 2) [rad or m]
+    def fk(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # 4×4, m
     def jacobian(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # 6×dof
     def ik(self, pose: npt.ArrayLike, *, near: npt.ArrayLike | None = None) -> list[npt.NDArray[np.float64]]: ...
 
@@ -78,7 +78,7 @@ class Result:
     within_limits: bool
     evaluations: int
     runtime_ms: float
-    path_length_mm: float
+    path_length_m: float
     convergence: list[npt.NDArray[np.float64]]
     peaks: list[dict[str, float]]
 

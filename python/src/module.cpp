@@ -8,7 +8,7 @@
 namespace py = pybind11;
 
 PYBIND11_MODULE(_armtraj, m) {
-  m.doc() = "armtraj: time-optimal, smooth joint trajectories for industrial robot arms (units: rad, s, mm)";
+  m.doc() = "armtraj: time-optimal, smooth joint trajectories for industrial robot arms (SI units: rad, s, m)";
   m.attr("__version__") = armtraj::kVersion;
   armtraj::python::bind_errors(m);
   armtraj::python::bind_robot(m);

@@ -91,7 +91,7 @@ void bind_plan(py::module_& m) {
       .def_readonly("within_limits", &plan::MethodResult::within_limits, "every limit holds (exact check)")
       .def_readonly("evaluations", &plan::MethodResult::evaluations)
       .def_readonly("runtime_ms", &plan::MethodResult::runtime_ms, "optimizer wall time [ms]")
-      .def_readonly("path_length_mm", &plan::MethodResult::path_length_mm)
+      .def_readonly("path_length_m", &plan::MethodResult::path_length_m)
       .def_property_readonly(
           "convergence",
           [](const plan::MethodResult& r) {
@@ -138,14 +138,15 @@ void bind_plan(py::module_& m) {
           "ros_yaml",
           [](const plan::PlanOutput& p, std::size_t i) {
             const auto& r = p.results.at(i);
-            return io::ros_trajectory_yaml(joint_names(p), r.samples, io::limit_violation(r, p.limits, joint_names(p)));
+            return io::ros_trajectory_yaml(p.task.robot, io::ros_points(r.trajectory, p.task.ros_period),
+                                           io::limit_violation(r, p.limits, joint_names(p)));
           },
           py::arg("index"))
       .def(
           "csv",
           [](const plan::PlanOutput& p, std::size_t i) {
             const auto& r = p.results.at(i);
-            return io::trajectory_csv(r.samples, io::limit_violation(r, p.limits, joint_names(p)));
+            return io::trajectory_csv(p.task.robot, r.samples, io::limit_violation(r, p.limits, joint_names(p)));
           },
           py::arg("index"))
       .def("summary_json", [](const plan::PlanOutput& p) { return io::summary_text(p, {}); })

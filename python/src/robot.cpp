@@ -51,7 +51,7 @@ std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const py::hand
 }  // namespace
 
 void bind_robot(py::module_& m) {
-  py::class_<robot::Kinematics>(m, "Robot", "A serial arm (DH table or URDF chain; lengths in mm, angles in rad).")
+  py::class_<robot::Kinematics>(m, "Robot", "A serial arm (DH table or URDF chain; lengths in m, angles in rad).")
       .def_static(
           "paper", [] { return robot::Kinematics(robot::paper_robot()); }, "The paper's 6-axis casting-sorting arm.")
       .def_static(
@@ -78,17 +78,17 @@ void bind_robot(py::module_& m) {
               r.row(static_cast<Eigen::Index>(j)) << k.robot().joints[j].lower, k.robot().joints[j].upper;
             return to_array(r);
           },
-          "(dof, 2) array of [lower, upper] per joint [rad or mm]")
+          "(dof, 2) array of [lower, upper] per joint [rad or m]")
       .def(
           "fk",
           [](const robot::Kinematics& k, const py::handle& q) {
             return to_array(k.forward(joint_vector(k, q)).matrix());
           },
-          py::arg("q"), "End-effector pose: 4×4 homogeneous transform (translation in mm).")
+          py::arg("q"), "End-effector pose: 4×4 homogeneous transform (translation in m).")
       .def(
           "jacobian",
           [](const robot::Kinematics& k, const py::handle& q) { return to_array(k.jacobian(joint_vector(k, q))); },
-          py::arg("q"), "Geometric Jacobian, 6 × dof: rows vx, vy, vz [mm/s], ωx, ωy, ωz [rad/s] per joint rate.")
+          py::arg("q"), "Geometric Jacobian, 6 × dof: rows vx, vy, vz [m/s], ωx, ωy, ωz [rad/s] per joint rate.")
       .def("ik", &ik, py::arg("pose"), py::kw_only(), py::arg("near") = py::none(),
            "Every inverse-kinematics solution of a 4×4 pose inside the joint ranges, nearest to `near` first.")
       .def("__repr__", [](const robot::Kinematics& k) {

@@ -55,8 +55,8 @@ def test_unreachable_cartesian_waypoint_missing_file_and_bad_robot(cli, tmp_path
     from conftest import SOURCE
 
     text = (SOURCE / "examples" / "cartesian_task.yaml").read_text(encoding="utf-8")
-    text = text.replace("robot: paper_robot.yaml", "robot: paper").replace("[41.31, 26.003, 354.773]",
-                                                                           "[4100, 26.003, 354.773]")
+    text = text.replace("robot: paper_robot.yaml", "robot: paper").replace("[0.04131, 0.026003, 0.354773]",
+                                                                           "[4.1, 0.026003, 0.354773]")
     path = tmp_path / "unreachable.yaml"
     path.write_text(text, encoding="utf-8")
     code, _, err = cli("plan", "--task", str(path), "--quiet", "--out", "o")

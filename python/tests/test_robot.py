@@ -74,7 +74,7 @@ def test_urdf_robots_load_with_their_chain_ends_and_match_the_cli(cli):
     path = str(SOURCE / "examples/robots/ur5e.urdf")
     robot = armtraj.Robot.from_file(path)
     assert (robot.name, robot.dof) == ("ur5e", 6)
-    np.testing.assert_allclose(robot.fk(np.zeros(6))[:3, 3], [-817.2, -232.9, 62.8], atol=1e-9)
+    np.testing.assert_allclose(robot.fk(np.zeros(6))[:3, 3], [-0.8172, -0.2329, 0.0628], atol=1e-12)  # metres
     code, out, err = cli("fk", "--robot", path, "--q", "0.1,-1,1.2,0,0.5,0", "--json")
     assert code == 0, err
     np.testing.assert_allclose(robot.fk([0.1, -1, 1.2, 0, 0.5, 0]), json.loads(out)["matrix"], atol=1e-9)

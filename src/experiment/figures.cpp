@@ -72,7 +72,7 @@ Figures figures_script(const Tables& t) {
   }
   f.script +=
       "set output 'fig11_path_length.png'\nset multiplot layout 1,2 title 'after k iterations (median over seeds)'\n"
-      "set title 'end-effector path length'\nset xlabel 'iterations'\nset ylabel 'path length [mm]'\nset key outside "
+      "set title 'end-effector path length'\nset xlabel 'iterations'\nset ylabel 'path length [m]'\nset key outside "
       "right\nplot " +
       path_panel(t, 8) + "\nset title 'cycle time'\nset ylabel 'cycle time [s]'\nplot " + path_panel(t, 5) +
       "\nunset multiplot\n";

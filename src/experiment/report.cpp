@@ -188,7 +188,7 @@ std::string table6(const Tables& t, const Paper& paper) {
       "limits at 30 % of its maximum speed and acceleration; our `30pct` rows use 30 % of the robot's per-joint "
       "maxima.\n\n| limits | mode | k |";
   for (const auto& a : algs) md += fmt::format(" {} cycle [s] |", t.label(a));
-  for (const auto& a : algs) md += fmt::format(" {} path [mm] |", t.label(a));
+  for (const auto& a : algs) md += fmt::format(" {} path [m] |", t.label(a));
   md += " paper GKSO / I-PSO / PSO [s] |";
   md += rule(md);
   auto line = [&](const std::string& l, const std::string& m, std::size_t it) {

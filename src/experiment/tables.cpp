@@ -224,7 +224,7 @@ std::vector<std::pair<std::string, std::string>> Tables::csv_files() const {
   }
   {  // Table 6 / Fig. 11
     std::ostringstream f;
-    f << "mode,algorithm,limits,iterations,cycle_median,cycle_q1,cycle_q3,path_mm_median,path_mm_q1,path_mm_q3\n";
+    f << "mode,algorithm,limits,iterations,cycle_median,cycle_q1,cycle_q3,path_m_median,path_m_q1,path_m_q3\n";
     for (const auto& r : cycle_rows_)
       f << fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.mode, r.algorithm, r.limits, r.iterations,
                        csv_number(r.cycle.median), csv_number(r.cycle.q1), csv_number(r.cycle.q3),

@@ -17,8 +17,17 @@
 namespace armtraj::io {
 
 robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::string& path) {
-  r.check_keys(n, path, {"name", "convention", "joints"});
+  r.check_keys(n, path, {"name", "convention", "length_unit", "joints"});
   const auto p = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
+  // Lengths of the table (a, d, a prismatic joint's offset, range and limits) in metres unless `length_unit: mm`.
+  double unit = 1.0;  // [m per file unit]
+  if (n["length_unit"]) {
+    const auto u = r.string(n["length_unit"], p("length_unit"));
+    if (u == "mm")
+      unit = 1e-3;
+    else if (u != "m")
+      r.fail(n["length_unit"], p("length_unit"), fmt::format("'{}' is not a length unit, expected m or mm", u));
+  }
   const std::string name = n["name"] ? r.name(n["name"], p("name")) : "robot";
   const auto conv = r.string(r.required(n, path, "convention"), p("convention"));
   const auto convention = util::from_string<robot::DhConvention>(conv);
@@ -44,9 +53,11 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
     }
     robot::DhParameters dh;
     dh.alpha = r.number(r.required(j, jp, "alpha"), jp + ".alpha");
-    dh.a = r.number(r.required(j, jp, "a"), jp + ".a");
-    dh.d = r.number(r.required(j, jp, "d"), jp + ".d");
-    if (j["offset"]) dh.offset = r.number(j["offset"], jp + ".offset");
+    dh.a = unit * r.number(r.required(j, jp, "a"), jp + ".a");
+    dh.d = unit * r.number(r.required(j, jp, "d"), jp + ".d");
+    const bool slides = jt.type == robot::JointType::Prismatic;
+    const double q_unit = slides ? unit : 1.0;  // a prismatic joint's values are lengths
+    if (j["offset"]) dh.offset = q_unit * r.number(j["offset"], jp + ".offset");
     if (jt.type == robot::JointType::Continuous) {
       if (j["range"]) r.fail(j["range"], jp + ".range", "a continuous joint has no range; remove the key");
       jt.lower = -std::numeric_limits<double>::infinity();
@@ -56,12 +67,13 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
       if (range[0] > range[1])
         r.fail(j["range"], jp + ".range",
                fmt::format("lower {} > upper {}, expected lower <= upper", range[0], range[1]));
-      jt.lower = range[0];
-      jt.upper = range[1];
+      jt.lower = q_unit * range[0];
+      jt.upper = q_unit * range[1];
     }
-    jt.max_velocity = r.positive(r.required(j, jp, "max_velocity"), jp + ".max_velocity");
-    if (j["max_acceleration"]) jt.max_acceleration = r.positive(j["max_acceleration"], jp + ".max_acceleration");
-    if (j["max_jerk"]) jt.max_jerk = r.positive(j["max_jerk"], jp + ".max_jerk");
+    jt.max_velocity = q_unit * r.positive(r.required(j, jp, "max_velocity"), jp + ".max_velocity");
+    if (j["max_acceleration"])
+      jt.max_acceleration = q_unit * r.positive(j["max_acceleration"], jp + ".max_acceleration");
+    if (j["max_jerk"]) jt.max_jerk = q_unit * r.positive(j["max_jerk"], jp + ".max_jerk");
     js.push_back(jt);
     rows.push_back(dh);
   }
@@ -145,6 +157,7 @@ std::string robot_to_yaml(const robot::Robot& rb) {
   e.SetDoublePrecision(17);
   e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << rb.name;
   e << YAML::Key << "convention" << YAML::Value << robot::to_string(rb.dh->convention);
+  e << YAML::Key << "length_unit" << YAML::Value << "m";
   e << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
   for (std::size_t i = 0; i < rb.dof(); ++i) {
     const auto& j = rb.joints[i];

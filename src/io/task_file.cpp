@@ -41,7 +41,7 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
   r.check_keys(root, "",
                {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
-                "control_period", "baseline_durations", "search", "certify_tolerance", "certify", "max_samples",
+                "control_period", "ros_period", "baseline_durations", "search", "certify_tolerance", "certify", "max_samples",
                 "outputs", "wind_up", "start", "end"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
@@ -190,6 +190,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     for (std::size_t j = 0; j < nj; ++j) out.push_back({vel[j], acc[j]});
   }
   if (root["control_period"]) t.control_period = r.positive(root["control_period"], "control_period");
+  if (const YAML::Node rp = root["ros_period"])
+    t.ros_period = rp.IsScalar() && rp.Scalar() == "knots" ? 0.0 : r.positive(rp, "ros_period");
   const std::size_t nw = t.cartesian.empty() ? t.waypoints.size() : t.cartesian.size();
   if (root["baseline_durations"]) {
     t.baseline_durations = r.numbers(root["baseline_durations"], "baseline_durations", nw - 1);

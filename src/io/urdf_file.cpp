@@ -19,8 +19,6 @@
 namespace armtraj::io {
 
 namespace {
-constexpr double kMillimetresPerMetre = 1000.0;
-
 /// urdfdom reports through console_bridge; the last error is kept for our one-line message instead of printed.
 class Capture : public console_bridge::OutputHandler {
  public:
@@ -109,7 +107,7 @@ robot::Frame frame_of(const urdf::Pose& p) {
   robot::Frame f = robot::Frame::Identity();
   f.linear() =
       Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
-  f.translation() = kMillimetresPerMetre * Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  f.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   return f;
 }
 
@@ -144,17 +142,24 @@ urdf::LinkConstSharedPtr choose_tip(const urdf::LinkConstSharedPtr& base, const 
                    leaves.size(), base->name, util::or_list(names)));
 }
 
-/// The joints from base to tip, base first.
-std::vector<urdf::JointConstSharedPtr> chain(const urdf::LinkConstSharedPtr& base, urdf::LinkConstSharedPtr tip,
-                                             const std::string& path) {
-  std::vector<urdf::JointConstSharedPtr> joints;
-  for (auto l = tip; l != base; l = l->getParent()) {
-    if (!l->parent_joint)
-      fail(path, 0, fmt::format("tip link '{}' is not below base link '{}'", tip->name, base->name));
-    joints.push_back(l->parent_joint);
-  }
-  std::reverse(joints.begin(), joints.end());
-  return joints;
+/// One joint of the path from base to tip: passed from parent to child (down the tree) or from child to parent (up).
+struct Step {
+  urdf::JointConstSharedPtr joint;
+  bool up = false;
+};
+
+/// The joints from base to tip, base first, through their lowest common ancestor (as KDL's Tree::getChain): up from
+/// the base to that link, then down to the tip. Any two links of the tree are joined.
+std::vector<Step> chain(const urdf::LinkConstSharedPtr& base, const urdf::LinkConstSharedPtr& tip) {
+  std::set<std::string> above_base;  // the base and its ancestors
+  for (auto l = base; l; l = l->getParent()) above_base.insert(l->name);
+  std::vector<Step> down;
+  auto meet = tip;
+  for (; !above_base.count(meet->name); meet = meet->getParent()) down.push_back({meet->parent_joint, false});
+  std::vector<Step> steps;
+  for (auto l = base; l->name != meet->name; l = l->getParent()) steps.push_back({l->parent_joint, true});
+  steps.insert(steps.end(), down.rbegin(), down.rend());
+  return steps;
 }
 
 robot::Joint make_joint(const urdf::Joint& u, const std::string& path, int row) {
@@ -162,7 +167,6 @@ robot::Joint make_joint(const urdf::Joint& u, const std::string& path, int row) 
   if (u.mimic) bad("a mimic joint (its motion follows another joint), not supported; make it fixed or remove it");
   robot::Joint j;
   j.name = u.name;
-  const double scale = u.type == urdf::Joint::PRISMATIC ? kMillimetresPerMetre : 1.0;
   switch (u.type) {
     case urdf::Joint::REVOLUTE:
       j.type = robot::JointType::Revolute;
@@ -182,7 +186,7 @@ robot::Joint make_joint(const urdf::Joint& u, const std::string& path, int row) 
   if (!u.limits) bad("no <limit> element, expected one with velocity (and lower/upper unless continuous)");
   if (!(u.limits->velocity > 0) || !std::isfinite(u.limits->velocity))
     bad(fmt::format("<limit velocity> is {}, expected a number > 0", u.limits->velocity));
-  j.max_velocity = scale * u.limits->velocity;
+  j.max_velocity = u.limits->velocity;
   if (j.type == robot::JointType::Continuous) {
     j.lower = -std::numeric_limits<double>::infinity();
     j.upper = std::numeric_limits<double>::infinity();
@@ -190,8 +194,8 @@ robot::Joint make_joint(const urdf::Joint& u, const std::string& path, int row) 
     if (!(u.limits->lower <= u.limits->upper) || !std::isfinite(u.limits->lower) || !std::isfinite(u.limits->upper))
       bad(fmt::format("<limit lower=\"{}\" upper=\"{}\">, expected finite lower <= upper", u.limits->lower,
                       u.limits->upper));
-    j.lower = scale * u.limits->lower;
-    j.upper = scale * u.limits->upper;
+    j.lower = u.limits->lower;
+    j.upper = u.limits->upper;
   }
   return j;
 }
@@ -205,17 +209,25 @@ robot::Robot load_urdf_text(const std::string& xml, const std::string& path, con
   robot::Robot r;
   r.name = model->getName();
   r.source = "urdf";
+  r.base_frame = base->name;
+  // Down the tree a joint is origin · motion(q); up it, (origin · motion(q))⁻¹ = motion about −axis (q) · origin⁻¹.
   robot::Frame fixed = robot::Frame::Identity();
-  for (const auto& u : chain(base, tip, path)) {
+  for (const auto& [u, up] : chain(base, tip)) {
     const auto row = o.joint_row.count(u->name) ? o.joint_row.at(u->name) : 0;
     const robot::Frame origin = frame_of(u->parent_to_joint_origin_transform);
     if (u->type == urdf::Joint::FIXED) {
-      fixed = fixed * origin;
+      fixed = fixed * (up ? origin.inverse() : origin);
       continue;
     }
     robot::Joint j = make_joint(*u, path, row);
-    j.placement = fixed * origin;
-    fixed = robot::Frame::Identity();
+    if (up) {
+      j.placement = fixed;
+      j.axis = -j.axis;
+      fixed = origin.inverse();
+    } else {
+      j.placement = fixed * origin;
+      fixed = robot::Frame::Identity();
+    }
     r.joints.push_back(std::move(j));
   }
   if (r.joints.empty())

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
 
+#include "armtraj/io/number.hpp"
 #include "armtraj/util/names.hpp"
 
 namespace armtraj::io {
@@ -234,58 +235,17 @@ YAML::Node YamlReader::required(const YAML::Node& n, const std::string& path, co
   return c;
 }
 
-static bool parse_pi_expr(std::string s, double& out) {
-  s.erase(std::remove(s.begin(), s.end(), ' '), s.end());
-  double sign = 1;
-  if (!s.empty() && (s[0] == '-' || s[0] == '+')) {
-    sign = s[0] == '-' ? -1 : 1;
-    s.erase(0, 1);
-  }
-  double factor = 1, divisor = 1;
-  const auto pos = s.find("pi");
-  if (pos == std::string::npos) return false;
-  std::string pre = s.substr(0, pos), post = s.substr(pos + 2);
-  try {
-    if (!pre.empty()) {
-      if (pre.back() != '*') return false;
-      pre.pop_back();
-      std::size_t used = 0;
-      factor = std::stod(pre, &used);
-      if (used != pre.size()) return false;
-    }
-    if (!post.empty()) {
-      if (post[0] != '/') return false;
-      post.erase(0, 1);
-      std::size_t used = 0;
-      divisor = std::stod(post, &used);
-      if (used != post.size() || divisor == 0) return false;
-    }
-  } catch (...) {
-    return false;
-  }
-  out = sign * factor * std::numbers::pi / divisor;
-  return true;
-}
-
 double YamlReader::number(const YAML::Node& n, const std::string& path) const {
   if (!n.IsScalar()) fail(n, path, "expected a number");
-  const std::string s = n.Scalar();
-  double v = 0;
+  const std::string& s = n.Scalar();
+  const auto v = parse_number(s);
+  if (v) return *v;
   std::string lower = s;
   for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
-    fail(n, path, fmt::format("value '{}' is not finite, expected a finite number", s));
-  if (!parse_pi_expr(s, v)) {
-    try {
-      std::size_t used = 0;
-      v = std::stod(s, &used);
-      if (used != s.size()) throw std::invalid_argument("trailing");
-    } catch (...) {
-      fail(n, path, fmt::format("value '{}' is not a number", s));
-    }
-  }
-  if (!std::isfinite(v)) fail(n, path, fmt::format("value '{}' is not finite, expected a finite number", s));
-  return v;
+  const bool numeric = !s.empty() && s.find_first_not_of("0123456789+-.eE") == std::string::npos;
+  if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos || numeric)
+    fail(n, path, fmt::format("value '{}' is not finite, expected a finite number such as 1.5, -2e-3 or pi/2", s));
+  fail(n, path, fmt::format("value '{}' is not a number, expected a number such as 1.5, -2e-3 or pi/2", s));
 }
 
 double YamlReader::positive(const YAML::Node& n, const std::string& path) const {

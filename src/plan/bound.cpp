@@ -48,7 +48,7 @@ LowerBound runs_bound(const Task& task, const std::vector<trajectory::JointLimit
 /// exactly as q̈ reaches 0, then cruise at V. Every admissible motion from rest has
 /// q̈(t) ≤ min(A, J t, √(2J(V − q̇))) (it must still be able to stop accelerating before exceeding V), so its
 /// velocity — and its displacement — never exceed this profile's at any instant. Returns that largest displacement
-/// after time t [rad or mm].
+/// after time t [rad or m].
 double greedy_displacement(double t, double V, double A, double J) {
   if (!std::isfinite(J)) {
     const double t1 = V / A;

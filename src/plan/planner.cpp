@@ -181,7 +181,7 @@ void finish(const Task& task, const PlanOutput& out, MethodResult& r, const std:
   check_sample_count(task, r.trajectory, who);
   r.samples = r.trajectory.sample(task.control_period);
   r.tool_path = tool_path(task.robot, r.samples);
-  r.path_length_mm = length(r.tool_path);
+  r.path_length_m = length(r.tool_path);
 }
 
 MethodResult plan_baseline(const Task& task, const std::vector<trajectory::JointLimits>& limits) {

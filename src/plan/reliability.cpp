@@ -97,7 +97,7 @@ Task random_reliability_task(std::uint64_t seed, double smooth_share) {
 
 namespace {
 bool finite_result(const MethodResult& r) {
-  if (!std::isfinite(r.total_time) || !std::isfinite(r.path_length_mm)) return false;
+  if (!std::isfinite(r.total_time) || !std::isfinite(r.path_length_m)) return false;
   for (const auto& j : r.joints) {
     for (double x : j.segment_times)
       if (!std::isfinite(x)) return false;

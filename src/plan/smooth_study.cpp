@@ -18,7 +18,7 @@
 namespace armtraj::plan {
 
 namespace {
-/// An arm of n revolute joints (DH: alternating twists, 100 mm links) with random ranges; only its ranges matter.
+/// An arm of n revolute joints (DH: alternating twists, 0.1 m links) with random ranges; only its ranges matter.
 robot::Robot random_arm(std::size_t n, std::mt19937_64& g) {
   std::uniform_real_distribution<double> lo(-3, -0.5), hi(0.5, 3);
   std::vector<robot::Joint> joints;

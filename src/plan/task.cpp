@@ -129,6 +129,9 @@ void Task::check() const {
   if (!(control_period >= kMinPeriod && control_period <= kMaxDuration))
     throw std::invalid_argument(
         fmt::format("control_period is {} s, expected {} to {} s", control_period, kMinPeriod, kMaxDuration));
+  if (!(ros_period == 0 || (ros_period >= kMinPeriod && ros_period <= kMaxDuration)))
+    throw std::invalid_argument(
+        fmt::format("ros_period is {} s, expected 0 (knots) or {} to {} s", ros_period, kMinPeriod, kMaxDuration));
   if (!(min_duration >= kMinDuration) || !(max_duration > min_duration) || !(max_duration <= kMaxDuration))
     throw std::invalid_argument(
         fmt::format("search durations [{}, {}] s: expected {} <= min_duration < max_duration <= {}", min_duration,
@@ -202,7 +205,7 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
     robot::NumericIkOptions o;
     o.seed = task.settings.seed + k;
     const auto sols = robot::inverse_kinematics(kin, pose, prev, o);
-    const std::string where = fmt::format("waypoints.cartesian[{}] (xyz [{}, {}, {}] mm, rpy [{}, {}, {}])", k,
+    const std::string where = fmt::format("waypoints.cartesian[{}] (xyz [{}, {}, {}] m, rpy [{}, {}, {}])", k,
                                           c.xyz.x(), c.xyz.y(), c.xyz.z(), c.rpy.x(), c.rpy.y(), c.rpy.z());
     if (sols.empty())
       throw InputError(fmt::format(

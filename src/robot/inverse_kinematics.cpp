@@ -320,7 +320,7 @@ std::vector<IkSolution> analytic_ik(const Kinematics& kin, const Frame& target) 
           Eigen::Matrix<double, 6, 1> e;
           e.head<3>() = target.translation() - T.translation();
           e.tail<3>() = rot_error(T.linear(), target.linear());
-          if (e.head<3>().norm() < 1e-11 && e.tail<3>().norm() < 1e-13) break;
+          if (e.head<3>().norm() < 2.5e-14 * L && e.tail<3>().norm() < 1e-13) break;
           const Jacobian J = kin.jacobian(q);
           Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(J.leftCols<6>());
           if (lu.rank() < 6) break;
@@ -339,7 +339,7 @@ namespace {
 /// One damped-least-squares (Levenberg–Marquardt) descent from q; true when it converged to the target.
 bool descend(const Kinematics& kin, const Frame& target, JointVector& q, const NumericIkOptions& opt) {
   const auto n = static_cast<Eigen::Index>(kin.dof());
-  const double w = 1.0 / kin.length_scale();  // position error weight [1/mm]
+  const double w = 1.0 / kin.length_scale();  // position error weight [1/m]
   auto residual = [&](const JointVector& x) {
     const Frame T = kin.forward(x);
     Eigen::Matrix<double, 6, 1> e;

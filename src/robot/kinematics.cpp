@@ -46,7 +46,7 @@ Kinematics::Kinematics(Robot robot) : robot_(std::move(robot)) {
   }
   tool_R_ = prev.transpose() * robot_.tool.linear();
   tool_p_ = prev.transpose() * robot_.tool.translation();
-  length_scale_ = std::max(1.0, length + tool_p_.norm());
+  length_scale_ = std::max(1e-3, length + tool_p_.norm());
 }
 
 Frame Kinematics::forward(const JointVector& q) const {

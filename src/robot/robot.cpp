@@ -108,7 +108,7 @@ const char* to_string(DhConvention c) {
 
 Robot paper_robot() {
   constexpr double pi = std::numbers::pi;
-  // Table 1 (α, a, d, θ-offset) with Table 2 (range, max speed, max acceleration).
+  // Table 1 (α, a [mm], d [mm], θ-offset) with Table 2 (range, max speed, max acceleration).
   struct Row {
     double alpha, a, d, offset, lo, hi, v, acc;
   };
@@ -117,6 +117,7 @@ Robot paper_robot() {
       {-pi / 2, 20, 0, 0, -2.09, 1.05, 1.13, 0.78},  {pi / 2, 0, 175, 0, -3.14, 3.14, 3.49, 1.31},
       {-pi / 2, 0, 0, 0, -3.49, 2.09, 3.49, 1.31},   {0, 0, 20, 0, -6.28, 6.28, 7.85, 1.40},
   };
+  constexpr double m_per_mm = 1e-3;  // Table 1 gives a and d in millimetres
   std::vector<Joint> joints;
   std::vector<DhParameters> rows;
   for (int i = 0; i < 6; ++i) {
@@ -127,7 +128,7 @@ Robot paper_robot() {
     j.max_velocity = table[i].v;
     j.max_acceleration = table[i].acc;
     joints.push_back(j);
-    rows.push_back({table[i].alpha, table[i].a, table[i].d, table[i].offset});
+    rows.push_back({table[i].alpha, m_per_mm * table[i].a, m_per_mm * table[i].d, table[i].offset});
   }
   return make_dh_robot("paper_casting_sorter", DhConvention::Standard, std::move(joints), std::move(rows));
 }

@@ -34,7 +34,7 @@ Workspace sample_workspace(const Kinematics& kin, const WorkspaceOptions& opt) {
     ws.max = ws.max.cwiseMax(p);
   }
   ws.voxels = cells.size();
-  ws.volume_mm3 = static_cast<double>(cells.size()) * opt.voxel * opt.voxel * opt.voxel;
+  ws.volume_m3 = static_cast<double>(cells.size()) * opt.voxel * opt.voxel * opt.voxel;
   return ws;
 }
 

@@ -75,6 +75,20 @@ std::vector<Sample> Trajectory::sample(double period) const {
   return out;
 }
 
+std::vector<double> Trajectory::knots() const {
+  std::vector<double> t = {0.0, duration_};
+  for (const auto& j : joints_) {
+    double end = 0;
+    for (const auto& s : j.segments) t.push_back(end += s.duration);
+  }
+  std::sort(t.begin(), t.end());
+  std::vector<double> out;
+  for (double x : t)
+    if (x <= duration_ && (out.empty() || x - out.back() > 1e-12)) out.push_back(x);
+  if (out.back() != duration_) out.back() = duration_;  // the last knot is the end itself
+  return out;
+}
+
 std::vector<Extrema> exact_peaks(const Trajectory& traj) {
   std::vector<Extrema> out;
   for (std::size_t j = 0; j < traj.joints(); ++j) {

@@ -94,7 +94,10 @@ void check_trajectory(const fs::path& dir, const std::string& opt, const nlohman
   std::string header;
   const auto rows = read_csv(dir / ("trajectory_" + opt + ".csv"), &header);
   const std::size_t n = summary["robot"]["joints"].size();
-  ASSERT_EQ(header.substr(0, 5), "t,q1,");
+  std::string want = "t";  // columns named after the joints
+  for (const char* p : {"q_", "qd_", "qdd_"})
+    for (const auto& name : summary["robot"]["joints"]) want += "," + std::string(p) + name.get<std::string>();
+  ASSERT_EQ(header, want);
   ASSERT_EQ(rows.front().size(), 1 + 3 * n);
   const auto& lim = summary["limits"];
   const auto& wp = summary["waypoints"];
@@ -220,7 +223,7 @@ TEST(Cli, WorkspaceWritesThePointCloud) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["samples"].get<int>(), 2000);
   EXPECT_EQ(read_csv(dir / "workspace.csv", nullptr).size(), 2000u);
-  EXPECT_GT(j["volume_mm3"].get<double>(), 0);
+  EXPECT_GT(j["volume_m3"].get<double>(), 0);
 }
 
 TEST(Cli, PlanPaperTaskEndToEnd) {
@@ -325,7 +328,7 @@ TEST(CliBadInput, WaypointOutsideTheRange) {
 TEST(CliBadInput, UnreachableCartesianWaypoint) {
   std::string t = slurp(fs::path(ARMTRAJ_SOURCE_DIR) / "examples/cartesian_task.yaml");
   t = replace(t, "robot: paper_robot.yaml", "robot: paper");
-  t = replace(t, "[41.31, 26.003, 354.773]", "[4100, 26.003, 354.773]");
+  t = replace(t, "[0.04131, 0.026003, 0.354773]", "[4.1, 0.026003, 0.354773]");
   const auto p = write("unreachable.yaml", t);
   expect_input_error("plan --task " + p.string(), "waypoints.cartesian[2]");
 }

@@ -48,7 +48,7 @@ TEST(UrdfCli, PaperArmUrdfPlansExactlyAsItsDhTable) {
   for (std::size_t i = 0; i < a["results"].size(); ++i) {
     EXPECT_EQ(a["results"][i]["total_time"], b["results"][i]["total_time"]);
     EXPECT_EQ(a["results"][i]["joints"], b["results"][i]["joints"]);
-    EXPECT_NEAR(a["results"][i]["path_length_mm"].get<double>(), b["results"][i]["path_length_mm"].get<double>(), 1e-9);
+    EXPECT_NEAR(a["results"][i]["path_length_m"].get<double>(), b["results"][i]["path_length_m"].get<double>(), 1e-9);
   }
   EXPECT_EQ(a["limits"], b["limits"]);
 }
@@ -74,12 +74,12 @@ TEST(UrdfCli, FkAndIkReadUrdfFilesAndTheirChainEnds) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto p = nlohmann::json::parse(r.out)["position"];
   // the UR5e's zero pose: x = a2 + a3, y = −(d4 + d6), z = d1 − d5
-  EXPECT_NEAR(p[0].get<double>(), -817.2, 1e-9);
-  EXPECT_NEAR(p[1].get<double>(), -232.9, 1e-9);
-  EXPECT_NEAR(p[2].get<double>(), 62.8, 1e-9);
+  EXPECT_NEAR(p[0].get<double>(), -0.8172, 1e-12) << "[m]";
+  EXPECT_NEAR(p[1].get<double>(), -0.2329, 1e-12);
+  EXPECT_NEAR(p[2].get<double>(), 0.0628, 1e-12);
   r = test::run(sb, {"fk", "--robot", ur5e, "--tip", "link3", "--q", "0,0,0", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
-  r = test::run(sb, {"ik", "--robot", ur5e, "--xyz", "-300,-350,450", "--rpy", "3.141592653589793,0,1.5707963267948966",
+  r = test::run(sb, {"ik", "--robot", ur5e, "--xyz", "-0.3,-0.35,0.45", "--rpy", "pi,0,pi/2",
                      "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["solutions"].size(), 8u);  // shoulder × elbow × wrist

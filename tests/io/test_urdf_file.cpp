@@ -8,6 +8,7 @@
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/tree.hpp>
 
 #include "armtraj/error.hpp"
 #include "armtraj/io/robot_file.hpp"
@@ -50,6 +51,32 @@ KDL::Chain kdl_chain(const std::string& file) {
     c.addSegment(KDL::Segment(u.child_link_name, j, F));
   }
   return c;
+}
+
+/// The whole file as a KDL tree, built from urdfdom's data the way kdl_parser does (metres); KDL's own
+/// Tree::getChain then joins any two links, up and down the tree.
+KDL::Tree kdl_tree(const std::string& file) {
+  const auto model = urdf::parseURDFFile(file);
+  if (!model) throw std::runtime_error("urdfdom could not read " + file);
+  KDL::Tree tree(model->getRoot()->name);
+  std::vector<urdf::LinkConstSharedPtr> todo{model->getRoot()};
+  while (!todo.empty()) {
+    const auto link = todo.back();
+    todo.pop_back();
+    for (const auto& child : link->child_links) {
+      const auto& u = *child->parent_joint;
+      const KDL::Frame F = kdl_frame(u.parent_to_joint_origin_transform);
+      const KDL::Vector axis = F.M * KDL::Vector(u.axis.x, u.axis.y, u.axis.z);
+      KDL::Joint j(u.name, KDL::Joint::None);
+      if (u.type == urdf::Joint::REVOLUTE || u.type == urdf::Joint::CONTINUOUS)
+        j = KDL::Joint(u.name, F.p, axis, KDL::Joint::RotAxis);
+      else if (u.type == urdf::Joint::PRISMATIC)
+        j = KDL::Joint(u.name, F.p, axis, KDL::Joint::TransAxis);
+      if (!tree.addSegment(KDL::Segment(child->name, j, F), link->name)) throw std::runtime_error("KDL tree");
+      todo.push_back(child);
+    }
+  }
+  return tree;
 }
 
 robot::JointVector random_q(const robot::Robot& r, std::mt19937_64& g) {
@@ -104,7 +131,7 @@ TEST_P(ExampleUrdf, ForwardKinematicsAndJacobianMatchAnIndependentKdlChain) {
     ASSERT_GE(fk.JntToCart(jq, K), 0);
     const auto T = kin.forward(q);
     for (int r = 0; r < 3; ++r) {
-      worst_m = std::max(worst_m, std::abs(T.translation()[r] / 1000 - K.p[r]));
+      worst_m = std::max(worst_m, std::abs(T.translation()[r] - K.p[r]));
       for (int c = 0; c < 3; ++c) worst_rot = std::max(worst_rot, std::abs(T.linear()(r, c) - K.M(r, c)));
     }
     if (n % 10 == 0) {
@@ -113,12 +140,12 @@ TEST_P(ExampleUrdf, ForwardKinematicsAndJacobianMatchAnIndependentKdlChain) {
       const auto J = kin.jacobian(q);
       for (int r = 0; r < 6; ++r)
         for (unsigned c = 0; c < kin.dof(); ++c)
-          worst_jac = std::max(worst_jac, std::abs((r < 3 ? J(r, c) / 1000 : J(r, c)) - KJ(r, c)));
+          worst_jac = std::max(worst_jac, std::abs(J(r, c) - KJ(r, c)));
     }
   }
-  EXPECT_LT(worst_m, 1e-9) << "position [m]";
+  EXPECT_LT(worst_m, 1e-12) << "position [m]";
   EXPECT_LT(worst_rot, 1e-12);
-  EXPECT_LT(worst_jac, 1e-9);
+  EXPECT_LT(worst_jac, 1e-12) << "[m/s, rad/s per joint rate]";
 }
 
 TEST_P(ExampleUrdf, JacobianMatchesCentralDifferences) {
@@ -159,13 +186,13 @@ TEST(Urdf, PaperArmUrdfHasTheForwardKinematicsOfItsDhTable) {
   for (int n = 0; n < test::cases(10000); ++n) {
     const auto q = random_q(dh.robot(), g);
     const auto a = urdf.forward(q), b = dh.forward(q);
-    worst = std::max(worst, (a.translation() - b.translation()).norm() / 1000);
+    worst = std::max(worst, (a.translation() - b.translation()).norm());
     ASSERT_LT((a.linear() - b.linear()).norm(), 1e-12);
   }
-  EXPECT_LT(worst, 1e-9) << "[m]";
+  EXPECT_LT(worst, 1e-12) << "[m]";
 }
 
-TEST(Urdf, MetresBecomeMillimetresAndJointTypesMap) {
+TEST(Urdf, SiUnitsStayAndJointTypesMap) {
   const std::string xml =
       "<robot name=\"t\">" + links({"a", "b", "c", "d", "e"}) +
       joint("slide", "prismatic", "a", "b", "<limit lower=\"-0.1\" upper=\"0.25\" velocity=\"0.5\" effort=\"1\"/>") +
@@ -174,9 +201,10 @@ TEST(Urdf, MetresBecomeMillimetresAndJointTypesMap) {
   const auto r = io::load_urdf_text(xml, "t.urdf");
   ASSERT_EQ(r.dof(), 2u);
   EXPECT_EQ(r.joints[0].type, robot::JointType::Prismatic);
-  EXPECT_DOUBLE_EQ(r.joints[0].lower, -100);
-  EXPECT_DOUBLE_EQ(r.joints[0].upper, 250);
-  EXPECT_DOUBLE_EQ(r.joints[0].max_velocity, 500);
+  EXPECT_EQ(r.joints[0].lower, -0.1) << "prismatic range in metres, as the file gives it";
+  EXPECT_EQ(r.joints[0].upper, 0.25);
+  EXPECT_EQ(r.joints[0].max_velocity, 0.5) << "[m/s]";
+  EXPECT_EQ(r.base_frame, "a") << "the chain's base link names the frame";
   EXPECT_EQ(r.joints[1].type, robot::JointType::Continuous);
   EXPECT_EQ(r.joints[1].lower, -INFINITY);
   EXPECT_EQ(r.joints[1].upper, INFINITY);
@@ -185,13 +213,13 @@ TEST(Urdf, MetresBecomeMillimetresAndJointTypesMap) {
   // the fixed joints are folded into the next placement and the tool: four origins in all
   const robot::Kinematics kin(r);
   const auto T = kin.forward(robot::JointVector::Zero(2));
-  const Eigen::Isometry3d step = Eigen::Translation3d(100, 0, 200) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY());
+  const Eigen::Isometry3d step = Eigen::Translation3d(0.1, 0, 0.2) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY());
   EXPECT_TRUE(T.isApprox(step * step * step * step, 1e-12)) << T.matrix();
-  // a prismatic move of 10 mm along the first joint's y axis
+  // a prismatic move of 0.01 m along the first joint's y axis
   robot::JointVector q(2);
-  q << 10, 0;
-  EXPECT_NEAR((kin.forward(q).translation() - T.translation() - step.linear() * Eigen::Vector3d(0, 10, 0)).norm(), 0,
-              1e-9);
+  q << 0.01, 0;
+  EXPECT_NEAR((kin.forward(q).translation() - T.translation() - step.linear() * Eigen::Vector3d(0, 0.01, 0)).norm(), 0,
+              1e-15);
 }
 
 TEST(Urdf, ChainEndsChooseTheBranch) {
@@ -205,10 +233,44 @@ TEST(Urdf, ChainEndsChooseTheBranch) {
   ASSERT_EQ(r.dof(), 2u);
   EXPECT_EQ(r.joints[1].name, "jr");
   EXPECT_EQ(io::load_urdf_text(xml, "y.urdf", {"m", "left"}).dof(), 1u);
-  EXPECT_NE(urdf_error(xml, {"left", "right"}).find("tip link 'right' is not below base link 'left'"),
-            std::string::npos);
+  const auto across = io::load_urdf_text(xml, "y.urdf", {"left", "right"});  // up from left to m, down to right
+  ASSERT_EQ(across.dof(), 2u);
+  EXPECT_EQ(across.joints[0].name, "jl");
+  EXPECT_EQ(across.joints[1].name, "jr");
+  EXPECT_EQ(across.base_frame, "left");
   EXPECT_NE(urdf_error(xml, {"", "nope"}).find("tip link 'nope' is not in the file"), std::string::npos);
   EXPECT_NE(urdf_error(xml, {"nope", ""}).find("base link 'nope' is not in the file"), std::string::npos);
+}
+
+// Chains between any two links (up to the common ancestor, then down), against KDL's Tree::getChain.
+TEST(Urdf, ChainsUpAndDownTheTreeMatchKdlTreeGetChain) {
+  const std::string file = example("ur5e_on_rail").string();
+  const KDL::Tree tree = kdl_tree(file);
+  std::mt19937_64 g(77);
+  const std::vector<std::pair<std::string, std::string>> ends = {
+      {"world", "tool0"}, {"base", "tool0"}, {"tool0", "world"}, {"link3", "base"}, {"base", "world"}};
+  for (const auto& [base, tip] : ends) {
+    const robot::Kinematics kin(io::load_urdf(file, {base, tip}));
+    EXPECT_EQ(kin.robot().base_frame, base);
+    KDL::Chain chain;
+    ASSERT_TRUE(tree.getChain(base, tip, chain)) << base << " → " << tip;
+    ASSERT_EQ(chain.getNrOfJoints(), kin.dof()) << base << " → " << tip;
+    KDL::ChainFkSolverPos_recursive fk(chain);
+    double worst = 0;
+    for (int n = 0; n < test::cases(2000); ++n) {
+      const auto q = random_q(kin.robot(), g);
+      KDL::JntArray jq(kin.dof());
+      for (std::size_t i = 0; i < kin.dof(); ++i) jq(i) = q[static_cast<Eigen::Index>(i)];
+      KDL::Frame K;
+      ASSERT_GE(fk.JntToCart(jq, K), 0);
+      const auto T = kin.forward(q);
+      for (int r = 0; r < 3; ++r) {
+        worst = std::max(worst, std::abs(T.translation()[r] - K.p[r]));
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(T.linear()(r, c) - K.M(r, c)));
+      }
+    }
+    EXPECT_LT(worst, 1e-12) << base << " → " << tip << " [m and rotation entries]";
+  }
 }
 
 TEST(Urdf, BadFilesNameTheFileAndTheElement) {

@@ -22,8 +22,8 @@ TEST(Workspace, SameSeedSamePointsAndPointsAreFkOfInRangeConfigurations) {
     ASSERT_LE(p.norm(), reach + 1e-9);
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(p[k] >= a.min[k] && p[k] <= a.max[k]);
   }
-  EXPECT_GT(a.volume_mm3, 0);
-  EXPECT_EQ(a.volume_mm3, static_cast<double>(a.voxels) * o.voxel * o.voxel * o.voxel);
+  EXPECT_GT(a.volume_m3, 0);
+  EXPECT_EQ(a.volume_m3, static_cast<double>(a.voxels) * o.voxel * o.voxel * o.voxel);
 }
 
 TEST(Workspace, RejectsZeroSamples) {

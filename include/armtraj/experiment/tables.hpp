@@ -19,7 +19,7 @@ namespace armtraj::experiment {
 struct CycleRow {
   std::string mode, algorithm, limits;  ///< limits: "task" or "30pct"
   std::size_t iterations = 0;
-  util::Summary cycle, path;  ///< [s], [mm]
+  util::Summary cycle, path;  ///< [s], [m]
 };
 
 struct SignificanceRow {

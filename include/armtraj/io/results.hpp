@@ -18,14 +18,22 @@
 
 namespace armtraj::io {
 
-/// CSV header `t,q1..qn,qd1..qdn,qdd1..qddn`, preceded by `#` lines (the warning, if any, then the units);
-/// values are printed in the shortest form that reads back to the same double.
-std::string trajectory_csv(const std::vector<trajectory::Sample>& samples, const std::string& warning = {});
+/// CSV header `t,q_<name>…,qd_<name>…,qdd_<name>…` with the robot's joint names (CSV-quoted where needed),
+/// preceded by `#` lines (the warning, if any, then the unit of every column: rad, rad/s, rad/s² for joints that
+/// rotate, m, m/s, m/s² for prismatic ones); values are printed in the shortest form that reads back to the same
+/// double.
+std::string trajectory_csv(const robot::Robot& robot, const std::vector<trajectory::Sample>& samples,
+                           const std::string& warning = {});
 
-/// The ROS 2 trajectory_msgs/JointTrajectory layout (written by yaml-cpp's emitter, names quoted):
-/// joint_names, points with positions, velocities, accelerations and time_from_start {sec, nanosec}.
-std::string ros_trajectory_yaml(const std::vector<std::string>& joint_names,
-                                const std::vector<trajectory::Sample>& samples, const std::string& warning = {});
+/// The ROS 2 trajectory_msgs/JointTrajectory layout (written by yaml-cpp's emitter, names quoted): header.frame_id
+/// (the chain's base link), joint_names, points with positions, velocities, accelerations (SI: rad or m per joint,
+/// as JointTrajectoryPoint means them) and time_from_start {sec, nanosec}.
+std::string ros_trajectory_yaml(const robot::Robot& robot, const std::vector<trajectory::Sample>& samples,
+                                const std::string& warning = {});
+
+/// The points of the ROS file: the trajectory every `ros_period` seconds and at its end, or at its knots
+/// (Trajectory::knots) when `ros_period` is 0 ("knots"). Controllers interpolate between them.
+std::vector<trajectory::Sample> ros_points(const trajectory::Trajectory& traj, double ros_period);
 
 /// "" when result `r` is within `limits`, else "WARNING: this trajectory violates a limit: …" naming each.
 std::string limit_violation(const plan::MethodResult& r, const std::vector<trajectory::JointLimits>& limits,

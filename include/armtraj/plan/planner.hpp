@@ -55,9 +55,9 @@ struct MethodResult {
   std::vector<double> first_iteration_best;                       ///< per curve: best after iteration 1 (paper Table 4)
   trajectory::Trajectory trajectory;
   bool within_limits = false;                    ///< exact check of every segment of every joint
-  double path_length_mm = 0;                     ///< end-effector path length from FK at the control samples
+  double path_length_m = 0;                     ///< end-effector path length from FK at the control samples [m]
   std::vector<trajectory::Sample> samples;       ///< the trajectory at the task's control period
-  std::vector<std::array<double, 3>> tool_path;  ///< end-effector origin at each sample [mm]
+  std::vector<std::array<double, 3>> tool_path;  ///< end-effector origin at each sample [m]
 };
 
 struct PlanOutput {
@@ -69,7 +69,7 @@ struct PlanOutput {
   std::vector<trajectory::JointLimits> limits;   ///< the limits planned under (effective_limits)
   LowerBound bound;                              ///< physical lower bound of the cycle (bang-bang)
   LowerBound jerk_bound;                         ///< jerk-aware lower bound under the effective limits (plan/bound.hpp)
-  std::vector<std::array<double, 3>> tool_waypoints;  ///< end-effector origin at each waypoint [mm]
+  std::vector<std::array<double, 3>> tool_waypoints;  ///< end-effector origin at each waypoint [m]
   /// Every result, the baseline first when there is one.
   [[nodiscard]] std::vector<const MethodResult*> all_results() const;
 };
@@ -98,7 +98,7 @@ trajectory::Trajectory build_trajectory(const Task& task, const std::vector<std:
 /// Throws InputError when sampling `traj` at the task's control period exceeds task.max_samples.
 void check_sample_count(const Task& task, const trajectory::Trajectory& traj, const std::string& who);
 
-/// End-effector path length [mm] from FK at the trajectory's control samples.
+/// End-effector path length [m] from FK at the trajectory's control samples.
 double path_length(const robot::Robot& robot, const trajectory::Trajectory& traj, double period);
 
 }  // namespace armtraj::plan

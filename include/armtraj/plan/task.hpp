@@ -22,7 +22,7 @@ enum class Mode {
 
 const char* to_string(Mode m);
 
-/// A Cartesian waypoint: end-effector position [mm] and fixed-axis roll-pitch-yaw [rad].
+/// A Cartesian waypoint: end-effector position [m] and fixed-axis roll-pitch-yaw [rad].
 struct CartesianPose {
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
@@ -52,7 +52,10 @@ struct Task {
   Mode mode = Mode::Synchronized;
   /// The trajectory scheme, by its registry name (scheme/scheme.hpp): spline353, smooth, bspline, …
   std::string method = "spline353";
-  double control_period = 0.001;           ///< [s]
+  double control_period = 0.001;           ///< [s] (the CSV files' samples)
+  /// Time between the points of the ROS file [s] (controllers interpolate between them; task key ros_period,
+  /// --ros-period); 0 = "knots": the trajectory's piece ends only (Trajectory::knots).
+  double ros_period = 0.008;
   std::vector<double> baseline_durations;  ///< the unoptimized durations (paper: 3, 8, 3 s)
   double min_duration = 0.05;              ///< search box lower end where no bound follows [s]
   double max_duration = 10.0;              ///< search box upper end [s]

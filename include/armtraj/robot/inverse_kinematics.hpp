@@ -13,7 +13,7 @@
 namespace armtraj::robot {
 
 struct IkSolution {
-  JointVector q;  ///< joint values [rad]/[mm]; revolute angles shifted by 2π into the range where possible
+  JointVector q;  ///< joint values [rad]/[m]; revolute angles shifted by 2π into the range where possible
   bool within_limits = false;  ///< every q_i inside its range
 };
 
@@ -29,7 +29,7 @@ struct NumericIkOptions {
   int max_iterations = 100;     ///< per start
   int restarts = 96;            ///< at most this many seeded random starts after the given start
   int patience = 48;            ///< stop after this many starts in a row found no new solution
-  double position_tol = 1e-10;  ///< [mm]
+  double position_tol = 1e-13;  ///< [m]
   double rotation_tol = 1e-12;  ///< [rad]
   std::uint64_t seed = 1;       ///< seed of the random restarts
 };
@@ -50,7 +50,7 @@ std::vector<IkSolution> inverse_kinematics(const Kinematics& kin, const Frame& t
 /// Euclidean joint distance (minimal joint motion); nullopt when none is inside the ranges.
 std::optional<JointVector> select_solution(const std::vector<IkSolution>& solutions, const JointVector& previous);
 
-/// Pose error: position distance [mm] and rotation angle [rad] between FK(q) and target.
+/// Pose error: position distance [m] and rotation angle [rad] between FK(q) and target.
 std::pair<double, double> pose_error(const Kinematics& kin, const JointVector& q, const Frame& target);
 
 }  // namespace armtraj::robot

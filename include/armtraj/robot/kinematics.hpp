@@ -1,6 +1,6 @@
 #pragma once
 /// @file kinematics.hpp
-/// Forward kinematics (paper eq. 1–2, generalised to any serial chain) and the geometric Jacobian. Positions in mm,
+/// Forward kinematics (paper eq. 1–2, generalised to any serial chain) and the geometric Jacobian. Positions in m,
 /// angles in rad.
 #include <vector>
 
@@ -28,17 +28,17 @@ class Kinematics {
   /// Frames 0..n+1: [0] the base, [i] joint i's frame after its motion (its axis is that frame's z after the
   /// internal axis turn), [n+1] the end effector.
   [[nodiscard]] std::vector<Frame> frames(const JointVector& q) const;
-  /// Geometric Jacobian [v; ω] of the end-effector origin in the base frame (rows: mm/s then rad/s).
+  /// Geometric Jacobian [v; ω] of the end-effector origin in the base frame (rows: m/s then rad/s).
   [[nodiscard]] Jacobian jacobian(const JointVector& q) const;
   /// True when every q_i lies inside [lower_i, upper_i] (with absolute tolerance tol).
   [[nodiscard]] bool within_limits(const JointVector& q, double tol = 1e-12) const;
-  /// Sum of the chain's fixed translation lengths [mm] (≥ 1): the scale of IK tolerances.
+  /// Sum of the chain's fixed translation lengths [m] (≥ 0.001): the scale of IK tolerances.
   [[nodiscard]] double length_scale() const { return length_scale_; }
 
  private:
   struct Link {
     Eigen::Matrix3d R;  ///< placement rotation, axis turned onto z
-    Eigen::Vector3d p;  ///< placement translation [mm]
+    Eigen::Vector3d p;  ///< placement translation [m]
     bool prismatic;
   };
   Robot robot_;

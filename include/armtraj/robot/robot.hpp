@@ -2,8 +2,8 @@
 /// @file robot.hpp
 /// The robot model: a serial chain of joints, each a fixed placement followed by a motion about or along a unit
 /// axis (as in Pinocchio or KDL), then a fixed tool frame. Denavit–Hartenberg tables (robot/dh.hpp) and URDF files
-/// (io/urdf_file.hpp) are two descriptions that fill this one model. Lengths in millimetres, angles in radians,
-/// time in seconds.
+/// (io/urdf_file.hpp) are two descriptions that fill this one model. SI units (REP 103): lengths in metres,
+/// angles in radians, time in seconds.
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,7 +20,7 @@ using Frame = Eigen::Isometry3d;
 enum class JointType {
   Revolute,    ///< rotation about the axis, finite range [rad]
   Continuous,  ///< rotation about the axis, no range (lower = −∞, upper = +∞)
-  Prismatic,   ///< translation along the axis [mm]
+  Prismatic,   ///< translation along the axis [m]
 };
 
 /// Which DH convention a parameter table uses (robot/dh.hpp).
@@ -32,9 +32,9 @@ enum class DhConvention {
 /// One DH row. For prismatic joints `offset` is added to d, for revolute ones to θ.
 struct DhParameters {
   double alpha = 0.0;   ///< link twist [rad] (α_i standard, α_{i−1} modified)
-  double a = 0.0;       ///< link length [mm] (a_i standard, a_{i−1} modified)
-  double d = 0.0;       ///< joint distance [mm] (variable for prismatic joints)
-  double offset = 0.0;  ///< θ (revolute, [rad]) or d (prismatic, [mm]) at q = 0
+  double a = 0.0;       ///< link length [m] (a_i standard, a_{i−1} modified)
+  double d = 0.0;       ///< joint distance [m] (variable for prismatic joints)
+  double offset = 0.0;  ///< θ (revolute, [rad]) or d (prismatic, [m]) at q = 0
 };
 
 /// The DH table a robot was built from (kept so that robot files round-trip).
@@ -47,14 +47,14 @@ struct DhTable {
 struct Joint {
   std::string name;  ///< e.g. "joint1"
   JointType type = JointType::Revolute;
-  /// Parent joint's frame (after the parent's motion; the base for the first joint) → this joint's frame [mm].
+  /// Parent joint's frame (after the parent's motion; the base for the first joint) → this joint's frame [m].
   Frame placement = Frame::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit motion axis in this joint's frame
-  double lower = -3.141592653589793;                ///< position range lower end [rad] or [mm]
-  double upper = 3.141592653589793;                 ///< position range upper end [rad] or [mm]
-  double max_velocity = 1.0;                        ///< [rad/s] or [mm/s], > 0
-  std::optional<double> max_acceleration;           ///< [rad/s²] or [mm/s²], > 0 when given
-  std::optional<double> max_jerk;                   ///< [rad/s³] or [mm/s³], > 0 when given
+  double lower = -3.141592653589793;                ///< position range lower end [rad] or [m]
+  double upper = 3.141592653589793;                 ///< position range upper end [rad] or [m]
+  double max_velocity = 1.0;                        ///< [rad/s] or [m/s], > 0
+  std::optional<double> max_acceleration;           ///< [rad/s²] or [m/s²], > 0 when given
+  std::optional<double> max_jerk;                   ///< [rad/s³] or [m/s³], > 0 when given
 
   [[nodiscard]] bool rotates() const { return type != JointType::Prismatic; }
   /// The interval random configurations are drawn from: the range, or [−π, π] for a continuous joint.
@@ -67,7 +67,8 @@ struct Joint {
 struct Robot {
   std::string name = "robot";
   std::vector<Joint> joints;
-  Frame tool = Frame::Identity();  ///< last joint's frame (after its motion) → end-effector frame [mm]
+  Frame tool = Frame::Identity();  ///< last joint's frame (after its motion) → end-effector frame [m]
+  std::string base_frame = "base_link";  ///< the frame positions are given in (URDF: the chain's base link)
   std::optional<DhTable> dh;       ///< the DH table the chain was built from, if any
   std::string source = "chain";    ///< how the kinematics were given: "standard"/"modified" (DH), "urdf", "chain"
 

@@ -14,13 +14,13 @@ namespace armtraj::robot {
 struct WorkspaceOptions {
   std::size_t samples = 30000;  ///< paper: 30,000
   std::uint64_t seed = 1;
-  double voxel = 20.0;  ///< edge of the voxels used for the volume estimate [mm]
+  double voxel = 0.02;  ///< edge of the voxels used for the volume estimate [m]
 };
 
 struct Workspace {
-  std::vector<Eigen::Vector3d> points;                                           ///< end-effector origins [mm]
-  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  ///< bounds [mm]
-  double volume_mm3 = 0.0;  ///< occupied voxels × voxel volume [mm³] (a lower estimate at finite samples)
+  std::vector<Eigen::Vector3d> points;                                           ///< end-effector origins [m]
+  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  ///< bounds [m]
+  double volume_m3 = 0.0;  ///< occupied voxels × voxel volume [m³] (a lower estimate at finite samples)
   std::size_t voxels = 0;
 };
 

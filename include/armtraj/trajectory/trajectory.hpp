@@ -34,6 +34,9 @@ class Trajectory {
   /// Samples at t = 0, Δ, 2Δ, … and exactly at duration() (appended when not on the grid).
   /// Throws std::invalid_argument for a non-positive or NaN period.
   [[nodiscard]] std::vector<Sample> sample(double period) const;
+  /// The ends of every polynomial piece of every joint, 0 and duration() included, sorted, without repeats
+  /// (closer than 1e-12 s): a cubic Hermite interpolation through the states there is exact for cubic pieces.
+  [[nodiscard]] std::vector<double> knots() const;
 
  private:
   std::vector<JointTrack> joints_;
@@ -43,7 +46,7 @@ class Trajectory {
 /// Per joint, the exact peaks over all segments (Extrema merged).
 std::vector<Extrema> exact_peaks(const Trajectory& traj);
 
-/// Wind-up of one joint [rad or mm]: its largest motion against the direction of a monotone run of its waypoints —
+/// Wind-up of one joint [rad or m]: its largest motion against the direction of a monotone run of its waypoints —
 /// over the time from a run's first to its last waypoint, max over t1 < t2 of s·(q(t1) − q(t2)), s the run's
 /// direction (runs split where the waypoints reverse; repeated values do not split them). `waypoints[k]` is the
 /// joint's k-th waypoint, `segment_times[k]` the time from waypoint k to k+1 [s]. Exact: q is monotone between the

@@ -90,12 +90,12 @@ std::string plot_script(const plan::PlanOutput& out, const std::vector<std::stri
     s += "unset multiplot\n";
   }
   // end-effector path (paper Fig. 10)
-  s += "set key outside right top\nset output 'path3d.png'\nset title 'end-effector path [mm]'\nset xlabel 'x'\nset "
+  s += "set key outside right top\nset output 'path3d.png'\nset title 'end-effector path [m]'\nset xlabel 'x'\nset "
        "ylabel 'y'\nset zlabel 'z'\nset view 60,30\nset ticslevel 0\n";
   std::string sp = "splot ";
   for (const auto* r : all)
-    sp += fmt::format("'ee_path_{}.csv' using 2:3:4 with lines lw 2 title '{} ({:.0f} mm)', ", r->optimizer,
-                      r->optimizer, r->path_length_mm);
+    sp += fmt::format("'ee_path_{}.csv' using 2:3:4 with lines lw 2 title '{} ({:.4f} m)', ", r->optimizer,
+                      r->optimizer, r->path_length_m);
   sp += "'ee_waypoints.csv' using 2:3:4 with points pt 7 ps 2 lc 'black' title 'waypoints'";
   s += sp + "\n";
   return s;

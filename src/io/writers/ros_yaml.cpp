@@ -1,5 +1,7 @@
 // The ros output: trajectory_msgs/JointTrajectory YAML by yaml-cpp's emitter.
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -9,16 +11,23 @@
 
 namespace armtraj::io {
 
-std::string ros_trajectory_yaml(const std::vector<std::string>& names, const std::vector<trajectory::Sample>& samples,
+std::vector<trajectory::Sample> ros_points(const trajectory::Trajectory& traj, double ros_period) {
+  if (ros_period > 0) return traj.sample(ros_period);
+  std::vector<trajectory::Sample> out;
+  for (double t : traj.knots()) out.push_back(traj.at(t));
+  return out;
+}
+
+std::string ros_trajectory_yaml(const robot::Robot& robot, const std::vector<trajectory::Sample>& samples,
                                 const std::string& warning) {
   YAML::Emitter e;
   e.SetDoublePrecision(17);
   e.SetOutputCharset(YAML::EscapeNonAscii);
   e << YAML::BeginMap;
-  e << YAML::Key << "header" << YAML::Value << YAML::BeginMap << YAML::Key << "frame_id" << YAML::Value << "base_link"
+  e << YAML::Key << "header" << YAML::Value << YAML::BeginMap << YAML::Key << "frame_id" << YAML::Value << YAML::DoubleQuoted << robot.base_frame
     << YAML::EndMap;
   e << YAML::Key << "joint_names" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const auto& n : names) e << YAML::DoubleQuoted << n;
+  for (const auto& j : robot.joints) e << YAML::DoubleQuoted << j.name;
   e << YAML::EndSeq;
   e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
   for (const auto& s : samples) {
@@ -37,7 +46,16 @@ std::string ros_trajectory_yaml(const std::vector<std::string>& names, const std
   if (!e.good()) throw std::runtime_error(fmt::format("ROS trajectory YAML: {}", e.GetLastError()));
   std::string out;
   if (!warning.empty()) out += "# " + warning + "\n";
-  out += "# trajectory_msgs/JointTrajectory (ROS 2 layout); positions rad, velocities rad/s, accelerations rad/s^2\n";
+  const bool mixed = std::any_of(robot.joints.begin(), robot.joints.end(), [](auto& j) { return !j.rotates(); });
+  std::string units;
+  for (const char* p : {"q", "qd", "qdd"}) {
+    units += units.empty() ? "" : "; ";
+    units += p == std::string_view("q") ? "positions" : p == std::string_view("qd") ? "velocities" : "accelerations";
+    for (std::size_t j = 0; j < robot.dof() && (mixed || j == 0); ++j)
+      units += fmt::format(" {}", writers::joint_unit(!robot.joints[j].rotates(), p));
+  }
+  out += fmt::format("# trajectory_msgs/JointTrajectory (ROS 2 layout), SI units{}: {}\n",
+                     mixed ? " per joint in joint_names order" : "", units);
   return out + e.c_str() + "\n";
 }
 
@@ -45,7 +63,7 @@ namespace writers {
 void write_ros_yaml(const Context& c, std::size_t r, OutputFolder& f) {
   const auto& res = *c.results[r];
   f.write(fmt::format("ros_joint_trajectory_{}.yaml", res.optimizer),
-          ros_trajectory_yaml(c.names, res.samples, c.warnings[r]));
+          ros_trajectory_yaml(c.out.task.robot, ros_points(res.trajectory, c.out.task.ros_period), c.warnings[r]));
 }
 }  // namespace writers
 

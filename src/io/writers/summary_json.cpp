@@ -39,7 +39,7 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, dou
   j["evaluations"] = r.evaluations;
   j["runtime_ms"] = r.runtime_ms;
   j["within_limits"] = r.within_limits;
-  j["path_length_mm"] = r.path_length_mm;
+  j["path_length_m"] = r.path_length_m;
   j["joints"] = nlohmann::json::array();
   double wind_up = 0;  // the largest over joints
   for (std::size_t k = 0; k < r.joints.size(); ++k) {
@@ -82,6 +82,7 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
                    {"init", util::name_of(t.settings.init)},
                    {"optimizers", t.optimizers},
                    {"control_period", t.control_period},
+                   {"ros_period", t.ros_period > 0 ? nlohmann::json(t.ros_period) : nlohmann::json("knots")},
                    {"search_box", {t.min_duration, t.max_duration}},
                    {"certify_tolerance", t.certify_tolerance}};
   j["robot"] = {{"name", t.robot.name}, {"convention", t.robot.source}, {"joints", joint_names(t)}};

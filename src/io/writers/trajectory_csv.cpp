@@ -1,6 +1,7 @@
 // The csv output: sampled trajectories, end-effector path, waypoint arrivals and convergence logs.
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -16,15 +17,35 @@ std::string comment(const std::string& w) {
 
 }  // namespace
 
-std::string trajectory_csv(const std::vector<trajectory::Sample>& samples, const std::string& warning) {
+namespace writers {
+const char* joint_unit(bool prismatic, std::string_view quantity) {
+  const int order = quantity == "q" ? 0 : quantity == "qd" ? 1 : quantity == "qdd" ? 2 : 3;
+  static constexpr const char* rad[] = {"rad", "rad/s", "rad/s^2", "rad/s^3"};
+  static constexpr const char* m[] = {"m", "m/s", "m/s^2", "m/s^3"};
+  return prismatic ? m[order] : rad[order];
+}
+}  // namespace writers
+
+std::string trajectory_csv(const robot::Robot& robot, const std::vector<trajectory::Sample>& samples,
+                           const std::string& warning) {
   std::string out;
   if (!warning.empty()) out += "# " + warning + "\n";
-  const std::size_t n = samples.empty() ? 0 : samples.front().q.size();
-  out += "# units: t [s], q [rad], qd [rad/s], qdd [rad/s^2]\n";
-  std::string h = "t";
-  for (const char* p : {"q", "qd", "qdd"})
-    for (std::size_t j = 0; j < n; ++j) h += fmt::format(",{}{}", p, j + 1);
-  out += h + '\n';
+  const std::size_t n = robot.dof();
+  const bool all_rotate = std::all_of(robot.joints.begin(), robot.joints.end(), [](auto& j) { return j.rotates(); });
+  const bool none_rotate = std::none_of(robot.joints.begin(), robot.joints.end(), [](auto& j) { return j.rotates(); });
+  std::string units = "# units: t [s]", h = "t";
+  for (const char* p : {"q", "qd", "qdd"}) {
+    for (std::size_t j = 0; j < n; ++j) h += "," + util::csv_field(fmt::format("{}_{}", p, robot.joints[j].name));
+    if (all_rotate || none_rotate) {
+      units += fmt::format(", {}_<joint> [{}]", p, writers::joint_unit(none_rotate, p));
+      continue;
+    }
+    units += fmt::format(", {}_<joint> [", p);  // mixed joints: one unit per joint, in column order
+    for (std::size_t j = 0; j < n; ++j)
+      units += fmt::format("{}{}", j ? " " : "", writers::joint_unit(!robot.joints[j].rotates(), p));
+    units += "]";
+  }
+  out += units + "\n" + h + '\n';
   fmt::memory_buffer b;
   for (const auto& s : samples) {
     fmt::format_to(std::back_inserter(b), "{}", s.t);
@@ -41,13 +62,13 @@ namespace writers {
 
 void write_trajectory_csv(const Context& c, std::size_t r, OutputFolder& f) {
   const auto& res = *c.results[r];
-  f.write(fmt::format("trajectory_{}.csv", res.optimizer), trajectory_csv(res.samples, c.warnings[r]));
+  f.write(fmt::format("trajectory_{}.csv", res.optimizer), trajectory_csv(c.out.task.robot, res.samples, c.warnings[r]));
 }
 
 void write_ee_path_csv(const Context& c, std::size_t r, OutputFolder& f) {
   const auto& res = *c.results[r];
   std::string ee =
-      comment(c.warnings[r]) + "# end-effector origin from FK at the control samples: t [s], x, y, z [mm]\nt,x,y,z\n";
+      comment(c.warnings[r]) + "# end-effector origin from FK at the control samples: t [s], x, y, z [m]\nt,x,y,z\n";
   for (std::size_t k = 0; k < res.samples.size(); ++k) {
     const auto& p = res.tool_path[k];
     ee += fmt::format("{},{},{},{}\n", res.samples[k].t, p[0], p[1], p[2]);
@@ -59,7 +80,8 @@ void write_waypoints_csv(const Context& c, std::size_t r, OutputFolder& f) {
   const auto& res = *c.results[r];
   const auto& t = c.out.task;
   std::string wp =
-      comment(c.warnings[r]) + "# arrival time of each joint at each waypoint: t_j [s], q_j [rad] pairs per joint\n";
+      comment(c.warnings[r]) +
+      "# arrival time of each joint at each waypoint: t_j [s], q_j [rad, or m for a prismatic joint] pairs per joint\n";
   for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
     std::string line;
     for (std::size_t j = 0; j < t.joints(); ++j) {
@@ -73,7 +95,7 @@ void write_waypoints_csv(const Context& c, std::size_t r, OutputFolder& f) {
 }
 
 void write_ee_waypoints_csv(const Context& c, OutputFolder& f, WriteReport&) {
-  std::string ew = "# waypoints in Cartesian space: k, x, y, z [mm]\n";
+  std::string ew = "# waypoints in Cartesian space: k, x, y, z [m]\n";
   for (std::size_t k = 0; k < c.out.tool_waypoints.size(); ++k) {
     const auto& p = c.out.tool_waypoints[k];
     ew += fmt::format("{},{},{},{}\n", k, p[0], p[1], p[2]);

@@ -3,6 +3,7 @@
 // per-result writers run for every result (baseline first), in table order, then the per-plan writers.
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "armtraj/io/results.hpp"
@@ -17,6 +18,9 @@ struct Context {
   std::vector<std::string> warnings;               ///< per entry of `results`
   std::vector<std::string> labelled;  ///< "optimizer: warning" of each result that has one (summary, notes)
 };
+
+/// The SI unit of a joint quantity ("q", "qd", "qdd", "jerk") for a prismatic joint (m…) or one that rotates (rad…).
+const char* joint_unit(bool prismatic, std::string_view quantity);
 
 /// summary.json's text with the warnings already computed (summary_text() computes them).
 std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files,
