@@ -86,22 +86,18 @@ void print_table(const plan::PlanOutput& out) {
   };
   if (!t.baseline_durations.empty()) rows(out.baseline);
   for (const auto& r : out.results) rows(r);
-  if (!out.results.empty())
-    fmt::print("physical lower bound of the cycle (bang-bang, per joint): {} s\n",
-               fmt_num(out.results.front().lower_bound));
-  const auto* scheme = scheme::find_scheme(out.task.method);
-  const bool no_wind_up = scheme && scheme->no_wind_up && !out.task.allow_wind_up;
-  if (out.jerk_bound.cycle > out.bound.cycle)
+  // Every task prints both bounds: the physical one, and the one of this method's kind (plan/bound.hpp), which the
+  // ratio uses (summary.json: physical_lower_bound, jerk_lower_bound with their `kind`, jerk_bound_ratio).
+  fmt::print("physical lower bound of the cycle ({}): {} s\n", out.bound.kind, fmt_num(out.bound.cycle));
+  if (!out.results.empty()) {
+    const auto best = std::min_element(out.results.begin(), out.results.end(), [](const auto& a, const auto& b) {
+                        return a.total_time < b.total_time;
+                      })->total_time;
     fmt::print(
-        "lower bound with jerk and shared arrival times{}, under the limits planned with: {} s "
-        "(best cycle / bound: {:.3f})\n",
-        no_wind_up ? " (and rest where a joint reverses: no wind-up)" : "", fmt_num(out.jerk_bound.cycle),
-        std::min_element(
-            out.results.begin(), out.results.end(),
-            [](const auto& a, const auto& b) {
-              return a.total_time < b.total_time;
-            })->total_time /
-            out.jerk_bound.cycle);
+        "lower bound of this method's cycle ({}), under the limits planned with: {} s (best cycle / bound: "
+        "{:.3f})\n",
+        out.jerk_bound.kind, fmt_num(out.jerk_bound.cycle), best / out.jerk_bound.cycle);
+  }
   for (const auto& r : out.results)
     if (!std::isfinite(r.optimum) && std::isfinite(r.optimum_lower))
       fmt::print(
@@ -130,8 +126,8 @@ int cmd_fk(const std::string& robot_file, const io::ChainEnds& ends, const std::
   if (json) {
     std::cout << dump(j) << '\n';
   } else {
-    fmt::print("position [m]: {:.9f} {:.9f} {:.9f}\nrpy [rad]:    {:.9f} {:.9f} {:.9f}\n", p.x(), p.y(), p.z(),
-               rpy.x(), rpy.y(), rpy.z());
+    fmt::print("position [m]: {:.9f} {:.9f} {:.9f}\nrpy [rad]:    {:.9f} {:.9f} {:.9f}\n", p.x(), p.y(), p.z(), rpy.x(),
+               rpy.y(), rpy.z());
   }
   return 0;
 }

@@ -50,17 +50,17 @@ inline robot::Robot make_arm(const std::string& name, robot::DhConvention c, con
 /// PUMA-560-like, standard DH (spherical wrist).
 inline robot::Robot puma_standard() {
   return make_arm("puma_std", robot::DhConvention::Standard, {kPi / 2, 0, -kPi / 2, kPi / 2, -kPi / 2, 0},
-                  {0, 431.8, 20.32, 0, 0, 0}, {0, 0, 150.05, 431.8, 0, 56.25}, {0, 0, 0, 0, 0, 0});
+                  {0, 0.4318, 0.02032, 0, 0, 0}, {0, 0, 0.15005, 0.4318, 0, 0.05625}, {0, 0, 0, 0, 0, 0});
 }
 /// PUMA 560 in Craig's modified DH (spherical wrist).
 inline robot::Robot puma_modified() {
   return make_arm("puma_craig", robot::DhConvention::Modified, {0, -kPi / 2, 0, -kPi / 2, kPi / 2, -kPi / 2},
-                  {0, 0, 431.8, 20.32, 0, 0}, {0, 0, 149.09, 433.07, 0, 0}, {0, 0, 0, 0, 0, 0});
+                  {0, 0, 0.4318, 0.02032, 0, 0}, {0, 0, 0.14909, 0.43307, 0, 0}, {0, 0, 0, 0, 0, 0});
 }
 /// UR5-like, standard DH (no spherical wrist).
 inline robot::Robot ur5_standard() {
   return make_arm("ur5_std", robot::DhConvention::Standard, {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0},
-                  {0, -425, -392.25, 0, 0, 0}, {89.159, 0, 0, 109.15, 94.65, 82.3}, {0, 0, 0, 0, 0, 0});
+                  {0, -0.425, -0.39225, 0, 0, 0}, {0.089159, 0, 0, 0.10915, 0.09465, 0.0823}, {0, 0, 0, 0, 0, 0});
 }
 /// The same numbers read in the other convention.
 inline robot::Robot reread(const robot::Robot& r) {

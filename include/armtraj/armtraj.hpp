@@ -14,7 +14,8 @@
 ///   optim::optimizers()     the metaheuristics (gkso, pso, ipso; add_optimizer for your own)
 ///   InputError              bad input (message names the field); OutputError: a result could not be written
 ///
-/// Units: SI throughout (REP 103): rad, rad/s, rad/s², rad/s³, s; lengths in m (prismatic joints m, m/s, m/s², m/s³).
+/// Units: SI throughout (REP 103): rad, rad/s, rad/s², rad/s³, s; lengths in m (prismatic joints: m, m/s, m/s²,
+/// m/s³).
 #include "armtraj/error.hpp"
 #include "armtraj/io/output_folder.hpp"
 #include "armtraj/io/results.hpp"

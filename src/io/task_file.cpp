@@ -39,10 +39,16 @@ plan::Task load_task_text(const std::string& text, const std::string& path) {
 
 plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
-  r.check_keys(root, "",
-               {"name", "robot", "waypoints", "limits", "optimizers", "settings", "seed", "mode", "method",
-                "control_period", "ros_period", "baseline_durations", "search", "certify_tolerance", "certify", "max_samples",
-                "outputs", "wind_up", "start", "end"});
+  r.check_keys(root, "", {"name",       "robot",
+                          "waypoints",  "limits",
+                          "optimizers", "settings",
+                          "seed",       "mode",
+                          "method",     "control_period",
+                          "ros_period", "baseline_durations",
+                          "search",     "certify_tolerance",
+                          "certify",    "max_samples",
+                          "outputs",    "wind_up",
+                          "start",      "end"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (t.name.empty() || t.name == "." || t.name == ".." || t.name.find('/') != std::string::npos)

@@ -210,7 +210,7 @@ robot::Robot load_urdf_text(const std::string& xml, const std::string& path, con
   r.name = model->getName();
   r.source = "urdf";
   r.base_frame = base->name;
-  // Down the tree a joint is origin · motion(q); up it, (origin · motion(q))⁻¹ = motion about −axis (q) · origin⁻¹.
+  // Down the tree a joint is origin · motion(q); up it, (origin · motion(q))⁻¹ = motion(−axis, q) · origin⁻¹
   robot::Frame fixed = robot::Frame::Identity();
   for (const auto& [u, up] : chain(base, tip)) {
     const auto row = o.joint_row.count(u->name) ? o.joint_row.at(u->name) : 0;

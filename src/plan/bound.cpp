@@ -159,18 +159,30 @@ double segment_floors(const Task& task, const std::vector<trajectory::JointLimit
 }  // namespace
 
 LowerBound physical_lower_bound(const Task& task) {
-  if (task.moving_ends()) return path_bound(task, task.limits);
-  return runs_bound(task, task.limits, false);
+  LowerBound lb = task.moving_ends() ? path_bound(task, task.limits) : runs_bound(task, task.limits, false);
+  lb.kind = task.moving_ends() ? "path length over the velocity limit, per joint" : "bang-bang per joint";
+  return lb;
 }
 
 LowerBound jerk_aware_lower_bound(const Task& task) {
   const auto limits = effective_limits(task);
-  if (task.moving_ends()) return path_bound(task, limits);
+  if (task.moving_ends()) {
+    LowerBound lb = path_bound(task, limits);
+    lb.kind = "path length over the velocity limit, per joint (moving start or end)";
+    return lb;
+  }
   LowerBound lb = runs_bound(task, limits, true);
-  if (task.mode == Mode::Synchronized) lb.cycle = std::max(lb.cycle, synchronized_bound(task, limits));
+  const bool jerk = std::any_of(limits.begin(), limits.end(), [](const auto& l) { return std::isfinite(l.max_jerk); });
+  lb.kind = jerk ? "bang-bang per joint with its jerk limit" : "bang-bang per joint (no jerk limit)";
+  if (task.mode == Mode::Synchronized) {
+    lb.cycle = std::max(lb.cycle, synchronized_bound(task, limits));
+    lb.kind += ", shared arrival times";
+  }
   const auto* s = scheme::find_scheme(task.method);
-  if (task.mode == Mode::Synchronized && s && s->no_wind_up && !task.allow_wind_up)
+  if (task.mode == Mode::Synchronized && s && s->no_wind_up && !task.allow_wind_up) {
     lb.cycle = std::max(lb.cycle, segment_floors(task, limits));
+    lb.kind += ", rest where a joint reverses (no wind-up)";
+  }
   return lb;
 }
 

@@ -96,7 +96,7 @@ void check_trajectory(const fs::path& dir, const std::string& opt, const nlohman
   const std::size_t n = summary["robot"]["joints"].size();
   std::string want = "t";  // columns named after the joints
   for (const char* p : {"q_", "qd_", "qdd_"})
-    for (const auto& name : summary["robot"]["joints"]) want += "," + std::string(p) + name.get<std::string>();
+    for (const auto& name : summary["robot"]["joints"]) want += fmt::format(",{}{}", p, name.get<std::string>());
   ASSERT_EQ(header, want);
   ASSERT_EQ(rows.front().size(), 1 + 3 * n);
   const auto& lim = summary["limits"];

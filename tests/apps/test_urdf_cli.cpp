@@ -1,6 +1,7 @@
 // URDF robots through the program: the paper arm's URDF plans exactly as its DH table, the example tasks plan
 // within their limits, and bad URDFs exit 2 with one line naming the file and the element.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_runner.hpp"
@@ -79,10 +80,55 @@ TEST(UrdfCli, FkAndIkReadUrdfFilesAndTheirChainEnds) {
   EXPECT_NEAR(p[2].get<double>(), 0.0628, 1e-12);
   r = test::run(sb, {"fk", "--robot", ur5e, "--tip", "link3", "--q", "0,0,0", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
-  r = test::run(sb, {"ik", "--robot", ur5e, "--xyz", "-0.3,-0.35,0.45", "--rpy", "pi,0,pi/2",
-                     "--json"});
+  r = test::run(sb, {"ik", "--robot", ur5e, "--xyz", "-0.3,-0.35,0.45", "--rpy", "pi,0,pi/2", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["solutions"].size(), 8u);  // shoulder × elbow × wrist
+}
+
+// A UR5e on a 3-m rail (a prismatic joint): the rail waypoints are metres, and the ROS file read back holds those
+// metres at the waypoint instants (with --ros-period knots, every waypoint is a point); the CSV says m for the rail.
+TEST(UrdfCli, RailPositionsInTheRosFileAreTheRailsMetres) {
+  test::Sandbox sb;
+  sb.write("rail.yaml", "name: rail\nrobot: {file: " + example("robots/ur5e_on_rail.urdf") +
+                            ", base: world, tip: tool0}\n"
+                            "waypoints:\n  joint:\n"
+                            "    - [0.2, 0, -1.9, 1.9, -1.57, -1.57, 0]\n"
+                            "    - [1.5, 0.5, -1.5, 1.5, -1.57, -1.57, 0]\n"
+                            "    - [2.5, 1.0, -1.9, 1.9, -1.57, -1.57, 0]\n"
+                            "limits: {from_robot: true, acceleration: [0.5, 2.5, 2.5, 2.5, 2.5, 2.5, 2.5], "
+                            "jerk: [2, 25, 25, 25, 25, 25, 25]}\nmethod: smooth\n");
+  const auto r = test::run(sb, {"plan", "--task", "rail.yaml", "--quiet", "--outputs", "csv,ros,json", "--ros-period",
+                                "knots", "--out", "o"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(sb.work() / "o/summary.json"));
+  const auto& seg = summary["results"][0]["joints"][0]["segment_times"];
+  const double at[3] = {0, seg[0].get<double>(), seg[0].get<double>() + seg[1].get<double>()};
+  const double rail[3] = {0.2, 1.5, 2.5};  // [m]
+  const YAML::Node ros = YAML::LoadFile((sb.work() / "o/ros_joint_trajectory_smooth.yaml").string());
+  EXPECT_EQ(ros["header"]["frame_id"].as<std::string>(), "world");
+  EXPECT_EQ(ros["joint_names"][0].as<std::string>(), "rail");
+  int found = 0;
+  for (const auto& p : ros["points"]) {
+    const double t = p["time_from_start"]["sec"].as<double>() + 1e-9 * p["time_from_start"]["nanosec"].as<double>();
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(t - at[k]) < 1e-9) {
+        EXPECT_NEAR(p["positions"][0].as<double>(), rail[k], 1e-9) << "waypoint " << k << " [m]";
+        ++found;
+      }
+    EXPECT_LE(std::abs(p["velocities"][0].as<double>()), 1.0 + 1e-9) << "the URDF's 1 m/s";
+  }
+  EXPECT_EQ(found, 3);
+  EXPECT_NE(slurp(sb.work() / "o/ros_joint_trajectory_smooth.yaml").find("positions m rad rad"), std::string::npos);
+  EXPECT_NE(slurp(sb.work() / "o/trajectory_smooth.csv").find("q_<joint> [m rad rad rad rad rad rad]"),
+            std::string::npos);
+  // UR's `base` frame, a sibling of base_link, as the chain's base: the chain runs up to base_link and down
+  const auto fk = test::run(sb, {"fk", "--robot", example("robots/ur5e_on_rail.urdf"), "--base", "base", "--tip",
+                                 "tool0", "--q", "0,0,0,0,0,0", "--json"});
+  ASSERT_EQ(fk.code, 0) << fk.err;
+  const auto p = nlohmann::json::parse(fk.out)["position"];
+  EXPECT_NEAR(p[0].get<double>(), 0.8172, 1e-12) << "x of base_link's -0.8172 m, turned by pi about z [m]";
+  EXPECT_NEAR(p[1].get<double>(), 0.2329, 1e-12);
+  EXPECT_NEAR(p[2].get<double>(), 0.0628, 1e-12);
 }
 
 TEST(UrdfCli, BadUrdfExitsTwoWithOneLineNamingFileAndElement) {

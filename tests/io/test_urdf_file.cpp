@@ -2,6 +2,7 @@
 // armtraj kinematics involved), units, joint types, and one test per kind of bad URDF.
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
@@ -12,7 +13,9 @@
 
 #include "armtraj/error.hpp"
 #include "armtraj/io/robot_file.hpp"
+#include "armtraj/io/task_file.hpp"
 #include "armtraj/io/urdf_file.hpp"
+#include "armtraj/plan/task.hpp"
 #include "armtraj/robot/kinematics.hpp"
 #include "support.hpp"
 
@@ -139,8 +142,7 @@ TEST_P(ExampleUrdf, ForwardKinematicsAndJacobianMatchAnIndependentKdlChain) {
       ASSERT_GE(jac.JntToJac(jq, KJ), 0);
       const auto J = kin.jacobian(q);
       for (int r = 0; r < 6; ++r)
-        for (unsigned c = 0; c < kin.dof(); ++c)
-          worst_jac = std::max(worst_jac, std::abs(J(r, c) - KJ(r, c)));
+        for (unsigned c = 0; c < kin.dof(); ++c) worst_jac = std::max(worst_jac, std::abs(J(r, c) - KJ(r, c)));
     }
   }
   EXPECT_LT(worst_m, 1e-12) << "position [m]";
@@ -271,6 +273,41 @@ TEST(Urdf, ChainsUpAndDownTheTreeMatchKdlTreeGetChain) {
     }
     EXPECT_LT(worst, 1e-12) << base << " → " << tip << " [m and rotation entries]";
   }
+}
+
+// Every example task, in metres: its waypoints' FK against a KDL chain read by urdfdom from the URDF the task names
+// (the DH-table tasks against paper_arm.urdf, the same arm), 1e-12 m; the Cartesian targets reached to 1e-9 m.
+TEST(Urdf, EveryExampleTaskMatchesItsUrdfOracleInMetres) {
+  const fs::path dir = fs::path(ARMTRAJ_SOURCE_DIR) / "examples";
+  const std::map<std::string, std::string> oracle = {{"paper_task.yaml", "paper_arm"},
+                                                     {"cartesian_task.yaml", "paper_arm"},
+                                                     {"paper_arm_task.yaml", "paper_arm"},
+                                                     {"ur5e_task.yaml", "ur5e"},
+                                                     {"irb120_task.yaml", "irb120"}};
+  std::size_t tasks = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".yaml" || e.path().filename() == "paper_robot.yaml") continue;
+    const std::string name = e.path().filename().string();
+    ASSERT_TRUE(oracle.count(name)) << name << ": a new example task needs its oracle here";
+    auto task = io::load_task(e.path().string());
+    (void)plan::solve_waypoints(task);
+    const robot::Kinematics kin(task.robot);
+    const KDL::Chain chain = kdl_chain(example(oracle.at(name)).string());
+    KDL::ChainFkSolverPos_recursive fk(chain);
+    ASSERT_EQ(chain.getNrOfJoints(), kin.dof()) << name;
+    for (std::size_t k = 0; k < task.waypoints.size(); ++k) {
+      KDL::JntArray q(kin.dof());
+      for (std::size_t j = 0; j < kin.dof(); ++j) q(j) = task.waypoints[k][j];
+      KDL::Frame K;
+      ASSERT_GE(fk.JntToCart(q, K), 0);
+      const auto T = kin.forward(Eigen::Map<const Eigen::VectorXd>(task.waypoints[k].data(), kin.dof()));
+      for (int r = 0; r < 3; ++r) EXPECT_NEAR(T.translation()[r], K.p[r], 1e-12) << name << " waypoint " << k << " [m]";
+      if (!task.cartesian.empty())
+        EXPECT_LT((T.translation() - task.cartesian[k].xyz).norm(), 1e-9) << name << " waypoint " << k << " [m]";
+    }
+    ++tasks;
+  }
+  EXPECT_EQ(tasks, oracle.size());
 }
 
 TEST(Urdf, BadFilesNameTheFileAndTheElement) {

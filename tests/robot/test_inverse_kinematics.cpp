@@ -43,7 +43,7 @@ TEST_P(AnalyticIk, AllSolutionsSatisfyFkAndContainTheGenerator) {
     bool found = false;
     for (const auto& s : sols) {
       const auto [dp, dr] = robot::pose_error(kin, s.q, target);
-      ASSERT_LT(dp, 1e-9) << arm.name;
+      ASSERT_LT(dp, 1e-12) << arm.name << " [m]";
       ASSERT_LT(dr, 1e-9) << arm.name;
       EXPECT_EQ(s.within_limits, kin.within_limits(s.q));
       double dmax = 0;
@@ -93,7 +93,7 @@ TEST(NumericIk, EverySolutionReproducesThePoseAndTheGeneratorIsAmongThem) {
       bool hit = false;
       for (const auto& s : sols) {
         const auto [dp, dr] = robot::pose_error(kin, s.q, target);
-        ASSERT_LT(dp, 1e-6) << arm.name;  // 1e-9 m
+        ASSERT_LT(dp, 1e-9) << arm.name << " [m]";
         ASSERT_LT(dr, 1e-9) << arm.name;
         double dmax = 0;
         for (int i = 0; i < 6; ++i) dmax = std::max(dmax, angdist(s.q[i], q[i]));
@@ -154,7 +154,7 @@ TEST_P(ExampleArmIk, EverySolutionReproducesThePoseAndContainsTheGenerator) {
     bool hit = false;
     for (const auto& s : sols) {
       const auto [dp, dr] = robot::pose_error(kin, s.q, target);
-      ASSERT_LT(dp, 1e-6) << GetParam() << " [mm]";
+      ASSERT_LT(dp, 1e-9) << GetParam() << " [m]";
       ASSERT_LT(dr, 1e-9) << GetParam();
       double dmax = 0;
       for (int i = 0; i < 6; ++i) dmax = std::max(dmax, angdist(s.q[i], q[i]));

@@ -68,7 +68,7 @@ TEST(Kinematics, ForwardMatchesKdlInBothConventions) {
         for (int c = 0; c < 3; ++c) ASSERT_NEAR(T.linear()(r, c), K.M(r, c), 1e-12) << arm.name;
       }
     }
-    EXPECT_LT(worst, 1e-9) << arm.name << " max position difference [mm]";
+    EXPECT_LT(worst, 1e-12) << arm.name << " max position difference [m]";
   }
 }
 
@@ -89,7 +89,8 @@ TEST(Kinematics, EveryFrameMatchesKdlChain) {
       // axis leaves its origin in place.
       KDL::Frame K;
       ASSERT_GE(fk.JntToCart(jq, K, seg), 0);
-      for (int r = 0; r < 3; ++r) ASSERT_NEAR(frames[static_cast<std::size_t>(seg) + 1].translation()[r], K.p[r], 1e-9);
+      for (int r = 0; r < 3; ++r)
+        ASSERT_NEAR(frames[static_cast<std::size_t>(seg) + 1].translation()[r], K.p[r], 1e-12);
     }
   }
 }
@@ -109,7 +110,7 @@ TEST(Kinematics, JacobianMatchesKdlAndFiniteDifferences) {
         KDL::Jacobian K(6);
         jsolver.JntToJac(jq, K);
         for (int r = 0; r < 6; ++r)
-          for (int c = 0; c < 6; ++c) ASSERT_NEAR(J(r, c), K(r, c), 1e-9) << arm.name;
+          for (int c = 0; c < 6; ++c) ASSERT_NEAR(J(r, c), K(r, c), 1e-12) << arm.name;
       }
       // central differences of the position and of the rotation (both conventions)
       const double h = 1e-6;

@@ -31,8 +31,10 @@ std::string trajectory_csv(const robot::Robot& robot, const std::vector<trajecto
 std::string ros_trajectory_yaml(const robot::Robot& robot, const std::vector<trajectory::Sample>& samples,
                                 const std::string& warning = {});
 
-/// The points of the ROS file: the trajectory every `ros_period` seconds and at its end, or at its knots
-/// (Trajectory::knots) when `ros_period` is 0 ("knots"). Controllers interpolate between them.
+/// The points of the ROS file: the trajectory at its knots (Trajectory::knots: every piece end of every joint) and,
+/// when `ros_period` > 0, also every `ros_period` seconds — times closer than 1 ns merged. Controllers interpolate
+/// between the points; with the knots among them a cubic Hermite through positions and velocities is exact for the
+/// piecewise-cubic methods (smooth, stop), so it keeps every limit.
 std::vector<trajectory::Sample> ros_points(const trajectory::Trajectory& traj, double ros_period);
 
 /// "" when result `r` is within `limits`, else "WARNING: this trajectory violates a limit: …" naming each.

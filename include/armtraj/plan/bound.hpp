@@ -4,6 +4,7 @@
 /// through its waypoints with bang-bang acceleration under |q̇| ≤ v, |q̈| ≤ a, stopping only where its
 /// motion reverses. No trajectory that respects the velocity and acceleration limits, smooth or not,
 /// can be faster; jerk limits and synchronisation only add time.
+#include <string>
 #include <vector>
 
 #include "armtraj/plan/task.hpp"
@@ -13,6 +14,9 @@ namespace armtraj::plan {
 struct LowerBound {
   std::vector<double> joint;  ///< per joint [s]
   double cycle = 0;           ///< max over joints [s]
+  /// What the bound accounts for, in words (the CLI's bound line and summary.json's `kind`), e.g. "bang-bang per
+  /// joint, jerk, shared arrival times, rest where a joint reverses (no wind-up)".
+  std::string kind;
 };
 
 /// Minimum rest-to-rest time over distance D: D/v + v/a when D ≥ v²/a, else 2√(D/a).

@@ -55,7 +55,7 @@ struct MethodResult {
   std::vector<double> first_iteration_best;                       ///< per curve: best after iteration 1 (paper Table 4)
   trajectory::Trajectory trajectory;
   bool within_limits = false;                    ///< exact check of every segment of every joint
-  double path_length_m = 0;                     ///< end-effector path length from FK at the control samples [m]
+  double path_length_m = 0;                      ///< end-effector path length from FK at the control samples [m]
   std::vector<trajectory::Sample> samples;       ///< the trajectory at the task's control period
   std::vector<std::array<double, 3>> tool_path;  ///< end-effector origin at each sample [m]
 };

@@ -52,7 +52,7 @@ struct Task {
   Mode mode = Mode::Synchronized;
   /// The trajectory scheme, by its registry name (scheme/scheme.hpp): spline353, smooth, bspline, …
   std::string method = "spline353";
-  double control_period = 0.001;           ///< [s] (the CSV files' samples)
+  double control_period = 0.001;  ///< [s] (the CSV files' samples)
   /// Time between the points of the ROS file [s] (controllers interpolate between them; task key ros_period,
   /// --ros-period); 0 = "knots": the trajectory's piece ends only (Trajectory::knots).
   double ros_period = 0.008;

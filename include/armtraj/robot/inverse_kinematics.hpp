@@ -13,7 +13,7 @@
 namespace armtraj::robot {
 
 struct IkSolution {
-  JointVector q;  ///< joint values [rad]/[m]; revolute angles shifted by 2π into the range where possible
+  JointVector q;               ///< joint values [rad]/[m]; revolute angles shifted by 2π into the range where possible
   bool within_limits = false;  ///< every q_i inside its range
 };
 

@@ -67,10 +67,10 @@ struct Joint {
 struct Robot {
   std::string name = "robot";
   std::vector<Joint> joints;
-  Frame tool = Frame::Identity();  ///< last joint's frame (after its motion) → end-effector frame [m]
+  Frame tool = Frame::Identity();        ///< last joint's frame (after its motion) → end-effector frame [m]
   std::string base_frame = "base_link";  ///< the frame positions are given in (URDF: the chain's base link)
-  std::optional<DhTable> dh;       ///< the DH table the chain was built from, if any
-  std::string source = "chain";    ///< how the kinematics were given: "standard"/"modified" (DH), "urdf", "chain"
+  std::optional<DhTable> dh;             ///< the DH table the chain was built from, if any
+  std::string source = "chain";          ///< how the kinematics were given: "standard"/"modified" (DH), "urdf", "chain"
 
   [[nodiscard]] std::size_t dof() const { return joints.size(); }
   /// Throws std::invalid_argument naming the joint, the field, the value and what is expected.

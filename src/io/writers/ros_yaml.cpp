@@ -1,8 +1,8 @@
 // The ros output: trajectory_msgs/JointTrajectory YAML by yaml-cpp's emitter.
 #include <algorithm>
 #include <cmath>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -12,9 +12,18 @@
 namespace armtraj::io {
 
 std::vector<trajectory::Sample> ros_points(const trajectory::Trajectory& traj, double ros_period) {
-  if (ros_period > 0) return traj.sample(ros_period);
+  std::vector<double> times = traj.knots();
+  if (ros_period > 0) {
+    for (const auto& s : traj.sample(ros_period)) times.push_back(s.t);
+    std::sort(times.begin(), times.end());
+    std::vector<double> unique;
+    for (double t : times)
+      if (unique.empty() || t - unique.back() > 1e-9) unique.push_back(t);  // 1 ns: the file's time resolution
+    unique.back() = traj.duration();
+    times = std::move(unique);
+  }
   std::vector<trajectory::Sample> out;
-  for (double t : traj.knots()) out.push_back(traj.at(t));
+  for (double t : times) out.push_back(traj.at(t));
   return out;
 }
 
@@ -24,8 +33,8 @@ std::string ros_trajectory_yaml(const robot::Robot& robot, const std::vector<tra
   e.SetDoublePrecision(17);
   e.SetOutputCharset(YAML::EscapeNonAscii);
   e << YAML::BeginMap;
-  e << YAML::Key << "header" << YAML::Value << YAML::BeginMap << YAML::Key << "frame_id" << YAML::Value << YAML::DoubleQuoted << robot.base_frame
-    << YAML::EndMap;
+  e << YAML::Key << "header" << YAML::Value << YAML::BeginMap << YAML::Key << "frame_id" << YAML::Value
+    << YAML::DoubleQuoted << robot.base_frame << YAML::EndMap;
   e << YAML::Key << "joint_names" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const auto& j : robot.joints) e << YAML::DoubleQuoted << j.name;
   e << YAML::EndSeq;

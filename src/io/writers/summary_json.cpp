@@ -110,9 +110,9 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
                    {"jerk", num(limits[k].max_jerk)}});
   j["limits"] = lim;
   const auto& lb = out.bound;
-  j["physical_lower_bound"] = {{"cycle", lb.cycle}, {"joints", lb.joint}};
+  j["physical_lower_bound"] = {{"cycle", lb.cycle}, {"joints", lb.joint}, {"kind", lb.kind}};
   const auto& jb = out.jerk_bound;
-  j["jerk_lower_bound"] = {{"cycle", jb.cycle}, {"joints", jb.joint}};
+  j["jerk_lower_bound"] = {{"cycle", jb.cycle}, {"joints", jb.joint}, {"kind", jb.kind}};
   if (!t.baseline_durations.empty()) j["baseline"] = result_json(out.baseline, t, jb.cycle);
   j["results"] = nlohmann::json::array();
   for (const auto& r : out.results) j["results"].push_back(result_json(r, t, jb.cycle));

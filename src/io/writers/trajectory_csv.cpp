@@ -35,7 +35,8 @@ std::string trajectory_csv(const robot::Robot& robot, const std::vector<trajecto
   const bool none_rotate = std::none_of(robot.joints.begin(), robot.joints.end(), [](auto& j) { return j.rotates(); });
   std::string units = "# units: t [s]", h = "t";
   for (const char* p : {"q", "qd", "qdd"}) {
-    for (std::size_t j = 0; j < n; ++j) h += "," + util::csv_field(fmt::format("{}_{}", p, robot.joints[j].name));
+    for (std::size_t j = 0; j < n; ++j)
+      h.append(1, ',').append(util::csv_field(fmt::format("{}_{}", p, robot.joints[j].name)));
     if (all_rotate || none_rotate) {
       units += fmt::format(", {}_<joint> [{}]", p, writers::joint_unit(none_rotate, p));
       continue;
@@ -62,7 +63,8 @@ namespace writers {
 
 void write_trajectory_csv(const Context& c, std::size_t r, OutputFolder& f) {
   const auto& res = *c.results[r];
-  f.write(fmt::format("trajectory_{}.csv", res.optimizer), trajectory_csv(c.out.task.robot, res.samples, c.warnings[r]));
+  f.write(fmt::format("trajectory_{}.csv", res.optimizer),
+          trajectory_csv(c.out.task.robot, res.samples, c.warnings[r]));
 }
 
 void write_ee_path_csv(const Context& c, std::size_t r, OutputFolder& f) {

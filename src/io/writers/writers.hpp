@@ -19,7 +19,7 @@ struct Context {
   std::vector<std::string> labelled;  ///< "optimizer: warning" of each result that has one (summary, notes)
 };
 
-/// The SI unit of a joint quantity ("q", "qd", "qdd", "jerk") for a prismatic joint (m…) or one that rotates (rad…).
+/// The SI unit of a joint quantity ("q", "qd", "qdd", "jerk"): m… for a prismatic joint, rad… for one that rotates.
 const char* joint_unit(bool prismatic, std::string_view quantity);
 
 /// summary.json's text with the warnings already computed (summary_text() computes them).
