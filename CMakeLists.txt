@@ -2,16 +2,22 @@ cmake_minimum_required(VERSION 3.25)
 project(armtraj VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Time-optimal smooth joint trajectories for industrial robot arms")
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The standard is a usage requirement of the library (target_compile_features below), exported with it; these only
+# set the project's own default.
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_CXX_STANDARD 20)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
 
 option(ARMTRAJ_WERROR "Treat warnings as errors" OFF)
 option(ARMTRAJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(ARMTRAJ_BUILD_TESTS "Build the test suite" ON)
-option(ARMTRAJ_BUILD_BENCH "Build the Google Benchmark program" ON)
-option(ARMTRAJ_SANITIZER_RUN "Marks the sanitizer build (tests may reduce case counts)" OFF)
+# Tests, benchmarks and examples only when armtraj is the top-level project (not in a consumer's add_subdirectory).
+option(ARMTRAJ_BUILD_TESTS "Build the test suite (needs GTest and Orocos KDL)" ${PROJECT_IS_TOP_LEVEL})
+option(ARMTRAJ_BUILD_BENCH "Build the Google Benchmark program" ${PROJECT_IS_TOP_LEVEL})
+option(ARMTRAJ_BUILD_EXAMPLES "Build the C++ examples" ${PROJECT_IS_TOP_LEVEL})
+option(ARMTRAJ_BUILD_APPS "Build the armtraj command-line program" ON)
 option(ARMTRAJ_FUZZ "Build the libFuzzer harnesses (clang; instruments everything with ASan+UBSan)" OFF)
 option(ARMTRAJ_PYTHON "Build the Python module when pybind11 is found (not in sanitizer or fuzz builds)" ON)
 
@@ -22,7 +28,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(urdfdom REQUIRED)  # URDF robots (io/urdf_file); brings console_bridge, links tinyxml
-find_library(ARMTRAJ_TINYXML tinyxml REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ARMTRAJ_TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # io/urdf_file reads the XML outline itself
 
 set(ARMTRAJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ARMTRAJ_WERROR)
@@ -44,25 +51,30 @@ configure_file(cmake/paper_tables.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/a
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/paper_tables.json)
 
 file(GLOB_RECURSE ARMTRAJ_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(armtraj ${ARMTRAJ_SOURCES})
+add_library(armtraj ${ARMTRAJ_SOURCES})  # static by default; shared with -DBUILD_SHARED_LIBS=ON
 add_library(armtraj::armtraj ALIAS armtraj)
+target_compile_features(armtraj PUBLIC cxx_std_20)
 target_include_directories(armtraj PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(armtraj PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
+set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON  # also linked into the Python module
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(armtraj PUBLIC Eigen3::Eigen
                       PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model
-                              ${console_bridge_LIBRARIES} ${ARMTRAJ_TINYXML})
+                              ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML)
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
-target_compile_definitions(armtraj PRIVATE ARMTRAJ_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(ARMTRAJ_BUILD_TESTS)
   enable_testing()  # before the folders that add tests (python/)
 endif()
-add_subdirectory(apps)
-add_subdirectory(examples)
+if(ARMTRAJ_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(ARMTRAJ_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 if(ARMTRAJ_PYTHON AND NOT ARMTRAJ_SANITIZE AND NOT ARMTRAJ_FUZZ)
   # Debian's python3 (its numpy, pytest and pybind11), not another interpreter first on PATH.
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

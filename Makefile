@@ -4,22 +4,24 @@ BUILD ?= build
 JOBS ?= 2
 DEBS := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
         libfmt-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev gnuplot-nox clang libfuzzer-14-dev \
-        clang-format python3 git liburdfdom-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy python3-matplotlib
+        clang-format python3 git liburdfdom-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy python3-matplotlib python3-pip
 WERROR ?= $(if $(CI),ON,OFF)
 
 FUZZ_SECONDS ?= 60
 
 PYTHON ?= /usr/bin/python3
 
-.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke style format bench docs clean python soak
+.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke style format bench docs clean python uninstall-python soak
 
+# One dpkg-query for every package; apt-get runs only when something is missing.
 deps:
-	@missing=""; for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	@missing=$$(dpkg-query -W -f='$${db:Status-Abbrev} $${Package}\n' $(DEBS) 2>/dev/null | \
+	  awk '$$1 == "ii" { print $$2 }' | sort | comm -13 - <(printf '%s\n' $(DEBS) | sort) | tr '\n' ' '); \
 	if [ -n "$$missing" ]; then \
-	  echo "installing:$$missing"; \
+	  echo "installing: $$missing"; \
 	  export DEBIAN_FRONTEND=noninteractive; \
 	  apt-get update -qq && apt-get install -y -qq --no-install-recommends $$missing >/dev/null || \
-	    { echo "error: apt-get could not install:$$missing" >&2; exit 1; }; \
+	    { echo "error: apt-get could not install: $$missing" >&2; exit 1; }; \
 	fi
 
 build: deps
@@ -42,11 +44,16 @@ test-asan: deps
 	ctest --preset asan -j$(JOBS)
 
 # The Python package (built by `make build` as build/release/python/armtraj), installed for Debian's python3 into
-# its site folder for local packages (/usr/local/lib/python3.11/dist-packages): `import armtraj` from anywhere.
+# its site folder for local packages (/usr/local/lib/python3.11/dist-packages) with package metadata
+# (armtraj-<version>.dist-info: `pip show armtraj` lists it): `import armtraj` from anywhere. `make uninstall-python`
+# removes exactly the files it installed.
+PYTHON_SITE = $$($(PYTHON) -c 'import sysconfig; print(sysconfig.get_path("platlib"))')
 python: build
-	@site=$$($(PYTHON) -c 'import sysconfig; print(sysconfig.get_path("platlib"))'); \
-	install -d "$$site/armtraj" && install -m 644 $(BUILD)/release/python/armtraj/* "$$site/armtraj/" && \
-	cd / && $(PYTHON) -c "import armtraj; print('armtraj', armtraj.__version__, 'installed:', armtraj.__file__)"
+	@$(PYTHON) python/install_package.py install $(BUILD)/release/python/armtraj "$(PYTHON_SITE)"
+	@cd / && $(PYTHON) -c "import armtraj; print('armtraj', armtraj.__version__, 'importable from', armtraj.__file__)"
+
+uninstall-python:
+	@$(PYTHON) python/install_package.py uninstall "$(PYTHON_SITE)"
 
 # clang-format (.clang-format) and at most 120 bytes per line: checked by `make test`, applied by `make format`.
 style: deps

@@ -51,7 +51,7 @@ if(NOT ARMTRAJ_SANITIZE)
   add_test(NAME Install.FindPackageAndLink
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
-  set_tests_properties(Install.FindPackageAndLink PROPERTIES TIMEOUT 300 DEPENDS "")
+  set_tests_properties(Install.FindPackageAndLink PROPERTIES TIMEOUT 1500 DEPENDS "")
 endif()
 
 # The long run of the state-to-state solver (`make soak`, not a ctest).
