@@ -73,13 +73,26 @@ class Plan:
             raise ValueError(f"result: '{result}' is not one of {names}")
         return names.index(result)
 
+    def evaluate(self, t, order: int = 0, result: str | None = None):
+        """The `order`-th time derivative (0 position [rad or m], 1 velocity, 2 acceleration, 3 jerk) of every joint
+        of a result (default: the best) at the times `t` [s], exactly from its polynomial pieces (no sampling):
+        shape (dof,) for a number, (K, dof) for K times — like TOPP-RA's ``traj(ts, order)``. Before 0 the start
+        state, after the end the held final position."""
+        return self._out.evaluate(self._index(result), t, order)
+
+    def at(self, t: float, result: str | None = None):
+        """(q, qd, qdd, jerk) of every joint at time t [s], each of shape (dof,) — like Ruckig's ``at_time(t)``."""
+        i = self._index(result)
+        return tuple(self._out.evaluate(i, t, k) for k in range(4))
+
     def sample(self, period: float | None = None, result: str | None = None):
         """(t, q, qd, qdd) of a result (default: the best) at `period` [s] (default: the task's control period):
         t has shape (K,), the others (K, dof)."""
         return self._out.sample(self._index(result), period)
 
     def to_ros_yaml(self, result: str | None = None) -> str:
-        """trajectory_msgs/JointTrajectory (ROS 2) YAML text of a result at the control period."""
+        """trajectory_msgs/JointTrajectory (ROS 2) YAML text of a result: its knots and a point every
+        task.ros_period seconds (default 8 ms), SI units, frame_id the robot's base frame."""
         return self._out.ros_yaml(self._index(result))
 
     def to_csv(self, path: str | _os.PathLike, result: str | None = None, overwrite: bool = False) -> None:
@@ -103,8 +116,9 @@ class Plan:
 
 
 def plan(task: Task, optimizer: str | None = None, mode: str | None = None, method: str | None = None,
-         seed: int | None = None) -> Plan:
+         seed: int | None = None, wind_up: str | None = None) -> Plan:
     """Plans `task` (the GIL is released while C++ plans). optimizer: one registered name, "all" or None (the
-    task's list); mode: "synchronized" | "per-joint"; method: "spline353" | "smooth" | "bspline"; seed overrides
-    the task's. Raises InputError (a ValueError) with the same message as `armtraj plan`."""
-    return Plan(_plan(task, optimizer, mode, method, seed))
+    task's list); mode: "synchronized" | "per-joint"; method: "spline353" | "smooth" | "bspline" | "stop"; seed
+    overrides the task's; wind_up: "forbid" | "allow" (smooth) overrides the task's. Raises InputError (a
+    ValueError) with the same message as `armtraj plan`; ValueError / OverflowError for an out-of-range seed."""
+    return Plan(_plan(task, optimizer, mode, method, seed, wind_up))

@@ -15,13 +15,15 @@ class Robot:
     @staticmethod
     def paper() -> Robot: ...
     @staticmethod
-    def from_file(path: str, *, base: str = "", tip: str = "") -> Robot: ...
+    def from_file(path: str | os.PathLike[str], *, base: str = "", tip: str = "") -> Robot: ...
     name: str
     dof: int
+    base_frame: str
     joint_names: list[str]
+    joint_types: list[str]  # revolute | continuous | prismatic
     joint_ranges: npt.NDArray[np.float64]  # (dof, 2) [rad or m]
-    def fk(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # 4×4, m
-    def jacobian(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # 6×dof
+    def fk(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # (4, 4) or (K, 4, 4) for q (K, dof); m
+    def jacobian(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # (6, dof) or (K, 6, dof)
     def ik(self, pose: npt.ArrayLike, *, near: npt.ArrayLike | None = None) -> list[npt.NDArray[np.float64]]: ...
 
 class Task:
@@ -41,25 +43,32 @@ class Task:
         population: int = 50,
         iterations: int = 50,
         control_period: float = 0.001,
+        ros_period: float = 0.008,
         baseline_durations: Sequence[float] | None = None,
         name: str = "task",
+        wind_up: str = "forbid",
+        start: npt.ArrayLike | None = None,
+        end: npt.ArrayLike | None = None,
     ) -> None: ...
     @staticmethod
     def paper() -> Task: ...
     @staticmethod
-    def from_file(path: str) -> Task: ...
+    def from_file(path: str | os.PathLike[str]) -> Task: ...
     name: str
     method: str
     mode: str
     seed: int
     optimizers: list[str]
     control_period: float
+    ros_period: float  # [s]; 0: the knots only
     certify: bool
     smooth_jerk: float | None
     allow_wind_up: bool  # smooth: pass reversal waypoints at speed
+    wind_up: str  # "forbid" | "allow"
     start_state: list[list[float]]  # smooth: per joint [velocity, acceleration] at the first waypoint; [] = rest
     end_state: list[list[float]]  # the same at the last waypoint
-    waypoints: npt.NDArray[np.float64]
+    waypoints: npt.NDArray[np.float64]  # (N, dof) [rad or m]; a Cartesian task's solved by IK
+    limits: dict[str, npt.NDArray[np.float64]]  # lower, upper, velocity, acceleration, jerk per joint
     joints: int
     robot: Robot
     def validate(self) -> None: ...
@@ -99,6 +108,10 @@ class Plan:
     within_limits: bool
     evaluations: int
     convergence: list[npt.NDArray[np.float64]]
+    def evaluate(self, t: float | npt.ArrayLike, order: int = 0, result: str | None = None) -> npt.NDArray[np.float64]: ...
+    def at(
+        self, t: float, result: str | None = None
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
     def sample(
         self, period: float | None = None, result: str | None = None
     ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
@@ -108,5 +121,10 @@ class Plan:
     def save(self, folder: str | os.PathLike[str], outputs: list[str] | None = None) -> list[str]: ...
 
 def plan(
-    task: Task, optimizer: str | None = None, mode: str | None = None, method: str | None = None, seed: int | None = None
+    task: Task,
+    optimizer: str | None = None,
+    mode: str | None = None,
+    method: str | None = None,
+    seed: int | None = None,
+    wind_up: str | None = None,
 ) -> Plan: ...

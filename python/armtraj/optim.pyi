@@ -7,8 +7,13 @@ class OptimizeResult:
     algorithm: str
     x: npt.NDArray[np.float64]
     fun: float
-    evaluations: int
-    iterations: int
+    nfev: int
+    nit: int
+    success: bool
+    status: int
+    message: str
+    evaluations: int  # the same as nfev
+    iterations: int  # the same as nit
     convergence: npt.NDArray[np.float64]
 
 def minimize(

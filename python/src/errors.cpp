@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include "armtraj/error.hpp"
 #include "bindings.hpp"
 
@@ -23,6 +25,25 @@ py::array_t<double> to_array(const Eigen::MatrixXd& m) {
   for (Eigen::Index i = 0; i < m.rows(); ++i)
     for (Eigen::Index j = 0; j < m.cols(); ++j) r(i, j) = m(i, j);
   return a;
+}
+
+std::uint64_t int_arg(const Int& arg, const char* name, std::uint64_t lo, std::uint64_t hi) {
+  const py::int_& value = arg.value;
+  const std::string v = py::str(py::handle(value)).cast<std::string>();
+  const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
+  if (value < py::int_(lo)) throw py::value_error(std::string(name) + ": " + v + " is out of range, expected " + range);
+  if (value > py::int_(hi)) {
+    PyErr_SetString(PyExc_OverflowError, (std::string(name) + ": " + v + " is too large, expected " + range).c_str());
+    throw py::error_already_set();
+  }
+  return value.cast<std::uint64_t>();
+}
+
+void require_finite(const double* x, std::size_t n, const char* what) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(x[i]))
+      throw py::value_error(std::string(what) + ": element " + std::to_string(i) + " is " + std::to_string(x[i]) +
+                            ", expected finite numbers");
 }
 
 void bind_errors(py::module_& m) {

@@ -53,9 +53,8 @@ py::array_t<double> array_of(const std::vector<double>& v) {
   return a;
 }
 
-optim::Result minimize(const py::function& f, const py::handle& bounds, const std::string& algorithm,
-                       std::size_t population, std::size_t iterations, std::uint64_t seed, bool batch,
-                       const py::object& max_evaluations) {
+optim::Result minimize(const py::function& f, const Array& bounds, const std::string& algorithm, const Int& population,
+                       const Int& iterations, const Int& seed, bool batch, const std::optional<Int>& max_evaluations) {
   const auto rows = to_rows(bounds, "bounds");
   std::vector<double> lo, hi;
   for (const auto& r : rows) {
@@ -66,10 +65,10 @@ optim::Result minimize(const py::function& f, const py::handle& bounds, const st
   if (!optim::find_optimizer(algorithm))
     throw py::value_error("algorithm: '" + algorithm + "' is not an optimizer, expected " + optim::optimizer_list());
   optim::Settings s;
-  s.population = population;
-  s.iterations = iterations;
-  s.seed = seed;
-  if (!max_evaluations.is_none()) s.max_evaluations = max_evaluations.cast<std::size_t>();
+  s.population = int_arg(population, "population", 2, 100000);
+  s.iterations = int_arg(iterations, "iterations", 1, 1000000);
+  s.seed = int_arg(seed, "seed", 0, std::uint64_t{1} << 62);
+  if (max_evaluations) s.max_evaluations = int_arg(*max_evaluations, "max_evaluations", 2, 1000000000);
   try {
     s.validate();
     const PythonProblem p(f, lo, hi, batch);
@@ -87,8 +86,22 @@ void bind_optim(py::module_ m) {
       .def_readonly("algorithm", &optim::Result::algorithm)
       .def_property_readonly("x", [](const optim::Result& r) { return array_of(r.best_x); })
       .def_readonly("fun", &optim::Result::best_f)
-      .def_readonly("evaluations", &optim::Result::evaluations)
-      .def_readonly("iterations", &optim::Result::iterations)
+      .def_readonly("nfev", &optim::Result::evaluations, "objective evaluations (SciPy's name)")
+      .def_readonly("nit", &optim::Result::iterations, "iterations (SciPy's name)")
+      .def_property_readonly(
+          "success", [](const optim::Result& r) { return std::isfinite(r.best_f); },
+          "True when a feasible point (finite value) was found")
+      .def_property_readonly(
+          "status", [](const optim::Result& r) { return std::isfinite(r.best_f) ? 0 : 1; },
+          "0: a feasible point found; 1: every point evaluated was infeasible")
+      .def_property_readonly(
+          "message",
+          [](const optim::Result& r) {
+            return std::isfinite(r.best_f) ? "budget of iterations/evaluations used; best feasible point returned"
+                                           : "no feasible point found (every value NaN or +inf)";
+          })
+      .def_readonly("evaluations", &optim::Result::evaluations, "the same as nfev")
+      .def_readonly("iterations", &optim::Result::iterations, "the same as nit")
       .def_property_readonly(
           "convergence", [](const optim::Result& r) { return array_of(r.best_per_iteration); },
           "best value after each iteration")
@@ -97,7 +110,8 @@ void bind_optim(py::module_ m) {
                std::to_string(r.evaluations) + " evaluations>";
       });
   m.def("minimize", &minimize, py::arg("f"), py::arg("bounds"), py::kw_only(), py::arg("algorithm") = "gkso",
-        py::arg("population") = 50, py::arg("iterations") = 50, py::arg("seed") = 1, py::arg("batch") = false,
+        py::arg("population") = Int{py::int_(50)}, py::arg("iterations") = Int{py::int_(50)},
+        py::arg("seed") = Int{py::int_(1)}, py::arg("batch") = false,
         py::arg("max_evaluations") = py::none(),
         "Minimise f over the box `bounds` ((dim, 2) array of [lower, upper]) with a registered optimizer (gkso, pso, "
         "ipso). f(x) takes a 1-D array; with batch=True it takes the (count, dim) population and returns count "

@@ -26,8 +26,8 @@ py::array_t<double> segment_times(const plan::MethodResult& r) {
 }
 
 /// (t, q, qd, qdd): shapes (K,), (K, dof) ×3 — the samples at `period` (default: the task's control period).
-py::tuple sample(const plan::MethodResult& r, const py::object& period_or_none, double task_period) {
-  const double period = period_or_none.is_none() ? task_period : period_or_none.cast<double>();
+py::tuple sample(const plan::MethodResult& r, const std::optional<double>& period_or_none, double task_period) {
+  const double period = period_or_none.value_or(task_period);
   std::vector<trajectory::Sample> other;  // only when the period is not the task's (whose samples are kept)
   if (period != task_period || r.samples.empty()) {
     if (!(period > 0) || !std::isfinite(period)) throw py::value_error("period: expected a positive number [s]");
@@ -50,12 +50,33 @@ py::tuple sample(const plan::MethodResult& r, const py::object& period_or_none, 
   return py::make_tuple(t, q, qd, qdd);
 }
 
-plan::PlanOutput run(plan::Task task, const py::object& optimizer, const py::object& mode, const py::object& method,
-                     const py::object& seed) {
-  if (!optimizer.is_none() && optimizer.cast<std::string>() != "all") task.optimizers = {optimizer.cast<std::string>()};
-  if (!mode.is_none()) task.mode = util::parse_name<plan::Mode>(mode.cast<std::string>(), "mode");
-  if (!method.is_none()) task.method = method.cast<std::string>();
-  if (!seed.is_none()) task.settings.seed = seed.cast<std::uint64_t>();
+/// The `order`-th derivative (0 position … 3 jerk) of every joint at the times `ts` [s]: shape (dof,) for a scalar
+/// time, (K, dof) for K times. Before 0 the start state, after the end the held final position.
+py::array_t<double> evaluate(const plan::MethodResult& r, const Array& ts, int order) {
+  if (order < 0 || order > 3) throw py::value_error("order: " + std::to_string(order) + ", expected 0 (position), 1, "
+                                                    "2 or 3 (jerk)");
+  if (ts.ndim() > 1) throw py::value_error("t: expected a number or a 1-D array of times [s]");
+  require_finite(ts.data(), static_cast<std::size_t>(ts.size()), "t");
+  const auto n = static_cast<py::ssize_t>(r.trajectory.joints()), K = static_cast<py::ssize_t>(ts.size());
+  auto out = ts.ndim() == 0 ? new_array({n}) : new_array({K, n});
+  double* o = out.mutable_data();
+  for (py::ssize_t i = 0; i < K; ++i)
+    for (py::ssize_t j = 0; j < n; ++j) o[i * n + j] = r.trajectory.derivative(static_cast<std::size_t>(j), ts.data()[i], order);
+  return out;
+}
+
+plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimizer, const std::optional<std::string>& mode,
+                     const std::optional<std::string>& method, const std::optional<Int>& seed,
+                     const std::optional<std::string>& wind_up) {
+  if (optimizer && *optimizer != "all") task.optimizers = {*optimizer};
+  if (mode) task.mode = util::parse_name<plan::Mode>(*mode, "mode");
+  if (method) task.method = *method;
+  if (seed) task.settings.seed = int_arg(*seed, "seed", 0, std::uint64_t{1} << 62);
+  if (wind_up) {
+    if (*wind_up != "allow" && *wind_up != "forbid")
+      throw py::value_error("wind_up: '" + *wind_up + "' is not a wind-up rule, expected 'forbid' or 'allow'");
+    task.allow_wind_up = *wind_up == "allow";
+  }
   py::gil_scoped_release release;
   return plan::run_plan(std::move(task));
 }
@@ -91,7 +112,8 @@ void bind_plan(py::module_& m) {
       .def_readonly("within_limits", &plan::MethodResult::within_limits, "every limit holds (exact check)")
       .def_readonly("evaluations", &plan::MethodResult::evaluations)
       .def_readonly("runtime_ms", &plan::MethodResult::runtime_ms, "optimizer wall time [ms]")
-      .def_readonly("path_length_m", &plan::MethodResult::path_length_m)
+      .def_readonly("path_length_m", &plan::MethodResult::path_length_m,
+                    "end-effector path length from FK at the control samples [m]")
       .def_property_readonly(
           "convergence",
           [](const plan::MethodResult& r) {
@@ -130,10 +152,16 @@ void bind_plan(py::module_& m) {
       .def_property_readonly("jerk_lower_bound", [](const plan::PlanOutput& p) { return p.jerk_bound.cycle; })
       .def(
           "sample",
-          [](const plan::PlanOutput& p, std::size_t i, const py::object& period) {
+          [](const plan::PlanOutput& p, std::size_t i, const std::optional<double>& period) {
             return sample(p.results.at(i), period, p.task.control_period);
           },
           py::arg("index"), py::arg("period") = py::none())
+      .def(
+          "evaluate",
+          [](const plan::PlanOutput& p, std::size_t i, const Array& ts, int order) {
+            return evaluate(p.results.at(i), ts, order);
+          },
+          py::arg("index"), py::arg("t"), py::arg("order") = 0)
       .def(
           "ros_yaml",
           [](const plan::PlanOutput& p, std::size_t i) {
@@ -164,7 +192,7 @@ void bind_plan(py::module_& m) {
           py::arg("folder"), py::arg("outputs") = std::vector<std::string>{});
 
   m.def("_plan", &run, py::arg("task"), py::arg("optimizer") = py::none(), py::arg("mode") = py::none(),
-        py::arg("method") = py::none(), py::arg("seed") = py::none());
+        py::arg("method") = py::none(), py::arg("seed") = py::none(), py::arg("wind_up") = py::none());
   m.def(
       "_plan_times_ms",
       [](const plan::Task& task, int repeats) {

@@ -1,6 +1,9 @@
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
@@ -10,19 +13,29 @@
 namespace armtraj::python {
 
 namespace {
-robot::JointVector joint_vector(const robot::Kinematics& kin, const py::handle& q) {
-  const auto v = to_vector(q, "q");
-  if (v.size() != kin.dof())
-    throw py::value_error("q: " + std::to_string(v.size()) + " values, expected " + std::to_string(kin.dof()));
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+robot::JointVector joint_vector(const robot::Kinematics& kin, const double* q, std::size_t n, const char* what) {
+  if (n != kin.dof())
+    throw py::value_error(std::string(what) + ": " + std::to_string(n) + " values, expected " +
+                          std::to_string(kin.dof()));
+  require_finite(q, n, what);
+  return Eigen::Map<const Eigen::VectorXd>(q, static_cast<Eigen::Index>(n));
 }
 
-robot::Frame frame(const py::handle& pose) {
-  const auto rows = to_rows(pose, "pose");
-  if (rows.size() != 4 || rows[0].size() != 4) throw py::value_error("pose: expected a 4×4 homogeneous transform");
+/// A 4×4 rigid transform: finite, a rotation (orthonormal, determinant +1) and a last row 0 0 0 1.
+robot::Frame frame(const Array& pose) {
+  if (pose.ndim() != 2 || pose.shape(0) != 4 || pose.shape(1) != 4)
+    throw py::value_error("pose: expected a 4×4 homogeneous transform");
+  require_finite(pose.data(), 16, "pose");
   robot::Frame T = robot::Frame::Identity();
+  const auto p = pose.unchecked<2>();
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 4; ++j) T.matrix()(i, j) = rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    for (int j = 0; j < 4; ++j) T.matrix()(i, j) = p(i, j);
+  const double ortho = (T.linear() * T.linear().transpose() - Eigen::Matrix3d::Identity()).norm();
+  if (ortho > 1e-9 || T.linear().determinant() < 0)
+    throw py::value_error("pose: the upper-left 3×3 block is not a rotation (orthonormal, determinant +1; off by " +
+                          std::to_string(ortho) + ")");
+  if (p(3, 0) != 0 || p(3, 1) != 0 || p(3, 2) != 0 || p(3, 3) != 1)
+    throw py::value_error("pose: the last row is not 0 0 0 1");
   return T;
 }
 
@@ -32,12 +45,36 @@ py::array_t<double> vector_array(const Eigen::VectorXd& v) {
   return a;
 }
 
+/// f(q) for q of shape (dof,) → shape `one`, or (K, dof) → (K, *one), filled row by row.
+template <class F>
+py::array_t<double> per_configuration(const robot::Kinematics& k, const Array& q, std::vector<py::ssize_t> one,
+                                      const F& f) {
+  if (q.ndim() != 1 && q.ndim() != 2) throw py::value_error("q: expected shape (dof,) or (K, dof)");
+  const bool batch = q.ndim() == 2;
+  const py::ssize_t K = batch ? q.shape(0) : 1, n = q.shape(batch ? 1 : 0);
+  std::vector<py::ssize_t> shape = one;
+  if (batch) shape.insert(shape.begin(), K);
+  auto out = new_array(shape);
+  py::ssize_t size = 1;
+  for (auto s : one) size *= s;
+  for (py::ssize_t i = 0; i < K; ++i) {
+    const auto qi = joint_vector(k, q.data() + i * n, static_cast<std::size_t>(n), "q");
+    const Eigen::MatrixXd m = f(qi);  // row-major copy below
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      for (Eigen::Index c = 0; c < m.cols(); ++c) out.mutable_data()[i * size + r * m.cols() + c] = m(r, c);
+  }
+  return out;
+}
+
 /// Every IK solution of `pose` inside the ranges (analytic for a spherical wrist, else every one the multi-start
 /// numeric solver finds), sorted by joint distance to `near` (default zeros).
-std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const py::handle& pose, const py::object& near) {
+std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const Array& pose, const std::optional<Array>& near) {
   const auto T = frame(pose);
-  const robot::JointVector start =
-      near.is_none() ? robot::JointVector::Zero(static_cast<Eigen::Index>(kin.dof())) : joint_vector(kin, near);
+  robot::JointVector start = robot::JointVector::Zero(static_cast<Eigen::Index>(kin.dof()));
+  if (near) {
+    if (near->ndim() != 1) throw py::value_error("near: expected shape (dof,)");
+    start = joint_vector(kin, near->data(), static_cast<std::size_t>(near->size()), "near");
+  }
   std::vector<robot::IkSolution> sols;
   {
     py::gil_scoped_release release;
@@ -48,7 +85,72 @@ std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const py::hand
   for (const auto& s : sols) out.push_back(vector_array(s.q));
   return out;
 }
+
+py::list matrix_list(const Eigen::Matrix4d& m) {
+  py::list rows;
+  for (int r = 0; r < 4; ++r) rows.append(py::make_tuple(m(r, 0), m(r, 1), m(r, 2), m(r, 3)));
+  return rows;
+}
+robot::Frame frame_of_list(const py::handle& rows) {
+  robot::Frame f = robot::Frame::Identity();
+  const auto v = rows.cast<std::vector<std::vector<double>>>();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) f.matrix()(r, c) = v.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c));
+  return f;
+}
 }  // namespace
+
+py::dict robot_state(const robot::Robot& r) {
+  py::list joints;
+  for (const auto& j : r.joints)
+    joints.append(py::dict(py::arg("name") = j.name, py::arg("type") = util::name_of(j.type),
+                           py::arg("placement") = matrix_list(j.placement.matrix()),
+                           py::arg("axis") = py::make_tuple(j.axis.x(), j.axis.y(), j.axis.z()),
+                           py::arg("lower") = j.lower, py::arg("upper") = j.upper,
+                           py::arg("max_velocity") = j.max_velocity, py::arg("max_acceleration") = j.max_acceleration,
+                           py::arg("max_jerk") = j.max_jerk));
+  py::object dh = py::none();
+  if (r.dh) {
+    py::list rows;
+    for (const auto& d : r.dh->rows) rows.append(py::make_tuple(d.alpha, d.a, d.d, d.offset));
+    dh = py::make_tuple(robot::to_string(r.dh->convention), rows);
+  }
+  return py::dict(py::arg("name") = r.name, py::arg("source") = r.source, py::arg("base_frame") = r.base_frame,
+                  py::arg("tool") = matrix_list(r.tool.matrix()), py::arg("joints") = joints, py::arg("dh") = dh);
+}
+
+robot::Robot robot_from_state(const py::dict& d) {
+  robot::Robot r;
+  r.name = d["name"].cast<std::string>();
+  r.source = d["source"].cast<std::string>();
+  r.base_frame = d["base_frame"].cast<std::string>();
+  r.tool = frame_of_list(d["tool"]);
+  for (const auto& h : d["joints"].cast<py::list>()) {
+    const auto j = h.cast<py::dict>();
+    robot::Joint x;
+    x.name = j["name"].cast<std::string>();
+    x.type = util::parse_name<robot::JointType>(j["type"].cast<std::string>(), "type");
+    x.placement = frame_of_list(j["placement"]);
+    const auto a = j["axis"].cast<std::vector<double>>();
+    x.axis = Eigen::Vector3d(a.at(0), a.at(1), a.at(2));
+    x.lower = j["lower"].cast<double>();
+    x.upper = j["upper"].cast<double>();
+    x.max_velocity = j["max_velocity"].cast<double>();
+    x.max_acceleration = j["max_acceleration"].cast<std::optional<double>>();
+    x.max_jerk = j["max_jerk"].cast<std::optional<double>>();
+    r.joints.push_back(std::move(x));
+  }
+  if (!d["dh"].is_none()) {
+    const auto t = d["dh"].cast<py::tuple>();
+    robot::DhTable table;
+    table.convention = util::parse_name<robot::DhConvention>(t[0].cast<std::string>(), "convention");
+    for (const auto& row : t[1].cast<std::vector<std::vector<double>>>())
+      table.rows.push_back({row.at(0), row.at(1), row.at(2), row.at(3)});
+    r.dh = table;
+  }
+  r.validate();
+  return r;
+}
 
 void bind_robot(py::module_& m) {
   py::class_<robot::Kinematics>(m, "Robot", "A serial arm (DH table or URDF chain; lengths in m, angles in rad).")
@@ -56,20 +158,31 @@ void bind_robot(py::module_& m) {
           "paper", [] { return robot::Kinematics(robot::paper_robot()); }, "The paper's 6-axis casting-sorting arm.")
       .def_static(
           "from_file",
-          [](const std::string& path, const std::string& base, const std::string& tip) {
-            return robot::Kinematics(io::load_robot(path, {base, tip}));
+          [](const std::filesystem::path& path, const std::string& base, const std::string& tip) {
+            return robot::Kinematics(io::load_robot(path.string(), {base, tip}));
           },
           py::arg("path"), py::kw_only(), py::arg("base") = "", py::arg("tip") = "",
-          "A robot file: DH YAML or URDF (docs/file-formats.md); for a URDF tree, base/tip choose the chain "
-          "(default: the root and the only leaf). InputError names the file, line and field or element.")
+          "A robot file (str or os.PathLike): DH YAML or URDF (docs/file-formats.md); for a URDF tree, base/tip "
+          "choose the chain — any two links, up and down the tree (default: the root and the only leaf). InputError "
+          "names the file, line and field or element.")
       .def_property_readonly("name", [](const robot::Kinematics& k) { return k.robot().name; })
       .def_property_readonly("dof", &robot::Kinematics::dof, "number of joints")
+      .def_property_readonly("base_frame", [](const robot::Kinematics& k) { return k.robot().base_frame; },
+                             "the frame positions are given in (URDF: the chain's base link)")
       .def_property_readonly("joint_names",
                              [](const robot::Kinematics& k) {
                                std::vector<std::string> n;
                                for (const auto& j : k.robot().joints) n.push_back(j.name);
                                return n;
                              })
+      .def_property_readonly(
+          "joint_types",
+          [](const robot::Kinematics& k) {
+            std::vector<std::string> n;
+            for (const auto& j : k.robot().joints) n.push_back(util::name_of(j.type));
+            return n;
+          },
+          "revolute, continuous or prismatic per joint (prismatic values in m, m/s, …)")
       .def_property_readonly(
           "joint_ranges",
           [](const robot::Kinematics& k) {
@@ -81,16 +194,26 @@ void bind_robot(py::module_& m) {
           "(dof, 2) array of [lower, upper] per joint [rad or m]")
       .def(
           "fk",
-          [](const robot::Kinematics& k, const py::handle& q) {
-            return to_array(k.forward(joint_vector(k, q)).matrix());
+          [](const robot::Kinematics& k, const Array& q) {
+            return per_configuration(k, q, {4, 4}, [&](const auto& qi) { return k.forward(qi).matrix(); });
           },
-          py::arg("q"), "End-effector pose: 4×4 homogeneous transform (translation in m).")
+          py::arg("q"),
+          "End-effector pose: a 4×4 homogeneous transform (translation in m) for q of shape (dof,), or (K, 4, 4) for "
+          "a batch (K, dof). ValueError for a wrong shape or a NaN/inf joint value.")
       .def(
           "jacobian",
-          [](const robot::Kinematics& k, const py::handle& q) { return to_array(k.jacobian(joint_vector(k, q))); },
-          py::arg("q"), "Geometric Jacobian, 6 × dof: rows vx, vy, vz [m/s], ωx, ωy, ωz [rad/s] per joint rate.")
+          [](const robot::Kinematics& k, const Array& q) {
+            return per_configuration(k, q, {6, static_cast<py::ssize_t>(k.dof())},
+                                     [&](const auto& qi) { return Eigen::MatrixXd(k.jacobian(qi)); });
+          },
+          py::arg("q"),
+          "Geometric Jacobian, 6 × dof (or (K, 6, dof) for a batch): rows vx, vy, vz [m/s], ωx, ωy, ωz [rad/s] per "
+          "joint rate [rad/s or m/s].")
       .def("ik", &ik, py::arg("pose"), py::kw_only(), py::arg("near") = py::none(),
-           "Every inverse-kinematics solution of a 4×4 pose inside the joint ranges, nearest to `near` first.")
+           "Every inverse-kinematics solution of a 4×4 pose inside the joint ranges, nearest to `near` first. "
+           "ValueError when the pose is not a rigid transform or holds NaN.")
+      .def(py::pickle([](const robot::Kinematics& k) { return robot_state(k.robot()); },
+                      [](const py::dict& d) { return robot::Kinematics(robot_from_state(d)); }))
       .def("__repr__", [](const robot::Kinematics& k) {
         return "<armtraj.Robot '" + k.robot().name + "' with " + std::to_string(k.dof()) + " joints>";
       });

@@ -1,6 +1,9 @@
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <cmath>
+#include <filesystem>
+#include <variant>
 
 #include "armtraj/error.hpp"
 #include "armtraj/io/task_file.hpp"
@@ -11,48 +14,168 @@
 namespace armtraj::python {
 
 namespace {
-/// A limit given as one number for every joint or one per joint.
-std::vector<double> per_joint(const py::handle& x, std::size_t n, const char* what) {
-  if (py::isinstance<py::float_>(x) || py::isinstance<py::int_>(x)) return std::vector<double>(n, x.cast<double>());
-  auto v = to_vector(x, what);
+using Limit = std::variant<double, std::vector<double>>;  // one number for every joint, or one per joint
+
+std::vector<double> per_joint(const Limit& x, std::size_t n, const char* what) {
+  if (const auto* d = std::get_if<double>(&x)) return std::vector<double>(n, *d);
+  const auto& v = std::get<std::vector<double>>(x);
   if (v.size() != n)
     throw InputError(std::string(what) + ": " + std::to_string(v.size()) + " values, expected " + std::to_string(n) +
                      " (one per joint) or one number");
   return v;
 }
 
-plan::Task make_task(const robot::Kinematics& robot, const py::handle& waypoints, const py::handle& velocity,
-                     const py::handle& acceleration, const py::object& jerk, const py::object& smooth_jerk,
-                     const py::object& optimizers, const std::string& method, const std::string& mode,
-                     std::uint64_t seed, std::size_t population, std::size_t iterations, double control_period,
-                     const py::object& baseline_durations, const std::string& name) {
+std::vector<std::vector<double>> rows_of(const Array& a, const char* what, py::ssize_t columns) {
+  if (a.ndim() != 2 || (columns >= 0 && a.shape(1) != columns))
+    throw py::value_error(std::string(what) + ": expected a 2-D array" +
+                          (columns >= 0 ? " of " + std::to_string(columns) + " columns" : std::string()));
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(a.shape(0)));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) rows[i].assign(a.data(i, 0), a.data(i, 0) + a.shape(1));
+  return rows;
+}
+
+/// start= / end=: per joint (velocity [rad/s or m/s], acceleration [rad/s² or m/s²]), shape (dof, 2).
+std::vector<std::array<double, 2>> joint_states(const std::optional<Array>& a, std::size_t n, const char* what) {
+  std::vector<std::array<double, 2>> out;
+  if (!a) return out;
+  for (const auto& r : rows_of(*a, what, 2)) out.push_back({r[0], r[1]});
+  if (out.size() != n)
+    throw py::value_error(std::string(what) + ": " + std::to_string(out.size()) + " rows, expected " +
+                          std::to_string(n) + " (one [velocity, acceleration] per joint)");
+  return out;
+}
+
+bool wind_up_allowed(const std::string& w) {
+  if (w != "allow" && w != "forbid")
+    throw py::value_error("wind_up: '" + w + "' is not a wind-up rule, expected 'forbid' or 'allow'");
+  return w == "allow";
+}
+
+plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, const Limit& velocity,
+                     const Limit& acceleration, const std::optional<Limit>& jerk, const std::optional<double>& smooth_jerk,
+                     const std::optional<std::vector<std::string>>& optimizers, const std::string& method,
+                     const std::string& mode, const Int& seed, const Int& population, const Int& iterations,
+                     double control_period, double ros_period, const std::optional<std::vector<double>>& baseline,
+                     const std::string& name, const std::string& wind_up, const std::optional<Array>& start,
+                     const std::optional<Array>& end) {
   plan::Task t;
   t.name = name;
   t.robot = robot.robot();
-  t.waypoints = to_rows(waypoints, "waypoints");
+  t.waypoints = rows_of(waypoints, "waypoints", static_cast<py::ssize_t>(robot.dof()));
   const std::size_t n = t.joints();
   const auto v = per_joint(velocity, n, "limits.velocity"), a = per_joint(acceleration, n, "limits.acceleration");
-  const auto j = jerk.is_none() ? std::vector<double>(n, INFINITY) : per_joint(jerk, n, "limits.jerk");
+  const auto j = jerk ? per_joint(*jerk, n, "limits.jerk") : std::vector<double>(n, INFINITY);
   t.limits = plan::joint_limits(t.robot, v, a, j);
-  if (!smooth_jerk.is_none()) t.smooth_jerk = smooth_jerk.cast<double>();
-  if (!optimizers.is_none()) t.optimizers = optimizers.cast<std::vector<std::string>>();
+  t.smooth_jerk = smooth_jerk;
+  if (optimizers) t.optimizers = *optimizers;
   t.method = method;
   t.mode = util::parse_name<plan::Mode>(mode, "mode");
-  t.settings.seed = seed;
-  t.settings.population = population;
-  t.settings.iterations = iterations;
+  t.settings.seed = int_arg(seed, "seed", 0, std::uint64_t{1} << 62);
+  t.settings.population = int_arg(population, "population", 2, 100000);
+  t.settings.iterations = int_arg(iterations, "iterations", 1, 1000000);
   t.control_period = control_period;
-  if (!baseline_durations.is_none()) t.baseline_durations = to_vector(baseline_durations, "baseline_durations");
+  t.ros_period = ros_period;
+  if (baseline) t.baseline_durations = *baseline;
+  t.allow_wind_up = wind_up_allowed(wind_up);
+  t.start_state = joint_states(start, n, "start");
+  t.end_state = joint_states(end, n, "end");
   t.validate();
   return t;
 }
 
-py::array_t<double> waypoint_array(const plan::Task& t) {
+/// The joint-space waypoints; a Cartesian task's are solved by IK first (as planning does), so they are known before.
+py::array_t<double> waypoint_array(const plan::Task& task) {
+  plan::Task t = task;
+  if (t.waypoints.empty() && !t.cartesian.empty()) (void)plan::solve_waypoints(t);
   auto a = new_array({static_cast<py::ssize_t>(t.waypoints.size()), static_cast<py::ssize_t>(t.joints())});
   auto r = a.mutable_unchecked<2>();
   for (std::size_t k = 0; k < t.waypoints.size(); ++k)
     for (std::size_t j = 0; j < t.joints(); ++j) r(k, j) = t.waypoints[k][j];
   return a;
+}
+
+/// The limits per joint as arrays: lower, upper [rad or m], velocity, acceleration, jerk (inf: none).
+py::dict limits_dict(const plan::Task& t) {
+  const auto n = static_cast<py::ssize_t>(t.limits.size());
+  auto lo = new_array({n}), hi = new_array({n}), v = new_array({n}), a = new_array({n}), j = new_array({n});
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const auto& l = t.limits[static_cast<std::size_t>(i)];
+    lo.mutable_data()[i] = l.lower;
+    hi.mutable_data()[i] = l.upper;
+    v.mutable_data()[i] = l.max_velocity;
+    a.mutable_data()[i] = l.max_acceleration;
+    j.mutable_data()[i] = l.max_jerk;
+  }
+  return py::dict(py::arg("lower") = lo, py::arg("upper") = hi, py::arg("velocity") = v, py::arg("acceleration") = a,
+                  py::arg("jerk") = j);
+}
+
+py::dict task_state(const plan::Task& t) {
+  py::list limits, cartesian;
+  for (const auto& l : t.limits)
+    limits.append(py::make_tuple(l.lower, l.upper, l.max_velocity, l.max_acceleration, l.max_jerk));
+  for (const auto& c : t.cartesian)
+    cartesian.append(py::make_tuple(py::make_tuple(c.xyz.x(), c.xyz.y(), c.xyz.z()),
+                                    py::make_tuple(c.rpy.x(), c.rpy.y(), c.rpy.z())));
+  py::dict d;
+  d["name"] = t.name;
+  d["robot"] = robot_state(t.robot);
+  d["waypoints"] = t.waypoints;
+  d["cartesian"] = cartesian;
+  d["ik_start"] = t.ik_start;
+  d["limits"] = limits;
+  d["optimizers"] = t.optimizers;
+  d["settings"] = py::make_tuple(t.settings.population, t.settings.iterations, t.settings.max_evaluations,
+                                 t.settings.seed, util::name_of(t.settings.init));
+  d["mode"] = plan::to_string(t.mode);
+  d["method"] = t.method;
+  d["periods"] = py::make_tuple(t.control_period, t.ros_period);
+  d["baseline_durations"] = t.baseline_durations;
+  d["search"] = py::make_tuple(t.min_duration, t.max_duration, t.certify_tolerance, t.certify);
+  d["outputs"] = t.outputs;
+  d["max_samples"] = t.max_samples;
+  d["smooth_jerk"] = t.smooth_jerk;
+  d["allow_wind_up"] = t.allow_wind_up;
+  d["start_state"] = t.start_state;
+  d["end_state"] = t.end_state;
+  return d;
+}
+
+plan::Task task_from_state(const py::dict& d) {
+  plan::Task t;
+  t.name = d["name"].cast<std::string>();
+  t.robot = robot_from_state(d["robot"].cast<py::dict>());
+  t.waypoints = d["waypoints"].cast<std::vector<std::vector<double>>>();
+  for (const auto& c : d["cartesian"].cast<std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>>>())
+    t.cartesian.push_back({Eigen::Vector3d(c.first[0], c.first[1], c.first[2]),
+                           Eigen::Vector3d(c.second[0], c.second[1], c.second[2])});
+  t.ik_start = d["ik_start"].cast<std::optional<std::vector<double>>>();
+  for (const auto& l : d["limits"].cast<std::vector<std::array<double, 5>>>()) t.limits.push_back({l[0], l[1], l[2], l[3], l[4]});
+  t.optimizers = d["optimizers"].cast<std::vector<std::string>>();
+  const auto s = d["settings"].cast<py::tuple>();
+  t.settings.population = s[0].cast<std::size_t>();
+  t.settings.iterations = s[1].cast<std::size_t>();
+  t.settings.max_evaluations = s[2].cast<std::optional<std::size_t>>();
+  t.settings.seed = s[3].cast<std::uint64_t>();
+  t.settings.init = util::parse_name<optim::Initialisation>(s[4].cast<std::string>(), "init");
+  t.mode = util::parse_name<plan::Mode>(d["mode"].cast<std::string>(), "mode");
+  t.method = d["method"].cast<std::string>();
+  const auto p = d["periods"].cast<std::pair<double, double>>();
+  t.control_period = p.first;
+  t.ros_period = p.second;
+  t.baseline_durations = d["baseline_durations"].cast<std::vector<double>>();
+  const auto b = d["search"].cast<py::tuple>();
+  t.min_duration = b[0].cast<double>();
+  t.max_duration = b[1].cast<double>();
+  t.certify_tolerance = b[2].cast<double>();
+  t.certify = b[3].cast<bool>();
+  t.outputs = d["outputs"].cast<std::vector<std::string>>();
+  t.max_samples = d["max_samples"].cast<std::size_t>();
+  t.smooth_jerk = d["smooth_jerk"].cast<std::optional<double>>();
+  t.allow_wind_up = d["allow_wind_up"].cast<bool>();
+  t.start_state = d["start_state"].cast<std::vector<std::array<double, 2>>>();
+  t.end_state = d["end_state"].cast<std::vector<std::array<double, 2>>>();
+  return t;
 }
 }  // namespace
 
@@ -61,38 +184,54 @@ void bind_task(py::module_& m) {
       .def(py::init(&make_task), py::arg("robot"), py::arg("waypoints"), py::arg("velocity"), py::arg("acceleration"),
            py::kw_only(), py::arg("jerk") = py::none(), py::arg("smooth_jerk") = py::none(),
            py::arg("optimizers") = py::none(), py::arg("method") = "spline353", py::arg("mode") = "synchronized",
-           py::arg("seed") = 1, py::arg("population") = 50, py::arg("iterations") = 50,
-           py::arg("control_period") = 0.001, py::arg("baseline_durations") = py::none(), py::arg("name") = "task",
-           "waypoints: (N, dof) array [rad]; velocity, acceleration, jerk: one limit for every joint or one per joint "
-           "[rad/s, rad/s², rad/s³]; ranges come from the robot. Raises InputError naming the field.")
+           py::arg("seed") = Int{py::int_(1)}, py::arg("population") = Int{py::int_(50)},
+           py::arg("iterations") = Int{py::int_(50)}, py::arg("control_period") = 0.001,
+           py::arg("ros_period") = 0.008, py::arg("baseline_durations") = py::none(), py::arg("name") = "task",
+           py::arg("wind_up") = "forbid", py::arg("start") = py::none(), py::arg("end") = py::none(),
+           "waypoints: (N, dof) array [rad, or m for a prismatic joint]; velocity, acceleration, jerk: one limit for "
+           "every joint or one per joint [rad/s, rad/s², rad/s³ or m/s, m/s², m/s³]; ranges come from the robot. "
+           "method: spline353, smooth, bspline or stop; wind_up: 'forbid' (default) or 'allow' (smooth); start, end: "
+           "(dof, 2) [velocity, acceleration] per joint at the first / last waypoint (smooth; default rest); "
+           "ros_period [s]: the ROS file's point spacing (0: the knots only). Integers are range-checked "
+           "(ValueError / OverflowError naming them); other bad input raises InputError naming the field.")
       .def_static("paper", &plan::paper_task, "The paper's task (Table 3 waypoints, |q̇| ≤ 1.5, |q̈| ≤ 2).")
       .def_static(
-          "from_file", [](const std::string& path) { return io::load_task(path); }, py::arg("path"),
-          "A task file (YAML); raises InputError with the same message as `armtraj plan --task`.")
+          "from_file", [](const std::filesystem::path& path) { return io::load_task(path.string()); },
+          py::arg("path"),
+          "A task file (YAML; str or os.PathLike); raises InputError with the same message as `armtraj plan --task`.")
       .def_readwrite("name", &plan::Task::name)
-      .def_readwrite("method", &plan::Task::method, "trajectory scheme: spline353, smooth, bspline")
+      .def_readwrite("method", &plan::Task::method, "trajectory scheme: spline353, smooth, bspline or stop")
       .def_readwrite("optimizers", &plan::Task::optimizers)
-      .def_readwrite("control_period", &plan::Task::control_period, "[s]")
+      .def_readwrite("control_period", &plan::Task::control_period, "[s] (the CSV samples)")
+      .def_readwrite("ros_period", &plan::Task::ros_period, "[s] the ROS file's point spacing; 0: the knots only")
       .def_readwrite("certify", &plan::Task::certify)
       .def_readwrite("smooth_jerk", &plan::Task::smooth_jerk, "[rad/s³] for jerk-limited schemes, or None")
       .def_readwrite("allow_wind_up", &plan::Task::allow_wind_up,
-                     "smooth: pass reversal waypoints at speed (overshooting them within the ranges)")
+                     "smooth: pass reversal waypoints at speed (overshooting them within the ranges); wind_up='allow'")
+      .def_property(
+          "wind_up", [](const plan::Task& t) { return std::string(t.allow_wind_up ? "allow" : "forbid"); },
+          [](plan::Task& t, const std::string& w) { t.allow_wind_up = wind_up_allowed(w); },
+          "'forbid' (default) or 'allow'")
       .def_readwrite("start_state", &plan::Task::start_state,
-                     "smooth: per joint [velocity rad/s, acceleration rad/s²] at the first waypoint ([] = rest)")
+                     "smooth: per joint [velocity, acceleration] at the first waypoint ([] = rest)")
       .def_readwrite("end_state", &plan::Task::end_state, "smooth: the same at the last waypoint ([] = rest)")
       .def_property(
           "mode", [](const plan::Task& t) { return std::string(plan::to_string(t.mode)); },
           [](plan::Task& t, const std::string& s) { t.mode = util::parse_name<plan::Mode>(s, "mode"); })
       .def_property(
           "seed", [](const plan::Task& t) { return t.settings.seed; },
-          [](plan::Task& t, std::uint64_t s) { t.settings.seed = s; })
-      .def_property_readonly("waypoints", &waypoint_array, "(N, dof) array [rad]")
+          [](plan::Task& t, const Int& s) { t.settings.seed = int_arg(s, "seed", 0, std::uint64_t{1} << 62); })
+      .def_property_readonly("waypoints", &waypoint_array,
+                             "(N, dof) array [rad or m]; a Cartesian task's solved by IK as planning does")
+      .def_property_readonly("limits", &limits_dict,
+                             "per joint arrays: lower, upper [rad or m], velocity, acceleration, jerk (inf: none)")
       .def_property_readonly("joints", &plan::Task::joints)
       .def_property_readonly("robot", [](const plan::Task& t) { return robot::Kinematics(t.robot); })
       .def("validate", &plan::Task::validate, "Raises InputError naming the field and the value.")
+      .def(py::pickle(&task_state, &task_from_state))
       .def("__repr__", [](const plan::Task& t) {
-        return "<armtraj.Task '" + t.name + "': " + std::to_string(t.waypoints.size()) + " waypoints, " +
-               std::to_string(t.joints()) + " joints, method " + t.method + ">";
+        return "<armtraj.Task '" + t.name + "': " + std::to_string(std::max(t.waypoints.size(), t.cartesian.size())) +
+               " waypoints, " + std::to_string(t.joints()) + " joints, method " + t.method + ">";
       });
 }
 

@@ -43,6 +43,30 @@ void JointTrack::at(double t, double& q, double& qd, double& qdd) const {
   qdd = 0;
 }
 
+double JointTrack::derivative(double t, int order) const {
+  const auto value = [order](const Segment& s, double tau) {
+    switch (order) {
+      case 0:
+        return s.position(tau);
+      case 1:
+        return s.velocity(tau);
+      case 2:
+        return s.acceleration(tau);
+      default:
+        return s.jerk(tau);
+    }
+  };
+  if (order < 0 || order > 3) throw std::invalid_argument(fmt::format("derivative order {}, expected 0 to 3", order));
+  if (segments.empty()) return 0;
+  if (t <= 0) return value(segments.front(), 0);
+  double start = 0;
+  for (const auto& s : segments) {
+    if (t <= start + s.duration) return value(s, t - start);
+    start += s.duration;
+  }
+  return order == 0 ? segments.back().position(segments.back().duration) : 0.0;  // holding
+}
+
 Trajectory::Trajectory(std::vector<JointTrack> joints) : joints_(std::move(joints)) {
   for (const auto& j : joints_) duration_ = std::max(duration_, j.duration());
 }

@@ -14,6 +14,9 @@ struct JointTrack {
   [[nodiscard]] double duration() const;
   /// Position, velocity, acceleration at time t [s] (t < 0 → start state, t ≥ duration → hold).
   void at(double t, double& q, double& qd, double& qdd) const;
+  /// The `order`-th time derivative (0 position … 3 jerk) at time t [s], as at(): the start state before 0, the
+  /// held final position after the end (its derivatives 0). At a segment boundary the earlier segment's value.
+  [[nodiscard]] double derivative(double t, int order) const;
 };
 
 struct Sample {
@@ -31,6 +34,8 @@ class Trajectory {
   /// The time the last joint arrives [s].
   [[nodiscard]] double duration() const { return duration_; }
   [[nodiscard]] Sample at(double t) const;
+  /// Joint j's `order`-th derivative (0 … 3) at t [s] (JointTrack::derivative).
+  [[nodiscard]] double derivative(std::size_t j, double t, int order) const { return joints_[j].derivative(t, order); }
   /// Samples at t = 0, Δ, 2Δ, … and exactly at duration() (appended when not on the grid).
   /// Throws std::invalid_argument for a non-positive or NaN period.
   [[nodiscard]] std::vector<Sample> sample(double period) const;
