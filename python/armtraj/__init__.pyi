@@ -49,6 +49,8 @@ class Task:
         wind_up: str = "forbid",
         start: npt.ArrayLike | None = None,
         end: npt.ArrayLike | None = None,
+        min_velocity: float | Sequence[float] | None = None,
+        min_acceleration: float | Sequence[float] | None = None,
     ) -> None: ...
     @staticmethod
     def paper() -> Task: ...

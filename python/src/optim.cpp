@@ -94,12 +94,12 @@ void bind_optim(py::module_ m) {
       .def_property_readonly(
           "status", [](const optim::Result& r) { return std::isfinite(r.best_f) ? 0 : 1; },
           "0: a feasible point found; 1: every point evaluated was infeasible")
-      .def_property_readonly(
-          "message",
-          [](const optim::Result& r) {
-            return std::isfinite(r.best_f) ? "budget of iterations/evaluations used; best feasible point returned"
-                                           : "no feasible point found (every value NaN or +inf)";
-          })
+      .def_property_readonly("message",
+                             [](const optim::Result& r) {
+                               return std::isfinite(r.best_f)
+                                          ? "budget of iterations/evaluations used; best feasible point returned"
+                                          : "no feasible point found (every value NaN or +inf)";
+                             })
       .def_readonly("evaluations", &optim::Result::evaluations, "the same as nfev")
       .def_readonly("iterations", &optim::Result::iterations, "the same as nit")
       .def_property_readonly(
@@ -111,8 +111,7 @@ void bind_optim(py::module_ m) {
       });
   m.def("minimize", &minimize, py::arg("f"), py::arg("bounds"), py::kw_only(), py::arg("algorithm") = "gkso",
         py::arg("population") = Int{py::int_(50)}, py::arg("iterations") = Int{py::int_(50)},
-        py::arg("seed") = Int{py::int_(1)}, py::arg("batch") = false,
-        py::arg("max_evaluations") = py::none(),
+        py::arg("seed") = Int{py::int_(1)}, py::arg("batch") = false, py::arg("max_evaluations") = py::none(),
         "Minimise f over the box `bounds` ((dim, 2) array of [lower, upper]) with a registered optimizer (gkso, pso, "
         "ipso). f(x) takes a 1-D array; with batch=True it takes the (count, dim) population and returns count "
         "values. NaN or +inf mark infeasible points. Deterministic per seed; an exception raised in f propagates.");

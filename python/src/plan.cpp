@@ -53,21 +53,24 @@ py::tuple sample(const plan::MethodResult& r, const std::optional<double>& perio
 /// The `order`-th derivative (0 position … 3 jerk) of every joint at the times `ts` [s]: shape (dof,) for a scalar
 /// time, (K, dof) for K times. Before 0 the start state, after the end the held final position.
 py::array_t<double> evaluate(const plan::MethodResult& r, const Array& ts, int order) {
-  if (order < 0 || order > 3) throw py::value_error("order: " + std::to_string(order) + ", expected 0 (position), 1, "
-                                                    "2 or 3 (jerk)");
+  if (order < 0 || order > 3)
+    throw py::value_error("order: " + std::to_string(order) +
+                          ", expected 0 (position), 1, "
+                          "2 or 3 (jerk)");
   if (ts.ndim() > 1) throw py::value_error("t: expected a number or a 1-D array of times [s]");
   require_finite(ts.data(), static_cast<std::size_t>(ts.size()), "t");
   const auto n = static_cast<py::ssize_t>(r.trajectory.joints()), K = static_cast<py::ssize_t>(ts.size());
   auto out = ts.ndim() == 0 ? new_array({n}) : new_array({K, n});
   double* o = out.mutable_data();
   for (py::ssize_t i = 0; i < K; ++i)
-    for (py::ssize_t j = 0; j < n; ++j) o[i * n + j] = r.trajectory.derivative(static_cast<std::size_t>(j), ts.data()[i], order);
+    for (py::ssize_t j = 0; j < n; ++j)
+      o[i * n + j] = r.trajectory.derivative(static_cast<std::size_t>(j), ts.data()[i], order);
   return out;
 }
 
-plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimizer, const std::optional<std::string>& mode,
-                     const std::optional<std::string>& method, const std::optional<Int>& seed,
-                     const std::optional<std::string>& wind_up) {
+plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimizer,
+                     const std::optional<std::string>& mode, const std::optional<std::string>& method,
+                     const std::optional<Int>& seed, const std::optional<std::string>& wind_up) {
   if (optimizer && *optimizer != "all") task.optimizers = {*optimizer};
   if (mode) task.mode = util::parse_name<plan::Mode>(*mode, "mode");
   if (method) task.method = *method;
@@ -81,11 +84,6 @@ plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimize
   return plan::run_plan(std::move(task));
 }
 
-std::vector<std::string> joint_names(const plan::PlanOutput& p) {
-  std::vector<std::string> n;
-  for (const auto& j : p.task.robot.joints) n.push_back(j.name);
-  return n;
-}
 }  // namespace
 
 void bind_plan(py::module_& m) {
@@ -167,14 +165,14 @@ void bind_plan(py::module_& m) {
           [](const plan::PlanOutput& p, std::size_t i) {
             const auto& r = p.results.at(i);
             return io::ros_trajectory_yaml(p.task.robot, io::ros_points(r.trajectory, p.task.ros_period),
-                                           io::limit_violation(r, p.limits, joint_names(p)));
+                                           io::limit_violation(r, p.limits, p.task.robot));
           },
           py::arg("index"))
       .def(
           "csv",
           [](const plan::PlanOutput& p, std::size_t i) {
             const auto& r = p.results.at(i);
-            return io::trajectory_csv(p.task.robot, r.samples, io::limit_violation(r, p.limits, joint_names(p)));
+            return io::trajectory_csv(p.task.robot, r.samples, io::limit_violation(r, p.limits, p.task.robot));
           },
           py::arg("index"))
       .def("summary_json", [](const plan::PlanOutput& p) { return io::summary_text(p, {}); })

@@ -167,8 +167,9 @@ void bind_robot(py::module_& m) {
           "names the file, line and field or element.")
       .def_property_readonly("name", [](const robot::Kinematics& k) { return k.robot().name; })
       .def_property_readonly("dof", &robot::Kinematics::dof, "number of joints")
-      .def_property_readonly("base_frame", [](const robot::Kinematics& k) { return k.robot().base_frame; },
-                             "the frame positions are given in (URDF: the chain's base link)")
+      .def_property_readonly(
+          "base_frame", [](const robot::Kinematics& k) { return k.robot().base_frame; },
+          "the frame positions are given in (URDF: the chain's base link)")
       .def_property_readonly("joint_names",
                              [](const robot::Kinematics& k) {
                                std::vector<std::string> n;

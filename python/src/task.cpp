@@ -52,12 +52,14 @@ bool wind_up_allowed(const std::string& w) {
 }
 
 plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, const Limit& velocity,
-                     const Limit& acceleration, const std::optional<Limit>& jerk, const std::optional<double>& smooth_jerk,
+                     const Limit& acceleration, const std::optional<Limit>& jerk,
+                     const std::optional<double>& smooth_jerk,
                      const std::optional<std::vector<std::string>>& optimizers, const std::string& method,
                      const std::string& mode, const Int& seed, const Int& population, const Int& iterations,
                      double control_period, double ros_period, const std::optional<std::vector<double>>& baseline,
                      const std::string& name, const std::string& wind_up, const std::optional<Array>& start,
-                     const std::optional<Array>& end) {
+                     const std::optional<Array>& end, const std::optional<Limit>& min_velocity,
+                     const std::optional<Limit>& min_acceleration) {
   plan::Task t;
   t.name = name;
   t.robot = robot.robot();
@@ -66,6 +68,9 @@ plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, con
   const auto v = per_joint(velocity, n, "limits.velocity"), a = per_joint(acceleration, n, "limits.acceleration");
   const auto j = jerk ? per_joint(*jerk, n, "limits.jerk") : std::vector<double>(n, INFINITY);
   t.limits = plan::joint_limits(t.robot, v, a, j);
+  plan::set_min_limits(
+      t, min_velocity ? per_joint(*min_velocity, n, "limits.min_velocity") : std::vector<double>{},
+      min_acceleration ? per_joint(*min_acceleration, n, "limits.min_acceleration") : std::vector<double>{});
   t.smooth_jerk = smooth_jerk;
   if (optimizers) t.optimizers = *optimizers;
   t.method = method;
@@ -97,7 +102,8 @@ py::array_t<double> waypoint_array(const plan::Task& task) {
 /// The limits per joint as arrays: lower, upper [rad or m], velocity, acceleration, jerk (inf: none).
 py::dict limits_dict(const plan::Task& t) {
   const auto n = static_cast<py::ssize_t>(t.limits.size());
-  auto lo = new_array({n}), hi = new_array({n}), v = new_array({n}), a = new_array({n}), j = new_array({n});
+  auto lo = new_array({n}), hi = new_array({n}), v = new_array({n}), a = new_array({n}), j = new_array({n}),
+       vmin = new_array({n}), amin = new_array({n});
   for (py::ssize_t i = 0; i < n; ++i) {
     const auto& l = t.limits[static_cast<std::size_t>(i)];
     lo.mutable_data()[i] = l.lower;
@@ -105,9 +111,12 @@ py::dict limits_dict(const plan::Task& t) {
     v.mutable_data()[i] = l.max_velocity;
     a.mutable_data()[i] = l.max_acceleration;
     j.mutable_data()[i] = l.max_jerk;
+    const auto k = static_cast<std::size_t>(i);
+    vmin.mutable_data()[i] = t.velocity_range.empty() ? -l.max_velocity : t.velocity_range[k][0];
+    amin.mutable_data()[i] = t.acceleration_range.empty() ? -l.max_acceleration : t.acceleration_range[k][0];
   }
   return py::dict(py::arg("lower") = lo, py::arg("upper") = hi, py::arg("velocity") = v, py::arg("acceleration") = a,
-                  py::arg("jerk") = j);
+                  py::arg("jerk") = j, py::arg("min_velocity") = vmin, py::arg("min_acceleration") = amin);
 }
 
 py::dict task_state(const plan::Task& t) {
@@ -138,6 +147,7 @@ py::dict task_state(const plan::Task& t) {
   d["allow_wind_up"] = t.allow_wind_up;
   d["start_state"] = t.start_state;
   d["end_state"] = t.end_state;
+  d["ranges"] = py::make_tuple(t.velocity_range, t.acceleration_range);
   return d;
 }
 
@@ -147,10 +157,11 @@ plan::Task task_from_state(const py::dict& d) {
   t.robot = robot_from_state(d["robot"].cast<py::dict>());
   t.waypoints = d["waypoints"].cast<std::vector<std::vector<double>>>();
   for (const auto& c : d["cartesian"].cast<std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>>>())
-    t.cartesian.push_back({Eigen::Vector3d(c.first[0], c.first[1], c.first[2]),
-                           Eigen::Vector3d(c.second[0], c.second[1], c.second[2])});
+    t.cartesian.push_back(
+        {Eigen::Vector3d(c.first[0], c.first[1], c.first[2]), Eigen::Vector3d(c.second[0], c.second[1], c.second[2])});
   t.ik_start = d["ik_start"].cast<std::optional<std::vector<double>>>();
-  for (const auto& l : d["limits"].cast<std::vector<std::array<double, 5>>>()) t.limits.push_back({l[0], l[1], l[2], l[3], l[4]});
+  for (const auto& l : d["limits"].cast<std::vector<std::array<double, 5>>>())
+    t.limits.push_back({l[0], l[1], l[2], l[3], l[4]});
   t.optimizers = d["optimizers"].cast<std::vector<std::string>>();
   const auto s = d["settings"].cast<py::tuple>();
   t.settings.population = s[0].cast<std::size_t>();
@@ -175,6 +186,9 @@ plan::Task task_from_state(const py::dict& d) {
   t.allow_wind_up = d["allow_wind_up"].cast<bool>();
   t.start_state = d["start_state"].cast<std::vector<std::array<double, 2>>>();
   t.end_state = d["end_state"].cast<std::vector<std::array<double, 2>>>();
+  const auto ranges = d["ranges"].cast<py::tuple>();
+  t.velocity_range = ranges[0].cast<std::vector<std::array<double, 2>>>();
+  t.acceleration_range = ranges[1].cast<std::vector<std::array<double, 2>>>();
   return t;
 }
 }  // namespace
@@ -185,19 +199,21 @@ void bind_task(py::module_& m) {
            py::kw_only(), py::arg("jerk") = py::none(), py::arg("smooth_jerk") = py::none(),
            py::arg("optimizers") = py::none(), py::arg("method") = "spline353", py::arg("mode") = "synchronized",
            py::arg("seed") = Int{py::int_(1)}, py::arg("population") = Int{py::int_(50)},
-           py::arg("iterations") = Int{py::int_(50)}, py::arg("control_period") = 0.001,
-           py::arg("ros_period") = 0.008, py::arg("baseline_durations") = py::none(), py::arg("name") = "task",
-           py::arg("wind_up") = "forbid", py::arg("start") = py::none(), py::arg("end") = py::none(),
+           py::arg("iterations") = Int{py::int_(50)}, py::arg("control_period") = 0.001, py::arg("ros_period") = 0.008,
+           py::arg("baseline_durations") = py::none(), py::arg("name") = "task", py::arg("wind_up") = "forbid",
+           py::arg("start") = py::none(), py::arg("end") = py::none(), py::arg("min_velocity") = py::none(),
+           py::arg("min_acceleration") = py::none(),
            "waypoints: (N, dof) array [rad, or m for a prismatic joint]; velocity, acceleration, jerk: one limit for "
            "every joint or one per joint [rad/s, rad/s², rad/s³ or m/s, m/s², m/s³]; ranges come from the robot. "
            "method: spline353, smooth, bspline or stop; wind_up: 'forbid' (default) or 'allow' (smooth); start, end: "
            "(dof, 2) [velocity, acceleration] per joint at the first / last waypoint (smooth; default rest); "
-           "ros_period [s]: the ROS file's point spacing (0: the knots only). Integers are range-checked "
+           "ros_period [s]: the ROS file's point spacing (0: the knots only); min_velocity, min_acceleration: "
+           "asymmetric "
+           "lower limits (< 0, as Ruckig's; the methods plan in the symmetric box inside). Integers are range-checked "
            "(ValueError / OverflowError naming them); other bad input raises InputError naming the field.")
       .def_static("paper", &plan::paper_task, "The paper's task (Table 3 waypoints, |q̇| ≤ 1.5, |q̈| ≤ 2).")
       .def_static(
-          "from_file", [](const std::filesystem::path& path) { return io::load_task(path.string()); },
-          py::arg("path"),
+          "from_file", [](const std::filesystem::path& path) { return io::load_task(path.string()); }, py::arg("path"),
           "A task file (YAML; str or os.PathLike); raises InputError with the same message as `armtraj plan --task`.")
       .def_readwrite("name", &plan::Task::name)
       .def_readwrite("method", &plan::Task::method, "trajectory scheme: spline353, smooth, bspline or stop")
@@ -224,7 +240,10 @@ void bind_task(py::module_& m) {
       .def_property_readonly("waypoints", &waypoint_array,
                              "(N, dof) array [rad or m]; a Cartesian task's solved by IK as planning does")
       .def_property_readonly("limits", &limits_dict,
-                             "per joint arrays: lower, upper [rad or m], velocity, acceleration, jerk (inf: none)")
+                             "per joint arrays: lower, upper [rad or m], velocity, acceleration, jerk (inf: none) — "
+                             "the symmetric box planned "
+                             "in — and min_velocity, min_acceleration (the asymmetric lower limits, or −velocity, "
+                             "−acceleration)")
       .def_property_readonly("joints", &plan::Task::joints)
       .def_property_readonly("robot", [](const plan::Task& t) { return robot::Kinematics(t.robot); })
       .def("validate", &plan::Task::validate, "Raises InputError naming the field and the value.")

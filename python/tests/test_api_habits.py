@@ -215,3 +215,28 @@ def test_help_shows_real_types_and_the_stubs_match_the_signatures():
     assert [a.arg for a in minimize.args.args + minimize.args.kwonlyargs] == signature_names(
         armtraj.optim.minimize.__doc__.splitlines()[0])
     assert checked >= 12
+
+
+def test_asymmetric_limits_hold_on_both_sides_in_python_and_in_task_files(cli, tmp_path, paper_task_text):
+    t = armtraj.Task.paper()
+    asym = armtraj.Task(armtraj.Robot.paper(), t.waypoints, 1.5, 2.0, min_velocity=-1.0, min_acceleration=[-1.5] * 6,
+                        method="smooth", smooth_jerk=20)
+    np.testing.assert_array_equal(asym.limits["min_velocity"], [-1.0] * 6)
+    np.testing.assert_array_equal(asym.limits["velocity"], [1.0] * 6)  # the symmetric box planned in
+    p = armtraj.plan(asym)
+    _, _, qd, qdd = p.sample(period=0.001)
+    assert qd.min() >= -1.0 - 1e-12 and qd.max() <= 1.5 and qdd.min() >= -1.5 - 1e-12 and qdd.max() <= 2.0
+    inner = armtraj.plan(armtraj.Task(armtraj.Robot.paper(), t.waypoints, 1.0, 1.5, method="smooth", smooth_jerk=20))
+    assert p.total_time == inner.total_time  # documented: the wider side is not exploited
+    assert pickle.loads(pickle.dumps(asym)).limits["min_acceleration"].tolist() == [-1.5] * 6
+    with pytest.raises(ValueError, match="min_velocity"):
+        armtraj.Task(armtraj.Robot.paper(), t.waypoints, 1.5, 2.0, min_velocity=0.5)
+    text = paper_task_text.replace("  velocity: 1.5 ", "  velocity: 1.5\n  min_velocity: -1.0 ", 1)
+    (tmp_path / "asym.yaml").write_text(text, encoding="utf-8")
+    code, _, err = cli("plan", "--task", "asym.yaml", "--quiet", "--optimizer", "gkso", "--outputs", "json", "--out", "a")
+    assert code == 0, err
+    summary = json.loads((tmp_path / "a" / "summary.json").read_text(encoding="utf-8"))
+    assert summary["limits"][0]["velocity_range"] == [-1.0, 1.5] and summary["limits"][0]["velocity"] == 1.0
+    (tmp_path / "bad.yaml").write_text(text.replace("min_velocity: -1.0", "min_velocity: 0.5"), encoding="utf-8")
+    code, _, err = cli("plan", "--task", "bad.yaml", "--quiet", "--out", "b")
+    assert code == 2 and "limits.min_velocity" in err and "must be < 0" in err and err.count("\n") == 1

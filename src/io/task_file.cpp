@@ -86,8 +86,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
       for (std::size_t j = 0; j < nj; ++j)
         if (row[j] < t.robot.joints[j].lower || row[j] > t.robot.joints[j].upper)
           r.fail(wp["joint"][k][j], fmt::format("waypoints.joint[{}][{}]", k, j),
-                 fmt::format("joint {} value {} rad is outside its range [{}, {}]", j + 1, row[j],
-                             t.robot.joints[j].lower, t.robot.joints[j].upper));
+                 fmt::format("joint {} value {} {} is outside its range [{}, {}]", j + 1, row[j],
+                             t.robot.joints[j].unit(), t.robot.joints[j].lower, t.robot.joints[j].upper));
       t.waypoints.push_back(row);
     }
     if (t.waypoints.size() < 2)
@@ -111,7 +111,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   }
 
   const YAML::Node lim = r.required(root, "", "limits");
-  r.check_keys(lim, "limits", {"velocity", "acceleration", "jerk", "smooth_jerk", "from_robot"});
+  r.check_keys(lim, "limits",
+               {"velocity", "acceleration", "jerk", "smooth_jerk", "from_robot", "min_velocity", "min_acceleration"});
   const bool from_robot = lim["from_robot"] && r.boolean(lim["from_robot"], "limits.from_robot");
   std::vector<double> v(nj), a(nj), jk(nj, std::numeric_limits<double>::infinity());
   for (std::size_t j = 0; j < nj; ++j) {
@@ -132,6 +133,20 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   if (lim["jerk"]) jk = per_joint(r, lim["jerk"], "limits.jerk", nj, true);
   if (lim["smooth_jerk"]) t.smooth_jerk = r.positive(lim["smooth_jerk"], "limits.smooth_jerk");
   t.limits = plan::joint_limits(t.robot, v, a, jk);
+  // Asymmetric limits: the most negative velocity / acceleration per joint, each < 0.
+  const auto minimum = [&](const char* key) {
+    std::vector<double> m;
+    if (!lim[key]) return m;
+    const std::string field = std::string("limits.") + key;
+    m = per_joint(r, lim[key], field, nj, false);
+    for (std::size_t j = 0; j < nj; ++j)
+      if (!(m[j] < 0))
+        r.fail(lim[key].IsSequence() ? lim[key][j] : lim[key],
+               lim[key].IsSequence() ? fmt::format("{}[{}]", field, j) : field,
+               fmt::format("value {} must be < 0 (the most negative allowed)", m[j]));
+    return m;
+  };
+  plan::set_min_limits(t, minimum("min_velocity"), minimum("min_acceleration"));
 
   if (root["optimizers"]) {
     t.optimizers.clear();

@@ -35,6 +35,29 @@ std::vector<trajectory::JointLimits> joint_limits(const robot::Robot& robot, con
   return L;
 }
 
+void set_min_limits(Task& task, const std::vector<double>& min_velocity, const std::vector<double>& min_acceleration) {
+  const std::size_t n = task.limits.size();
+  const auto apply = [&](const std::vector<double>& mins, const char* field, auto member,
+                         std::vector<std::array<double, 2>>& range) {
+    if (mins.empty()) return;
+    if (mins.size() != n)
+      throw InputError(fmt::format("{}: {} values, expected {} (one per joint)", field, mins.size(), n));
+    range.clear();
+    for (std::size_t j = 0; j < n; ++j) {
+      double& max = task.limits[j].*member;
+      if (!(mins[j] < 0) || !std::isfinite(mins[j]))
+        throw InputError(fmt::format(
+            "{}[{}]: value {} {}, expected a finite number < 0 (the most negative allowed)", field, j, mins[j],
+            task.robot.joints.at(j).unit(member == &trajectory::JointLimits::max_velocity ? 1 : 2)));
+      range.push_back({mins[j], max});
+      max = std::min(max, -mins[j]);
+    }
+  };
+  apply(min_velocity, "limits.min_velocity", &trajectory::JointLimits::max_velocity, task.velocity_range);
+  apply(min_acceleration, "limits.min_acceleration", &trajectory::JointLimits::max_acceleration,
+        task.acceleration_range);
+}
+
 std::vector<trajectory::JointLimits> effective_limits(const Task& task) {
   auto L = task.limits;
   const auto* s = scheme::find_scheme(task.method);
@@ -74,8 +97,24 @@ void Task::check() const {
       if (!std::isfinite(q))
         throw std::invalid_argument(fmt::format("waypoints[{}] joint {} is {}, expected a finite number", k, j + 1, q));
       if (q < J.lower || q > J.upper)
+        throw std::invalid_argument(fmt::format("waypoints[{}] joint {} is {} {}, outside its range [{}, {}]", k, j + 1,
+                                                q, J.unit(), J.lower, J.upper));
+    }
+  }
+  for (const auto* range : {&velocity_range, &acceleration_range}) {
+    if (range->empty()) continue;
+    const bool vel = range == &velocity_range;
+    if (range->size() != n)
+      throw std::invalid_argument(fmt::format("limits.min_{}: {} joints given, expected {}",
+                                              vel ? "velocity" : "acceleration", range->size(), n));
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto [lo, hi] = (*range)[j];
+      const double box = vel ? limits.at(j).max_velocity : limits.at(j).max_acceleration;
+      if (!(lo < 0 && hi > 0 && box <= std::min(hi, -lo)))
         throw std::invalid_argument(
-            fmt::format("waypoints[{}] joint {} is {} rad, outside its range [{}, {}]", k, j + 1, q, J.lower, J.upper));
+            fmt::format("limits.min_{} joint {}: [{}, {}] with a planning box of {}, expected "
+                        "min < 0 < max and the box within them",
+                        vel ? "velocity" : "acceleration", j + 1, lo, hi, box));
     }
   }
   for (const auto* st : {&start_state, &end_state}) {
@@ -87,11 +126,11 @@ void Task::check() const {
       const auto& L = limits.at(j);
       const double v = (*st)[j][0], a = (*st)[j][1];
       if (!(std::abs(v) <= L.max_velocity))
-        throw std::invalid_argument(
-            fmt::format("{}.velocity joint {} is {} rad/s, expected |v| <= {}", key, j + 1, v, L.max_velocity));
+        throw std::invalid_argument(fmt::format("{}.velocity joint {} is {} {}, expected |v| <= {}", key, j + 1, v,
+                                                robot.joints[j].unit(1), L.max_velocity));
       if (!(std::abs(a) <= L.max_acceleration))
-        throw std::invalid_argument(fmt::format("{}.acceleration joint {} is {} rad/s^2, expected |a| <= {}", key,
-                                                j + 1, a, L.max_acceleration));
+        throw std::invalid_argument(fmt::format("{}.acceleration joint {} is {} {}, expected |a| <= {}", key, j + 1, a,
+                                                robot.joints[j].unit(2), L.max_acceleration));
     }
   }
   if (moving_ends())

@@ -302,8 +302,9 @@ TEST(Urdf, EveryExampleTaskMatchesItsUrdfOracleInMetres) {
       ASSERT_GE(fk.JntToCart(q, K), 0);
       const auto T = kin.forward(Eigen::Map<const Eigen::VectorXd>(task.waypoints[k].data(), kin.dof()));
       for (int r = 0; r < 3; ++r) EXPECT_NEAR(T.translation()[r], K.p[r], 1e-12) << name << " waypoint " << k << " [m]";
-      if (!task.cartesian.empty())
+      if (!task.cartesian.empty()) {
         EXPECT_LT((T.translation() - task.cartesian[k].xyz).norm(), 1e-9) << name << " waypoint " << k << " [m]";
+      }
     }
     ++tasks;
   }

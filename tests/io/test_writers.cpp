@@ -41,8 +41,8 @@ struct TempDir {
 struct RandomJoint {
   bool prismatic = false;
   double x = 0, y = 0, z = 0, roll = 0, pitch = 0, yaw = 0;  // origin [m], [rad]
-  double ax = 0, ay = 0, az = 1;                              // axis
-  double lower = 0, upper = 0, velocity = 0;                  // [m or rad], [m/s or rad/s]
+  double ax = 0, ay = 0, az = 1;                             // axis
+  double lower = 0, upper = 0, velocity = 0;                 // [m or rad], [m/s or rad/s]
 };
 
 struct RandomChain {
@@ -67,11 +67,12 @@ RandomChain random_chain(std::mt19937_64& g) {
     j.lower = j.prismatic ? 0.5 * u(g) - 0.6 : -1.5 - u(g);
     j.upper = j.prismatic ? j.lower + 0.3 + 1.5 * (u(g) + 1) : 1.5 + u(g);
     j.velocity = j.prismatic ? 0.3 + 0.2 * u(g) : 2 + u(g);
-    x << "<link name=\"l" << i << "\"/>\n<joint name=\"j" << i << "\" type=\"" << (j.prismatic ? "prismatic" : "revolute")
-      << "\"><parent link=\"" << (i ? fmt::format("l{}", i - 1) : std::string("ground")) << "\"/><child link=\"l" << i
-      << "\"/><origin xyz=\"" << j.x << " " << j.y << " " << j.z << "\" rpy=\"" << j.roll << " " << j.pitch << " "
-      << j.yaw << "\"/><axis xyz=\"" << j.ax << " " << j.ay << " " << j.az << "\"/><limit lower=\"" << j.lower
-      << "\" upper=\"" << j.upper << "\" velocity=\"" << j.velocity << "\" effort=\"1\"/></joint>\n";
+    x << "<link name=\"l" << i << "\"/>\n<joint name=\"j" << i << "\" type=\""
+      << (j.prismatic ? "prismatic" : "revolute") << "\"><parent link=\""
+      << (i ? fmt::format("l{}", i - 1) : std::string("ground")) << "\"/><child link=\"l" << i << "\"/><origin xyz=\""
+      << j.x << " " << j.y << " " << j.z << "\" rpy=\"" << j.roll << " " << j.pitch << " " << j.yaw
+      << "\"/><axis xyz=\"" << j.ax << " " << j.ay << " " << j.az << "\"/><limit lower=\"" << j.lower << "\" upper=\""
+      << j.upper << "\" velocity=\"" << j.velocity << "\" effort=\"1\"/></joint>\n";
     c.joints.push_back(j);
   }
   x << "</robot>\n";
@@ -148,8 +149,7 @@ TEST(SiUnits, RandomChainsWithPrismaticJointsWriteSiNumbersInEveryFile) {
     std::vector<std::vector<double>> wp(3, std::vector<double>(nj));
     std::uniform_real_distribution<double> s(0.05, 0.95);
     for (auto& w : wp)
-      for (std::size_t j = 0; j < nj; ++j)
-        w[j] = c.joints[j].lower + s(g) * (c.joints[j].upper - c.joints[j].lower);
+      for (std::size_t j = 0; j < nj; ++j) w[j] = c.joints[j].lower + s(g) * (c.joints[j].upper - c.joints[j].lower);
     std::ostringstream task;
     task.precision(17);
     task << "name: chain\nrobot: chain.urdf\nwaypoints:\n  joint:\n";
@@ -265,7 +265,8 @@ TEST(RosFile, HermiteThroughItsPointsFollowsTheTrajectoryWithinTheLimits) {
         while (k + 2 < pts.size() && pts[k + 1].t <= t) ++k;
         const auto exact = r.trajectory.at(t);
         for (std::size_t j = 0; j < exact.q.size(); ++j) {
-          const auto h = hermite(pts[k].t, pts[k].q[j], pts[k].qd[j], pts[k + 1].t, pts[k + 1].q[j], pts[k + 1].qd[j], t);
+          const auto h =
+              hermite(pts[k].t, pts[k].q[j], pts[k].qd[j], pts[k + 1].t, pts[k + 1].q[j], pts[k + 1].qd[j], t);
           worst = std::max(worst, std::abs(h[0] - exact.q[j]));
           over_v = std::max(over_v, std::abs(h[1]) / out.limits[j].max_velocity - 1);
           over_a = std::max(over_a, std::abs(h[2]) / out.limits[j].max_acceleration - 1);

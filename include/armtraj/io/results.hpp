@@ -39,7 +39,7 @@ std::vector<trajectory::Sample> ros_points(const trajectory::Trajectory& traj, d
 
 /// "" when result `r` is within `limits`, else "WARNING: this trajectory violates a limit: …" naming each.
 std::string limit_violation(const plan::MethodResult& r, const std::vector<trajectory::JointLimits>& limits,
-                            const std::vector<std::string>& joint_names);
+                            const robot::Robot& robot);
 
 /// summary.json's text: the warnings first, then every figure, and `files` as the list of files written.
 std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files);

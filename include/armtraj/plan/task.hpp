@@ -47,6 +47,11 @@ struct Task {
   std::optional<std::vector<double>> ik_start;
   /// Per joint: range (from the robot) and velocity, acceleration, optional jerk limits.
   std::vector<trajectory::JointLimits> limits;
+  /// Asymmetric limits, as Ruckig's min_velocity / min_acceleration (task keys limits.min_velocity,
+  /// limits.min_acceleration; Python the same): per joint [min, max] [rad/s or m/s; rad/s² or m/s²], min < 0 < max;
+  /// empty = symmetric. `limits` then holds the symmetric box inside, |q̇| ≤ min(max, −min) (set_min_limits),
+  /// which every method plans in, so each result keeps both ends; the wider side is not exploited.
+  std::vector<std::array<double, 2>> velocity_range, acceleration_range;
   std::vector<std::string> optimizers = {"gkso", "pso", "ipso"};
   optim::Settings settings;  ///< population, iterations, seed, init (seed drives every optimizer)
   Mode mode = Mode::Synchronized;
@@ -92,6 +97,11 @@ struct Task {
 std::vector<trajectory::JointLimits> joint_limits(const robot::Robot& robot, const std::vector<double>& velocity,
                                                   const std::vector<double>& acceleration,
                                                   const std::vector<double>& jerk);
+
+/// Applies asymmetric lower limits (empty = none): records [min, max] per joint in task.velocity_range /
+/// acceleration_range and narrows task.limits to the symmetric box inside them. Throws InputError naming
+/// limits.min_velocity / limits.min_acceleration for a wrong count or a min that is not < 0.
+void set_min_limits(Task& task, const std::vector<double>& min_velocity, const std::vector<double>& min_acceleration);
 
 /// The limits the task's scheme plans under: task.limits, with smooth_jerk for joints without a jerk limit
 /// when the scheme is jerk-limited.

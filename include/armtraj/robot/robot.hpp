@@ -57,6 +57,14 @@ struct Joint {
   std::optional<double> max_jerk;                   ///< [rad/s³] or [m/s³], > 0 when given
 
   [[nodiscard]] bool rotates() const { return type != JointType::Prismatic; }
+  /// The SI unit of the joint's `order`-th derivative (0 position … 3 jerk): rad, rad/s, rad/s^2, rad/s^3 for a joint
+  /// that rotates, m, m/s, m/s^2, m/s^3 for a prismatic one.
+  [[nodiscard]] const char* unit(int order = 0) const {
+    static constexpr const char* rad[] = {"rad", "rad/s", "rad/s^2", "rad/s^3"};
+    static constexpr const char* m[] = {"m", "m/s", "m/s^2", "m/s^3"};
+    const int k = order < 0 ? 0 : order > 3 ? 3 : order;
+    return rotates() ? rad[k] : m[k];
+  }
   /// The interval random configurations are drawn from: the range, or [−π, π] for a continuous joint.
   [[nodiscard]] std::pair<double, double> sampling_range() const {
     return type == JointType::Continuous ? std::pair{-3.141592653589793, 3.141592653589793} : std::pair{lower, upper};

@@ -61,7 +61,9 @@ std::string ros_trajectory_yaml(const robot::Robot& robot, const std::vector<tra
     units += units.empty() ? "" : "; ";
     units += p == std::string_view("q") ? "positions" : p == std::string_view("qd") ? "velocities" : "accelerations";
     for (std::size_t j = 0; j < robot.dof() && (mixed || j == 0); ++j)
-      units += fmt::format(" {}", writers::joint_unit(!robot.joints[j].rotates(), p));
+      units += fmt::format(" {}", robot.joints[j].unit(p == std::string_view("q")    ? 0
+                                                       : p == std::string_view("qd") ? 1
+                                                                                     : 2));
   }
   out += fmt::format("# trajectory_msgs/JointTrajectory (ROS 2 layout), SI units{}: {}\n",
                      mixed ? " per joint in joint_names order" : "", units);

@@ -102,12 +102,15 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
   }
   const auto& limits = out.limits;
   nlohmann::json lim = nlohmann::json::array();
-  for (std::size_t k = 0; k < limits.size(); ++k)
+  for (std::size_t k = 0; k < limits.size(); ++k) {
     lim.push_back({{"joint", t.robot.joints[k].name},
                    {"range", {limits[k].lower, limits[k].upper}},
                    {"velocity", limits[k].max_velocity},
                    {"acceleration", limits[k].max_acceleration},
                    {"jerk", num(limits[k].max_jerk)}});
+    if (!t.velocity_range.empty()) lim.back()["velocity_range"] = t.velocity_range[k];  // [min, max] as given
+    if (!t.acceleration_range.empty()) lim.back()["acceleration_range"] = t.acceleration_range[k];
+  }
   j["limits"] = lim;
   const auto& lb = out.bound;
   j["physical_lower_bound"] = {{"cycle", lb.cycle}, {"joints", lb.joint}, {"kind", lb.kind}};
@@ -132,9 +135,8 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
 
 std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files) {
   std::vector<std::string> warnings;
-  const auto names = joint_names(out.task);
   for (const auto* r : out.all_results()) {
-    const auto w = limit_violation(*r, out.limits, names);
+    const auto w = limit_violation(*r, out.limits, out.task.robot);
     if (!w.empty()) warnings.push_back(r->optimizer + ": " + w);
   }
   return writers::summary_text(out, files, warnings);

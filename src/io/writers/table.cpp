@@ -48,7 +48,7 @@ WriteReport write_plan(const plan::PlanOutput& out, OutputFolder& folder, const 
   writers::Context c{out, {}, out.all_results(), {}, {}};
   for (const auto& j : out.task.robot.joints) c.names.push_back(j.name);
   for (const auto* r : c.results) {
-    c.warnings.push_back(limit_violation(*r, out.limits, c.names));
+    c.warnings.push_back(limit_violation(*r, out.limits, out.task.robot));
     if (!c.warnings.back().empty()) c.labelled.push_back(fmt::format("{}: {}", r->optimizer, c.warnings.back()));
   }
   WriteReport rep;

@@ -15,16 +15,17 @@ std::string comment(const std::string& w) {
   return w.empty() ? std::string() : "# " + w + "\n";
 }
 
-}  // namespace
-
-namespace writers {
-const char* joint_unit(bool prismatic, std::string_view quantity) {
-  const int order = quantity == "q" ? 0 : quantity == "qd" ? 1 : quantity == "qdd" ? 2 : 3;
-  static constexpr const char* rad[] = {"rad", "rad/s", "rad/s^2", "rad/s^3"};
-  static constexpr const char* m[] = {"m", "m/s", "m/s^2", "m/s^3"};
-  return prismatic ? m[order] : rad[order];
+int order_of(std::string_view quantity) {
+  return quantity == "q" ? 0 : quantity == "qd" ? 1 : 2;
 }
-}  // namespace writers
+
+/// The unit of `quantity` (q, qd, qdd) shared by every joint: m… when all are prismatic, rad… when none is.
+const char* unit_name(bool prismatic, std::string_view quantity) {
+  robot::Joint j;
+  j.type = prismatic ? robot::JointType::Prismatic : robot::JointType::Revolute;
+  return j.unit(order_of(quantity));
+}
+}  // namespace
 
 std::string trajectory_csv(const robot::Robot& robot, const std::vector<trajectory::Sample>& samples,
                            const std::string& warning) {
@@ -38,12 +39,11 @@ std::string trajectory_csv(const robot::Robot& robot, const std::vector<trajecto
     for (std::size_t j = 0; j < n; ++j)
       h.append(1, ',').append(util::csv_field(fmt::format("{}_{}", p, robot.joints[j].name)));
     if (all_rotate || none_rotate) {
-      units += fmt::format(", {}_<joint> [{}]", p, writers::joint_unit(none_rotate, p));
+      units += fmt::format(", {}_<joint> [{}]", p, unit_name(none_rotate, p));
       continue;
     }
     units += fmt::format(", {}_<joint> [", p);  // mixed joints: one unit per joint, in column order
-    for (std::size_t j = 0; j < n; ++j)
-      units += fmt::format("{}{}", j ? " " : "", writers::joint_unit(!robot.joints[j].rotates(), p));
+    for (std::size_t j = 0; j < n; ++j) units += fmt::format("{}{}", j ? " " : "", robot.joints[j].unit(order_of(p)));
     units += "]";
   }
   out += units + "\n" + h + '\n';

@@ -19,9 +19,6 @@ struct Context {
   std::vector<std::string> labelled;  ///< "optimizer: warning" of each result that has one (summary, notes)
 };
 
-/// The SI unit of a joint quantity ("q", "qd", "qdd", "jerk"): m… for a prismatic joint, rad… for one that rotates.
-const char* joint_unit(bool prismatic, std::string_view quantity);
-
 /// summary.json's text with the warnings already computed (summary_text() computes them).
 std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files,
                          const std::vector<std::string>& labelled_warnings);
