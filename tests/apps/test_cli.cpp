@@ -399,3 +399,26 @@ TEST(CliBadInput, BadRobotFile) {
 TEST(CliBadInput, MissingTaskFile) {
   expect_input_error("plan --task /nonexistent/task.yaml", "/nonexistent/task.yaml: cannot open file");
 }
+
+// Every task prints both bound lines, the second naming what the method's bound accounts for — a 5-waypoint task too,
+// and a method without a jerk limit never reads "with its jerk limit".
+TEST(Cli, EveryTaskPrintsTheBoundOfItsMethodsKind) {
+  const std::string five = replace(paper_task_text(), "    - [ 1.40,  0.17, -1.05,  0.26, 0.52,  0.52]",
+                                   "    - [ 1.40,  0.17, -1.05,  0.26, 0.52,  0.52]\n"
+                                   "    - [ 1.00,  0.00, -0.50,  0.00, 0.30,  0.20]");
+  const auto task =
+      write("five.yaml", replace(five, "baseline_durations: [3, 8, 3]", "baseline_durations: [3, 8, 3, 3]"));
+  for (const std::string method : {"spline353", "smooth", "bspline", "stop"}) {
+    const CliRun r = run("plan --task " + task.string() + " --method " + method +
+                         " --optimizer gkso --outputs json --out " + (scratch() / ("five_" + method)).string());
+    ASSERT_EQ(r.code, 0) << method << ": " << r.err;
+    EXPECT_NE(r.out.find("physical lower bound of the cycle (bang-bang per joint): "), std::string::npos) << r.out;
+    const auto at = r.out.find("lower bound of this method's cycle (");
+    ASSERT_NE(at, std::string::npos) << method << ":\n" << r.out;
+    const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_EQ(line.find("with its jerk limit") != std::string::npos, method != "spline353") << line;
+    EXPECT_EQ(line.find("no wind-up") != std::string::npos, method == "smooth" || method == "stop") << line;
+    const auto s = nlohmann::json::parse(slurp(scratch() / ("five_" + method) / "summary.json"));
+    EXPECT_NE(line.find(s["jerk_lower_bound"]["kind"].get<std::string>()), std::string::npos) << "the same words";
+  }
+}
