@@ -1,5 +1,6 @@
 // URDF import: the example arms against an independent Orocos KDL chain built in this test from urdfdom's data (no
 // armtraj kinematics involved), units, joint types, and one test per kind of bad URDF.
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -32,6 +33,31 @@ KDL::Frame kdl_frame(const urdf::Pose& p) {
                     KDL::Vector(p.position.x, p.position.y, p.position.z));
 }
 
+/// A URDF joint as kdl_parser builds it: at its origin F in the parent link's frame, its axis rotated into that frame.
+KDL::Joint kdl_joint(const urdf::Joint& u, const KDL::Frame& F) {
+  const KDL::Vector axis = F.M * KDL::Vector(u.axis.x, u.axis.y, u.axis.z);
+  if (u.type == urdf::Joint::REVOLUTE || u.type == urdf::Joint::CONTINUOUS)
+    return KDL::Joint(u.name, F.p, axis, KDL::Joint::RotAxis);
+  if (u.type == urdf::Joint::PRISMATIC) return KDL::Joint(u.name, F.p, axis, KDL::Joint::TransAxis);
+  return KDL::Joint(u.name, KDL::Joint::None);
+}
+
+/// Largest difference between our FK and KDL's at q: {position [m], rotation matrix entry}.
+std::array<double, 2> fk_gap(const robot::Kinematics& kin, KDL::ChainFkSolverPos_recursive& fk,
+                             const robot::JointVector& q) {
+  KDL::JntArray jq(kin.dof());
+  for (std::size_t i = 0; i < kin.dof(); ++i) jq(i) = q[static_cast<Eigen::Index>(i)];
+  KDL::Frame K;
+  if (fk.JntToCart(jq, K) < 0) throw std::runtime_error("KDL forward kinematics failed");
+  const auto T = kin.forward(q);
+  std::array<double, 2> gap{0, 0};
+  for (int r = 0; r < 3; ++r) {
+    gap[0] = std::max(gap[0], std::abs(T.translation()[r] - K.p[r]));
+    for (int c = 0; c < 3; ++c) gap[1] = std::max(gap[1], std::abs(T.linear()(r, c) - K.M(r, c)));
+  }
+  return gap;
+}
+
 /// The chain root → single leaf as KDL segments, the way kdl_parser builds them: each joint at its origin in the
 /// parent link's frame, its axis rotated into that frame (metres).
 KDL::Chain kdl_chain(const std::string& file) {
@@ -45,13 +71,7 @@ KDL::Chain kdl_chain(const std::string& file) {
   for (auto it = joints.rbegin(); it != joints.rend(); ++it) {
     const auto& u = **it;
     const KDL::Frame F = kdl_frame(u.parent_to_joint_origin_transform);
-    const KDL::Vector axis = F.M * KDL::Vector(u.axis.x, u.axis.y, u.axis.z);
-    KDL::Joint j(u.name, KDL::Joint::None);
-    if (u.type == urdf::Joint::REVOLUTE || u.type == urdf::Joint::CONTINUOUS)
-      j = KDL::Joint(u.name, F.p, axis, KDL::Joint::RotAxis);
-    else if (u.type == urdf::Joint::PRISMATIC)
-      j = KDL::Joint(u.name, F.p, axis, KDL::Joint::TransAxis);
-    c.addSegment(KDL::Segment(u.child_link_name, j, F));
+    c.addSegment(KDL::Segment(u.child_link_name, kdl_joint(u, F), F));
   }
   return c;
 }
@@ -69,13 +89,8 @@ KDL::Tree kdl_tree(const std::string& file) {
     for (const auto& child : link->child_links) {
       const auto& u = *child->parent_joint;
       const KDL::Frame F = kdl_frame(u.parent_to_joint_origin_transform);
-      const KDL::Vector axis = F.M * KDL::Vector(u.axis.x, u.axis.y, u.axis.z);
-      KDL::Joint j(u.name, KDL::Joint::None);
-      if (u.type == urdf::Joint::REVOLUTE || u.type == urdf::Joint::CONTINUOUS)
-        j = KDL::Joint(u.name, F.p, axis, KDL::Joint::RotAxis);
-      else if (u.type == urdf::Joint::PRISMATIC)
-        j = KDL::Joint(u.name, F.p, axis, KDL::Joint::TransAxis);
-      if (!tree.addSegment(KDL::Segment(child->name, j, F), link->name)) throw std::runtime_error("KDL tree");
+      if (!tree.addSegment(KDL::Segment(child->name, kdl_joint(u, F), F), link->name))
+        throw std::runtime_error("KDL tree");
       todo.push_back(child);
     }
   }
@@ -128,16 +143,12 @@ TEST_P(ExampleUrdf, ForwardKinematicsAndJacobianMatchAnIndependentKdlChain) {
   double worst_m = 0, worst_rot = 0, worst_jac = 0;
   for (int n = 0; n < test::cases(10000); ++n) {
     const auto q = random_q(kin.robot(), g);
-    KDL::JntArray jq(kin.dof());
-    for (std::size_t i = 0; i < kin.dof(); ++i) jq(i) = q[static_cast<Eigen::Index>(i)];
-    KDL::Frame K;
-    ASSERT_GE(fk.JntToCart(jq, K), 0);
-    const auto T = kin.forward(q);
-    for (int r = 0; r < 3; ++r) {
-      worst_m = std::max(worst_m, std::abs(T.translation()[r] - K.p[r]));
-      for (int c = 0; c < 3; ++c) worst_rot = std::max(worst_rot, std::abs(T.linear()(r, c) - K.M(r, c)));
-    }
+    const auto [dp, dr] = fk_gap(kin, fk, q);
+    worst_m = std::max(worst_m, dp);
+    worst_rot = std::max(worst_rot, dr);
     if (n % 10 == 0) {
+      KDL::JntArray jq(kin.dof());
+      for (std::size_t i = 0; i < kin.dof(); ++i) jq(i) = q[static_cast<Eigen::Index>(i)];
       KDL::Jacobian KJ(kin.dof());
       ASSERT_GE(jac.JntToJac(jq, KJ), 0);
       const auto J = kin.jacobian(q);
@@ -260,16 +271,8 @@ TEST(Urdf, ChainsUpAndDownTheTreeMatchKdlTreeGetChain) {
     KDL::ChainFkSolverPos_recursive fk(chain);
     double worst = 0;
     for (int n = 0; n < test::cases(2000); ++n) {
-      const auto q = random_q(kin.robot(), g);
-      KDL::JntArray jq(kin.dof());
-      for (std::size_t i = 0; i < kin.dof(); ++i) jq(i) = q[static_cast<Eigen::Index>(i)];
-      KDL::Frame K;
-      ASSERT_GE(fk.JntToCart(jq, K), 0);
-      const auto T = kin.forward(q);
-      for (int r = 0; r < 3; ++r) {
-        worst = std::max(worst, std::abs(T.translation()[r] - K.p[r]));
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(T.linear()(r, c) - K.M(r, c)));
-      }
+      const auto gap = fk_gap(kin, fk, random_q(kin.robot(), g));
+      worst = std::max({worst, gap[0], gap[1]});
     }
     EXPECT_LT(worst, 1e-12) << base << " → " << tip << " [m and rotation entries]";
   }
