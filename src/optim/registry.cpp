@@ -10,9 +10,9 @@
 namespace armtraj::optim {
 
 namespace {
-std::vector<OptimizerInfo>& registry() {
+std::deque<OptimizerInfo>& registry() {
   // The built-in optimizers: a new one is its own file plus one line here.
-  static std::vector<OptimizerInfo> r = {
+  static std::deque<OptimizerInfo> r = {
       {"gkso", "GKSO", [](const Settings& s) { return std::make_unique<Gkso>(s); }, 2.5},
       {"pso", "PSO", [](const Settings& s) { return std::make_unique<Pso>(s); }, 1.0},
       {"ipso", "I-PSO", [](const Settings& s) { return std::make_unique<Pso>(s, PsoOptions::improved()); }, 1.0},
@@ -21,7 +21,7 @@ std::vector<OptimizerInfo>& registry() {
 }
 }  // namespace
 
-const std::vector<OptimizerInfo>& optimizers() {
+const std::deque<OptimizerInfo>& optimizers() {
   return registry();
 }
 

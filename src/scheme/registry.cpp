@@ -6,8 +6,8 @@
 
 namespace armtraj::scheme {
 
-std::vector<Entry>& builtin_schemes() {
-  static std::vector<Entry> r = {
+Entries& builtin_schemes() {
+  static Entries r = {
       {"spline353", "3-5-3 / N-waypoint", "cubic-quintic-cubic (N = 4) and its N-waypoint scheme; durations optimised",
        false, false, false, [](Input in) { return std::make_unique<Spline353>(in); }},
       {"smooth", "smooth (jerk-limited, time-optimal)",

@@ -7,7 +7,7 @@
 
 namespace armtraj::scheme {
 
-std::vector<Entry>& builtin_schemes();  // src/scheme/registry.cpp
+Entries& builtin_schemes();  // src/scheme/registry.cpp
 
 optim::Certificate Scheme::certify(const optim::CertifyOptions&) const {
   return {};
@@ -25,7 +25,7 @@ Solved Scheme::solve(const SolveContext&) const {
   throw std::logic_error("this scheme is searched by the task's optimizers; it has no solver of its own");
 }
 
-const std::vector<Entry>& schemes() {
+const Entries& schemes() {
   return builtin_schemes();
 }
 

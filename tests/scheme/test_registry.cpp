@@ -139,6 +139,27 @@ TEST(Registry, ANewSchemeIsAMethodOfThePlanner) {
   EXPECT_GE(r.total_time, plan::run_plan(s).results.front().optimum_lower) << "a subfamily of 3-5-3";
 }
 
+// Robustness class 17: an entry found before others are added stays valid (the registries used to be vectors that
+// reallocate on growth, so a pointer from find_scheme / find_optimizer dangled; ASan reported the read).
+TEST(Registry, EntriesFoundStayValidWhileTheRegistriesGrow) {
+  // In a child process (a death test), so that the 64 extra entries do not reach the other tests of this binary.
+  EXPECT_EXIT(
+      {
+        const scheme::Entry* spline = scheme::find_scheme("spline353");
+        const optim::OptimizerInfo* gkso = optim::find_optimizer("gkso");
+        const auto make_scheme = [](scheme::Input in) { return std::make_unique<Uniform353>(in); };
+        const auto make_opt = [](const optim::Settings& s) { return std::make_unique<RandomSearch>(s); };
+        for (int i = 0; i < 64; ++i) {
+          scheme::add_scheme({fmt::format("grow{}", i), "", "", false, false, false, make_scheme});
+          optim::add_optimizer({fmt::format("grow{}", i), "", make_opt});
+        }
+        const bool ok = spline && gkso && spline->name == "spline353" && spline == scheme::find_scheme("spline353") &&
+                        gkso->name == "gkso" && gkso == optim::find_optimizer("gkso");
+        std::exit(ok ? 0 : 3);
+      },
+      ::testing::ExitedWithCode(0), "");
+}
+
 TEST(Registry, RejectsDuplicateAndMalformedNames) {
   const auto make = [](const optim::Settings& s) { return std::make_unique<RandomSearch>(s); };
   EXPECT_THROW(optim::add_optimizer({"gkso", "", make}), std::invalid_argument);

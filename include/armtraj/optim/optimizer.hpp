@@ -3,6 +3,7 @@
 /// One interface for every metaheuristic (GKSO, PSO, I-PSO): settings with one seed, a run on a
 /// Problem, and a Result with the convergence log.
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -68,12 +69,13 @@ struct OptimizerInfo {
   double evaluations_per_iteration = 1.0;
 };
 
-/// Every optimizer: the built-in ones, then those added (in the order added).
-const std::vector<OptimizerInfo>& optimizers();
+/// Every optimizer: the built-in ones, then those added (in the order added). A deque: adding one never moves the
+/// entries, so pointers from find_optimizer stay valid.
+const std::deque<OptimizerInfo>& optimizers();
 /// Adds an optimizer to the registry. Not thread-safe: call before planning starts. Throws
 /// std::invalid_argument when the name is empty, taken, or not of the characters [a-z0-9_-].
 void add_optimizer(OptimizerInfo info);
-/// The entry named `name`, or nullptr.
+/// The entry named `name`, or nullptr; valid for the life of the program.
 const OptimizerInfo* find_optimizer(std::string_view name);
 /// The optimizer named `name` with settings `s`; throws std::invalid_argument for unknown names.
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Settings& s);

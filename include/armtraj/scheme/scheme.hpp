@@ -12,6 +12,7 @@
 /// experiment and the benchmarks read it. A new scheme is one source file plus one line in
 /// src/scheme/registry.cpp (or add_scheme() at run time).
 #include <array>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -86,9 +87,11 @@ struct Entry {
   bool no_wind_up = false;   ///< never moves a joint against a run of its waypoints unless Input::allow_wind_up
 };
 
+/// The registry's storage: a deque, so adding a scheme never moves the entries (pointers from find_scheme stay valid).
+using Entries = std::deque<Entry>;
 /// Every scheme: the built-in ones, then those added (in the order added).
-const std::vector<Entry>& schemes();
-/// The entry named `name`, or nullptr.
+const Entries& schemes();
+/// The entry named `name`, or nullptr; valid for the life of the program.
 const Entry* find_scheme(std::string_view name);
 /// Adds a scheme. Not thread-safe: call before planning. Throws std::invalid_argument when the name is
 /// empty, taken, or not of [a-z0-9_-], or when there is no factory.
