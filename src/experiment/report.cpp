@@ -194,7 +194,7 @@ std::string table6(const Tables& t, const Paper& paper) {
   auto line = [&](const std::string& l, const std::string& m, std::size_t it) {
     std::string s = fmt::format("| {} | {} | {} |", l, m, it);
     for (const auto& a : algs) s += fmt::format(" {} |", f4(t.cycle_row(m, a, l, it)->cycle.median));
-    for (const auto& a : algs) s += fmt::format(" {:.1f} |", t.cycle_row(m, a, l, it)->path.median);
+    for (const auto& a : algs) s += fmt::format(" {:.4f} |", t.cycle_row(m, a, l, it)->path.median);  // [m]
     std::string pp = "—";
     if (l == "30pct" && paper.comparable) {
       const auto& t6 = paper.tables["table6_running_time"];
