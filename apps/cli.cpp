@@ -260,7 +260,7 @@ void check_values(const Args& a, const Commands& c) {
     (void)parse_count("--samples", a.samples, 1, kMaxWorkspaceSamples);
     (void)parse_count("--seed", a.seed, 0, UINT64_MAX);
   }
-  if (*c.plan && !a.plan.seed.empty()) (void)parse_count("--seed", a.plan.seed, 0, std::uint64_t{1} << 62);
+  if (*c.plan && !a.plan.seed.empty()) (void)parse_count("--seed", a.plan.seed, 0, optim::kMaxSeed);
   if (*c.plan && !a.plan.ros_period.empty()) (void)ros_period("--ros-period", a.plan.ros_period);
   if (*c.experiment && !*c.merge) {
     (void)parse_count("--seeds", a.experiment.seeds, 1, kMaxSeeds,
@@ -269,14 +269,14 @@ void check_values(const Args& a, const Commands& c) {
   }
   if (*c.reliability && !*c.reliability_merge) {
     (void)parse_count("--tasks", a.reliability.tasks, 1, kMaxStudyTasks);
-    (void)parse_count("--seed", a.reliability.seed, 0, std::uint64_t{1} << 62);
+    (void)parse_count("--seed", a.reliability.seed, 0, optim::kMaxSeed);
     (void)parse_shard("--shard", a.reliability.shard, kMaxStudyTasks);
     (void)parse_count("--jobs", a.reliability.jobs, 0, 1'000'000);
     (void)parse_number("--smooth-share", a.reliability.smooth_share, 0, 1);
   }
   if (*c.study) {
     (void)parse_count("--tasks", a.study_tasks, 1, kMaxStudyTasks);
-    (void)parse_count("--seed", a.study_seed, 0, std::uint64_t{1} << 62);
+    (void)parse_count("--seed", a.study_seed, 0, optim::kMaxSeed);
     (void)parse_count("--jobs", a.study_jobs, 0, 1'000'000);
   }
 }

@@ -46,6 +46,9 @@ struct Int {
 /// its value and the range.
 std::uint64_t int_arg(const Int& value, const char* name, std::uint64_t lo, std::uint64_t hi);
 
+/// wind_up= "allow" → true, "forbid" → false; ValueError naming wind_up otherwise.
+bool wind_up_allowed(const std::string& rule);
+
 /// Raises ValueError naming `what` when any element is NaN or infinite.
 void require_finite(const double* x, std::size_t n, const char* what);
 

@@ -39,6 +39,12 @@ std::uint64_t int_arg(const Int& arg, const char* name, std::uint64_t lo, std::u
   return value.cast<std::uint64_t>();
 }
 
+bool wind_up_allowed(const std::string& w) {
+  if (w != "allow" && w != "forbid")
+    throw py::value_error("wind_up: '" + w + "' is not a wind-up rule, expected 'forbid' or 'allow'");
+  return w == "allow";
+}
+
 void require_finite(const double* x, std::size_t n, const char* what) {
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(x[i]))

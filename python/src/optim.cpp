@@ -65,10 +65,10 @@ optim::Result minimize(const py::function& f, const Array& bounds, const std::st
   if (!optim::find_optimizer(algorithm))
     throw py::value_error("algorithm: '" + algorithm + "' is not an optimizer, expected " + optim::optimizer_list());
   optim::Settings s;
-  s.population = int_arg(population, "population", 2, 100000);
-  s.iterations = int_arg(iterations, "iterations", 1, 1000000);
-  s.seed = int_arg(seed, "seed", 0, std::uint64_t{1} << 62);
-  if (max_evaluations) s.max_evaluations = int_arg(*max_evaluations, "max_evaluations", 2, 1000000000);
+  s.population = int_arg(population, "population", optim::kMinPopulation, optim::kMaxPopulation);
+  s.iterations = int_arg(iterations, "iterations", 1, optim::kMaxIterations);
+  s.seed = int_arg(seed, "seed", 0, optim::kMaxSeed);
+  if (max_evaluations) s.max_evaluations = int_arg(*max_evaluations, "max_evaluations", 2, optim::kMaxEvaluations);
   try {
     s.validate();
     const PythonProblem p(f, lo, hi, batch);

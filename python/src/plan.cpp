@@ -74,12 +74,8 @@ plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimize
   if (optimizer && *optimizer != "all") task.optimizers = {*optimizer};
   if (mode) task.mode = util::parse_name<plan::Mode>(*mode, "mode");
   if (method) task.method = *method;
-  if (seed) task.settings.seed = int_arg(*seed, "seed", 0, std::uint64_t{1} << 62);
-  if (wind_up) {
-    if (*wind_up != "allow" && *wind_up != "forbid")
-      throw py::value_error("wind_up: '" + *wind_up + "' is not a wind-up rule, expected 'forbid' or 'allow'");
-    task.allow_wind_up = *wind_up == "allow";
-  }
+  if (seed) task.settings.seed = int_arg(*seed, "seed", 0, optim::kMaxSeed);
+  if (wind_up) task.allow_wind_up = wind_up_allowed(*wind_up);
   py::gil_scoped_release release;
   return plan::run_plan(std::move(task));
 }

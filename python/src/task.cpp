@@ -45,12 +45,6 @@ std::vector<std::array<double, 2>> joint_states(const std::optional<Array>& a, s
   return out;
 }
 
-bool wind_up_allowed(const std::string& w) {
-  if (w != "allow" && w != "forbid")
-    throw py::value_error("wind_up: '" + w + "' is not a wind-up rule, expected 'forbid' or 'allow'");
-  return w == "allow";
-}
-
 plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, const Limit& velocity,
                      const Limit& acceleration, const std::optional<Limit>& jerk,
                      const std::optional<double>& smooth_jerk,
@@ -75,9 +69,9 @@ plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, con
   if (optimizers) t.optimizers = *optimizers;
   t.method = method;
   t.mode = util::parse_name<plan::Mode>(mode, "mode");
-  t.settings.seed = int_arg(seed, "seed", 0, std::uint64_t{1} << 62);
-  t.settings.population = int_arg(population, "population", 2, 100000);
-  t.settings.iterations = int_arg(iterations, "iterations", 1, 1000000);
+  t.settings.seed = int_arg(seed, "seed", 0, optim::kMaxSeed);
+  t.settings.population = int_arg(population, "population", optim::kMinPopulation, optim::kMaxPopulation);
+  t.settings.iterations = int_arg(iterations, "iterations", 1, optim::kMaxIterations);
   t.control_period = control_period;
   t.ros_period = ros_period;
   if (baseline) t.baseline_durations = *baseline;
@@ -199,10 +193,10 @@ void bind_task(py::module_& m) {
            py::kw_only(), py::arg("jerk") = py::none(), py::arg("smooth_jerk") = py::none(),
            py::arg("optimizers") = py::none(), py::arg("method") = "spline353", py::arg("mode") = "synchronized",
            py::arg("seed") = Int{py::int_(1)}, py::arg("population") = Int{py::int_(50)},
-           py::arg("iterations") = Int{py::int_(50)}, py::arg("control_period") = 0.001, py::arg("ros_period") = 0.008,
-           py::arg("baseline_durations") = py::none(), py::arg("name") = "task", py::arg("wind_up") = "forbid",
-           py::arg("start") = py::none(), py::arg("end") = py::none(), py::arg("min_velocity") = py::none(),
-           py::arg("min_acceleration") = py::none(),
+           py::arg("iterations") = Int{py::int_(50)}, py::arg("control_period") = plan::Task{}.control_period,
+           py::arg("ros_period") = plan::Task{}.ros_period, py::arg("baseline_durations") = py::none(),
+           py::arg("name") = "task", py::arg("wind_up") = "forbid", py::arg("start") = py::none(),
+           py::arg("end") = py::none(), py::arg("min_velocity") = py::none(), py::arg("min_acceleration") = py::none(),
            "waypoints: (N, dof) array [rad, or m for a prismatic joint]; velocity, acceleration, jerk: one limit for "
            "every joint or one per joint [rad/s, rad/s², rad/s³ or m/s, m/s², m/s³]; ranges come from the robot. "
            "method: spline353, smooth, bspline or stop; wind_up: 'forbid' (default) or 'allow' (smooth); start, end: "
@@ -236,7 +230,7 @@ void bind_task(py::module_& m) {
           [](plan::Task& t, const std::string& s) { t.mode = util::parse_name<plan::Mode>(s, "mode"); })
       .def_property(
           "seed", [](const plan::Task& t) { return t.settings.seed; },
-          [](plan::Task& t, const Int& s) { t.settings.seed = int_arg(s, "seed", 0, std::uint64_t{1} << 62); })
+          [](plan::Task& t, const Int& s) { t.settings.seed = int_arg(s, "seed", 0, optim::kMaxSeed); })
       .def_property_readonly("waypoints", &waypoint_array,
                              "(N, dof) array [rad or m]; a Cartesian task's solved by IK as planning does")
       .def_property_readonly("limits", &limits_dict,

@@ -1,7 +1,6 @@
 #include "armtraj/io/number.hpp"
 
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
@@ -12,11 +11,10 @@ namespace armtraj::io {
 namespace {
 /// A plain decimal number filling all of `s` (strtod: subnormals are accepted, overflow is not).
 std::optional<double> decimal(const std::string& s) {
-  if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) return std::nullopt;
+  if (s.empty()) return std::nullopt;
   for (char c : s)  // decimal digits, sign, point and exponent only: no hex, no "inf"/"nan" spellings
     if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E'))
       return std::nullopt;
-  errno = 0;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   if (end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;

@@ -164,12 +164,15 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     const YAML::Node s = root["settings"];
     r.check_keys(s, "settings", {"population", "iterations", "max_evaluations", "init"});
     if (s["population"])
-      t.settings.population = static_cast<std::size_t>(r.integer(s["population"], "settings.population", 2, 100000));
+      t.settings.population = static_cast<std::size_t>(r.integer(s["population"], "settings.population",
+                                                                 static_cast<long long>(optim::kMinPopulation),
+                                                                 static_cast<long long>(optim::kMaxPopulation)));
     if (s["iterations"])
-      t.settings.iterations = static_cast<std::size_t>(r.integer(s["iterations"], "settings.iterations", 1, 1000000));
+      t.settings.iterations = static_cast<std::size_t>(
+          r.integer(s["iterations"], "settings.iterations", 1, static_cast<long long>(optim::kMaxIterations)));
     if (s["max_evaluations"])
-      t.settings.max_evaluations =
-          static_cast<std::size_t>(r.integer(s["max_evaluations"], "settings.max_evaluations", 2, 1000000000));
+      t.settings.max_evaluations = static_cast<std::size_t>(r.integer(
+          s["max_evaluations"], "settings.max_evaluations", 2, static_cast<long long>(optim::kMaxEvaluations)));
     if (s["init"]) {
       const auto i = r.string(s["init"], "settings.init");
       if (const auto init = util::from_string<optim::Initialisation>(i))
@@ -178,7 +181,9 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
         r.fail(s["init"], "settings.init", util::not_a_name<optim::Initialisation>(i));
     }
   }
-  if (root["seed"]) t.settings.seed = static_cast<std::uint64_t>(r.integer(root["seed"], "seed", 0, (1LL << 62)));
+  if (root["seed"])
+    t.settings.seed =
+        static_cast<std::uint64_t>(r.integer(root["seed"], "seed", 0, static_cast<long long>(optim::kMaxSeed)));
   if (root["mode"]) {
     const auto m = r.string(root["mode"], "mode");
     if (const auto mode = util::from_string<plan::Mode>(m))

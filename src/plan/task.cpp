@@ -37,8 +37,9 @@ std::vector<trajectory::JointLimits> joint_limits(const robot::Robot& robot, con
 
 void set_min_limits(Task& task, const std::vector<double>& min_velocity, const std::vector<double>& min_acceleration) {
   const std::size_t n = task.limits.size();
-  const auto apply = [&](const std::vector<double>& mins, const char* field, auto member,
-                         std::vector<std::array<double, 2>>& range) {
+  // `order`: 1 velocity, 2 acceleration (the unit named in the message).
+  const auto apply = [&](const std::vector<double>& mins, const char* field, int order,
+                         double trajectory::JointLimits::*member, std::vector<std::array<double, 2>>& range) {
     if (mins.empty()) return;
     if (mins.size() != n)
       throw InputError(fmt::format("{}: {} values, expected {} (one per joint)", field, mins.size(), n));
@@ -46,15 +47,14 @@ void set_min_limits(Task& task, const std::vector<double>& min_velocity, const s
     for (std::size_t j = 0; j < n; ++j) {
       double& max = task.limits[j].*member;
       if (!(mins[j] < 0) || !std::isfinite(mins[j]))
-        throw InputError(fmt::format(
-            "{}[{}]: value {} {}, expected a finite number < 0 (the most negative allowed)", field, j, mins[j],
-            task.robot.joints.at(j).unit(member == &trajectory::JointLimits::max_velocity ? 1 : 2)));
+        throw InputError(fmt::format("{}[{}]: value {} {}, expected a finite number < 0 (the most negative allowed)",
+                                     field, j, mins[j], task.robot.joints.at(j).unit(order)));
       range.push_back({mins[j], max});
       max = std::min(max, -mins[j]);
     }
   };
-  apply(min_velocity, "limits.min_velocity", &trajectory::JointLimits::max_velocity, task.velocity_range);
-  apply(min_acceleration, "limits.min_acceleration", &trajectory::JointLimits::max_acceleration,
+  apply(min_velocity, "limits.min_velocity", 1, &trajectory::JointLimits::max_velocity, task.velocity_range);
+  apply(min_acceleration, "limits.min_acceleration", 2, &trajectory::JointLimits::max_acceleration,
         task.acceleration_range);
 }
 

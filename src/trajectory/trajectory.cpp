@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -14,57 +15,51 @@ double JointTrack::duration() const {
   return d;
 }
 
+namespace {
+/// The segment of a non-empty track at time t [s] and the time into it: the first one at 0 for t ≤ 0, nullptr after
+/// the end (the joint holds). At a segment boundary the earlier segment.
+std::pair<const Segment*, double> locate(const std::vector<Segment>& segments, double t) {
+  if (t <= 0) return {&segments.front(), 0.0};
+  double start = 0;
+  for (const auto& s : segments) {
+    if (t <= start + s.duration) return {&s, t - start};
+    start += s.duration;
+  }
+  return {nullptr, 0.0};
+}
+}  // namespace
+
 void JointTrack::at(double t, double& q, double& qd, double& qdd) const {
   if (segments.empty()) {
     q = qd = qdd = 0;
     return;
   }
-  if (t <= 0) {
-    const auto& s = segments.front();
-    q = s.position(0);
-    qd = s.velocity(0);
-    qdd = s.acceleration(0);
+  const auto [s, tau] = locate(segments, t);
+  if (!s) {  // hold the final position
+    q = segments.back().position(segments.back().duration);
+    qd = qdd = 0;
     return;
   }
-  double start = 0;
-  for (const auto& s : segments) {
-    if (t <= start + s.duration) {
-      const double tau = t - start;
-      q = s.position(tau);
-      qd = s.velocity(tau);
-      qdd = s.acceleration(tau);
-      return;
-    }
-    start += s.duration;
-  }
-  const auto& s = segments.back();  // hold the final position
-  q = s.position(s.duration);
-  qd = 0;
-  qdd = 0;
+  q = s->position(tau);
+  qd = s->velocity(tau);
+  qdd = s->acceleration(tau);
 }
 
 double JointTrack::derivative(double t, int order) const {
-  const auto value = [order](const Segment& s, double tau) {
-    switch (order) {
-      case 0:
-        return s.position(tau);
-      case 1:
-        return s.velocity(tau);
-      case 2:
-        return s.acceleration(tau);
-      default:
-        return s.jerk(tau);
-    }
-  };
   if (order < 0 || order > 3) throw std::invalid_argument(fmt::format("derivative order {}, expected 0 to 3", order));
   if (segments.empty()) return 0;
-  if (t <= 0) return value(segments.front(), 0);
-  double start = 0;
-  for (const auto& s : segments) {
-    if (t <= start + s.duration) return value(s, t - start);
-    start += s.duration;
+  const auto [s, tau] = locate(segments, t);
+  if (!s) return order == 0 ? segments.back().position(segments.back().duration) : 0.0;  // holding
+  switch (order) {
+    case 0:
+      return s->position(tau);
+    case 1:
+      return s->velocity(tau);
+    case 2:
+      return s->acceleration(tau);
+    default:
+      return s->jerk(tau);
   }
-  return order == 0 ? segments.back().position(segments.back().duration) : 0.0;  // holding
 }
 
 Trajectory::Trajectory(std::vector<JointTrack> joints) : joints_(std::move(joints)) {

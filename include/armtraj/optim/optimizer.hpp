@@ -21,6 +21,12 @@ enum class Initialisation {
   Chaotic,  ///< logistic map x ← 4x(1−x) per dimension, scaled to the box (paper's future work)
 };
 
+/// The ranges every front end accepts for the settings (task files, the CLI, Python): one place, one answer.
+inline constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 62;
+inline constexpr std::size_t kMinPopulation = 2, kMaxPopulation = 100'000;
+inline constexpr std::size_t kMaxIterations = 1'000'000;
+inline constexpr std::size_t kMaxEvaluations = 1'000'000'000;
+
 struct Settings {
   std::size_t population = 50;  ///< ≥ 2
   std::size_t iterations = 50;  ///< ≥ 1

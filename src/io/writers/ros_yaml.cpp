@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <string_view>
+#include <string>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -55,18 +55,12 @@ std::string ros_trajectory_yaml(const robot::Robot& robot, const std::vector<tra
   if (!e.good()) throw std::runtime_error(fmt::format("ROS trajectory YAML: {}", e.GetLastError()));
   std::string out;
   if (!warning.empty()) out += "# " + warning + "\n";
-  const bool mixed = std::any_of(robot.joints.begin(), robot.joints.end(), [](auto& j) { return !j.rotates(); });
-  std::string units;
-  for (const char* p : {"q", "qd", "qdd"}) {
-    units += units.empty() ? "" : "; ";
-    units += p == std::string_view("q") ? "positions" : p == std::string_view("qd") ? "velocities" : "accelerations";
-    for (std::size_t j = 0; j < robot.dof() && (mixed || j == 0); ++j)
-      units += fmt::format(" {}", robot.joints[j].unit(p == std::string_view("q")    ? 0
-                                                       : p == std::string_view("qd") ? 1
-                                                                                     : 2));
-  }
-  out += fmt::format("# trajectory_msgs/JointTrajectory (ROS 2 layout), SI units{}: {}\n",
-                     mixed ? " per joint in joint_names order" : "", units);
+  const auto positions = writers::joint_units(robot, 0);
+  out += fmt::format(
+      "# trajectory_msgs/JointTrajectory (ROS 2 layout), SI units{}: positions {}; velocities {}; "
+      "accelerations {}\n",
+      positions.find(' ') == std::string::npos ? "" : " per joint in joint_names order", positions,
+      writers::joint_units(robot, 1), writers::joint_units(robot, 2));
   return out + e.c_str() + "\n";
 }
 

@@ -1,7 +1,6 @@
 // The csv output: sampled trajectories, end-effector path, waypoint arrivals and convergence logs.
 #include <algorithm>
 #include <cmath>
-#include <string_view>
 
 #include <fmt/format.h>
 
@@ -15,16 +14,6 @@ std::string comment(const std::string& w) {
   return w.empty() ? std::string() : "# " + w + "\n";
 }
 
-int order_of(std::string_view quantity) {
-  return quantity == "q" ? 0 : quantity == "qd" ? 1 : 2;
-}
-
-/// The unit of `quantity` (q, qd, qdd) shared by every joint: m… when all are prismatic, rad… when none is.
-const char* unit_name(bool prismatic, std::string_view quantity) {
-  robot::Joint j;
-  j.type = prismatic ? robot::JointType::Prismatic : robot::JointType::Revolute;
-  return j.unit(order_of(quantity));
-}
 }  // namespace
 
 std::string trajectory_csv(const robot::Robot& robot, const std::vector<trajectory::Sample>& samples,
@@ -32,19 +21,12 @@ std::string trajectory_csv(const robot::Robot& robot, const std::vector<trajecto
   std::string out;
   if (!warning.empty()) out += "# " + warning + "\n";
   const std::size_t n = robot.dof();
-  const bool all_rotate = std::all_of(robot.joints.begin(), robot.joints.end(), [](auto& j) { return j.rotates(); });
-  const bool none_rotate = std::none_of(robot.joints.begin(), robot.joints.end(), [](auto& j) { return j.rotates(); });
   std::string units = "# units: t [s]", h = "t";
-  for (const char* p : {"q", "qd", "qdd"}) {
+  for (int order = 0; order < 3; ++order) {
+    const char* p = order == 0 ? "q" : order == 1 ? "qd" : "qdd";
     for (std::size_t j = 0; j < n; ++j)
       h.append(1, ',').append(util::csv_field(fmt::format("{}_{}", p, robot.joints[j].name)));
-    if (all_rotate || none_rotate) {
-      units += fmt::format(", {}_<joint> [{}]", p, unit_name(none_rotate, p));
-      continue;
-    }
-    units += fmt::format(", {}_<joint> [", p);  // mixed joints: one unit per joint, in column order
-    for (std::size_t j = 0; j < n; ++j) units += fmt::format("{}{}", j ? " " : "", robot.joints[j].unit(order_of(p)));
-    units += "]";
+    units += fmt::format(", {}_<joint> [{}]", p, writers::joint_units(robot, order));
   }
   out += units + "\n" + h + '\n';
   fmt::memory_buffer b;
@@ -60,6 +42,14 @@ std::string trajectory_csv(const robot::Robot& robot, const std::vector<trajecto
 }
 
 namespace writers {
+
+std::string joint_units(const robot::Robot& robot, int order) {
+  const auto same = [&](const robot::Joint& j) { return j.rotates() == robot.joints.front().rotates(); };
+  if (std::all_of(robot.joints.begin(), robot.joints.end(), same)) return robot.joints.front().unit(order);
+  std::string out;
+  for (const auto& j : robot.joints) out.append(out.empty() ? "" : " ").append(j.unit(order));
+  return out;
+}
 
 void write_trajectory_csv(const Context& c, std::size_t r, OutputFolder& f) {
   const auto& res = *c.results[r];

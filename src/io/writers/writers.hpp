@@ -3,7 +3,6 @@
 // per-result writers run for every result (baseline first), in table order, then the per-plan writers.
 #include <functional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "armtraj/io/results.hpp"
@@ -18,6 +17,10 @@ struct Context {
   std::vector<std::string> warnings;               ///< per entry of `results`
   std::vector<std::string> labelled;  ///< "optimizer: warning" of each result that has one (summary, notes)
 };
+
+/// The unit of every joint's `order`-th derivative (0 position, 1 velocity, 2 acceleration): one unit when all joints
+/// share it ("rad"), else one per joint in joint order ("m rad rad"). The CSV and ROS files' unit lines.
+std::string joint_units(const robot::Robot& robot, int order);
 
 /// summary.json's text with the warnings already computed (summary_text() computes them).
 std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files,
