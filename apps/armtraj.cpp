@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -194,7 +195,7 @@ int cmd_workspace(const std::string& robot_file, const io::ChainEnds& ends, std:
         "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset zlabel 'z [m]'\nset view 60,30\nset ticslevel 0\n"
         "splot 'workspace.csv' using 1:2:3 with dots lc rgb '#1f77b4' notitle\n";
     if (!io::render_gnuplot(folder, "workspace.gp", gp, {"workspace.png"}, false) && !quiet)
-      fmt::print(stderr, "armtraj: gnuplot failed: workspace.png not drawn; the CSV is written\n");
+      cli::say("armtraj: gnuplot failed: workspace.png not drawn; the CSV is written\n");
   } else if (!quiet) {
     fmt::print(stderr,
                "armtraj: gnuplot not found: workspace.png not drawn (install gnuplot-nox); the CSV is written\n");
@@ -236,7 +237,6 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.method.empty()) t.method = a.method;
   if (!a.wind_up.empty()) t.allow_wind_up = a.wind_up == "allow";
   if (!a.ros_period.empty()) t.ros_period = cli::ros_period("--ros-period", a.ros_period);
-  if (const auto* s = scheme::find_scheme(t.method); s && s->synchronized_only) t.mode = plan::Mode::Synchronized;
   io::WriteOptions wo;
   if (!t.outputs.empty()) wo.outputs = {t.outputs.begin(), t.outputs.end()};
   if (!a.outputs.empty()) {
@@ -253,7 +253,7 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.seed.empty()) t.settings.seed = parse_count("--seed", a.seed, 0, std::uint64_t{1} << 62);
   io::OutputFolder folder = results_folder(a.out, cli::default_out(t.name));
   auto progress = [&](const std::string& s) {
-    if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s);
+    if (!a.quiet) cli::say("[armtraj] {}\n", s);
   };
   plan::PlanOutput po;
   try {
@@ -267,7 +267,7 @@ int cmd_plan(const PlanArgs& a) {
   const auto rep = io::write_plan(po, folder, wo);
   folder.commit();
   if (!a.quiet)
-    for (const auto& n : rep.notes) fmt::print(stderr, "armtraj: {}\n", n);
+    for (const auto& n : rep.notes) cli::say("armtraj: {}\n", n);
   if (a.json) {
     std::cout << rep.summary;
     return 0;
@@ -282,7 +282,7 @@ int cmd_plan(const PlanArgs& a) {
 
 int cmd_experiment(const ExperimentArgs& a, bool merge) {
   auto progress = [&](const std::string& s) {
-    if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s);
+    if (!a.quiet) cli::say("[armtraj] {}\n", s);
   };
   io::OutputFolder folder = results_folder(a.out, "results/experiment");
   if (merge) {
@@ -331,7 +331,7 @@ int cmd_study(const cli::Args& a) {
   const bool quiet = a.study_quiet;
   io::OutputFolder folder = results_folder(a.study_out, "results/smooth_study");
   const auto rows = plan::smooth_study(o, [&](const std::string& s) {
-    if (!quiet) fmt::print(stderr, "[armtraj] {}\n", s);
+    if (!quiet) cli::say("[armtraj] {}\n", s);
   });
   std::string f = fmt::format(
       "# random tasks of `armtraj study-smooth` ({} distribution, wind-up {}): cycles [s]; reference = 3-5-3 / "
@@ -488,7 +488,7 @@ int cmd_reliability(const cli::StudyArgs& a, bool merge) {
   o.smooth_share = cli::parse_number("--smooth-share", a.smooth_share, 0, 1);
   const auto start = std::chrono::steady_clock::now();
   const auto c = plan::reliability_study(o, [&](const std::string& s) {
-    if (!a.quiet) fmt::print(stderr, "[armtraj] {}\n", s);
+    if (!a.quiet) cli::say("[armtraj] {}\n", s);
   });
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   folder.write("study.json",
@@ -517,9 +517,10 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    fmt::print(stderr, "armtraj: error: {} (see --help)\n", one_line(e.what()));
+    cli::say("armtraj: error: {} (see --help)\n", one_line(e.what()));
     return 2;
   }
+  cli::refuse_empty_values(app);
   cli::check_values(args, c);
   const auto& a = args;
   if (*c.fk) return cmd_fk(a.robot_file, a.robot_ends, a.qtext, a.json);
@@ -535,28 +536,44 @@ int run(int argc, char** argv) {
   return 2;
 }
 
+/// Standard output that could not be written (a full disk, a closed pipe) is an error of the run: exit 1.
+bool stdout_failed() {
+  std::cout.flush();
+  return std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout;
+}
+
+int run_reporting(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const io::InputError& e) {
+    cli::say("armtraj: error: {}\n", one_line(cli::with_flag(e.what(), e.field())));
+  } catch (const std::invalid_argument& e) {
+    cli::say("armtraj: error: {}\n", one_line(e.what()));
+  } catch (const io::OutputError& e) {
+    cli::say("armtraj: error: {}; the previous results are unchanged\n", one_line(e.what()));
+    return 1;
+  } catch (const std::bad_alloc&) {
+    cli::say("armtraj: error: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    if (stdout_failed()) return 1;  // reported by main
+    cli::say("armtraj: internal error: {}\n", one_line(e.what()));
+    return 1;
+  } catch (...) {
+    cli::say("armtraj: internal error: unknown exception\n");
+    return 1;
+  }
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   io::install_signal_cleanup();
-  try {
-    return run(argc, argv);
-  } catch (const io::InputError& e) {
-    fmt::print(stderr, "armtraj: error: {}\n", one_line(cli::with_flag(e.what(), e.field())));
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "armtraj: error: {}\n", one_line(e.what()));
-  } catch (const io::OutputError& e) {
-    fmt::print(stderr, "armtraj: error: {}; the previous results are unchanged\n", one_line(e.what()));
-    return 1;
-  } catch (const std::bad_alloc&) {
-    fmt::print(stderr, "armtraj: error: out of memory\n");
-    return 1;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "armtraj: internal error: {}\n", one_line(e.what()));
-    return 1;
-  } catch (...) {
-    fmt::print(stderr, "armtraj: internal error: unknown exception\n");
-    return 1;
+  const int code = run_reporting(argc, argv);
+  if (stdout_failed()) {
+    cli::say("armtraj: error: cannot write the standard output ({})\n", std::strerror(errno ? errno : EIO));
+    return code == 0 ? 1 : code;
   }
-  return 2;
+  return code;
 }

@@ -18,6 +18,17 @@
 
 namespace armtraj::cli {
 
+void refuse_empty_values(const CLI::App& app) {
+  for (const CLI::Option* o : app.get_options()) {
+    if (o->get_type_size() == 0 || o->count() == 0) continue;  // a flag, or not given
+    for (const auto& v : o->results())
+      if (v.empty())
+        throw io::InputError(fmt::format("{}: empty value, expected {}", o->get_name(),
+                                         o->get_description().empty() ? "a value" : o->get_description()));
+  }
+  for (const CLI::App* sub : app.get_subcommands()) refuse_empty_values(*sub);
+}
+
 std::string one_line(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -95,8 +106,7 @@ unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet)
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   if (jobs == 0) return cores;
   if (jobs > cores) {
-    if (!quiet)
-      fmt::print(stderr, "armtraj: {} {}: this machine runs {} threads at once; using {}\n", flag, jobs, cores, cores);
+    if (!quiet) say("armtraj: {} {}: this machine runs {} threads at once; using {}\n", flag, jobs, cores, cores);
     return cores;
   }
   return static_cast<unsigned>(jobs);

@@ -2,9 +2,11 @@
 // The command line of `armtraj`: flags and their values, parsed without doing anything (so the fuzzer can
 // drive it), and the strict value parsers every command uses.
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -15,6 +17,20 @@ namespace armtraj::cli {
 inline constexpr std::uint64_t kMaxWorkspaceSamples = 10'000'000;
 inline constexpr std::uint64_t kMaxSeeds = 10'000;
 inline constexpr std::uint64_t kMaxStudyTasks = 10'000'000;
+
+/// Writes a message to stderr. A failed write (stderr closed, /dev/full) is ignored: the exit code still tells,
+/// and a message about a message cannot be written either.
+template <class... T>
+void say(fmt::format_string<T...> format, T&&... args) noexcept {
+  try {
+    const std::string s = fmt::format(format, std::forward<T>(args)...);
+    (void)std::fwrite(s.data(), 1, s.size(), stderr);
+  } catch (...) {
+  }
+}
+
+/// Throws InputError for an option given with an empty value (`--seed ""`): never silently the default.
+void refuse_empty_values(const CLI::App& app);
 
 /// Text safe to print on one line: control characters shown as escapes.
 std::string one_line(const std::string& s);

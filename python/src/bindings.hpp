@@ -3,13 +3,17 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <chrono>
 #include <cstdint>
+#include <future>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "armtraj/robot/robot.hpp"
+#include "armtraj/util/interrupt.hpp"
 
 namespace armtraj::python {
 
@@ -24,6 +28,32 @@ void bind_optim(py::module_ m);    // optim.cpp
 /// A C-contiguous float64 array of the given shape, filled by the caller.
 inline py::array_t<double> new_array(std::vector<py::ssize_t> shape) {
   return py::array_t<double>(shape);
+}
+
+/// Runs `f` (which must not touch Python objects) on a worker thread with the GIL released, checking for signals
+/// every 20 ms: Ctrl-C stops the computation at its next interruption point and raises KeyboardInterrupt.
+template <class F>
+auto interruptible(F&& f) -> decltype(f()) {
+  std::packaged_task<decltype(f())()> task(std::forward<F>(f));
+  auto done = task.get_future();
+  std::thread worker(std::move(task));
+  bool interrupted = false;
+  {
+    py::gil_scoped_release release;
+    while (done.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
+      py::gil_scoped_acquire acquire;
+      if (!interrupted && PyErr_CheckSignals() != 0) {
+        interrupted = true;
+        util::request_interrupt();
+      }
+    }
+  }
+  worker.join();
+  if (interrupted) {
+    util::clear_interrupt();
+    throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals raised
+  }
+  return done.get();
 }
 
 /// A 1-D sequence of numbers as a vector (numpy array, list or tuple); ValueError naming `what` otherwise.
@@ -41,6 +71,16 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 struct Int {
   py::int_ value;
 };
+
+/// A limit argument: one number for every joint or one per joint. Taken as any object and converted by
+/// per_joint, so that every wrong value (a string, a 0-d or 2-D array, complex numbers) is an error naming the field.
+struct Limit {
+  py::object value;
+};
+
+/// The per-joint values of `x` (a number is repeated n times): TypeError for what is not numbers, ValueError for a
+/// wrong count, each naming `what`.
+std::vector<double> per_joint(const Limit& x, std::size_t n, const char* what);
 
 /// An integer argument `name` in [lo, hi]: ValueError below lo, OverflowError above hi, each naming the argument,
 /// its value and the range.
@@ -69,5 +109,15 @@ struct type_caster<armtraj::python::Int> {
     return static_cast<bool>(value.value);
   }
   static handle cast(const armtraj::python::Int& v, return_value_policy, handle) { return v.value.inc_ref(); }
+};
+template <>
+struct type_caster<armtraj::python::Limit> {
+  PYBIND11_TYPE_CASTER(armtraj::python::Limit, const_name("Union[float, List[float]]"));
+  bool load(handle src, bool) {
+    if (!src || src.is_none()) return false;
+    value.value = reinterpret_borrow<object>(src);
+    return true;
+  }
+  static handle cast(const armtraj::python::Limit& v, return_value_policy, handle) { return v.value.inc_ref(); }
 };
 }  // namespace pybind11::detail

@@ -11,6 +11,24 @@ std::vector<double> to_vector(const py::handle& x, const char* what) {
   return {a.data(), a.data() + a.size()};
 }
 
+std::vector<double> per_joint(const Limit& x, std::size_t n, const char* what) {
+  PyObject* p = x.value.ptr();
+  const auto kind = py::isinstance<py::array>(x.value) ? x.value.attr("dtype").attr("kind").cast<std::string>() : "";
+  const bool refused = PyUnicode_Check(p) || PyBytes_Check(p) || PyBool_Check(p) || kind == "c" || kind == "b";
+  const auto a = refused ? Array() : Array::ensure(x.value);
+  if (refused || !a)
+    throw py::type_error(std::string(what) + ": " +
+                         py::str(py::type::handle_of(x.value).attr("__name__")).cast<std::string>() +
+                         ", expected a number or one number per joint");
+  const bool scalar = (!PySequence_Check(p) && PyNumber_Check(p)) ||
+                      (py::isinstance<py::array>(x.value) && x.value.attr("ndim").cast<int>() == 0);
+  if (scalar) return std::vector<double>(n, PyFloat_AsDouble(p));
+  if (a.ndim() != 1 || static_cast<std::size_t>(a.size()) != n)
+    throw InputError(std::string(what) + ": " + std::to_string(a.size()) + " values in " + std::to_string(a.ndim()) +
+                     " dimensions, expected " + std::to_string(n) + " (one per joint) or one number");
+  return {a.data(), a.data() + a.size()};
+}
+
 std::vector<std::vector<double>> to_rows(const py::handle& x, const char* what) {
   auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
   if (!a || a.ndim() != 2) throw py::value_error(std::string(what) + ": expected a 2-D array (rows × columns)");

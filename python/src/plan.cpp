@@ -3,10 +3,13 @@
 #include <chrono>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "armtraj/error.hpp"
 #include "armtraj/io/output_folder.hpp"
 #include "armtraj/io/results.hpp"
 #include "armtraj/plan/planner.hpp"
+#include "armtraj/util/memory.hpp"
 #include "bindings.hpp"
 
 namespace armtraj::python {
@@ -31,7 +34,11 @@ py::tuple sample(const plan::MethodResult& r, const std::optional<double>& perio
   std::vector<trajectory::Sample> other;  // only when the period is not the task's (whose samples are kept)
   if (period != task_period || r.samples.empty()) {
     if (!(period > 0) || !std::isfinite(period)) throw py::value_error("period: expected a positive number [s]");
-    if (r.trajectory.duration() / period > 1e8) throw py::value_error("period: more than 10^8 samples");
+    const double K = std::floor(r.trajectory.duration() / period) + 2, n = static_cast<double>(r.trajectory.joints());
+    util::check_memory(K * (3 * (40 + 8 * n) + 8 * (2 + 3 * n)), "period",
+                       fmt::format("sampling the {:.6g} s trajectory every {:g} s ({:.3g} samples)",
+                                   r.trajectory.duration(), period, K),
+                       "sample less often, or evaluate at chosen times");
     py::gil_scoped_release release;
     other = r.trajectory.sample(period);
   }
@@ -76,8 +83,7 @@ plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimize
   if (method) task.method = *method;
   if (seed) task.settings.seed = int_arg(*seed, "seed", 0, optim::kMaxSeed);
   if (wind_up) task.allow_wind_up = wind_up_allowed(*wind_up);
-  py::gil_scoped_release release;
-  return plan::run_plan(std::move(task));
+  return interruptible([&] { return plan::run_plan(std::move(task)); });
 }
 
 }  // namespace

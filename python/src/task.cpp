@@ -14,17 +14,6 @@
 namespace armtraj::python {
 
 namespace {
-using Limit = std::variant<double, std::vector<double>>;  // one number for every joint, or one per joint
-
-std::vector<double> per_joint(const Limit& x, std::size_t n, const char* what) {
-  if (const auto* d = std::get_if<double>(&x)) return std::vector<double>(n, *d);
-  const auto& v = std::get<std::vector<double>>(x);
-  if (v.size() != n)
-    throw InputError(std::string(what) + ": " + std::to_string(v.size()) + " values, expected " + std::to_string(n) +
-                     " (one per joint) or one number");
-  return v;
-}
-
 std::vector<std::vector<double>> rows_of(const Array& a, const char* what, py::ssize_t columns) {
   if (a.ndim() != 2 || (columns >= 0 && a.shape(1) != columns))
     throw py::value_error(std::string(what) + ": expected a 2-D array" +

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <pthread.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,14 +34,17 @@ namespace {
 constexpr const char* kMarker = ".armtraj-results";
 constexpr const char* kStagingPrefix = ".armtraj-staging-";
 constexpr const char* kStagingTag = ".armtraj-staging";
+/// After a signal, the program exits within this many seconds even if removing its staging folder is stuck.
+constexpr int kCleanupSeconds = 3;
 
 std::mutex& registry_mutex() {
   static std::mutex m;
   return m;
 }
-/// Live staging folders (for the signal cleanup); guarded by registry_mutex().
-std::set<fs::path>& live_staging() {
-  static std::set<fs::path> s;
+/// Folders of this process with a staging folder or new folders (for the signal cleanup); guarded by
+/// registry_mutex().
+std::set<OutputFolder*>& live_folders() {
+  static std::set<OutputFolder*> s;
   return s;
 }
 
@@ -54,10 +58,32 @@ std::atomic<bool>& cancelled() {
   return c;
 }
 
-/// Once the program is being stopped, a writer waits here for the exit instead of creating files.
+/// Once the program is being stopped, a writer waits here for the exit instead of creating files. Never called
+/// with registry_mutex() held (the cleanup needs it).
 void stop_if_cancelled() {
-  while (cancelled().load()) std::this_thread::sleep_for(std::chrono::seconds(1));
+  while (cancelled().load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
 }
+
+/// An exclusive flock(2) on the destination folder while one run reads the marker and moves its files in:
+/// concurrent runs (other processes) commit one after the other. Released when destroyed.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir) : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    if (fd_ < 0) throw OutputError(fmt::format("cannot open {}: {}", dir.string(), std::strerror(errno)));
+    while (::flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR) {
+        const int e = errno;
+        ::close(fd_);
+        throw OutputError(fmt::format("cannot lock {}: {}", dir.string(), std::strerror(e)));
+      }
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
 
 /// Removes a staging folder with its tag file last, so that a folder left half-removed (a writer raced the
 /// removal) still carries the tag and is removed as stale by a later run. Retries while entries reappear.
@@ -149,14 +175,15 @@ std::vector<std::string> read_marker(const fs::path& marker, const std::string& 
 }
 }  // namespace
 
-void write_file_durable(const fs::path& path, std::string_view bytes) {
-  stop_if_cancelled();
+namespace {
+void write_bytes(const fs::path& path, std::string_view bytes, bool cancellable) {
+  if (cancellable) stop_if_cancelled();
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw OutputError(fmt::format("cannot write {}: {}", path.string(), errno_text(errno)));
   const char* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
-    stop_if_cancelled();
+    if (cancellable) stop_if_cancelled();
     const ssize_t w = ::write(fd, p, left);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) {
@@ -175,9 +202,29 @@ void write_file_durable(const fs::path& path, std::string_view bytes) {
   if (::close(fd) != 0) throw OutputError(fmt::format("cannot write {}: {}", path.string(), errno_text(errno)));
 }
 
+/// Runs `f`, turning a std::filesystem error (a folder without search permission, …) into InputError naming the
+/// destination: the user's path cannot be used.
+template <class F>
+auto inspecting(const std::string& origin, F&& f) {
+  try {
+    return f();
+  } catch (const fs::filesystem_error& e) {
+    throw InputError(fmt::format("{}: cannot inspect {} ({})", origin, e.path1().string(), e.code().message()));
+  }
+}
+}  // namespace
+
+void write_file_durable(const fs::path& path, std::string_view bytes) {
+  write_bytes(path, bytes, true);
+}
+
 OutputFolder::OutputFolder(const std::string& dest, std::string origin) : origin_(std::move(origin)) {
   if (dest.empty()) throw InputError(fmt::format("{}: empty path, expected a folder", origin_));
   if (dest.find('\0') != std::string::npos) throw InputError(fmt::format("{}: contains a NUL byte", origin_));
+  inspecting(origin_, [&] { resolve(dest); });
+}
+
+void OutputFolder::resolve(const std::string& dest) {
   std::error_code ec;
   fs::path abs = fs::absolute(dest, ec).lexically_normal();
   if (ec) throw InputError(fmt::format("{}: {}", origin_, ec.message()));
@@ -209,13 +256,15 @@ OutputFolder::OutputFolder(const std::string& dest, std::string origin) : origin
     throw InputError(fmt::format("{}: cannot inspect {} ({})", origin_, dest_.string(), ec.message()));
   if (!fs::exists(s)) return;
   if (!fs::is_directory(s)) throw InputError(fmt::format("{}: {} exists and is not a folder", origin_, dest_.string()));
+  if (::access(dest_.c_str(), W_OK | X_OK) != 0)
+    throw InputError(fmt::format("{}: cannot write into {} ({})", origin_, dest_.string(), errno_text(errno)));
   if (fs::exists(dest_ / kMarker)) {
     previous_ = read_marker(dest_ / kMarker, origin_);
     return;
   }
   for (fs::directory_iterator it(dest_, ec), end; !ec && it != end; it.increment(ec)) {
     const auto name = it->path().filename().string();
-    if (staging_pid(name) != 0 && fs::is_regular_file(it->path() / kStagingTag)) continue;  // a dead run of ours
+    if (is_staging(it->path())) continue;  // a run of ours, live or dead
     throw InputError(
         fmt::format("{}: {} is not empty and is not an armtraj results folder (no {} marker); "
                     "choose a new or empty folder",
@@ -224,51 +273,77 @@ OutputFolder::OutputFolder(const std::string& dest, std::string origin) : origin
   if (ec) throw InputError(fmt::format("{}: cannot read {} ({})", origin_, dest_.string(), ec.message()));
 }
 
+bool OutputFolder::is_staging(const fs::path& entry) {
+  const pid_t pid = staging_pid(entry.filename().string());
+  if (pid == 0) return false;
+  std::error_code ec;
+  if (fs::is_regular_file(entry / kStagingTag, ec)) return true;
+  return ::kill(pid, 0) == 0 || errno != ESRCH;  // a live run that has not written its tag yet
+}
+
 OutputFolder::~OutputFolder() {
   std::lock_guard<std::mutex> lock(registry_mutex());
+  live_folders().erase(this);
+  release_for_exit();
+}
+
+void OutputFolder::release_for_exit() noexcept {
+  if (committed_) return;
+  if (!staging_.empty()) remove_staging(staging_);
   std::error_code ec;
-  if (!staging_.empty()) {
-    if (!committed_) remove_staging(staging_);
-    live_staging().erase(staging_);
-  }
-  if (!committed_)
-    for (auto it = created_.rbegin(); it != created_.rend(); ++it) fs::remove(*it, ec);  // only if empty
+  for (auto it = created_.rbegin(); it != created_.rend(); ++it) fs::remove(*it, ec);  // only if empty
 }
 
 const fs::path& OutputFolder::staging() {
   if (!staging_.empty()) return staging_;
-  // Create the destination (and missing parents), remembering which folders are new.
+  std::lock_guard<std::mutex> lock(registry_mutex());  // the signal cleanup sees every folder this run creates
+  live_folders().insert(this);
+  for (int attempt = 0;; ++attempt) {  // a concurrent run's cleanup may remove a new empty parent meanwhile
+    make_destination();
+    remove_stale_staging(dest_);
+    std::random_device rd;
+    const fs::path s = dest_ / fmt::format("{}{}-{:08x}", kStagingPrefix, ::getpid(), rd());
+    if (::mkdir(s.c_str(), 0755) == 0) {
+      staging_ = s;
+      break;
+    }
+    if (errno != ENOENT || attempt == 3)
+      throw OutputError(fmt::format("cannot create a staging folder in {}: {}", dest_.string(), errno_text(errno)));
+  }
+  write_bytes(staging_ / kStagingTag, "armtraj staging folder; removed when its run ends\n", false);
+  return staging_;
+}
+
+void OutputFolder::make_destination() {
   std::vector<fs::path> missing;
-  for (fs::path p = dest_; !p.empty() && !fs::exists(p); p = p.parent_path()) {
+  std::error_code ec;
+  for (fs::path p = dest_; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
     missing.push_back(p);
     if (p == p.parent_path()) break;
   }
   for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-    if (::mkdir(it->c_str(), 0755) != 0 && errno != EEXIST)
+    if (::mkdir(it->c_str(), 0755) == 0)
+      created_.push_back(*it);
+    else if (errno != EEXIST)
       throw InputError(fmt::format("{}: cannot create folder {} ({})", origin_, it->string(), errno_text(errno)));
-    created_.push_back(*it);
   }
-  if (!fs::is_directory(dest_)) throw InputError(fmt::format("{}: {} is not a folder", origin_, dest_.string()));
-  remove_stale_staging(dest_);
-  std::random_device rd;
-  const fs::path s = dest_ / fmt::format("{}{}-{:08x}", kStagingPrefix, ::getpid(), rd());
-  {
-    std::lock_guard<std::mutex> lock(registry_mutex());
-    if (::mkdir(s.c_str(), 0755) != 0)
-      throw OutputError(fmt::format("cannot create a staging folder in {}: {}", dest_.string(), errno_text(errno)));
-    staging_ = s;
-    live_staging().insert(s);
-  }
-  write_file_durable(staging_ / kStagingTag, "armtraj staging folder; removed when its run ends\n");
-  return staging_;
+  if (!fs::is_directory(dest_, ec)) throw InputError(fmt::format("{}: {} is not a folder", origin_, dest_.string()));
 }
 
-void OutputFolder::check_name(const std::string& name) const {
+bool OutputFolder::listed(const std::string& name) {
+  if (std::find(previous_.begin(), previous_.end(), name) != previous_.end()) return true;
+  std::error_code ec;  // a concurrent run may have committed since: read its marker
+  if (!fs::exists(dest_ / kMarker, ec)) return false;
+  previous_ = read_marker(dest_ / kMarker, origin_);
+  return std::find(previous_.begin(), previous_.end(), name) != previous_.end();
+}
+
+void OutputFolder::check_name(const std::string& name) {
   if (name.empty() || name.find('/') != std::string::npos || name[0] == '.')
     throw std::logic_error(fmt::format("output file name '{}' is not a plain file name", name));
   std::error_code ec;
   const bool exists = fs::exists(fs::symlink_status(dest_ / name, ec));
-  if (exists && std::find(previous_.begin(), previous_.end(), name) == previous_.end())
+  if (exists && !listed(name))
     throw InputError(fmt::format("{}: {} exists and was not written by armtraj; move it away or choose another folder",
                                  origin_, (dest_ / name).string()));
   if (std::find(files_.begin(), files_.end(), name) != files_.end())
@@ -309,7 +384,7 @@ void OutputFolder::write_marker(const std::vector<std::string>& files) {
   const fs::path tmp = staging_ / (std::string(kMarker) + ".new");
   std::error_code ec;
   fs::remove(tmp, ec);
-  write_file_durable(tmp, j.dump(2) + "\n");
+  write_bytes(tmp, j.dump(2) + "\n", false);  // under registry_mutex(): must not wait for the cleanup
   if (::rename(tmp.c_str(), (dest_ / kMarker).c_str()) != 0)
     throw OutputError(fmt::format("cannot write {}: {}", (dest_ / kMarker).string(), errno_text(errno)));
   fsync_dir(dest_);
@@ -317,6 +392,14 @@ void OutputFolder::write_marker(const std::vector<std::string>& files) {
 
 void OutputFolder::commit() {
   (void)staging();
+  const FolderLock folder_lock(dest_);  // one run at a time reads the marker and moves its files in
+  std::error_code ec;
+  previous_ = fs::exists(dest_ / kMarker, ec) ? read_marker(dest_ / kMarker, origin_) : std::vector<std::string>{};
+  for (const auto& f : files_)  // a file that appeared meanwhile and is not armtraj's
+    if (fs::exists(fs::symlink_status(dest_ / f, ec)) && !listed(f))
+      throw InputError(
+          fmt::format("{}: {} exists and was not written by armtraj; move it away or choose another folder", origin_,
+                      (dest_ / f).string()));
   std::lock_guard<std::mutex> lock(registry_mutex());  // the signal cleanup waits until the files are in place
   fsync_dir(staging_);
   std::vector<std::string> all = previous_;  // while moving, the marker covers both runs' files
@@ -328,14 +411,13 @@ void OutputFolder::commit() {
       throw OutputError(fmt::format("cannot move {} into place: {}", (dest_ / f).string(), errno_text(errno)));
   for (const auto& f : previous_) {
     if (std::find(files_.begin(), files_.end(), f) != files_.end()) continue;
-    std::error_code ec;
     if (fs::is_regular_file(fs::symlink_status(dest_ / f, ec))) fs::remove(dest_ / f, ec);
   }
   write_marker(files_);
   remove_staging(staging_);
-  live_staging().erase(staging_);
   fsync_dir(dest_);
   committed_ = true;
+  live_folders().erase(this);
 }
 
 void install_signal_cleanup() {
@@ -351,12 +433,17 @@ void install_signal_cleanup() {
     while (sigwait(&set, &sig) != 0) {
     }
     cancelled() = true;  // writers stop at their next file
+    std::thread([sig] {  // the exit is certain: a cleanup stuck in the file system does not keep the program alive
+      std::this_thread::sleep_for(std::chrono::seconds(kCleanupSeconds));
+      ::_exit(128 + sig);
+    })
+        .detach();
     std::lock_guard<std::mutex> lock(registry_mutex());
     for (int pid : running_children()) {
       ::kill(pid, SIGKILL);
       ::waitpid(pid, nullptr, 0);  // gone before its folder is removed (ECHILD if already reaped)
     }
-    for (const auto& s : live_staging()) remove_staging(s);
+    for (auto* f : live_folders()) f->release_for_exit();
     ::_exit(128 + sig);
   }).detach();
 }

@@ -5,10 +5,12 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "armtraj/io/results.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/scheme/scheme.hpp"
+#include "armtraj/util/names.hpp"
 #include "io/parse.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -51,6 +53,12 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
                           "start",      "end"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
+  if (!root["name"])
+    if (const auto p = util::name_problem(t.name); !p.empty())
+      throw InputError(fmt::format("{}: the file's stem names the task when there is no key 'name', and it is {}; "
+                                   "add a key name",
+                                   path, p),
+                       "name");
   if (t.name.empty() || t.name == "." || t.name == ".." || t.name.find('/') != std::string::npos)
     r.fail(root["name"], "name",
            fmt::format("'{}' is not a valid task name (it names the default results folder)", t.name));
@@ -246,6 +254,10 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   if (root["outputs"]) {
     const YAML::Node o = root["outputs"];
     r.require_sequence(o, "outputs");
+    if (o.size() == 0)
+      r.fail(o, "outputs",
+             fmt::format("empty list, expected at least one of {} (leave the key out for all)",
+                         fmt::join(output_names(), ", ")));
     for (std::size_t i = 0; i < o.size(); ++i) {
       const auto name = r.string(o[i], fmt::format("outputs[{}]", i));
       if (const auto e = not_an_output(name); !e.empty()) r.fail(o[i], fmt::format("outputs[{}]", i), e);

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <set>
+#include <vector>
 
 #include <console_bridge/console.h>
 #include <fmt/format.h>
@@ -38,30 +40,138 @@ struct Outline {
   std::map<std::string, int> joint_row, link_row;
 };
 
+/// A URDF nests three levels (robot, joint, origin); TinyXML parses recursively, so a file nested thousands
+/// of levels deep would overflow the stack. Nothing deeper than this is parsed.
+constexpr std::size_t kMaxXmlDepth = 64;
+
+/// The line of the first element nested deeper than kMaxXmlDepth, or 0. A conservative scan of the text: it
+/// skips comments, CDATA, processing instructions and declarations, and quoted attribute values, and counts
+/// every other `<name` as an opening and `</` or `/>` as a closing, so it never counts fewer levels than a
+/// parser would reach.
+int too_deep(const std::string& xml) {
+  std::size_t depth = 0;
+  int row = 1;
+  const auto skip_to = [&](std::size_t from, const char* end) {
+    const std::size_t e = xml.find(end, from);
+    const std::size_t stop = e == std::string::npos ? xml.size() : e + std::strlen(end);
+    row += static_cast<int>(std::count(xml.begin() + static_cast<std::ptrdiff_t>(from),
+                                       xml.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+    return stop;
+  };
+  for (std::size_t i = 0; i < xml.size();) {
+    if (xml[i] == '\n') ++row;
+    if (xml[i] != '<') {
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0)
+      i = skip_to(i, "-->");
+    else if (xml.compare(i, 9, "<![CDATA[") == 0)
+      i = skip_to(i, "]]>");
+    else if (xml.compare(i, 2, "<?") == 0)
+      i = skip_to(i, "?>");
+    else if (xml.compare(i, 2, "<!") == 0)
+      i = skip_to(i, ">");
+    else if (xml.compare(i, 2, "</") == 0) {
+      depth -= depth > 0 ? 1 : 0;
+      i = skip_to(i, ">");
+    } else {
+      if (++depth > kMaxXmlDepth) return row;
+      for (++i; i < xml.size() && xml[i] != '>'; ++i) {  // to the end of the tag, over quoted values
+        if (xml[i] == '\n') ++row;
+        if (xml[i] == '"' || xml[i] == '\'') i = skip_to(i + 1, std::string(1, xml[i]).c_str()) - 1;
+      }
+      if (i < xml.size() && xml[i - 1] == '/') --depth;
+      ++i;
+    }
+  }
+  return 0;
+}
+
+/// Every link's chain of parents ends at a root: a link its own ancestor is a closed loop. Linear time: each
+/// link is walked once (a walk stops at a link already known to reach a root).
+void check_acyclic(const std::map<std::string, std::string>& parent_link,
+                   const std::map<std::string, std::string>& parent_of, const Outline& o, const std::string& path) {
+  std::set<std::string> rooted;
+  for (const auto& [child, joint] : parent_of) {
+    std::vector<std::string> walk;
+    std::set<std::string> on_walk;
+    std::string l = child;
+    while (!rooted.count(l)) {
+      if (!on_walk.insert(l).second) {
+        const std::string& j = parent_of.at(l);
+        fail(path, o.joint_row.at(j),
+             fmt::format("joint '{}': link '{}' is its own ancestor: a closed loop, expected a tree", j, l));
+      }
+      walk.push_back(l);
+      const auto it = parent_link.find(l);
+      if (it == parent_link.end()) break;
+      l = it->second;
+    }
+    rooted.insert(walk.begin(), walk.end());
+  }
+}
+
+void check_xacro_free(const TiXmlElement* e, const std::string& path) {
+  for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::string(c->Value()).rfind("xacro:", 0) == 0)
+      fail(path, c->Row(), "a xacro element: expand the file with xacro first, then give the .urdf");
+    check_xacro_free(c, path);  // at most kMaxXmlDepth deep
+  }
+}
+
+/// urdfdom needs <limit effort velocity> on a revolute or prismatic joint (and lower/upper on no continuous one),
+/// but its message names no joint.
+void check_limit_element(const TiXmlElement* joint, const char* name, const std::string& path) {
+  const char* type = joint->Attribute("type");
+  const std::string t = type ? type : "";
+  const TiXmlElement* limit = joint->FirstChildElement("limit");
+  if (!limit && (t == "revolute" || t == "prismatic"))
+    fail(path, joint->Row(),
+         fmt::format("joint '{}': a {} joint without <limit>, expected <limit lower upper effort velocity>", name, t));
+  if (!limit) return;
+  for (const char* a : {"effort", "velocity"})
+    if (!limit->Attribute(a))
+      fail(path, limit->Row(),
+           fmt::format(
+               "joint '{}': <limit> without {}, expected {} [{}]", name, a, a,
+               std::string(a) == "effort" ? (t == "prismatic" ? "N" : "N·m") : (t == "prismatic" ? "m/s" : "rad/s")));
+}
+
+void check_name_at(const std::string& path, int row, const char* what, const std::string& name) {
+  if (const auto p = util::name_problem(name); !p.empty()) fail(path, row, fmt::format("{} name: {}", what, p));
+}
+
 Outline outline(const std::string& xml, const std::string& path) {
+  if (const auto nul = xml.find('\0'); nul != std::string::npos)
+    fail(path, 0, fmt::format("a NUL byte at offset {}, expected XML text", nul));
+  if (const int row = too_deep(xml))
+    fail(path, row, fmt::format("elements nested more than {} levels deep, expected a URDF", kMaxXmlDepth));
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
     fail(path, doc.ErrorRow(), fmt::format("malformed XML: {} (column {})", doc.ErrorDesc(), doc.ErrorCol()));
   const TiXmlElement* robot = doc.RootElement();
   if (!robot) fail(path, 0, "no XML element, expected <robot>");
-  const auto xacro = [&](const TiXmlElement* e) {
-    return std::string(e->Value()).rfind("xacro:", 0) == 0 || e->Attribute("xmlns:xacro");
-  };
-  if (xacro(robot))
+  if (const TiXmlElement* second = robot->NextSiblingElement())
+    fail(path, second->Row(), fmt::format("a second root element <{}>, expected one <robot>", second->Value()));
+  if (std::string(robot->Value()).rfind("xacro:", 0) == 0 || robot->Attribute("xmlns:xacro"))
     fail(path, robot->Row(), "a xacro file: expand it first (xacro arm.urdf.xacro > arm.urdf), then give the .urdf");
   if (std::string(robot->Value()) != "robot")
     fail(path, robot->Row(), fmt::format("root element <{}>, expected <robot>", robot->Value()));
+  check_xacro_free(robot, path);
+  if (const char* n = robot->Attribute("name")) check_name_at(path, robot->Row(), "robot", n);
   Outline o;
   std::map<std::string, std::string> parent_of;    // child link → joint
   std::map<std::string, std::string> parent_link;  // child link → parent link
   for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
-    if (xacro(e)) fail(path, e->Row(), "a xacro element: expand the file with xacro first, then give the .urdf");
     const char* name = e->Attribute("name");
     const std::string tag = e->Value();
+    if ((tag == "link" || tag == "joint") && name) check_name_at(path, e->Row(), tag.c_str(), name);
     if (tag == "link" && name) o.link_row.emplace(name, e->Row());
     if (tag != "joint" || !name) continue;
     o.joint_row.emplace(name, e->Row());
+    check_limit_element(e, name, path);
     const TiXmlElement* child = e->FirstChildElement("child");
     const char* link = child ? child->Attribute("link") : nullptr;
     if (!link) continue;  // urdfdom reports the missing child
@@ -73,16 +183,7 @@ Outline outline(const std::string& xml, const std::string& path) {
     const TiXmlElement* parent = e->FirstChildElement("parent");
     if (parent && parent->Attribute("link")) parent_link.emplace(link, parent->Attribute("link"));
   }
-  // Each link's parent chain must end at a root: a cycle of joints (a link its own ancestor) is a closed loop.
-  for (const auto& [child, joint] : parent_of) {
-    std::string l = child;
-    for (std::size_t steps = 0; parent_link.count(l); ++steps) {
-      l = parent_link.at(l);
-      if (l == child || steps > parent_link.size())
-        fail(path, o.joint_row.at(joint),
-             fmt::format("joint '{}': link '{}' is its own ancestor: a closed loop, expected a tree", joint, child));
-    }
-  }
+  check_acyclic(parent_link, parent_of, o, path);
   return o;
 }
 

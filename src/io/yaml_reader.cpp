@@ -169,20 +169,16 @@ YamlReader YamlReader::from_text(const std::string& text, const std::string& fil
 }
 
 std::string YamlReader::name(const YAML::Node& n, const std::string& path) const {
-  const std::string s = string(n, path);
-  if (s.empty()) fail(n, path, "empty name, expected 1 to 200 characters");
-  if (s.size() > 200) fail(n, path, fmt::format("name of {} bytes, expected at most 200", s.size()));
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f)
-      fail(n, path, fmt::format("name contains the control character 0x{:02x}, expected printable text", u));
-  }
+  std::string s = string(n, path);
+  if (const auto p = util::name_problem(s); !p.empty()) fail(n, path, fmt::format("name {}", p));
   return s;
 }
 
 bool YamlReader::boolean(const YAML::Node& n, const std::string& path) const {
   if (!n.IsScalar()) fail(n, path, "expected true or false");
   const std::string& s = n.Scalar();
+  if (n.Tag() == "!")  // quoted: a string, not a boolean
+    fail(n, path, fmt::format("value '{}' is a quoted string, expected true or false without quotes", s));
   if (s == "true") return true;
   if (s == "false") return false;
   fail(n, path, fmt::format("value '{}' is not a boolean, expected true or false", s));

@@ -1,16 +1,25 @@
 #include "armtraj/optim/optimizer.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "armtraj/util/memory.hpp"
 #include "detail.hpp"
 
 namespace armtraj::optim {
 
 void Settings::validate() const {
-  if (population < 2) throw std::invalid_argument(fmt::format("setting 'population' is {}, expected >= 2", population));
-  if (iterations < 1) throw std::invalid_argument(fmt::format("setting 'iterations' is {}, expected >= 1", iterations));
+  if (population < kMinPopulation || population > kMaxPopulation)
+    throw std::invalid_argument(
+        fmt::format("setting 'population' is {}, expected {} to {}", population, kMinPopulation, kMaxPopulation));
+  if (iterations < 1 || iterations > kMaxIterations)
+    throw std::invalid_argument(
+        fmt::format("setting 'iterations' is {}, expected 1 to {}", iterations, kMaxIterations));
+  if (max_evaluations && *max_evaluations > kMaxEvaluations)
+    throw std::invalid_argument(
+        fmt::format("setting 'max_evaluations' is {}, expected at most {}", *max_evaluations, kMaxEvaluations));
   if (max_evaluations && *max_evaluations < population)
     throw std::invalid_argument(
         fmt::format("setting 'max_evaluations' is {}, expected >= population ({})", *max_evaluations, population));
@@ -21,6 +30,10 @@ std::vector<double> initial_population(const Problem& p, const Settings& s, Rng&
   const std::size_t D = p.dimension(), N = s.population;
   const auto& lo = p.lower();
   const auto& hi = p.upper();
+  if (D != 0 && N > std::numeric_limits<std::size_t>::max() / D / sizeof(double))
+    throw std::invalid_argument(fmt::format("population {} × dimension {} overflows", N, D));
+  util::check_memory(static_cast<double>(N) * static_cast<double>(D) * 8 * 4, "population",
+                     fmt::format("a population of {} in {} dimensions", N, D), "choose a smaller population");
   std::vector<double> X(N * D);
   if (s.init == Initialisation::Uniform) {
     for (std::size_t i = 0; i < N; ++i)

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "armtraj/util/interrupt.hpp"
 
 namespace armtraj::optim {
 
@@ -21,6 +24,10 @@ void Problem::validate() const {
     if (!(lo[i] < hi[i]))
       throw std::invalid_argument(
           fmt::format("bound {}: lower {} >= upper {}, expected lower < upper", i, lo[i], hi[i]));
+    if (!std::isfinite(hi[i] - lo[i]))  // the search moves by fractions of the width: it must be a number
+      throw std::invalid_argument(
+          fmt::format("bound {} is [{}, {}]: its width overflows a double, expected upper - lower < {:g}", i, lo[i],
+                      hi[i], std::numeric_limits<double>::max()));
   }
 }
 
@@ -33,6 +40,7 @@ TimeProblem::TimeProblem(trajectory::TimeObjective objective, std::vector<double
 }
 
 void TimeProblem::evaluate(const double* x, std::size_t count, double* f) const {
+  util::interruption_point();  // once per batch
   const std::size_t d = dimension();
   for (std::size_t i = 0; i < count; ++i) f[i] = obj_(x + i * d);
 }

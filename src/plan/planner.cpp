@@ -10,6 +10,7 @@
 #include "armtraj/error.hpp"
 #include "armtraj/robot/kinematics.hpp"
 #include "armtraj/scheme/spline353.hpp"
+#include "armtraj/util/memory.hpp"
 #include "optim/detail.hpp"
 
 namespace armtraj::plan {
@@ -140,6 +141,15 @@ void check_sample_count(const Task& task, const trajectory::Trajectory& traj, co
         fmt::format("control_period: the {:.6g} s trajectory of {} at {} s per sample needs {:.3g} samples, more than "
                     "max_samples {} (raise the task key max_samples or the control_period)",
                     traj.duration(), who, task.control_period, n, task.max_samples));
+  // Every result keeps its samples and is written as CSV, ROS and end-effector text: ≈ 96 B per sampled value
+  // (measured: 1.03 GB peak for 1.77·10^6 samples of 6 joints and the tool position).
+  constexpr double kBytesPerValue = 96;
+  const double results = static_cast<double>(task.optimizers.size() + (task.baseline_durations.empty() ? 0 : 1));
+  util::check_memory(n * static_cast<double>(task.joints() + 1) * kBytesPerValue * std::max(1.0, results),
+                     "control_period",
+                     fmt::format("sampling the {:.6g} s trajectory of {} every {} s ({:.3g} samples per result)",
+                                 traj.duration(), who, task.control_period, n),
+                     "raise the control_period");
 }
 
 namespace {
@@ -306,7 +316,6 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   if (!task.cartesian.empty()) out.ik_solutions = solve_waypoints(task);
   task.validate();
   const auto& entry = *scheme::find_scheme(task.method);
-  if (entry.synchronized_only) task.mode = Mode::Synchronized;
   out.limits = effective_limits(task);
   out.bound = physical_lower_bound(task);
   out.jerk_bound = jerk_aware_lower_bound(task);

@@ -12,6 +12,7 @@
 #include "armtraj/error.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/scheme/scheme.hpp"
+#include "armtraj/util/names.hpp"
 
 namespace armtraj::plan {
 
@@ -83,6 +84,7 @@ void Task::validate() const {
 }
 
 void Task::check() const {
+  if (const auto p = util::name_problem(name); !p.empty()) throw std::invalid_argument(fmt::format("name: {}", p));
   robot.validate();
   const std::size_t n = joints();
   if (waypoints.size() < 2)
@@ -157,6 +159,15 @@ void Task::check() const {
   if (!s)
     throw std::invalid_argument(
         fmt::format("method: value '{}' is not a method, expected {}", method, scheme::scheme_list()));
+  if (mode == Mode::PerJoint && s->synchronized_only)
+    throw std::invalid_argument(
+        fmt::format("mode: per-joint, but method {} times every joint together; expected mode synchronized (or method "
+                    "spline353 for per-joint timing)",
+                    method));
+  if (allow_wind_up && !s->no_wind_up)
+    throw std::invalid_argument(fmt::format(
+        "wind_up: allow, but method {} has no wind-up guard to lift; expected wind_up forbid (or method smooth)",
+        method));
   if (!s->own_solver && optimizers.empty())
     throw std::invalid_argument(
         fmt::format("optimizers: empty, expected at least one of {}", fmt::join(optim::optimizer_names(), ", ")));

@@ -1,10 +1,13 @@
 #include "armtraj/robot/robot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "armtraj/util/names.hpp"
 
 namespace armtraj::robot {
 
@@ -48,9 +51,23 @@ std::pair<Frame, Frame> dh_split(DhConvention c, bool prismatic, const DhParamet
 }
 }  // namespace
 
+double Robot::reach_bound() const {
+  double r = tool.translation().norm();
+  for (const auto& j : joints) {
+    r += j.placement.translation().norm();
+    if (j.type == JointType::Prismatic) r += std::max(std::abs(j.lower), std::abs(j.upper));
+  }
+  return r;
+}
+
 void Robot::validate() const {
   if (joints.empty()) throw std::invalid_argument("robot has no joints, expected at least 1");
+  if (const auto p = util::name_problem(name); !p.empty())
+    throw std::invalid_argument(fmt::format("robot name: {}", p));
   if (!finite(tool) || !rotation(tool)) throw std::invalid_argument("robot tool frame is not a finite rigid transform");
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    if (const auto p = util::name_problem(joints[i].name); !p.empty())
+      throw std::invalid_argument(fmt::format("joint {} name: {}", i + 1, p));
   for (const auto& j : joints) {
     if (!finite(j.placement) || !rotation(j.placement))
       throw std::invalid_argument(fmt::format("joint '{}': placement is not a finite rigid transform", j.name));
@@ -71,6 +88,10 @@ void Robot::validate() const {
     if (j.max_acceleration) require_positive(j, "max_acceleration", *j.max_acceleration);
     if (j.max_jerk) require_positive(j, "max_jerk", *j.max_jerk);
   }
+  if (reach_bound() > kMaxReach)
+    throw std::invalid_argument(
+        fmt::format("the chain's offsets add up to {:g} m, expected at most {:g} m (a length in the wrong unit?)",
+                    reach_bound(), kMaxReach));
   if (dh && dh->rows.size() != joints.size())
     throw std::invalid_argument(fmt::format("DH table has {} rows for {} joints", dh->rows.size(), joints.size()));
 }

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <fmt/format.h>
+
 namespace armtraj::util {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -16,6 +18,66 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::swap(prev, cur);
   }
   return prev[b.size()];
+}
+
+namespace {
+/// Length of the UTF-8 sequence at s[i] and its code point; 0 when it is not valid UTF-8.
+std::size_t utf8_at(std::string_view s, std::size_t i, char32_t& cp) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+  const unsigned char c = b(0);
+  std::size_t n = 0;
+  if (c < 0x80) {
+    cp = c;
+    return 1;
+  }
+  if (c >= 0xc2 && c <= 0xdf)
+    n = 2, cp = c & 0x1f;
+  else if (c >= 0xe0 && c <= 0xef)
+    n = 3, cp = c & 0x0f;
+  else if (c >= 0xf0 && c <= 0xf4)
+    n = 4, cp = c & 0x07;
+  else
+    return 0;
+  if (i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((b(k) & 0xc0) != 0x80) return 0;
+    cp = (cp << 6) | (b(k) & 0x3f);
+  }
+  const bool overlong = (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000);
+  if (overlong || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return 0;
+  return n;
+}
+}  // namespace
+
+std::string name_problem(std::string_view name) {
+  if (name.empty()) return fmt::format("empty, expected 1 to {} bytes of printable text", kMaxNameBytes);
+  if (name.size() > kMaxNameBytes) return fmt::format("{} bytes long, expected at most {}", name.size(), kMaxNameBytes);
+  for (std::size_t i = 0; i < name.size();) {
+    char32_t cp = 0;
+    const std::size_t n = utf8_at(name, i, cp);
+    if (n == 0)
+      return fmt::format("byte {} (0x{:02x}) is not valid UTF-8, expected printable text", i,
+                         static_cast<unsigned char>(name[i]));
+    if (cp < 0x20 || (cp >= 0x7f && cp <= 0x9f))
+      return fmt::format("contains the control character U+{:04X}, expected printable text", static_cast<unsigned>(cp));
+    i += n;
+  }
+  return {};
+}
+
+void check_name(std::string_view name, const std::string& what) {
+  const std::string problem = name_problem(name);
+  if (problem.empty()) return;
+  std::string shown;  // the name as printable text, at most 40 characters of it
+  for (std::size_t i = 0; i < name.size() && shown.size() < 40; ++i) {
+    const auto u = static_cast<unsigned char>(name[i]);
+    if (u < 0x20 || u >= 0x7f)
+      shown.append(fmt::format("\\x{:02x}", u));
+    else
+      shown.push_back(name[i]);
+  }
+  if (shown.size() >= 40) shown.append("…");
+  throw InputError(fmt::format("{} '{}': {}", what, shown, problem));
 }
 
 std::string or_list(const std::vector<std::string>& n) {

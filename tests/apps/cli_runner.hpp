@@ -2,6 +2,7 @@
 // Runs the armtraj program by an argument vector (fork + exec, no shell) inside a sandbox: a temporary
 // folder the test creates, with its own HOME, removed at the end.
 #include <fcntl.h>
+#include <grp.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -51,8 +52,10 @@ struct CliResult {
 };
 
 struct RunOptions {
-  fs::path cwd;               ///< default: the sandbox's work folder
-  rlim_t max_file_bytes = 0;  ///< RLIMIT_FSIZE in the child (0: unlimited)
+  fs::path cwd;                 ///< default: the sandbox's work folder
+  rlim_t max_file_bytes = 0;    ///< RLIMIT_FSIZE in the child (0: unlimited)
+  rlim_t max_memory_bytes = 0;  ///< RLIMIT_AS in the child (0: unlimited)
+  uid_t user = 0;               ///< run as this user and group id (0: as the test)
 };
 
 inline pid_t spawn(const Sandbox& sb, const std::vector<std::string>& args, const RunOptions& o, const fs::path& out,
@@ -75,6 +78,11 @@ inline pid_t spawn(const Sandbox& sb, const std::vector<std::string>& args, cons
       rlimit rl{o.max_file_bytes, o.max_file_bytes};
       ::setrlimit(RLIMIT_FSIZE, &rl);
     }
+    if (o.max_memory_bytes) {
+      rlimit rl{o.max_memory_bytes, o.max_memory_bytes};
+      ::setrlimit(RLIMIT_AS, &rl);
+    }
+    if (o.user != 0 && (::setgroups(0, nullptr) != 0 || ::setgid(o.user) != 0 || ::setuid(o.user) != 0)) ::_exit(121);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }

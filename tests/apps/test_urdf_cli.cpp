@@ -165,7 +165,7 @@ TEST(UrdfCli, BadUrdfExitsTwoWithOneLineNamingFileAndElement) {
        "<robot name=\"x\">" + ab +
            "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
            "</joint></robot>",
-       "nolimit.urdf: not a valid URDF: Joint [j] is of type REVOLUTE but it does not specify limits",
+       "nolimit.urdf:1: joint 'j': a revolute joint without <limit>",
        {}},
       {"arm.urdf.xacro",
        "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\" name=\"x\"/>",

@@ -165,10 +165,10 @@ TEST(Optimizers, InvalidSettingsThrowNamingTheSetting) {
   };
   Settings s;
   s.population = 1;
-  EXPECT_NE(msg(s).find("'population' is 1, expected >= 2"), std::string::npos);
+  EXPECT_NE(msg(s).find("'population' is 1, expected 2 to 100000"), std::string::npos);
   s = {};
   s.iterations = 0;
-  EXPECT_NE(msg(s).find("'iterations' is 0, expected >= 1"), std::string::npos);
+  EXPECT_NE(msg(s).find("'iterations' is 0, expected 1 to 1000000"), std::string::npos);
   s = {};
   s.max_evaluations = 10;
   EXPECT_NE(msg(s).find("max_evaluations"), std::string::npos);

@@ -8,7 +8,7 @@ robot:
 waypoints:
   joint: [[0, 0], [1, 50], [0.5, 20]]
 limits: {from_robot: true, jerk: [10, 100]}
-mode: per-joint
+mode: synchronized
 method: smooth
 settings: {population: 4, iterations: 2, max_evaluations: 100, init: chaotic}
 search: {min_duration: 0.1, max_duration: 5}

@@ -10,7 +10,9 @@
 ///  - commit() renames each staged file over its previous version (atomic per file) and removes only
 ///    the files that the previous run listed and this run did not write; unknown files are left alone;
 ///  - staging folders of runs that died (their process is gone) are removed; SIGINT/SIGTERM/SIGHUP
-///    remove the staging folder of a live run (install_signal_cleanup()).
+///    remove the staging folder of a live run and the folders it created (install_signal_cleanup());
+///  - concurrent runs (processes) into one folder commit one after the other under an flock(2) on the
+///    folder: each re-reads the marker, so the folder holds the last run's files and its marker lists them.
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -42,9 +44,17 @@ class OutputFolder {
   [[nodiscard]] const std::vector<std::string>& files() const { return files_; }
   /// Moves the staged files into place and records them in the marker.
   void commit();
+  /// For the signal cleanup (registry lock held): removes the staging folder and the new folders of a run
+  /// that has not committed.
+  void release_for_exit() noexcept;
 
  private:
-  void check_name(const std::string& name) const;
+  void resolve(const std::string& dest);
+  void make_destination();
+  static bool is_staging(const std::filesystem::path& entry);
+  /// Whether the marker lists `name` (re-read when a concurrent run may have committed since).
+  bool listed(const std::string& name);
+  void check_name(const std::string& name);
   void write_marker(const std::vector<std::string>& files);
   std::filesystem::path dest_, staging_;
   std::string origin_;

@@ -71,6 +71,10 @@ struct Joint {
   }
 };
 
+/// Longest chain validate() accepts [m]: an arm longer than 10 km is a length in the wrong unit, and with it the
+/// positions written stay far from overflow.
+inline constexpr double kMaxReach = 1e4;
+
 /// A serial arm. Plain data; call validate() before use.
 struct Robot {
   std::string name = "robot";
@@ -81,6 +85,9 @@ struct Robot {
   std::string source = "chain";          ///< how the kinematics were given: "standard"/"modified" (DH), "urdf", "chain"
 
   [[nodiscard]] std::size_t dof() const { return joints.size(); }
+  /// An upper bound of the distance from the base to the end-effector [m]: the lengths of every offset and of
+  /// each prismatic joint's travel, added.
+  [[nodiscard]] double reach_bound() const;
   /// Throws std::invalid_argument naming the joint, the field, the value and what is expected.
   void validate() const;
 };

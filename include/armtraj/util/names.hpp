@@ -63,6 +63,15 @@ E parse_name(std::string_view text, const std::string& field) {
   throw InputError(message, field);
 }
 
+/// The one rule for names from any source (robot and joint names of YAML and URDF files, task names, file
+/// stems): 1 to kMaxNameBytes bytes of valid UTF-8 (no overlong forms, surrogates or code points above
+/// U+10FFFF) without control characters (U+0000–U+001F, U+007F–U+009F). Returns what is wrong ("" when none),
+/// e.g. "contains the control character U+000A, expected printable text".
+inline constexpr std::size_t kMaxNameBytes = 200;
+std::string name_problem(std::string_view name);
+/// Throws InputError "<what> '<name, escaped>': <problem>" when name_problem(name) is not empty.
+void check_name(std::string_view name, const std::string& what);
+
 /// "a, b or c".
 std::string or_list(const std::vector<std::string>& names);
 

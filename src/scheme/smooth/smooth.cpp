@@ -13,6 +13,7 @@
 #include "armtraj/scheme/stop.hpp"
 #include "armtraj/trajectory/jerk_profile.hpp"
 #include "armtraj/trajectory/objective.hpp"
+#include "armtraj/util/interrupt.hpp"
 
 namespace armtraj::scheme {
 
@@ -113,18 +114,24 @@ Solved time_scaled(const Solved& s, double k) {
   return out;
 }
 
+bool within(const Solved& x, const std::vector<trajectory::JointLimits>& limits) {
+  for (std::size_t j = 0; j < x.trajectory.joints(); ++j)
+    for (const auto& seg : x.trajectory.joint(j).segments)
+      if (!trajectory::within_limits(seg, limits[j])) return false;
+  return true;
+}
+
 /// Peaks of profiles that sit on a limit may be an ulp over after conversion to polynomials: the result is slowed
-/// by 1e-12 relative steps until the exact check passes with no tolerance (time scaling keeps the path).
+/// by 1e-12 relative steps until the exact check passes with no tolerance (time scaling keeps the path). A result
+/// still over after 20 steps is a defect, reported (std::logic_error), never returned.
 Solved strictly_within(const Solved& s, const std::vector<trajectory::JointLimits>& limits) {
-  const auto within = [&](const Solved& x) {
-    for (std::size_t j = 0; j < x.trajectory.joints(); ++j)
-      for (const auto& seg : x.trajectory.joint(j).segments)
-        if (!trajectory::within_limits(seg, limits[j])) return false;
-    return true;
-  };
   Solved out = s;
-  for (int attempt = 1; attempt <= 20 && !within(out); ++attempt) out = time_scaled(s, 1 + 1e-12 * attempt * attempt);
-  return out;
+  for (int attempt = 1; attempt <= 20; ++attempt) {
+    if (within(out, limits)) return out;
+    out = time_scaled(s, 1 + 1e-12 * attempt * attempt);
+  }
+  if (within(out, limits)) return out;
+  throw std::logic_error("smooth: the trajectory exceeds a limit after time scaling by 1 + 4e-10");
 }
 
 class Search {
@@ -144,6 +151,7 @@ class Search {
     for (int level = first_level; level <= last_level; ++level) {
       const double h = std::ldexp(1.0, -level);
       for (int sweep = 0; sweep < opt_->sweeps; ++sweep) {
+        util::interruption_point();
         bool improved = false;
         for (std::size_t k = 1; k + 1 < n_; ++k)
           for (std::size_t j = 0; j < nj_; ++j)
@@ -195,6 +203,11 @@ class Search {
   }
 
   [[nodiscard]] double cycle() const { return std::accumulate(T_.begin(), T_.end(), 0.0); }
+  /// The given state that cannot be joined to its neighbouring waypoint when cycle() is infinite: the start's when
+  /// the first segment has no duration, else the end's.
+  [[nodiscard]] const char* unjoinable() const {
+    return T_.empty() || !std::isfinite(T_.front()) ? "start_state" : "end_state";
+  }
 
   /// The trajectory of the current states. A duration a joint's family admits but its exact-duration solve refuses
   /// (an interval end off by rounding) is moved to the next duration all admit, 1e-9, 4e-9, … relative later;
@@ -331,8 +344,10 @@ Smooth::Smooth(Input input, SmoothOptions options) : input_(std::move(input)), o
 Solved Smooth::solve(const SolveContext& context) const {
   Search search(input_, options_);
   if (!std::isfinite(search.cycle()))
-    throw InputError("start_state: a joint cannot join its given start or end state to the neighbouring waypoint",
-                     "start_state");
+    throw InputError(
+        fmt::format("{}: a joint cannot join its given {} state to the neighbouring waypoint", search.unjoinable(),
+                    search.unjoinable() == std::string("start_state") ? "start" : "end"),
+        search.unjoinable());
   Solved out;
   const int levels = options_.levels;
   out.evaluations = search.run(1, levels);
@@ -356,6 +371,9 @@ Solved Smooth::solve(const SolveContext& context) const {
   const bool built = search.build(out);
   if (!input_.start.empty() || !input_.end.empty()) {  // moving ends: no stop baseline, no time scaling
     if (!built) throw std::logic_error("smooth: a synchronized duration was admitted but not built");
+    // Time scaling would change the given end velocities: the exact check must pass as built.
+    if (!within(out, input_.limits))
+      throw std::logic_error("smooth: the trajectory between moving ends exceeds a limit as built");
     return out;
   }
   // Never slower than stopping at every waypoint (the search starts there; this guards rounding in the families,
