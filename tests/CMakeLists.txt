@@ -54,6 +54,13 @@ if(NOT ARMTRAJ_SANITIZE)
   set_tests_properties(Install.FindPackageAndLink PROPERTIES TIMEOUT 1500 DEPENDS "")
 endif()
 
+# The signal and concurrency loops on results folders, short (`make soak` runs 1,000 signals and 200 race rounds).
+if(NOT ARMTRAJ_SANITIZE)
+  add_test(NAME Soak.OutputFoldersShort
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak/output_folders.sh 40 10 $<TARGET_FILE:armtraj_cli>)
+  set_tests_properties(Soak.OutputFoldersShort PROPERTIES TIMEOUT 900)
+endif()
+
 # The long run of the state-to-state solver (`make soak`, not a ctest).
 add_executable(armtraj_soak_jerk soak/jerk_profile_soak.cpp)
 target_link_libraries(armtraj_soak_jerk PRIVATE armtraj::armtraj fmt::fmt)

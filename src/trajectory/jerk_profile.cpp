@@ -376,7 +376,12 @@ void JerkSegment::evaluate() {
     Member prev_b;
     for (std::size_t i = 0; i <= kTurns; ++i) {
       const Member m = member_one_sign(A_ * (2.0 * static_cast<double>(i) / kTurns - 1));
-      if (i > 0 && crosses(prev_b, m) && n_one_sign_ < one_sign_.size()) {
+      // d(am) is continuous whatever the shape: a root may lie between members whose velocity leaves the allowed
+      // band (monotone mode: dips below 0) and still be a valid member itself.
+      const double tol = 1e-13 * std::max(1.0, D_), fa = prev_b.d - D_, fb = m.d - D_;
+      const bool brackets =
+          std::isfinite(fa) && std::isfinite(fb) && ((fa < -tol && fb > tol) || (fa > tol && fb < -tol));
+      if (i > 0 && brackets && n_one_sign_ < one_sign_.size()) {
         const Member r = member_one_sign(root(prev_b, m));
         if (r.valid) one_sign_[n_one_sign_++] = r;
       }

@@ -129,21 +129,33 @@ TEST(Smooth, RandomTasksOfBothDistributionsAreSound) {
     }
 }
 
+// Same input, same bytes: without wind-up the method draws nothing (the seed changes nothing); with wind-up allowed
+// it scatters seeded starting states, so the same seed gives the same bytes and the seed is what decides.
 TEST(Smooth, SameInputSameBytes) {
+  const auto same = [](const scheme::Solved& a, const scheme::Solved& b) {
+    if (a.durations != b.durations || a.evaluations != b.evaluations) return false;
+    for (std::size_t j = 0; j < a.trajectory.joints(); ++j) {
+      const auto &sa = a.trajectory.joint(j).segments, &sb = b.trajectory.joint(j).segments;
+      if (sa.size() != sb.size()) return false;
+      for (std::size_t i = 0; i < sa.size(); ++i)
+        if (sa[i].c != sb[i].c || sa[i].duration != sb[i].duration) return false;
+    }
+    return true;
+  };
   auto t = plan::random_smooth_task(77, plan::StudyDistribution::Paper);
   const auto a = solve(t);
-  t.settings.seed = 12345;  // the method draws nothing: no seed, no clock decides its result
-  const auto b = solve(t);
-  ASSERT_EQ(a.durations, b.durations);
-  ASSERT_EQ(a.evaluations, b.evaluations);
-  for (std::size_t j = 0; j < a.trajectory.joints(); ++j) {
-    const auto &sa = a.trajectory.joint(j).segments, &sb = b.trajectory.joint(j).segments;
-    ASSERT_EQ(sa.size(), sb.size());
-    for (std::size_t i = 0; i < sa.size(); ++i) {
-      ASSERT_EQ(sa[i].c, sb[i].c);
-      ASSERT_EQ(sa[i].duration, sb[i].duration);
-    }
+  t.settings.seed = 12345;
+  EXPECT_TRUE(same(a, solve(t))) << "without wind-up no seed decides the result";
+  t.allow_wind_up = true;
+  int differs = 0;
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    t.settings.seed = seed;
+    const auto w = solve(t);
+    EXPECT_TRUE(same(w, solve(t))) << "seed " << seed << ": the seeded wind-up search gives the same bytes";
+    t.settings.seed = seed + 100;
+    differs += !same(w, solve(t));
   }
+  EXPECT_GT(differs, 0) << "the wind-up search never depends on its seed: the seeded path did not run";
 }
 
 TEST(Smooth, MovingStartAndEndStatesAreKept) {

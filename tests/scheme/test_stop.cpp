@@ -11,6 +11,7 @@
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/trajectory/scurve.hpp"
 #include "support.hpp"
+#include "trajectory_checks.hpp"
 
 using namespace armtraj;
 
@@ -99,9 +100,11 @@ TEST(JerkAwareBound, NoSchemeBeatsItOnRandomTasks) {
   EXPECT_GT(planned, test::cases(40)) << "most draws must plan, or the bound is not compared with anything";
 }
 
-// The smooth method returns the stop trajectory whenever stopping at every waypoint is faster, so it is never slower
-// than the stop baseline (on tasks drawn as in docs/method.md §9's study it often was before).
-TEST(Smooth, NeverSlowerThanStoppingAtEveryWaypoint) {
+// The smooth method returns the stop trajectory whenever stopping at every waypoint is faster, so its cycle is never
+// above the stop baseline's by construction; what can fail is the soundness of what it returns: dense samples
+// within the limits, C2, every waypoint at its time (independent of the exact check), and a cycle no shorter than
+// the jerk-aware bound.
+TEST(Smooth, NeverSlowerThanStopAndSoundByDenseSampling) {
   std::mt19937_64 g(21);
   int fallbacks = 0;
   for (int c = 0; c < std::max(2, test::cases(8)); ++c) {
@@ -110,10 +113,13 @@ TEST(Smooth, NeverSlowerThanStoppingAtEveryWaypoint) {
     const auto stop = plan::run_plan(t);
     t.method = "smooth";
     const auto smooth = plan::run_plan(t);
-    ASSERT_TRUE(smooth.results.front().within_limits) << "case " << c;
-    EXPECT_LE(smooth.results.front().total_time, stop.results.front().total_time * (1 + 1e-9)) << "case " << c;
-    EXPECT_GE(smooth.results.front().total_time, smooth.jerk_bound.cycle * (1 - 1e-12)) << "case " << c;
-    fallbacks += smooth.results.front().total_time == stop.results.front().total_time;
+    const auto& r = smooth.results.front();
+    ASSERT_TRUE(r.within_limits) << "case " << c;
+    test::expect_samples_within(r.trajectory, smooth.limits);
+    test::expect_c2_and_waypoints(r.trajectory, t.waypoints, r.joints.front().segment_times);
+    EXPECT_LE(r.total_time, stop.results.front().total_time * (1 + 1e-9)) << "case " << c;
+    EXPECT_GE(r.total_time, smooth.jerk_bound.cycle * (1 - 1e-12)) << "case " << c;
+    fallbacks += r.total_time == stop.results.front().total_time;
   }
   RecordProperty("stop_chosen", fallbacks);
 }

@@ -7,6 +7,9 @@
 // durations. A case passes when every profile reaches the target state within 1e-8, keeps every limit within 1e-12
 // relative on the exact peaks of its cubic pieces, lasts what was asked within 1e-12 relative, stays between the end
 // positions in monotone mode, and when a duration is refused exactly where the family's duration intervals say so.
+// Refusals are checked against what is known without the solver: between two rests every duration from the minimum
+// on exists (time scaling), and in monotone mode "no motion" is wrong when the free family's fastest member is itself
+// monotone or the ends are two rests.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -69,6 +72,20 @@ inline std::string check_profile(const trajectory::Profile& p, const trajectory:
   return {};
 }
 
+/// Whether the velocity of `p` keeps the sign `dir` with a margin: ≥ 0 at the profile's two ends, ≥ 1e-6·V
+/// inside (401 samples per cubic piece). A member that comes within 1e-6·V of 0 inside lies on the family's
+/// boundary; it is not taken as proof that a monotone motion exists.
+inline bool keeps_sign(const trajectory::Profile& p, double dir, double V) {
+  std::vector<trajectory::Segment> segs;
+  p.append_segments(segs);
+  for (std::size_t k = 0; k < segs.size(); ++k)
+    for (int i = 0; i <= 400; ++i) {
+      const bool end = (k == 0 && i == 0) || (k + 1 == segs.size() && i == 400);
+      if (dir * segs[k].velocity(segs[k].duration * i / 400.0) < (end ? 0 : 1e-6 * V)) return false;
+    }
+  return true;
+}
+
 inline JerkCaseResult jerk_profile_case(std::uint64_t seed) {
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0, 1);
@@ -107,6 +124,22 @@ inline JerkCaseResult jerk_profile_case(std::uint64_t seed) {
       r.ok = false;
       r.failure = what + ": no motion found for states that are not doomed";
     }
+    // In monotone mode a second algorithm answers: when the free family's fastest member happens to be monotone
+    // (its velocity keeps the sign of the motion and it stays between the end positions), a monotone motion exists and
+    // "none" is wrong; so is "none" between two rests at different positions (an S-curve always joins them).
+    if (monotone && seg.status() == trajectory::ProfileStatus::NoMotion) {
+      const trajectory::JerkSegment free(from, to, lim, false);
+      const bool rests = from.v == 0 && from.a == 0 && to.v == 0 && to.a == 0 && D != 0;
+      // a velocity of 0 at an end with the acceleration pointing backwards is a reversal however short
+      const bool ends_forward = (from.v != 0 || s * from.a >= 0) && (to.v != 0 || s * to.a <= 0);
+      const bool free_monotone = free.status() == trajectory::ProfileStatus::Ok && keeps_sign(free.fastest(), s, V);
+      if (rests || (D != 0 && ends_forward && free_monotone &&
+                    check_profile(free.fastest(), to, lim, true, free.min_duration()).empty())) {
+        r.ok = false;
+        r.failure = what + (rests ? ": no monotone motion between two rests"
+                                  : ": no monotone motion, but the free family's fastest member is monotone");
+      }
+    }
     return r;
   }
   if (seg.status() != trajectory::ProfileStatus::Ok) {
@@ -115,6 +148,7 @@ inline JerkCaseResult jerk_profile_case(std::uint64_t seed) {
     return r;
   }
   const double tmin = seg.min_duration();
+  const bool rest_to_rest = from.v == 0 && from.a == 0 && to.v == 0 && to.a == 0;
   std::string f = check_profile(seg.fastest(), to, lim, monotone, tmin);
   const double stretch[3] = {0, 0.5 * u(g), 5 * u(g)};
   for (int i = 0; i < 3 && f.empty(); ++i) {
@@ -125,6 +159,8 @@ inline JerkCaseResult jerk_profile_case(std::uint64_t seed) {
       f = check_profile(p, to, lim, monotone, T);
     else if (seg.admits(T))
       f = fmt::format("duration {} admitted but refused: {}", T, trajectory::name(st));
+    else if (rest_to_rest && !std::isfinite(lim.lower))  // time scaling slows any rest-to-rest motion: never refused
+      f = fmt::format("duration {} refused between two rests: {}", T, trajectory::name(st));
     if (!f.empty()) f = fmt::format("duration {} (min {}): {}", T, tmin, f);
   }
   if (!f.empty()) {

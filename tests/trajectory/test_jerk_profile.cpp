@@ -1,6 +1,6 @@
 // The third-order state-to-state solver: 10^5 random cases (tests/trajectory/jerk_profile_cases.hpp), rest-to-rest
 // against the closed form of trajectory/scurve.hpp (an independent derivation), and the duration intervals against
-// members built by hand.
+// members built by hand (a cruise at the velocity limit, the second-order trapezoid and triangle).
 #include <cmath>
 #include <limits>
 #include <random>
@@ -73,4 +73,32 @@ TEST(JerkProfile, BadInputHasAStatus) {
             trajectory::ProfileStatus::InvalidLimits);
   EXPECT_EQ(trajectory::JerkSegment({0, 0, 0}, {std::nan(""), 0, 0}, test::limits(1, 1, 10)).status(),
             trajectory::ProfileStatus::InvalidState);
+}
+
+// Members built by hand. A start and an end cruising at the velocity limit D apart: nothing is faster than cruising,
+// so the family starts at D / V exactly, and its fastest member is that cruise. With J = ∞ between rests the family
+// starts at the trapezoid's D/V + V/A (or the triangle's 2√(D/A)) and admits every longer duration.
+TEST(JerkProfile, DurationIntervalsStartAtMembersBuiltByHand) {
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int c = 0; c < test::cases(500); ++c) {
+    const double V = 0.2 + 3 * u(g), A = 0.5 + 8 * u(g), J = 2 + 80 * u(g), D = 0.05 + 3 * u(g);
+    const trajectory::JerkSegment cruise({0, V, 0}, {D, V, 0}, test::limits(V, A, J), true);
+    ASSERT_EQ(cruise.status(), trajectory::ProfileStatus::Ok) << c;
+    EXPECT_NEAR(cruise.min_duration(), D / V, 1e-9 * (1 + D / V)) << c;
+    ASSERT_GE(cruise.intervals(), 1u);
+    EXPECT_NEAR(cruise.interval(0)[0], D / V, 1e-9 * (1 + D / V)) << c;
+    std::vector<trajectory::Segment> segs;
+    cruise.fastest().append_segments(segs);
+    for (const auto& s : segs)
+      for (double x : {0.0, 0.5 * s.duration, s.duration}) EXPECT_NEAR(s.velocity(x), V, 1e-9) << c;
+
+    const double inf = std::numeric_limits<double>::infinity();
+    const trajectory::JerkSegment second({0, 0, 0}, {D, 0, 0}, test::limits(V, A, inf), false);
+    ASSERT_EQ(second.status(), trajectory::ProfileStatus::Ok) << c;
+    const double by_hand = D >= V * V / A ? D / V + V / A : 2 * std::sqrt(D / A);
+    EXPECT_NEAR(second.min_duration(), by_hand, 1e-9 * by_hand) << c;
+    for (double k : {1.0 + 1e-6, 1.5, 7.0}) EXPECT_TRUE(second.admits(by_hand * k)) << c << " × " << k;
+    EXPECT_FALSE(second.admits(by_hand * (1 - 1e-6))) << c;
+  }
 }

@@ -1,4 +1,8 @@
 // The time objective: exact check agrees with dense sampling; +∞ / penalty behaviour.
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "armtraj/trajectory/multipoint.hpp"
@@ -64,16 +68,39 @@ TEST(TimeObjective, PenaltyModeIsFiniteAndAboveTheTotal) {
   EXPECT_EQ(inf(good), 12.0);
 }
 
+// Problem-structure note 2 against the trajectory itself: at the bound the end cubic, sampled densely, touches its
+// velocity or acceleration limit, and 0.1 % faster it breaks one — on random waypoints, limits and other durations.
 TEST(TimeObjective, LowerBoundsAreTight) {
-  // Problem-structure note 2: t1 ≥ max(3|Δ1|/v, √(6|Δ1|/a)); at that bound the end cubic touches a limit.
-  JointLimits lim;
-  lim.max_velocity = 1.5;
-  lim.max_acceleration = 2;
-  TimeObjective obj({{0, 1, 1.5, 0.5}}, {lim});
-  const auto lb = obj.duration_lower_bounds();
-  EXPECT_DOUBLE_EQ(lb[0], std::max(3 * 1 / 1.5, std::sqrt(6 * 1 / 2.0)));
-  EXPECT_DOUBLE_EQ(lb[2], std::max(3 * 1 / 1.5, std::sqrt(6 * 1 / 2.0)));
-  EXPECT_EQ(lb[1], 0.0);
+  std::mt19937_64 g(67);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int c = 0; c < armtraj::test::cases(200); ++c) {
+    const std::size_t n = 4 + static_cast<std::size_t>(c % 3);
+    std::vector<double> q(n);
+    for (auto& x : q) x = 4 * u(g) - 2;
+    JointLimits lim;
+    lim.max_velocity = 0.2 + 3 * u(g);
+    lim.max_acceleration = 0.2 + 6 * u(g);
+    const TimeObjective obj({q}, {lim});
+    const auto lb = obj.duration_lower_bounds();
+    for (const std::size_t k : {std::size_t{0}, n - 2}) {
+      std::vector<double> t(n - 1);
+      for (auto& x : t) x = 0.5 + 4 * u(g);
+      const auto peak = [&](double Tk) {  // max(|v|/V, |a|/A) of segment k by 4001 samples
+        t[k] = Tk;
+        const Segment s = multipoint_segment(q.data(), t.data(), n, k);
+        double r = 0;
+        for (int i = 0; i <= 4000; ++i) {
+          const double x = s.duration * i / 4000.0;
+          r = std::max(
+              {r, std::abs(s.velocity(x)) / lim.max_velocity, std::abs(s.acceleration(x)) / lim.max_acceleration});
+        }
+        return r;
+      };
+      const double at = peak(lb[k]), faster = peak(lb[k] * (1 - 1e-3));
+      EXPECT_NEAR(at, 1.0, 1e-6) << "case " << c << " segment " << k << ": touches a limit at the bound";
+      EXPECT_GT(faster, 1.0 + 1e-4) << "case " << c << " segment " << k << ": breaks one below it";
+    }
+  }
 }
 
 TEST(TimeObjective, RejectsBadInput) {
