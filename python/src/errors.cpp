@@ -23,9 +23,12 @@ std::vector<double> per_joint(const Limit& x, std::size_t n, const char* what) {
   const bool scalar = (!PySequence_Check(p) && PyNumber_Check(p)) ||
                       (py::isinstance<py::array>(x.value) && x.value.attr("ndim").cast<int>() == 0);
   if (scalar) return std::vector<double>(n, PyFloat_AsDouble(p));
-  if (a.ndim() != 1 || static_cast<std::size_t>(a.size()) != n)
-    throw InputError(std::string(what) + ": " + std::to_string(a.size()) + " values in " + std::to_string(a.ndim()) +
-                     " dimensions, expected " + std::to_string(n) + " (one per joint) or one number");
+  if (a.ndim() != 1)
+    throw InputError(std::string(what) + ": a " + std::to_string(a.ndim()) + "-D array, expected " +
+                     std::to_string(n) + " values (one per joint) or one number");
+  if (static_cast<std::size_t>(a.size()) != n)
+    throw InputError(std::string(what) + ": " + std::to_string(a.size()) + " values, expected " + std::to_string(n) +
+                     " (one per joint) or one number");
   return {a.data(), a.data() + a.size()};
 }
 
