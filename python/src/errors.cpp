@@ -24,8 +24,8 @@ std::vector<double> per_joint(const Limit& x, std::size_t n, const char* what) {
                       (py::isinstance<py::array>(x.value) && x.value.attr("ndim").cast<int>() == 0);
   if (scalar) return std::vector<double>(n, PyFloat_AsDouble(p));
   if (a.ndim() != 1)
-    throw InputError(std::string(what) + ": a " + std::to_string(a.ndim()) + "-D array, expected " +
-                     std::to_string(n) + " values (one per joint) or one number");
+    throw InputError(std::string(what) + ": a " + std::to_string(a.ndim()) + "-D array, expected " + std::to_string(n) +
+                     " values (one per joint) or one number");
   if (static_cast<std::size_t>(a.size()) != n)
     throw InputError(std::string(what) + ": " + std::to_string(a.size()) + " values, expected " + std::to_string(n) +
                      " (one per joint) or one number");
@@ -36,7 +36,9 @@ std::vector<std::vector<double>> to_rows(const py::handle& x, const char* what) 
   auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
   if (!a || a.ndim() != 2) throw py::value_error(std::string(what) + ": expected a 2-D array (rows × columns)");
   std::vector<std::vector<double>> rows(static_cast<std::size_t>(a.shape(0)));
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) rows[i].assign(a.data(i, 0), a.data(i, 0) + a.shape(1));
+  const py::ssize_t n = a.shape(1);  // pointer arithmetic, not a.data(i, 0): a row may be empty
+  for (py::ssize_t i = 0; i < a.shape(0); ++i)
+    rows[static_cast<std::size_t>(i)].assign(a.data() + i * n, a.data() + (i + 1) * n);
   return rows;
 }
 

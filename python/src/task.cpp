@@ -18,9 +18,7 @@ std::vector<std::vector<double>> rows_of(const Array& a, const char* what, py::s
   if (a.ndim() != 2 || (columns >= 0 && a.shape(1) != columns))
     throw py::value_error(std::string(what) + ": expected a 2-D array" +
                           (columns >= 0 ? " of " + std::to_string(columns) + " columns" : std::string()));
-  std::vector<std::vector<double>> rows(static_cast<std::size_t>(a.shape(0)));
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) rows[i].assign(a.data(i, 0), a.data(i, 0) + a.shape(1));
-  return rows;
+  return to_rows(a, what);
 }
 
 /// start= / end=: per joint (velocity [rad/s or m/s], acceleration [rad/s² or m/s²]), shape (dof, 2).

@@ -47,12 +47,32 @@ Phases phases(double D, double V, double A, double J) {
 }
 }  // namespace
 
+/// The S-curve's (bang-bang's without a jerk limit) minimal time, computed as if nothing underflowed.
+double scurve_time(double D, double V, double A, double J) {
+  if (!std::isfinite(J)) return D >= V * V / A ? D / V + V / A : 2 * std::sqrt(D / A);
+  const auto p = phases(D, V, A, J);
+  return 4 * p.jerk_time + 2 * p.plateau_time + p.cruise_time;
+}
+
+/// A distance so small (subnormal) that the S-curve underflows: its time rounds to 0, or its peak velocity to 0 and
+/// its cruise to D/0 = ∞.
+bool underflows(double D, double V, double A, double J) {
+  const double t = scurve_time(D, V, A, J);
+  const auto p = phases(D, V, A, J);
+  return !(t > 0) || !std::isfinite(t) || !(p.peak_vel > 0) || !std::isfinite(D / p.peak_vel);
+}
+
+/// The quintic smoothstep q0 + D·(10τ³ − 15τ⁴ + 6τ⁵), τ = t/T, peaks at 15/8·D/T, 10/√3·D/T², 60·D/T³:
+/// the shortest T that keeps all three within V, A, J (used only where the S-curve underflows), and at least
+/// 1e-60 s so that the polynomial's coefficients (D/T⁵) are representable doubles.
+double smoothstep_time(double D, double V, double A, double J) {
+  return std::max({15.0 / 8.0 * D / V, std::sqrt(10 / std::sqrt(3.0) * D / A), std::cbrt(60 * D / J), 1e-60});
+}
+
 double rest_to_rest_time(double distance, double V, double A, double J) {
   const double D = std::abs(distance);
   if (D == 0) return 0;
-  if (!std::isfinite(J)) return D >= V * V / A ? D / V + V / A : 2 * std::sqrt(D / A);  // bang-bang
-  const auto p = phases(D, V, A, J);
-  return 4 * p.jerk_time + 2 * p.plateau_time + p.cruise_time;
+  return underflows(D, V, A, J) ? smoothstep_time(D, V, A, J) : scurve_time(D, V, A, J);
 }
 
 std::vector<Segment> rest_to_rest(double q0, double distance, double duration, double V, double A, double J) {
@@ -65,6 +85,13 @@ std::vector<Segment> rest_to_rest(double q0, double distance, double duration, d
     s.c = {q0, 0, 0, 0, 0, 0};
     s.duration = duration;
     return {s};
+  }
+  if (underflows(D, V, A, J)) {  // a subnormal distance: the quintic smoothstep
+    const double T = duration, d = sign * D;
+    Segment seg;
+    seg.c = {q0, 0, 0, 10 * d / (T * T * T), -15 * d / (T * T * T * T), 6 * d / (T * T * T * T * T)};
+    seg.duration = duration;
+    return {seg};
   }
   const auto p = phases(D, V, A, J);
   const double s = duration / tmin;  // time scaling: durations × s, jerk / s³

@@ -66,7 +66,7 @@ for ((i = 0; i < signals; i++)); do
     if [ "$sig" != KILL ] && [ ! -f new/a/b/.armtraj-results ]; then
       echo "signal $sig left new folders without results"; left_new=$((left_new + 1))
     fi
-    rm -rf new
+    rm -rf new 2>/dev/null || { sleep 1; rm -rf new 2>/dev/null || true; }  # a SIGKILLed run's gnuplot may still draw
   fi
 done
 "$cli" plan --quiet --no-plots --optimizer gkso --out res

@@ -85,3 +85,30 @@ TEST(SCurve, MinimalTimeMatchesTheClosedFormsOfItsLimitingCases) {
   EXPECT_NEAR(rest_to_rest_time(2.97, 1.5, 2, 20), 2.83, 1e-12);
   EXPECT_THROW((void)rest_to_rest(0, 1, 0.5 * rest_to_rest_time(1, 1, 1, 1), 1, 1, 1), std::invalid_argument);
 }
+
+// Robustness round two (found by Hypothesis through Python): a subnormal distance underflowed the S-curve's peak
+// velocity to 0 and its cruise to D/0 = ∞. It now takes the quintic smoothstep: finite, exact at the target, within
+// every limit (dense samples), for finite and infinite jerk limits.
+TEST(SCurve, SubnormalDistancesGiveFiniteMotionsThatArrive) {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double D : {5e-324, -5e-324, 1e-320, -3e-310}) {
+    for (double J : {20.0, 1e9, inf}) {
+      const double V = 1.5, A = 2, T = armtraj::trajectory::rest_to_rest_time(D, V, A, J);
+      ASSERT_TRUE(std::isfinite(T) && T > 0) << D << " J " << J << ": " << T;
+      for (double duration : {T, 1e-9}) {
+        const auto segs = armtraj::trajectory::rest_to_rest(0.0, D, duration, V, A, J);
+        double total = 0;
+        for (const auto& s : segs) {
+          total += s.duration;
+          for (int i = 0; i <= 100; ++i) {
+            const double t = s.duration * i / 100;
+            EXPECT_LE(std::abs(s.velocity(t)), V);
+            EXPECT_LE(std::abs(s.acceleration(t)), A * (1 + 1e-12));
+          }
+        }
+        EXPECT_TRUE(std::isfinite(total));
+        EXPECT_EQ(segs.back().position(segs.back().duration), D) << D << " J " << J;
+      }
+    }
+  }
+}
