@@ -62,8 +62,8 @@ bool underflows(double D, double V, double A, double J) {
   return !(t > 0) || !std::isfinite(t) || !(p.peak_vel > 0) || !std::isfinite(D / p.peak_vel);
 }
 
-/// The quintic smoothstep q0 + D·(10τ³ − 15τ⁴ + 6τ⁵), τ = t/T, peaks at 15/8·D/T, 10/√3·D/T², 60·D/T³:
-/// the shortest T that keeps all three within V, A, J (used only where the S-curve underflows), and at least
+/// The quintic smoothstep q0 + D·(10τ³ − 15τ⁴ + 6τ⁵), τ = t/T, peaking at 15/8·D/T, 10/√3·D/T²,
+/// 60·D/T³: the shortest T that keeps all three within V, A, J (used only where the S-curve underflows), and at least
 /// 1e-60 s so that the polynomial's coefficients (D/T⁵) are representable doubles.
 double smoothstep_time(double D, double V, double A, double J) {
   return std::max({15.0 / 8.0 * D / V, std::sqrt(10 / std::sqrt(3.0) * D / A), std::cbrt(60 * D / J), 1e-60});
