@@ -117,7 +117,8 @@ class Plan:
 
 def plan(task: Task, optimizer: str | None = None, mode: str | None = None, method: str | None = None,
          seed: int | None = None, wind_up: str | None = None) -> Plan:
-    """Plans `task` (the GIL is released while C++ plans). optimizer: one registered name, "all" or None (the
+    """Plans `task` (on a worker thread, the GIL released; Ctrl-C stops it at its next batch of evaluations and
+    raises KeyboardInterrupt). optimizer: one registered name, "all" or None (the
     task's list); mode: "synchronized" | "per-joint"; method: "spline353" | "smooth" | "bspline" | "stop"; seed
     overrides the task's; wind_up: "forbid" | "allow" (smooth) overrides the task's. Raises InputError (a
     ValueError) with the same message as `armtraj plan`; ValueError / OverflowError for an out-of-range seed."""
