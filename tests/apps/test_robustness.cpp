@@ -363,6 +363,8 @@ TEST(Robustness13_Permissions, AFolderWithoutSearchPermissionIsAnInputError) {
   fs::permissions(err, fs::perms::all);
   for (const char* dest : {"locked/res", "locked"}) {
     const CliResult r = finish(spawn(sb, {"plan", "--quiet", "--no-plots", "--out", dest}, o, out, err), out, err);
+    if (o.user && (r.code == 127 || r.code == 121 || r.code == 120))
+      GTEST_SKIP() << "the program or the sandbox cannot be reached as user " << o.user << " (exit " << r.code << ")";
     expect_input_error(r, std::string("--out ") + dest);
   }
   fs::permissions(sb.work() / "locked", fs::perms::all);
