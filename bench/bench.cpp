@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "armtraj/io/robot_file.hpp"
+#include "armtraj/io/urdf_file.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/planner.hpp"
@@ -276,5 +277,21 @@ static void BM_AnalyticIK(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(robot::analytic_ik(kin, T));
 }
 BENCHMARK(BM_AnalyticIK)->Unit(benchmark::kMicrosecond);
+
+// URDF import of a chain of N revolute joints (parse, outline checks, urdfdom, chain): linear in N since the loop
+// check walks each link once (robustness class 8: 20,000 joints took 55 s before). Compare the ratio of N = 20,000
+// to N = 2,000 (≈ 10 when linear).
+static void BM_UrdfLongChain(benchmark::State& st) {
+  const auto n = static_cast<int>(st.range(0));
+  std::string xml = "<robot name=\"r\"><link name=\"l0\"/>";
+  for (int i = 0; i < n; ++i)
+    xml += "<link name=\"l" + std::to_string(i + 1) + "\"/><joint name=\"j" + std::to_string(i + 1) +
+           "\" type=\"revolute\"><parent link=\"l" + std::to_string(i) + "\"/><child link=\"l" +
+           std::to_string(i + 1) +
+           "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>";
+  xml += "</robot>";
+  for (auto _ : st) benchmark::DoNotOptimize(io::load_urdf_text(xml, "chain.urdf"));
+}
+BENCHMARK(BM_UrdfLongChain)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

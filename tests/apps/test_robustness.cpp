@@ -267,7 +267,7 @@ TEST(Robustness06_Streams, AFullStderrOrStdoutNeverAbortsAndAFullStdoutIsAnError
   EXPECT_NE(slurp(err).find("cannot write the standard output"), std::string::npos) << slurp(err);
 }
 
-// ---- 8. the loop check is linear: a 20,000-joint chain loads (bench BM_UrdfLongChain measures it) ----
+// ---- 8. the loop check is linear: a 20,000-joint chain loads (bench BM_UrdfLongChain measures the time) ----
 TEST(Robustness08_LoopCheck, ALongChainLoadsAndALoopAtItsEndIsFound) {
   Sandbox sb;
   const auto chain = [](int n, bool loop) {
