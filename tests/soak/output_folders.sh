@@ -19,7 +19,7 @@ export HOME="$work"
 fail=0 hangs=0 left_new=0
 check() {  # $1: the pid whose staging folder must be gone ("" when none)
   [ "$(cat res/mine.txt)" = "the user's own file" ] || { echo "user file lost"; return 1; }
-  python3 - "$1" <<'PY' || return 1
+  /usr/bin/python3 - "$1" <<'PY' || return 1
 import json, os, sys
 files = json.load(open("res/.armtraj-results"))["files"]
 for f in files:
@@ -60,6 +60,7 @@ for ((i = 0; i < signals; i++)); do
   kill -s "$sig" "$pid" 2>/dev/null || true
   wait_bounded "$pid" || hangs=$((hangs + 1))
   by_signal[$sig]=$((by_signal[$sig] + 1))
+  if (( (i + 1) % 100 == 0 )); then echo "signal loop: $((i + 1)) runs, $hangs hangs, $fail inconsistent ($(date +%T))"; fi
   if [ "$dest" = res ]; then
     if [ "$sig" = KILL ]; then check "" || fail=$((fail + 1)); else check "$pid" || fail=$((fail + 1)); fi
   elif [ -e new ]; then
