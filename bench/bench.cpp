@@ -286,8 +286,7 @@ static void BM_UrdfLongChain(benchmark::State& st) {
   std::string xml = "<robot name=\"r\"><link name=\"l0\"/>";
   for (int i = 0; i < n; ++i)
     xml += "<link name=\"l" + std::to_string(i + 1) + "\"/><joint name=\"j" + std::to_string(i + 1) +
-           "\" type=\"revolute\"><parent link=\"l" + std::to_string(i) + "\"/><child link=\"l" +
-           std::to_string(i + 1) +
+           "\" type=\"revolute\"><parent link=\"l" + std::to_string(i) + "\"/><child link=\"l" + std::to_string(i + 1) +
            "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>";
   xml += "</robot>";
   for (auto _ : st) benchmark::DoNotOptimize(io::load_urdf_text(xml, "chain.urdf"));

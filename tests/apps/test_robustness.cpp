@@ -335,7 +335,9 @@ TEST(Robustness12_NewFolders, EachSignalDuringAWriteIntoNewFoldersLeavesNoFolder
     ::kill(pid, sig);
     const int st = wait_within(pid, 5.0);
     ASSERT_NE(st, -1) << "no exit within 5 s of signal " << sig;
-    if (WIFEXITED(st) && WEXITSTATUS(st) == 0) {  // finished first: clean up for the next signal
+    // finished first, or the signal came while the files moved into place (the commit completes first): the
+    // results are there; clean up for the next signal
+    if ((WIFEXITED(st) && WEXITSTATUS(st) == 0) || fs::exists(sb.work() / "a/b/c/.armtraj-results")) {
       fs::remove_all(sb.work() / "a");
       continue;
     }
