@@ -395,8 +395,9 @@ void OutputFolder::commit() {
   const FolderLock folder_lock(dest_);  // one run at a time reads the marker and moves its files in
   std::error_code ec;
   previous_ = fs::exists(dest_ / kMarker, ec) ? read_marker(dest_ / kMarker, origin_) : std::vector<std::string>{};
-  for (const auto& f : files_)  // a file that appeared meanwhile and is not armtraj's
-    if (fs::exists(fs::symlink_status(dest_ / f, ec)) && !listed(f))
+  for (const auto& f : files_)  // a file that appeared meanwhile and is not armtraj's (previous_ is current here)
+    if (fs::exists(fs::symlink_status(dest_ / f, ec)) &&
+        std::find(previous_.begin(), previous_.end(), f) == previous_.end())
       throw InputError(
           fmt::format("{}: {} exists and was not written by armtraj; move it away or choose another folder", origin_,
                       (dest_ / f).string()));

@@ -280,8 +280,12 @@ double JerkSegment::root(Member lo, Member hi) const {
 
 /// True when d − D changes sign strictly between a and b (a member at a root, |d − D| ≤ 1e-13·D, does not).
 bool JerkSegment::crosses(const Member& a, const Member& b) const {
+  return a.shape_ok && b.shape_ok && straddles(a, b);
+}
+
+bool JerkSegment::straddles(const Member& a, const Member& b) const {
   const double tol = 1e-13 * std::max(1.0, D_), fa = a.d - D_, fb = b.d - D_;
-  return a.shape_ok && b.shape_ok && ((fa < -tol && fb > tol) || (fa > tol && fb < -tol));
+  return (fa < -tol && fb > tol) || (fa > tol && fb < -tol);
 }
 
 /// Inserts the members strictly between grid neighbours a and b that the duration intervals need: the root of
@@ -378,9 +382,7 @@ void JerkSegment::evaluate() {
       const Member m = member_one_sign(A_ * (2.0 * static_cast<double>(i) / kTurns - 1));
       // d(am) is continuous whatever the shape: a root may lie between members whose velocity leaves the allowed
       // band (monotone mode: dips below 0) and still be a valid member itself.
-      const double tol = 1e-13 * std::max(1.0, D_), fa = prev_b.d - D_, fb = m.d - D_;
-      const bool brackets =
-          std::isfinite(fa) && std::isfinite(fb) && ((fa < -tol && fb > tol) || (fa > tol && fb < -tol));
+      const bool brackets = std::isfinite(prev_b.d) && std::isfinite(m.d) && straddles(prev_b, m);
       if (i > 0 && brackets && n_one_sign_ < one_sign_.size()) {
         const Member r = member_one_sign(root(prev_b, m));
         if (r.valid) one_sign_[n_one_sign_++] = r;

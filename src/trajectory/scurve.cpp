@@ -47,18 +47,16 @@ Phases phases(double D, double V, double A, double J) {
 }
 }  // namespace
 
-/// The S-curve's (bang-bang's without a jerk limit) minimal time, computed as if nothing underflowed.
-double scurve_time(double D, double V, double A, double J) {
+/// The S-curve's minimal time from its phases (bang-bang's closed form without a jerk limit), as if nothing
+/// underflowed.
+double scurve_time(const Phases& p, double D, double V, double A, double J) {
   if (!std::isfinite(J)) return D >= V * V / A ? D / V + V / A : 2 * std::sqrt(D / A);
-  const auto p = phases(D, V, A, J);
   return 4 * p.jerk_time + 2 * p.plateau_time + p.cruise_time;
 }
 
-/// A distance so small (subnormal) that the S-curve underflows: its time rounds to 0, or its peak velocity to 0 and
-/// its cruise to D/0 = ∞.
-bool underflows(double D, double V, double A, double J) {
-  const double t = scurve_time(D, V, A, J);
-  const auto p = phases(D, V, A, J);
+/// A distance so small (subnormal) that the S-curve underflows: its time `t` rounds to 0, or its peak velocity to 0
+/// and its cruise to D/0 = ∞.
+bool underflows(const Phases& p, double D, double t) {
   return !(t > 0) || !std::isfinite(t) || !(p.peak_vel > 0) || !std::isfinite(D / p.peak_vel);
 }
 
@@ -72,28 +70,34 @@ double smoothstep_time(double D, double V, double A, double J) {
 double rest_to_rest_time(double distance, double V, double A, double J) {
   const double D = std::abs(distance);
   if (D == 0) return 0;
-  return underflows(D, V, A, J) ? smoothstep_time(D, V, A, J) : scurve_time(D, V, A, J);
+  const auto p = phases(D, V, A, J);
+  const double t = scurve_time(p, D, V, A, J);
+  return underflows(p, D, t) ? smoothstep_time(D, V, A, J) : t;
 }
 
 std::vector<Segment> rest_to_rest(double q0, double distance, double duration, double V, double A, double J) {
   const double D = std::abs(distance), sign = distance < 0 ? -1.0 : 1.0;
-  const double tmin = rest_to_rest_time(D, V, A, J);
-  if (!(duration >= tmin * (1 - 1e-12)) || !std::isfinite(duration))
-    throw std::invalid_argument("rest_to_rest: duration shorter than the minimal time");
   if (D == 0) {
+    if (!(duration >= 0) || !std::isfinite(duration))
+      throw std::invalid_argument("rest_to_rest: duration shorter than the minimal time");
     Segment s;
     s.c = {q0, 0, 0, 0, 0, 0};
     s.duration = duration;
     return {s};
   }
-  if (underflows(D, V, A, J)) {  // a subnormal distance: the quintic smoothstep
+  const auto p = phases(D, V, A, J);
+  const double ts = scurve_time(p, D, V, A, J);
+  const bool tiny = underflows(p, D, ts);
+  const double tmin = tiny ? smoothstep_time(D, V, A, J) : ts;
+  if (!(duration >= tmin * (1 - 1e-12)) || !std::isfinite(duration))
+    throw std::invalid_argument("rest_to_rest: duration shorter than the minimal time");
+  if (tiny) {  // a subnormal distance: the quintic smoothstep
     const double T = duration, d = sign * D;
     Segment seg;
     seg.c = {q0, 0, 0, 10 * d / (T * T * T), -15 * d / (T * T * T * T), 6 * d / (T * T * T * T * T)};
     seg.duration = duration;
     return {seg};
   }
-  const auto p = phases(D, V, A, J);
   const double s = duration / tmin;  // time scaling: durations × s, jerk / s³
   const double j = std::isfinite(J) ? p.peak_acc / p.jerk_time / (s * s * s) : 0.0;
   const double a_plateau = p.peak_acc / (s * s);

@@ -65,21 +65,6 @@ std::string name_problem(std::string_view name) {
   return {};
 }
 
-void check_name(std::string_view name, const std::string& what) {
-  const std::string problem = name_problem(name);
-  if (problem.empty()) return;
-  std::string shown;  // the name as printable text, at most 40 characters of it
-  for (std::size_t i = 0; i < name.size() && shown.size() < 40; ++i) {
-    const auto u = static_cast<unsigned char>(name[i]);
-    if (u < 0x20 || u >= 0x7f)
-      shown.append(fmt::format("\\x{:02x}", u));
-    else
-      shown.push_back(name[i]);
-  }
-  if (shown.size() >= 40) shown.append("…");
-  throw InputError(fmt::format("{} '{}': {}", what, shown, problem));
-}
-
 std::string or_list(const std::vector<std::string>& n) {
   std::string s;
   for (std::size_t i = 0; i < n.size(); ++i) s.append(i == 0 ? "" : i + 1 == n.size() ? " or " : ", ").append(n[i]);

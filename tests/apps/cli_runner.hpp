@@ -7,10 +7,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "support.hpp"
 
@@ -103,6 +107,36 @@ inline CliResult finish(pid_t pid, const fs::path& out, const fs::path& err) {
 inline CliResult run(const Sandbox& sb, const std::vector<std::string>& args, const RunOptions& o = {}) {
   const auto out = sb.root() / "stdout.txt", err = sb.root() / "stderr.txt";
   return finish(spawn(sb, args, o, out, err), out, err);
+}
+
+inline std::size_t lines(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+/// Exit 2, one line on stderr containing `needle`, no sanitizer report.
+inline void expect_input_error(const CliResult& r, const std::string& needle) {
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << "one line expected:\n" << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
+}
+
+inline std::string paper_task() {
+  return slurp(fs::path(ARMTRAJ_SOURCE_DIR) / "examples/paper_task.yaml");
+}
+
+/// `s` with the first `from` replaced by `to` (a test-setup error when `from` is missing).
+inline std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  if (p == std::string::npos) throw std::runtime_error("test setup: '" + from + "' not in text");
+  return s.replace(p, from.size(), to);
+}
+
+/// The paper task named `name` with one optimizer and a small budget (fast runs).
+inline std::string small_task(const std::string& name = "small") {
+  auto t = replace(paper_task(), "name: paper_task", "name: \"" + name + "\"");
+  t = replace(t, "optimizers: [gkso, pso, ipso]", "optimizers: [gkso]");
+  t = replace(t, "  population: 50\n  iterations: 50", "  population: 10\n  iterations: 10");
+  return t;
 }
 
 /// SHA-256 of a file, by coreutils' sha256sum (run by an argument vector).

@@ -28,38 +28,17 @@
 namespace fs = std::filesystem;
 using namespace armtraj;
 using test::CliResult;
+using test::expect_input_error;
 using test::finish;
+using test::replace;
 using test::run;
 using test::RunOptions;
 using test::Sandbox;
 using test::slurp;
+using test::small_task;
 using test::spawn;
 
 namespace {
-
-std::size_t lines(const std::string& s) {
-  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
-}
-
-void expect_input_error(const CliResult& r, const std::string& needle) {
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(r.signal, 0);
-  EXPECT_EQ(lines(r.err), 1u) << "one line expected:\n" << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
-}
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  if (p == std::string::npos) throw std::runtime_error("test setup: '" + from + "' not in text");
-  return s.replace(p, from.size(), to);
-}
-
-/// The paper task with one optimizer and a small budget.
-std::string small_task() {
-  auto t = slurp(fs::path(ARMTRAJ_SOURCE_DIR) / "examples/paper_task.yaml");
-  t = replace(t, "optimizers: [gkso, pso, ipso]", "optimizers: [gkso]");
-  return replace(t, "  population: 50\n  iterations: 50", "  population: 10\n  iterations: 10");
-}
 
 /// A two-link URDF whose joint is named `joint_name` (raw XML text, escaped by the caller when needed).
 std::string two_link_urdf(const std::string& joint_name, const std::string& origin = "0 0 0.1") {
@@ -301,7 +280,7 @@ TEST(Robustness09_Memory, SamplesBeyondWhatTheProcessMayHoldAreRefusedNamingTheE
 // ---- 10. a task named by its file stem obeys the name rule ----
 TEST(Robustness10_Stems, NonUtf8OrControlCharacterStemsAreInputErrors) {
   Sandbox sb;
-  const auto task = replace(small_task(), "name: paper_task\n", "");
+  const auto task = replace(small_task(), "name: \"small\"\n", "");
   for (const std::string& stem : {std::string("\xff\xfe"), std::string("a\nb"), std::string("a\x1b[2Jb")}) {
     sb.write(stem + ".yaml", task);
     expect_input_error(run(sb, {"plan", "--task", stem + ".yaml", "--quiet", "--out", "res"}), "add a key name");

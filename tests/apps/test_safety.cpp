@@ -26,25 +26,19 @@
 namespace fs = std::filesystem;
 using namespace armtraj;
 using test::CliResult;
+using test::expect_input_error;
 using test::finish;
+using test::lines;
+using test::paper_task;
+using test::replace;
 using test::run;
 using test::RunOptions;
 using test::Sandbox;
 using test::slurp;
+using test::small_task;
 using test::spawn;
 
 namespace {
-
-std::size_t lines(const std::string& s) {
-  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
-}
-
-/// Exit 2, one line on stderr containing `needle`, no sanitizer report.
-void expect_input_error(const CliResult& r, const std::string& needle) {
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(lines(r.err), 1u) << "one line expected:\n" << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
-}
 
 /// Every file of the tree with its bytes.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
@@ -52,24 +46,6 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
   return m;
-}
-
-std::string paper_task() {
-  return slurp(fs::path(ARMTRAJ_SOURCE_DIR) / "examples/paper_task.yaml");
-}
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  if (p == std::string::npos) throw std::runtime_error("test setup: '" + from + "' not in text");
-  return s.replace(p, from.size(), to);
-}
-
-/// The paper task with a small optimizer budget (fast runs).
-std::string small_task(const std::string& name = "small") {
-  auto t = replace(paper_task(), "name: paper_task", "name: \"" + name + "\"");
-  t = replace(t, "optimizers: [gkso, pso, ipso]", "optimizers: [gkso]");
-  t = replace(t, "  population: 50\n  iterations: 50", "  population: 10\n  iterations: 10");
-  return t;
 }
 
 bool csv_numbers_finite(const std::string& text) {

@@ -100,7 +100,10 @@ class JerkSegment {
   [[nodiscard]] Member member(double vp) const;
   [[nodiscard]] Member member_one_sign(double am) const;
   [[nodiscard]] double root(Member lo, Member hi) const;
-  [[nodiscard]] bool crosses(const Member& a, const Member& b) const;
+  [[nodiscard]] bool crosses(const Member& a, const Member& b) const;  ///< straddles, both shapes valid
+  /// d − D changes sign strictly between a and b, whatever their shapes (family B: a valid root may lie between
+  /// members whose velocity leaves the band).
+  [[nodiscard]] bool straddles(const Member& a, const Member& b) const;
   void refine(const Member& a, const Member& b, int depth);
   void add_interval(double lo, double hi);
   void evaluate();

@@ -69,8 +69,6 @@ E parse_name(std::string_view text, const std::string& field) {
 /// e.g. "contains the control character U+000A, expected printable text".
 inline constexpr std::size_t kMaxNameBytes = 200;
 std::string name_problem(std::string_view name);
-/// Throws InputError "<what> '<name, escaped>': <problem>" when name_problem(name) is not empty.
-void check_name(std::string_view name, const std::string& what);
 
 /// "a, b or c".
 std::string or_list(const std::vector<std::string>& names);
