@@ -30,6 +30,8 @@ find_package(Threads REQUIRED)
 find_package(urdfdom REQUIRED)  # URDF robots (io/urdf_file); brings console_bridge, links tinyxml
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ARMTRAJ_TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # io/urdf_file reads the XML outline itself
+find_package(fcl 0.7 REQUIRED)  # distances between the robot's links and the cell (geometry/distance)
+find_package(assimp REQUIRED)   # meshes: STL, OBJ, DAE (io/mesh_file)
 
 set(ARMTRAJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ARMTRAJ_WERROR)
@@ -63,7 +65,7 @@ set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON  # also li
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(armtraj PUBLIC Eigen3::Eigen
                       PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model
-                              ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML)
+                              ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML fcl assimp::assimp)
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 
 if(ARMTRAJ_BUILD_TESTS)

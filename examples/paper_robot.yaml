@@ -8,6 +8,8 @@
 name: paper_casting_sorter
 convention: standard          # standard | modified
 length_unit: mm               # m (default) | mm: a, d (and a prismatic joint's values) in millimetres
+# Link capsules for clearance checks (the paper gives no geometry; assumed radii in mm, base first, one per link).
+link_radius: [40, 30, 30, 25, 20, 20, 15]
 joints:
   - {name: joint1, type: revolute, alpha: -pi/2, a: 32,  d: 80,  offset: 0,     range: [-1.92, 2.79], max_velocity: 1.48, max_acceleration: 0.87}
   - {name: joint2, type: revolute, alpha: 0,     a: 108, d: 0,   offset: -pi/2, range: [-1.75, 1.75], max_velocity: 1.05, max_acceleration: 0.78}

@@ -28,6 +28,8 @@ armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp apps/test_golden.cp
              apps/test_urdf_cli.cpp apps/test_robustness.cpp)
 add_dependencies(test_cli armtraj_cli)
 armtraj_test(test_plan plan/test_planner.cpp)
+armtraj_test(test_geometry geometry/test_distance.cpp)
+armtraj_test(test_cell cell/test_clearance.cpp)
 armtraj_test(test_experiment experiment/test_experiment.cpp)
 armtraj_test(test_scheme scheme/test_bspline.cpp scheme/test_registry.cpp scheme/test_stop.cpp scheme/test_smooth.cpp)
 armtraj_test(test_io io/test_parsers.cpp io/test_urdf_file.cpp io/test_writers.cpp)

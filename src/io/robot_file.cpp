@@ -17,7 +17,7 @@
 namespace armtraj::io {
 
 robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::string& path) {
-  r.check_keys(n, path, {"name", "convention", "length_unit", "joints"});
+  r.check_keys(n, path, {"name", "convention", "length_unit", "joints", "link_radius"});
   const auto p = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
   // Lengths of the table (a, d, a prismatic joint's offset, range and limits) in metres unless `length_unit: mm`.
   double unit = 1.0;  // [m per file unit]
@@ -83,6 +83,19 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
     rb.validate();
   } catch (const std::invalid_argument& e) {
     r.fail(n, path.empty() ? "robot" : path, e.what());
+  }
+  // link_radius: the capsule radius of every link (one value, or the base's and one per joint) in the file's unit.
+  if (const YAML::Node lr = n["link_radius"]) {
+    const std::size_t links = rb.dof() + 1;
+    std::vector<double> radii = lr.IsSequence() ? r.numbers(lr, p("link_radius"), links)
+                                                : std::vector<double>(links, r.positive(lr, p("link_radius")));
+    for (std::size_t i = 0; i < links; ++i) {
+      if (!(radii[i] > 0))
+        r.fail(lr.IsSequence() ? lr[i] : lr, fmt::format("{}[{}]", p("link_radius"), i),
+               fmt::format("value {} must be > 0", radii[i]));
+      radii[i] *= unit;
+    }
+    rb.bodies = robot::link_capsules(rb, radii);
   }
   return rb;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -15,6 +16,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "armtraj/error.hpp"
+#include "armtraj/io/mesh_file.hpp"
 #include "armtraj/util/names.hpp"
 #include "io/text_file.hpp"
 
@@ -302,6 +304,60 @@ robot::Joint make_joint(const urdf::Joint& u, const std::string& path, int row) 
 }
 }  // namespace
 
+/// A mesh file name of the URDF as a path: "package://pkg/rest" through the package folders (then the folders above
+/// the URDF), "file://" absolute, anything else relative to the URDF's folder. "" when a package is not found.
+std::string mesh_path(const std::string& name, const std::string& urdf, const ChainEnds& ends) {
+  namespace fs = std::filesystem;
+  const fs::path here = fs::path(urdf).parent_path();
+  if (name.rfind("file://", 0) == 0) return name.substr(7);
+  if (name.rfind("package://", 0) != 0) return fs::path(name).is_absolute() ? name : (here / name).string();
+  const std::string rest = name.substr(10);
+  std::vector<fs::path> roots(ends.package_path.begin(), ends.package_path.end());
+  for (fs::path p = fs::absolute(here); !p.empty() && p != p.parent_path(); p = p.parent_path()) roots.push_back(p);
+  std::error_code ec;
+  for (const auto& r : roots)
+    if (fs::is_regular_file(r / rest, ec)) return (r / rest).string();
+  return "";
+}
+
+/// The <collision> elements of `link` as bodies on robot frame `frame`, the link placed at `offset` in that frame.
+void add_bodies(const urdf::Link& link, std::size_t frame, const robot::Frame& offset, const std::string& path,
+                const ChainEnds& ends, std::vector<robot::Body>& out) {
+  for (const auto& c : link.collision_array) {
+    if (!c || !c->geometry) continue;
+    robot::Body b;
+    b.name = link.name;
+    b.frame = frame;
+    b.pose = offset * frame_of(c->origin);
+    const auto& g = *c->geometry;
+    if (g.type == urdf::Geometry::SPHERE) {
+      b.shape = geometry::sphere(static_cast<const urdf::Sphere&>(g).radius);
+    } else if (g.type == urdf::Geometry::BOX) {
+      const auto& d = static_cast<const urdf::Box&>(g).dim;
+      b.shape = geometry::box(d.x, d.y, d.z);
+    } else if (g.type == urdf::Geometry::CYLINDER) {
+      const auto& y = static_cast<const urdf::Cylinder&>(g);
+      b.shape = geometry::cylinder(y.radius, y.length);
+    } else {
+      const auto& m = static_cast<const urdf::Mesh&>(g);
+      const std::string file = mesh_path(m.filename, path, ends);
+      try {
+        if (file.empty()) throw InputError(fmt::format("{}: package not found", m.filename));
+        b.shape.type = geometry::ShapeType::Mesh;
+        b.shape.mesh = load_mesh(file, Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z));
+      } catch (const InputError&) {
+        b.missing = file.empty() ? m.filename : file;
+      }
+    }
+    try {
+      if (b.missing.empty()) b.shape.validate();
+    } catch (const std::invalid_argument& e) {
+      fail(path, 0, fmt::format("link '{}' <collision>: {}", link.name, e.what()));
+    }
+    out.push_back(std::move(b));
+  }
+}
+
 robot::Robot load_urdf_text(const std::string& xml, const std::string& path, const ChainEnds& ends) {
   const Outline o = outline(xml, path);
   const auto model = parse(xml, path);
@@ -313,11 +369,14 @@ robot::Robot load_urdf_text(const std::string& xml, const std::string& path, con
   r.base_frame = base->name;
   // Down the tree a joint is origin · motion(q); up it, (origin · motion(q))⁻¹ = motion(−axis, q) · origin⁻¹
   robot::Frame fixed = robot::Frame::Identity();
+  add_bodies(*base, 0, fixed, path, ends, r.bodies);
   for (const auto& [u, up] : chain(base, tip)) {
     const auto row = o.joint_row.count(u->name) ? o.joint_row.at(u->name) : 0;
     const robot::Frame origin = frame_of(u->parent_to_joint_origin_transform);
+    const auto reached = model->getLink(up ? u->parent_link_name : u->child_link_name);
     if (u->type == urdf::Joint::FIXED) {
       fixed = fixed * (up ? origin.inverse() : origin);
+      if (reached) add_bodies(*reached, r.joints.size(), fixed, path, ends, r.bodies);
       continue;
     }
     robot::Joint j = make_joint(*u, path, row);
@@ -330,6 +389,7 @@ robot::Robot load_urdf_text(const std::string& xml, const std::string& path, con
       fixed = robot::Frame::Identity();
     }
     r.joints.push_back(std::move(j));
+    if (reached) add_bodies(*reached, r.joints.size(), fixed, path, ends, r.bodies);
   }
   if (r.joints.empty())
     fail(path, 0,

@@ -42,6 +42,7 @@ Kinematics::Kinematics(Robot robot) : robot_(std::move(robot)) {
     links_.push_back({prev.transpose() * j.placement.linear() * A, prev.transpose() * j.placement.translation(),
                       j.type == JointType::Prismatic});
     length += j.placement.translation().norm();
+    turn_.push_back(A.transpose());
     prev = A;
   }
   tool_R_ = prev.transpose() * robot_.tool.linear();
@@ -86,6 +87,24 @@ std::vector<Frame> Kinematics::frames(const JointVector& q) const {
   F.linear() = R * tool_R_;
   out.push_back(F);
   return out;
+}
+
+void Kinematics::body_frames(const JointVector& q, std::vector<Frame>& out) const {
+  check_size(q, dof());
+  if (out.size() != dof() + 2) throw std::invalid_argument("body_frames: output holds the wrong number of frames");
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  out[0] = Frame::Identity();
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const Link& L = links_[i];
+    p.noalias() += R * L.p;
+    R = R * L.R;
+    move(R, p, L.prismatic, q[static_cast<Eigen::Index>(i)]);
+    out[i + 1].linear().noalias() = R * turn_[i];
+    out[i + 1].translation() = p;
+  }
+  out.back().linear().noalias() = R * tool_R_;
+  out.back().translation() = p + R * tool_p_;
 }
 
 Jacobian Kinematics::jacobian(const JointVector& q) const {

@@ -60,6 +60,23 @@ double Robot::reach_bound() const {
   return r;
 }
 
+static void validate_body(const Body& b, std::size_t dof) {
+  if (const auto p = util::name_problem(b.name); !p.empty())
+    throw std::invalid_argument(fmt::format("body name: {}", p));
+  if (b.frame > dof + 1)
+    throw std::invalid_argument(fmt::format("body '{}': frame {}, expected 0 … {}", b.name, b.frame, dof + 1));
+  if (!finite(b.pose) || !rotation(b.pose))
+    throw std::invalid_argument(fmt::format("body '{}': pose is not a finite rigid transform", b.name));
+  if (!b.missing.empty()) return;
+  if (b.shape.type == geometry::ShapeType::HalfSpace)
+    throw std::invalid_argument(fmt::format("body '{}': a half-space cannot move with the robot", b.name));
+  try {
+    b.shape.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("body '{}': {}", b.name, e.what()));
+  }
+}
+
 void Robot::validate() const {
   if (joints.empty()) throw std::invalid_argument("robot has no joints, expected at least 1");
   if (const auto p = util::name_problem(name); !p.empty())
@@ -94,6 +111,7 @@ void Robot::validate() const {
                     reach_bound(), kMaxReach));
   if (dh && dh->rows.size() != joints.size())
     throw std::invalid_argument(fmt::format("DH table has {} rows for {} joints", dh->rows.size(), joints.size()));
+  for (const auto& b : bodies) validate_body(b, dof());
 }
 
 Robot make_dh_robot(std::string name, DhConvention convention, std::vector<Joint> joints,
@@ -127,6 +145,27 @@ const char* to_string(DhConvention c) {
   return util::name_of(c);
 }
 
+std::vector<Body> link_capsules(const Robot& robot, const std::vector<double>& radii) {
+  if (radii.size() != robot.dof() + 1)
+    throw std::invalid_argument(fmt::format("{} link radii for {} links (the base and one per joint), expected {}",
+                                            radii.size(), robot.dof() + 1, robot.dof() + 1));
+  std::vector<Body> out;
+  for (std::size_t i = 0; i <= robot.dof(); ++i) {
+    if (!std::isfinite(radii[i]) || !(radii[i] > 0))
+      throw std::invalid_argument(fmt::format("link radius {} is {}, expected a finite number > 0 [m]", i, radii[i]));
+    const Eigen::Vector3d p = i < robot.dof() ? robot.joints[i].placement.translation() : robot.tool.translation();
+    Body b;
+    b.name = i == 0 ? std::string("base") : fmt::format("link{}", i);
+    b.frame = i;
+    b.pose.translation() = 0.5 * p;
+    if (p.norm() >= 1e-6)
+      b.pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), p).toRotationMatrix();
+    b.shape = geometry::capsule(radii[i], p.norm() >= 1e-6 ? p.norm() : 0.0);
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
 Robot paper_robot() {
   constexpr double pi = std::numbers::pi;
   // Table 1 (α, a [mm], d [mm], θ-offset) with Table 2 (range, max speed, max acceleration).
@@ -151,7 +190,9 @@ Robot paper_robot() {
     joints.push_back(j);
     rows.push_back({table[i].alpha, m_per_mm * table[i].a, m_per_mm * table[i].d, table[i].offset});
   }
-  return make_dh_robot("paper_casting_sorter", DhConvention::Standard, std::move(joints), std::move(rows));
+  Robot r = make_dh_robot("paper_casting_sorter", DhConvention::Standard, std::move(joints), std::move(rows));
+  r.bodies = link_capsules(r, {0.040, 0.030, 0.030, 0.025, 0.020, 0.020, 0.015});
+  return r;
 }
 
 }  // namespace armtraj::robot

@@ -28,6 +28,9 @@ class Kinematics {
   /// Frames 0..n+1: [0] the base, [i] joint i's frame after its motion (its axis is that frame's z after the
   /// internal axis turn), [n+1] the end effector.
   [[nodiscard]] std::vector<Frame> frames(const JointVector& q) const;
+  /// The robot's own frames (Robot::Body::frame numbering, without the internal axis turn) into `out`, which must
+  /// hold dof() + 2 frames: [0] the base, [i] joint i's frame after its motion, [n+1] the end effector. No allocation.
+  void body_frames(const JointVector& q, std::vector<Frame>& out) const;
   /// Geometric Jacobian [v; ω] of the end-effector origin in the base frame (rows: m/s then rad/s).
   [[nodiscard]] Jacobian jacobian(const JointVector& q) const;
   /// True when every q_i lies inside [lower_i, upper_i] (with absolute tolerance tol).
@@ -43,6 +46,7 @@ class Kinematics {
   };
   Robot robot_;
   std::vector<Link> links_;
+  std::vector<Eigen::Matrix3d> turn_;  ///< A_iᵀ per joint: internal frame i → the robot's frame i
   Eigen::Matrix3d tool_R_;
   Eigen::Vector3d tool_p_;
   double length_scale_ = 1.0;

@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "armtraj/geometry/shape.hpp"
 #include "armtraj/util/names.hpp"
 
 namespace armtraj::robot {
@@ -71,6 +72,17 @@ struct Joint {
   }
 };
 
+/// Collision geometry fixed to one frame of the chain (URDF <collision>, a DH link's capsule, the tool).
+struct Body {
+  std::string name;       ///< the link's name (URDF), "link<i>" (DH capsules), or the tool part's name
+  std::size_t frame = 0;  ///< 0 the base, i ≥ 1 joint i's frame after its motion, dof()+1 the end-effector frame
+  Frame pose = Frame::Identity();  ///< frame → shape [m]
+  geometry::Shape shape;           ///< not a half-space
+  /// The mesh file that could not be read ("" = the geometry is present): such a body keeps kinematics working and
+  /// makes only a clearance check refuse, naming the body and the file.
+  std::string missing;
+};
+
 /// Longest chain validate() accepts [m]: an arm longer than 10 km is a length in the wrong unit, and with it the
 /// positions written stay far from overflow.
 inline constexpr double kMaxReach = 1e4;
@@ -83,6 +95,8 @@ struct Robot {
   std::string base_frame = "base_link";  ///< the frame positions are given in (URDF: the chain's base link)
   std::optional<DhTable> dh;             ///< the DH table the chain was built from, if any
   std::string source = "chain";          ///< how the kinematics were given: "standard"/"modified" (DH), "urdf", "chain"
+  /// Collision geometry (URDF <collision> elements, DH link capsules); empty = none given.
+  std::vector<Body> bodies;
 
   [[nodiscard]] std::size_t dof() const { return joints.size(); }
   /// An upper bound of the distance from the base to the end-effector [m]: the lengths of every offset and of
@@ -97,8 +111,16 @@ struct Robot {
 Robot make_dh_robot(std::string name, DhConvention convention, std::vector<Joint> joints,
                     std::vector<DhParameters> rows);
 
+/// One capsule per link along the chain's fixed offsets (docs/method.md §13): link i (frame i, 0 the base) from its
+/// frame's origin to the next joint's origin (the tool's for the last), radius radii[i]; radii has dof()+1 entries
+/// (the base first). Offsets shorter than 1 µm give a sphere. Throws std::invalid_argument for a wrong count or a
+/// radius that is not finite and > 0.
+std::vector<Body> link_capsules(const Robot& robot, const std::vector<double>& radii);
+
 /// The paper's 6-axis casting-sorting arm: Table 1 read as standard DH (see docs/decisions.md,
-/// errata item 5), Table 2 ranges, velocity and acceleration limits.
+/// errata item 5), Table 2 ranges, velocity and acceleration limits. Its links are capsules of assumed radii (the
+/// paper gives no geometry; link_capsules): 40 mm base, 30 mm shoulder and upper arm, 25 mm forearm, 20 mm wrist,
+/// 15 mm flange.
 Robot paper_robot();
 
 const char* to_string(DhConvention c);

@@ -1,0 +1,51 @@
+#pragma once
+/// @file cell.hpp
+/// The robot's cell: fixed objects (floor, conveyor, bins, fence), the tool's geometry and the contacts allowed
+/// (the problem; io/cell_file.hpp reads it, cell/clearance.hpp certifies a motion against it). SI units: metres.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "armtraj/geometry/shape.hpp"
+#include "armtraj/robot/robot.hpp"
+
+namespace armtraj::cell {
+
+/// A fixed object of the cell, placed in the robot's base frame.
+struct Object {
+  std::string name;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< base frame → shape [m]
+  geometry::Shape shape;
+};
+
+/// Largest clearance a task may ask for [m].
+inline constexpr double kMaxClearance = 1.0;
+
+struct Cell {
+  std::vector<Object> objects;
+  /// The tool's solids, each on the robot's flange (its end-effector frame as the robot file gives it; Body::frame is
+  /// set to dof() with the pose composed onto the flange by attach_tool()).
+  std::vector<robot::Body> tool;
+  /// TCP: flange → tool centre point [m]; attach_tool() appends it to the robot's tool frame, so Cartesian waypoints
+  /// and the tool path refer to the TCP.
+  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+  /// Pairs of names (objects, robot bodies, tool solids) whose contact is allowed (the gripper resting on the
+  /// conveyor, the base on the floor).
+  std::vector<std::array<std::string, 2>> allowed_contacts;
+  /// Self-collision pairs of the robot's bodies never to check, in addition to those found at load.
+  std::vector<std::array<std::string, 2>> ignored_self_pairs;
+
+  /// Throws std::invalid_argument naming the object or pair and the field: names follow the name rule and are unique
+  /// among objects, tool solids and the robot's bodies; shapes valid (a half-space only as an object); poses finite
+  /// rigid transforms; every name of allowed_contacts / ignored_self_pairs known.
+  void validate(const robot::Robot& robot) const;
+  [[nodiscard]] bool empty() const { return objects.empty() && tool.empty(); }
+};
+
+/// The robot with the cell's tool attached: the tool's solids become bodies on frame dof() (posed on the flange), the
+/// TCP offset is appended to the robot's tool frame.
+robot::Robot attach_tool(robot::Robot robot, const Cell& cell);
+
+}  // namespace armtraj::cell

@@ -1,0 +1,87 @@
+#include "armtraj/cell/cell.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "armtraj/util/names.hpp"
+
+namespace armtraj::cell {
+
+namespace {
+bool rigid(const Eigen::Isometry3d& T) {
+  return T.matrix().allFinite() &&
+         (T.linear().transpose() * T.linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-9 &&
+         T.linear().determinant() > 0 && T.translation().cwiseAbs().maxCoeff() <= 1e6;
+}
+
+void check_pairs(const std::vector<std::array<std::string, 2>>& pairs, const std::set<std::string>& known,
+                 const char* field) {
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    for (const auto& n : pairs[i])
+      if (!known.count(n))
+        throw std::invalid_argument(
+            fmt::format("{}[{}]: '{}' is not an object, a tool solid or a robot body, "
+                        "expected one of {}",
+                        field, i, n, util::or_list({known.begin(), known.end()})));
+}
+}  // namespace
+
+void Cell::validate(const robot::Robot& robot) const {
+  std::set<std::string> names;
+  for (const auto& b : robot.bodies) names.insert(b.name);  // a URDF link may hold several solids
+  std::set<std::string> own;
+  const auto add = [&](const std::string& name, const std::string& what) {
+    if (const auto p = util::name_problem(name); !p.empty())
+      throw std::invalid_argument(fmt::format("{}: {}", what, p));
+    if (names.count(name) || own.count(name))
+      throw std::invalid_argument(
+          fmt::format("{} '{}': the name is taken (objects, tool solids and the robot's "
+                      "links need distinct names)",
+                      what, name));
+    own.insert(name);
+  };
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const Object& o = objects[i];
+    add(o.name, fmt::format("objects[{}]", i));
+    if (!rigid(o.pose))
+      throw std::invalid_argument(fmt::format("object '{}': pose is not a finite rigid transform", o.name));
+    try {
+      o.shape.validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("object '{}': {}", o.name, e.what()));
+    }
+  }
+  for (std::size_t i = 0; i < tool.size(); ++i) {
+    add(tool[i].name, fmt::format("tool[{}]", i));
+    if (tool[i].shape.type == geometry::ShapeType::HalfSpace)
+      throw std::invalid_argument(
+          fmt::format("tool solid '{}': a half-space cannot be part of the tool", tool[i].name));
+    if (!rigid(tool[i].pose))
+      throw std::invalid_argument(fmt::format("tool solid '{}': pose is not a finite rigid transform", tool[i].name));
+    try {
+      tool[i].shape.validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("tool solid '{}': {}", tool[i].name, e.what()));
+    }
+  }
+  if (!rigid(tcp)) throw std::invalid_argument("tool tcp is not a finite rigid transform");
+  names.insert(own.begin(), own.end());
+  check_pairs(allowed_contacts, names, "allowed_contacts");
+  check_pairs(ignored_self_pairs, names, "ignored_self_pairs");
+}
+
+robot::Robot attach_tool(robot::Robot robot, const Cell& cell) {
+  const robot::Frame flange = robot.tool;
+  for (robot::Body b : cell.tool) {
+    b.frame = robot.dof();
+    b.pose = flange * b.pose;
+    robot.bodies.push_back(std::move(b));
+  }
+  robot.tool = flange * cell.tcp;
+  return robot;
+}
+
+}  // namespace armtraj::cell
