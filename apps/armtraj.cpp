@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "armtraj/io/cell_file.hpp"
 #include "armtraj/io/error.hpp"
 #include "armtraj/io/experiment_folder.hpp"
 #include "armtraj/io/gnuplot.hpp"
@@ -58,6 +59,16 @@ std::string fmt_num(double x, int prec = 4) {
   return std::isfinite(x) ? fmt::format("{:.{}f}", x, prec) : std::string("—");
 }
 
+/// The table's clearance column: "free 0.0312" (the closest approach, m) or the failed status.
+std::string clearance_cell(const plan::MethodResult& r) {
+  if (!r.clearance) return "";
+  const auto& c = *r.clearance;
+  if (c.status == cell::ClearanceStatus::Free)
+    return std::isfinite(c.min_distance) ? fmt::format("free {:.4f}", c.min_distance) : "free";
+  if (c.status == cell::ClearanceStatus::Unproven) return "UNPROVEN";
+  return c.status == cell::ClearanceStatus::Colliding ? "COLLIDING" : fmt::format("CLOSE {:.4f}", c.min_distance);
+}
+
 void print_table(const plan::PlanOutput& out) {
   const auto& t = out.task;
   const std::size_t nseg = t.waypoints.size() - 1;
@@ -65,8 +76,10 @@ void print_table(const plan::PlanOutput& out) {
   for (std::size_t k = 0; k < nseg && k < 6; ++k) seg_head += fmt::format("{:>9}", fmt::format("t{}", k + 1));
   fmt::print("\narmtraj plan — task '{}', {} waypoints, {} mode, method {}, seed {}\n", t.name, t.waypoints.size(),
              plan::to_string(t.mode), t.method, t.settings.seed);
-  const std::string head = fmt::format("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}", "optimizer", "joint",
-                                       seg_head, "total[s]", "optimum", "gap[s]", "evals", "runtime", "limits");
+  const bool cell = t.cell.has_value();
+  const std::string head = fmt::format("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}{}", "optimizer", "joint",
+                                       seg_head, "total[s]", "optimum", "gap[s]", "evals", "runtime", "limits",
+                                       cell ? fmt::format(" {:>14}", "clearance[m]") : "");
   fmt::print("{}\n{}\n", head, std::string(head.size(), '-'));
   auto rows = [&](const plan::MethodResult& r) {
     const bool shared = r.mode == plan::Mode::Synchronized;
@@ -74,12 +87,12 @@ void print_table(const plan::PlanOutput& out) {
       const auto& jr = r.joints[j];
       std::string segs;
       for (std::size_t k = 0; k < nseg && k < 6; ++k) segs += fmt::format("{:>9}", fmt_num(jr.segment_times[k]));
-      fmt::print("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}\n", j == 0 ? r.optimizer : "",
+      fmt::print("{:<9} {:<7}{} {:>9} {:>9} {:>10} {:>8} {:>10} {:>8}{}\n", j == 0 ? r.optimizer : "",
                  shared ? "all" : t.robot.joints[j].name, segs, fmt_num(jr.total_time), fmt_num(jr.optimum),
                  std::isfinite(jr.gap) ? fmt::format("{:.2e}", jr.gap) : "—",
                  j == 0 && r.optimizer != "baseline" ? fmt::format("{}", r.evaluations) : "",
                  j == 0 && r.optimizer != "baseline" ? fmt::format("{:.1f} ms", r.runtime_ms) : "",
-                 r.within_limits ? "ok" : "VIOLATED");
+                 r.within_limits ? "ok" : "VIOLATED", j == 0 && cell ? fmt::format(" {:>14}", clearance_cell(r)) : "");
     }
     if (!shared)
       fmt::print("{:<9} {:<7}{} {:>9}   (cycle: last joint arrives)\n", "", "cycle",
@@ -237,6 +250,12 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.method.empty()) t.method = a.method;
   if (!a.wind_up.empty()) t.allow_wind_up = a.wind_up == "allow";
   if (!a.ros_period.empty()) t.ros_period = cli::ros_period("--ros-period", a.ros_period);
+  if (!a.cell.empty()) t.cell = io::load_cell(a.cell, t.robot);
+  if (!a.clearance.empty()) {
+    if (!t.cell)
+      throw io::InputError(fmt::format("--clearance {}: needs a cell (--cell FILE or the task key cell)", a.clearance));
+    t.clearance = cli::parse_number("--clearance", a.clearance, 0.0, cell::kMaxClearance);
+  }
   io::WriteOptions wo;
   if (!t.outputs.empty()) wo.outputs = {t.outputs.begin(), t.outputs.end()};
   if (!a.outputs.empty()) {

@@ -150,6 +150,8 @@ void add_robot_options(CLI::App* sub, std::string& file, io::ChainEnds& ends, co
   sub->add_option("--robot", file, std::string("robot file: DH YAML or URDF (default: ") + what + ")");
   sub->add_option("--base", ends.base, "URDF base link of the chain (default: the root)");
   sub->add_option("--tip", ends.tip, "URDF tip link of the chain (default: the only leaf)");
+  sub->add_option("--package-path", ends.package_path,
+                  "folder holding ROS packages, for URDF meshes named package://pkg/file (repeatable)");
 }
 }  // namespace
 
@@ -202,6 +204,8 @@ Commands define(CLI::App& app, Args& a) {
   c.plan->add_option("--seed", a.plan.seed, "seed of every optimizer (overrides the task's)");
   c.plan->add_option("--ros-period", a.plan.ros_period,
                      "time between the ROS file's points [s] (default 0.008), or knots: the piece ends only");
+  c.plan->add_option("--cell", a.plan.cell, "cell file (YAML): objects, tool, allowed contacts (replaces the task's)");
+  c.plan->add_option("--clearance", a.plan.clearance, "distance every checked pair keeps [m] (needs a cell)");
   c.plan->add_option("--out", a.plan.out, "output folder (default results/<task name>/)");
   c.plan->add_flag("--json", a.plan.json, "print summary.json on stdout");
   c.plan->add_flag("--quiet", a.plan.quiet, "no progress and no table");

@@ -47,7 +47,8 @@ unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet)
 std::string default_out(const std::string& name);
 
 struct PlanArgs {
-  std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file, wind_up, ros_period;
+  std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file, wind_up, ros_period, cell,
+                    clearance;
   io::ChainEnds robot_ends;
   bool json = false, quiet = false, no_plots = false;
 };

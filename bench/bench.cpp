@@ -4,7 +4,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include "armtraj/cell/clearance.hpp"
+#include "armtraj/io/cell_file.hpp"
 #include "armtraj/io/robot_file.hpp"
+#include "armtraj/io/task_file.hpp"
 #include "armtraj/io/urdf_file.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/optimizer.hpp"
@@ -292,5 +295,49 @@ static void BM_UrdfLongChain(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(io::load_urdf_text(xml, "chain.urdf"));
 }
 BENCHMARK(BM_UrdfLongChain)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
+
+// The whole-trajectory clearance certificate against the foundry cell plus self-collision (arg 0: the paper task with
+// the smooth method, arg 1: the UR5e pick-and-place of examples/ur5e_cell_task.yaml). Model and trajectory built once.
+static void BM_Clearance(benchmark::State& st) {
+  const std::string src = ARMTRAJ_SOURCE_DIR;
+  plan::Task task = st.range(0) == 0 ? plan::paper_task() : io::load_task(src + "/examples/ur5e_cell_task.yaml");
+  task.method = "smooth";
+  task.baseline_durations.clear();
+  task.cell = io::load_cell(src + "/examples/cells/foundry.yaml", task.robot);
+  const auto out = plan::run_plan(task);
+  const cell::CollisionModel model(out.task.robot, *out.task.cell, 1);
+  cell::ClearanceOptions o;
+  o.clearance = out.task.clearance;
+  cell::ClearanceReport r;
+  for (auto _ : st) {
+    r = cell::certify_clearance(model, out.results.front().trajectory, o);
+    benchmark::DoNotOptimize(r);
+  }
+  st.counters["pairs"] = static_cast<double>(r.pairs);
+  st.counters["fcl_queries"] = static_cast<double>(r.queries);
+  st.counters["free"] = r.free() ? 1 : 0;
+}
+BENCHMARK(BM_Clearance)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// One FCL distance query per shape pair (arg: 0 sphere-sphere, 1 capsule-capsule, 2 box-capsule, 3 box-box), posed
+// apart.
+static void BM_Distance(benchmark::State& st) {
+  using namespace geometry;
+  const Shape shapes[4][2] = {{sphere(0.05), sphere(0.05)},
+                              {capsule(0.05, 0.3), capsule(0.04, 0.2)},
+                              {box(0.3, 0.2, 0.1), capsule(0.04, 0.2)},
+                              {box(0.3, 0.2, 0.1), box(0.1, 0.1, 0.4)}};
+  const Collider a(shapes[st.range(0)][0]), b(shapes[st.range(0)][1]);
+  Pose Ta = Pose::Identity(), Tb = Pose::Identity();
+  Tb.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  double x = 0.6, sum = 0;
+  for (auto _ : st) {
+    Tb.translation() = Eigen::Vector3d(x, 0.1, 0.05);
+    x = x > 0.7 ? 0.6 : x + 1e-6;
+    sum += distance(a, Ta, b, Tb);
+  }
+  benchmark::DoNotOptimize(sum);
+}
+BENCHMARK(BM_Distance)->DenseRange(0, 3)->Unit(benchmark::kNanosecond);
 
 BENCHMARK_MAIN();

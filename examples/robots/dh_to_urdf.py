@@ -16,7 +16,8 @@ import xml.etree.ElementTree as ET
 PI = math.pi
 DEG = PI / 180
 
-# name, description, rows (alpha [rad], a [m], d [m], theta offset [rad], lower, upper [rad], velocity [rad/s])
+# name, description, rows (alpha [rad], a [m], d [m], theta offset [rad], lower, upper [rad], velocity [rad/s]), and
+# the collision radii [m] of link1..link6 (assumed outer radii of the housings: the tables give no geometry).
 ARMS = {
     "ur5e": (
         "Universal Robots UR5e: published DH parameters (no spherical wrist: axes 2-4 parallel); "
@@ -29,6 +30,7 @@ ARMS = {
             (-PI / 2, 0.0, 0.0997, 0.0, -2 * PI, 2 * PI, PI),
             (0.0, 0.0, 0.0996, 0.0, -2 * PI, 2 * PI, PI),
         ],
+        [0.075, 0.06, 0.05, 0.045, 0.045, 0.04],
     ),
     "irb120": (
         "ABB IRB 120: link lengths 290/270/70/302/72 mm from the product specification (spherical wrist); "
@@ -41,6 +43,7 @@ ARMS = {
             (-PI / 2, 0.0, 0.0, 0.0, -120 * DEG, 120 * DEG, 320 * DEG),
             (0.0, 0.0, 0.072, 0.0, -400 * DEG, 400 * DEG, 420 * DEG),
         ],
+        [0.07, 0.06, 0.05, 0.045, 0.04, 0.03],
     ),
     "paper_arm": (
         "The paper's casting-sorting arm: Table 1 read as standard DH, Table 2 ranges and speeds "
@@ -53,6 +56,7 @@ ARMS = {
             (-PI / 2, 0.0, 0.0, 0.0, -3.49, 2.09, 3.49),
             (0.0, 0.0, 0.020, 0.0, -6.28, 6.28, 7.85),
         ],
+        [0.03, 0.03, 0.025, 0.02, 0.02, 0.015],
     ),
 }
 
@@ -84,12 +88,39 @@ def origin(parent, T):
                   rpy=" ".join(fmt(v) for v in (roll, pitch, yaw)))
 
 
-def urdf(name, description, rows):
+def z_onto(u):
+    """A 4×4 rotation taking z onto the unit vector u."""
+    x, y, z = u
+    if z < -1 + 1e-12:
+        return [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0], [0, 0, 0, 1]]
+    k = 1 / (1 + z)  # Rodrigues for the axis z × u = (−y, x, 0)
+    return [[1 - k * x * x, -k * x * y, x, 0], [-k * x * y, 1 - k * y * y, y, 0], [-x, -y, z, 0], [0, 0, 0, 1]]
+
+
+def collision(link, radius, T):
+    """A sphere at the link's joint and a cylinder along its DH offset (the translation of T)."""
+    c = ET.SubElement(link, "collision")
+    ET.SubElement(ET.SubElement(c, "geometry"), "sphere", radius=fmt(radius))
+    p = [T[i][3] for i in range(3)]
+    length = math.sqrt(sum(v * v for v in p))
+    if length < 1e-9:
+        return
+    R = z_onto([v / length for v in p])
+    for i in range(3):
+        R[i][3] = p[i] / 2
+    c = ET.SubElement(link, "collision")
+    origin(c, R)
+    ET.SubElement(ET.SubElement(c, "geometry"), "cylinder", radius=fmt(radius), length=fmt(length))
+
+
+def urdf(name, description, rows, radii):
     robot = ET.Element("robot", name=name)
     robot.append(ET.Comment(" " + description + "; written by examples/robots/dh_to_urdf.py "))
     links = ["base_link"] + [f"link{i + 1}" for i in range(len(rows))] + ["tool0"]
-    for link in links:
-        ET.SubElement(robot, "link", name=link)
+    for k, link in enumerate(links):
+        el = ET.SubElement(robot, "link", name=link)
+        if 1 <= k <= len(rows):
+            collision(el, radii[k - 1], post(*rows[k - 1][:4]))
     placement = [[1 if i == j else 0 for j in range(4)] for i in range(4)]
     for i, (alpha, a, d, offset, lower, upper, velocity) in enumerate(rows):
         j = ET.SubElement(robot, "joint", name=f"joint{i + 1}", type="revolute")
@@ -111,9 +142,9 @@ def main():
     here = pathlib.Path(__file__).resolve().parent
     check = "--check" in sys.argv[1:]
     differs = []
-    for name, (description, rows) in ARMS.items():
+    for name, (description, rows, radii) in ARMS.items():
         path = here / f"{name}.urdf"
-        text = urdf(name, description, rows)
+        text = urdf(name, description, rows, radii)
         if check:
             if not path.is_file() or path.read_text() != text:
                 differs.append(path.name)

@@ -2,12 +2,78 @@
 <robot name="irb120">
   <!-- ABB IRB 120: link lengths 290/270/70/302/72 mm from the product specification (spherical wrist); axis ranges and maximum speeds from the same; written by examples/robots/dh_to_urdf.py -->
   <link name="base_link" />
-  <link name="link1" />
-  <link name="link2" />
-  <link name="link3" />
-  <link name="link4" />
-  <link name="link5" />
-  <link name="link6" />
+  <link name="link1">
+    <collision>
+      <geometry>
+        <sphere radius="0.07" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 0.0 0.145" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.07" length="0.29" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link2">
+    <collision>
+      <geometry>
+        <sphere radius="0.06" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 -0.135 0.0" rpy="1.5707963267948966 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.06" length="0.27" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link3">
+    <collision>
+      <geometry>
+        <sphere radius="0.05" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.035 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.05" length="0.07" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link4">
+    <collision>
+      <geometry>
+        <sphere radius="0.045" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 0.0 0.151" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.045" length="0.302" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link5">
+    <collision>
+      <geometry>
+        <sphere radius="0.04" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link6">
+    <collision>
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 0.0 0.036" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.03" length="0.072" />
+      </geometry>
+    </collision>
+  </link>
   <link name="tool0" />
   <joint name="joint1" type="revolute">
     <parent link="base_link" />

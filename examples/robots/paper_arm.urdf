@@ -2,12 +2,78 @@
 <robot name="paper_arm">
   <!-- The paper's casting-sorting arm: Table 1 read as standard DH, Table 2 ranges and speeds (the same arm as examples/paper_robot.yaml); written by examples/robots/dh_to_urdf.py -->
   <link name="base_link" />
-  <link name="link1" />
-  <link name="link2" />
-  <link name="link3" />
-  <link name="link4" />
-  <link name="link5" />
-  <link name="link6" />
+  <link name="link1">
+    <collision>
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.016 0.0 0.04" rpy="0.0 0.38050637711236496 0.0" />
+      <geometry>
+        <cylinder radius="0.03" length="0.08616263691415206" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link2">
+    <collision>
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 -0.054 0.0" rpy="1.5707963267948966 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.03" length="0.108" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link3">
+    <collision>
+      <geometry>
+        <sphere radius="0.025" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.01 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.025" length="0.02" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link4">
+    <collision>
+      <geometry>
+        <sphere radius="0.02" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 0.0 0.0875" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.02" length="0.175" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link5">
+    <collision>
+      <geometry>
+        <sphere radius="0.02" />
+      </geometry>
+    </collision>
+  </link>
+  <link name="link6">
+    <collision>
+      <geometry>
+        <sphere radius="0.015" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 0.0 0.01" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.015" length="0.02" />
+      </geometry>
+    </collision>
+  </link>
   <link name="tool0" />
   <joint name="joint1" type="revolute">
     <parent link="base_link" />

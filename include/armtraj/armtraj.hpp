@@ -16,7 +16,9 @@
 ///
 /// Units: SI throughout (REP 103): rad, rad/s, rad/s², rad/s³, s; lengths in m (prismatic joints: m, m/s, m/s²,
 /// m/s³).
+#include "armtraj/cell/clearance.hpp"
 #include "armtraj/error.hpp"
+#include "armtraj/io/cell_file.hpp"
 #include "armtraj/io/output_folder.hpp"
 #include "armtraj/io/results.hpp"
 #include "armtraj/io/robot_file.hpp"

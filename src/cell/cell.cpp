@@ -67,20 +67,16 @@ void Cell::validate(const robot::Robot& robot) const {
       throw std::invalid_argument(fmt::format("tool solid '{}': {}", tool[i].name, e.what()));
     }
   }
-  if (!rigid(tcp)) throw std::invalid_argument("tool tcp is not a finite rigid transform");
   names.insert(own.begin(), own.end());
   check_pairs(allowed_contacts, names, "allowed_contacts");
   check_pairs(ignored_self_pairs, names, "ignored_self_pairs");
 }
 
 robot::Robot attach_tool(robot::Robot robot, const Cell& cell) {
-  const robot::Frame flange = robot.tool;
   for (robot::Body b : cell.tool) {
-    b.frame = robot.dof();
-    b.pose = flange * b.pose;
+    b.frame = robot.dof() + 1;
     robot.bodies.push_back(std::move(b));
   }
-  robot.tool = flange * cell.tcp;
   return robot;
 }
 

@@ -24,8 +24,9 @@ double unit(std::mt19937_64& rng) {
 }
 }  // namespace
 
-CollisionModel::CollisionModel(const robot::Robot& robot, const Cell& cell, std::uint64_t seed) : kin_(robot) {
-  for (const auto& b : robot.bodies) {
+CollisionModel::CollisionModel(const robot::Robot& robot, const Cell& cell, std::uint64_t seed)
+    : kin_(attach_tool(robot, cell)) {
+  for (const auto& b : kin_.robot().bodies) {
     if (!b.missing.empty())
       throw InputError(fmt::format("robot body '{}': its mesh '{}' could not be read, and the clearance check needs "
                                    "it (give the file, or --package-path for package:// names)",
@@ -77,11 +78,11 @@ void CollisionModel::add_self_pairs(const Cell& cell, std::uint64_t seed) {
       if (lo->frame > hi->frame) std::swap(lo, hi);
       const std::string &na = lo->name, &nb = hi->name;
       if (na == nb || hi->frame - lo->frame <= 1) {
-        if (na != nb) excluded_.push_back({na, nb, SelfPairReason::Adjacent});
+        if (na != nb) exclude(na, nb, SelfPairReason::Adjacent);
         continue;
       }
       if (listed(cell.ignored_self_pairs, na, nb) || listed(cell.allowed_contacts, na, nb)) {
-        excluded_.push_back({na, nb, SelfPairReason::Declared});
+        exclude(na, nb, SelfPairReason::Declared);
         continue;
       }
       const auto ia = static_cast<std::uint32_t>(lo - bodies_.data()),
@@ -110,12 +111,18 @@ void CollisionModel::add_self_pairs(const Cell& cell, std::uint64_t seed) {
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     const auto nm = names(candidates[c]);
     if (nearest[c] > kNeverMargin)
-      excluded_.push_back({nm[0], nm[1], SelfPairReason::Never});
+      exclude(nm[0], nm[1], SelfPairReason::Never);
     else if (touching[c] == kSelfSamples)
-      excluded_.push_back({nm[0], nm[1], SelfPairReason::Always});
+      exclude(nm[0], nm[1], SelfPairReason::Always);
     else
       pairs_.push_back(std::move(candidates[c]));
   }
+}
+
+void CollisionModel::exclude(const std::string& a, const std::string& b, SelfPairReason why) {
+  for (const auto& e : excluded_)
+    if (e.a == a && e.b == b && e.reason == why) return;  // links with several solids: listed once
+  excluded_.push_back({a, b, why});
 }
 
 std::array<std::string, 2> CollisionModel::names(const Pair& p) const {

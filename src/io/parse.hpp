@@ -10,6 +10,10 @@ namespace armtraj::io {
 
 /// Reads a robot from a YAML mapping (also used for robots written inline in task files).
 robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::string& path);
+/// Reads a cell from a YAML mapping (a cell file's root, path "", or a task's inline `cell`); mesh files resolve
+/// against `dir`; names are checked against `robot`'s bodies.
+cell::Cell parse_cell(const YamlReader& r, const YAML::Node& n, const std::string& path, const std::string& dir,
+                      const robot::Robot& robot);
 /// Reads a task from a reader.
 plan::Task parse_task(const YamlReader& r, const std::string& path);
 

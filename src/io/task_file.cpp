@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "armtraj/io/cell_file.hpp"
 #include "armtraj/io/results.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/scheme/scheme.hpp"
@@ -50,7 +51,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
                           "search",     "certify_tolerance",
                           "certify",    "max_samples",
                           "outputs",    "wind_up",
-                          "start",      "end"});
+                          "start",      "end",
+                          "cell",       "clearance"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (!root["name"])
@@ -71,10 +73,15 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     return p.string();
   };
   if (rb.IsMap() && rb["file"]) {
-    r.check_keys(rb, "robot", {"file", "base", "tip"});
+    r.check_keys(rb, "robot", {"file", "base", "tip", "package_path"});
     ChainEnds ends;
     if (rb["base"]) ends.base = r.string(rb["base"], "robot.base");
     if (rb["tip"]) ends.tip = r.string(rb["tip"], "robot.tip");
+    if (const YAML::Node pp = rb["package_path"]) {
+      r.require_sequence(pp, "robot.package_path");
+      for (std::size_t i = 0; i < pp.size(); ++i)
+        ends.package_path.push_back(relative(r.string(pp[i], fmt::format("robot.package_path[{}]", i))));
+    }
     t.robot = load_robot(relative(r.string(rb["file"], "robot.file")), ends);
   } else if (rb.IsMap()) {
     t.robot = parse_robot(r, rb, "robot");
@@ -83,6 +90,22 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     t.robot = s == "paper" ? robot::paper_robot() : load_robot(relative(s));
   }
   const std::size_t nj = t.robot.dof();
+
+  if (const YAML::Node c = root["cell"]) {
+    if (c.IsMap()) {
+      t.cell = parse_cell(r, c, "cell", std::filesystem::path(path).parent_path().string(), t.robot);
+    } else {
+      const std::string file = relative(r.string(c, "cell"));
+      t.cell = load_cell(file, t.robot);
+    }
+  }
+  if (root["clearance"]) {
+    t.clearance = r.number(root["clearance"], "clearance");
+    if (t.clearance < 0 || t.clearance > cell::kMaxClearance)
+      r.fail(root["clearance"], "clearance",
+             fmt::format("value {} m, expected a distance from 0 to {} m", t.clearance, cell::kMaxClearance));
+    if (!t.cell) r.fail(root["clearance"], "clearance", "a clearance needs a cell (key cell)");
+  }
 
   const YAML::Node wp = r.required(root, "", "waypoints");
   r.check_keys(wp, "waypoints", {"joint", "cartesian", "start"});

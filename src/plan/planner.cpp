@@ -186,12 +186,19 @@ std::vector<const MethodResult*> PlanOutput::all_results() const {
 
 namespace {
 /// The cycle bound, samples, end-effector path and its length: what the writers and the tables need of a result.
-void finish(const Task& task, const PlanOutput& out, MethodResult& r, const std::string& who) {
+/// With a cell (`model`), the clearance certificate too: a result not proven free is not within limits.
+void finish(const Task& task, const PlanOutput& out, MethodResult& r, const std::string& who,
+            const cell::CollisionModel* model) {
   r.lower_bound = out.bound.cycle;
   check_sample_count(task, r.trajectory, who);
   r.samples = r.trajectory.sample(task.control_period);
   r.tool_path = tool_path(task.robot, r.samples);
   r.path_length_m = length(r.tool_path);
+  if (!model) return;
+  cell::ClearanceOptions o;
+  o.clearance = task.clearance;
+  r.clearance = cell::certify_clearance(*model, r.trajectory, o);
+  r.within_limits = r.within_limits && r.clearance->free();
 }
 
 MethodResult plan_baseline(const Task& task, const std::vector<trajectory::JointLimits>& limits) {
@@ -323,15 +330,22 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     robot::Kinematics kin(task.robot);
     for (const auto& w : task.waypoints) out.tool_waypoints.push_back(tool_position(kin, w));
   }
+  std::optional<cell::CollisionModel> model;
+  if (task.cell) {
+    model.emplace(task.robot, *task.cell, task.settings.seed);
+    out.clearance_pairs = model->pairs().size();
+    out.excluded_pairs = model->excluded();
+  }
+  const cell::CollisionModel* cell_model = model ? &*model : nullptr;
   if (!task.baseline_durations.empty()) {
     out.baseline = plan_baseline(task, out.limits);
-    finish(task, out, out.baseline, "baseline");
+    finish(task, out, out.baseline, "baseline", cell_model);
   }
 
   if (entry.own_solver) {
     say(fmt::format("planning with the {} method", entry.name));
     auto r = plan_own(task, entry, out.limits);
-    finish(task, out, r, entry.name);
+    finish(task, out, r, entry.name, cell_model);
     out.results.push_back(std::move(r));
     out.task = std::move(task);
     return out;
@@ -349,7 +363,7 @@ PlanOutput run_plan(Task task, const Progress& progress) {
     say(fmt::format("optimizing with {} ({} × {}, seed {})", name, task.settings.population, task.settings.iterations,
                     task.settings.seed));
     auto r = optimize(task, name, groups, schemes, out.limits);
-    finish(task, out, r, name);
+    finish(task, out, r, name, cell_model);
     out.results.push_back(std::move(r));
   }
   attach_certificates(out.results, groups, out.certificates, task.certify_tolerance);

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include <fmt/ranges.h>
 
+#include "armtraj/cell/collision_model.hpp"
 #include "armtraj/error.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/scheme/scheme.hpp"
@@ -164,6 +166,17 @@ void Task::check() const {
         fmt::format("mode: per-joint, but method {} times every joint together; expected mode synchronized (or method "
                     "spline353 for per-joint timing)",
                     method));
+  if (!std::isfinite(clearance) || clearance < 0 || clearance > cell::kMaxClearance)
+    throw std::invalid_argument(
+        fmt::format("clearance is {} m, expected a number from 0 to {} m", clearance, cell::kMaxClearance));
+  if (clearance > 0 && !cell) throw std::invalid_argument("clearance is given, but the task has no cell (key cell)");
+  if (cell) {
+    try {
+      cell->validate(robot);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("cell: {}", e.what()));
+    }
+  }
   if (allow_wind_up && !s->no_wind_up)
     throw std::invalid_argument(fmt::format(
         "wind_up: allow, but method {} has no wind-up guard to lift; expected wind_up forbid (or method smooth)",
@@ -237,6 +250,33 @@ Task with_robot(Task task, robot::Robot robot) {
   return task;
 }
 
+namespace {
+/// The solutions inside the ranges whose configuration keeps the clearance in the cell; throws InputError naming the
+/// closest pair when every one collides.
+std::vector<robot::IkSolution> clear_solutions(const cell::CollisionModel& model,
+                                               const std::vector<robot::IkSolution>& sols, double clearance,
+                                               const std::string& where) {
+  std::vector<robot::IkSolution> clear;
+  std::pair<double, std::size_t> closest{std::numeric_limits<double>::infinity(), 0};
+  for (const auto& s : sols) {
+    if (!s.within_limits) continue;
+    const auto d = model.min_distance(s.q);
+    if (d.first - geometry::kDistanceTolerance >= clearance)
+      clear.push_back(s);
+    else if (d.first < closest.first)
+      closest = d;
+  }
+  if (clear.empty() && std::isfinite(closest.first)) {
+    const auto names = model.names(model.pairs()[closest.second]);
+    throw InputError(fmt::format("{}: every inverse-kinematics solution within the ranges collides or comes closer "
+                                 "than the clearance {} m (nearest: '{}' and '{}' {} m apart)",
+                                 where, clearance, names[0], names[1], closest.first),
+                     "waypoints");
+  }
+  return clear;
+}
+}  // namespace
+
 std::vector<std::size_t> solve_waypoints(Task& task) {
   std::vector<std::size_t> counts;
   if (task.cartesian.empty()) return counts;
@@ -249,6 +289,8 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
     for (Eigen::Index i = 0; i < n; ++i) prev[i] = (*task.ik_start)[static_cast<std::size_t>(i)];
   }
   task.waypoints.clear();
+  std::optional<cell::CollisionModel> model;
+  if (task.cell) model.emplace(task.robot, *task.cell, task.settings.seed);
   for (std::size_t k = 0; k < task.cartesian.size(); ++k) {
     const auto& c = task.cartesian[k];
     const auto pose = robot::pose_from_xyz_rpy(c.xyz, c.rpy);
@@ -260,7 +302,7 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
     if (sols.empty())
       throw InputError(fmt::format(
           "{}: unreachable: no inverse-kinematics solution (outside the arm's reach or orientation)", where));
-    const auto pick = robot::select_solution(sols, prev);
+    const auto pick = robot::select_solution(model ? clear_solutions(*model, sols, task.clearance, where) : sols, prev);
     if (!pick)
       throw InputError(fmt::format(
           "{}: unreachable within the joint ranges: all {} inverse-kinematics solutions violate a joint range", where,

@@ -184,8 +184,9 @@ TEST(Distance, StlCubeGivesTheBoxDistances) {
   for (int i = 0; i < 200; ++i) {
     const Pose T = random_pose(0.3);
     Eigen::Vector3d c = point(1);
-    if (point_box(T.inverse() * c, h) < 0.06) continue;                                  // the sphere outside the cube
-    EXPECT_NEAR(distance(cube, T, ball, at(c)), distance(solid, T, ball, at(c)), 1e-9);  // sphere–triangle: closed form
+    if (point_box(T.inverse() * c, h) < 0.06) continue;  // the sphere outside the cube
+    // Sphere–triangle distances are closed forms.
+    EXPECT_NEAR(distance(cube, T, ball, at(c)), distance(solid, T, ball, at(c)), 1e-9);
     const Pose plane = random_pose(0.2) * at({0, 0, -1});
     EXPECT_NEAR(distance(floor, plane, cube, T), distance(floor, plane, solid, T), 1e-12);
   }

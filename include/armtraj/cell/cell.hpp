@@ -25,12 +25,9 @@ inline constexpr double kMaxClearance = 1.0;
 
 struct Cell {
   std::vector<Object> objects;
-  /// The tool's solids, each on the robot's flange (its end-effector frame as the robot file gives it; Body::frame is
-  /// set to dof() with the pose composed onto the flange by attach_tool()).
+  /// The tool's solids (gripper, the casting it holds), each placed in the robot's end-effector frame (the TCP the
+  /// robot file ends at); attach_tool() puts them on frame dof() + 1.
   std::vector<robot::Body> tool;
-  /// TCP: flange → tool centre point [m]; attach_tool() appends it to the robot's tool frame, so Cartesian waypoints
-  /// and the tool path refer to the TCP.
-  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
   /// Pairs of names (objects, robot bodies, tool solids) whose contact is allowed (the gripper resting on the
   /// conveyor, the base on the floor).
   std::vector<std::array<std::string, 2>> allowed_contacts;
@@ -44,8 +41,7 @@ struct Cell {
   [[nodiscard]] bool empty() const { return objects.empty() && tool.empty(); }
 };
 
-/// The robot with the cell's tool attached: the tool's solids become bodies on frame dof() (posed on the flange), the
-/// TCP offset is appended to the robot's tool frame.
+/// The robot with the cell's tool attached: the tool's solids become bodies on the end-effector frame (dof() + 1).
 robot::Robot attach_tool(robot::Robot robot, const Cell& cell);
 
 }  // namespace armtraj::cell

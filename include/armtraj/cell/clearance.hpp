@@ -20,8 +20,8 @@ enum class ClearanceStatus {
 
 struct ClearanceOptions {
   double clearance = 0;  ///< required distance between every checked pair [m]
-  /// Each step proves d ≥ clearance + keep·(d(t) − clearance) over its interval: 0 proves just the clearance in the
-  /// fewest steps; larger values prove more (the certified bound) in more steps.
+  /// Each step proves d ≥ clearance + keep·(d(t) − clearance) over its interval: 0 proves the clearance alone, in
+  /// the fewest steps; larger values prove more (the certified bound) in more steps.
   double keep = 0.25;
   /// Below this advancement step [s] the certificate gives up on the pair (status Unproven).
   double min_step = 1e-9;

@@ -32,14 +32,14 @@ struct ExcludedPair {
 struct Pair {
   std::uint32_t a = 0, b = 0;
   bool self = false;
-  /// |d/dt distance| ≤ Σ_j weight[j]·|q̇_j| (m per rad or per m of joint j): the lever arms of the joints that move
+  /// |d/dt distance| ≤ Σ_j weight[j]·|q̇_j| (m per rad, or m per m of joint j): lever arms of the joints that move
   /// one body relative to the other (docs/method.md §13). All zero: the distance never changes.
   std::vector<double> weight;
 };
 
 class CollisionModel {
  public:
-  /// Builds the model of `robot` (with its tool attached, cell::attach_tool) in `cell`. The self pairs are classified
+  /// Builds the model of `robot` in `cell` (the cell's tool attached to it, attach_tool). The self pairs are classified
   /// by kSelfSamples configurations drawn with `seed`. Throws InputError naming the body and the file when a body
   /// needs a mesh that could not be read, and naming both when a pair that never moves overlaps (add it to
   /// allowed_contacts).
@@ -67,6 +67,7 @@ class CollisionModel {
   };
   void add_world_pairs(const Cell& cell);
   void add_self_pairs(const Cell& cell, std::uint64_t seed);
+  void exclude(const std::string& a, const std::string& b, SelfPairReason why);
   [[nodiscard]] std::vector<double> lever(const Placed& body, std::size_t from) const;
 
   robot::Kinematics kin_;

@@ -16,7 +16,7 @@ struct ChainEnds {
   std::string tip;   ///< tip link name ("" = the only leaf below base; an error lists the leaves when several)
   /// Folders holding ROS packages, where a URDF mesh "package://pkg/file" is looked up as <folder>/pkg/file (in
   /// order; then the URDF's own folder's parents, as a checkout of the package would hold it).
-  std::vector<std::string> package_path;
+  std::vector<std::string> package_path = {};
   [[nodiscard]] bool empty() const { return base.empty() && tip.empty(); }
 };
 

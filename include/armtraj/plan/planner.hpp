@@ -7,9 +7,11 @@
 #include <array>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "armtraj/cell/clearance.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/task.hpp"
@@ -54,7 +56,11 @@ struct MethodResult {
   std::vector<std::vector<std::size_t>> convergence_evaluations;  ///< cumulative evaluations per iteration
   std::vector<double> first_iteration_best;                       ///< per curve: best after iteration 1 (paper Table 4)
   trajectory::Trajectory trajectory;
-  bool within_limits = false;                    ///< exact check of every segment of every joint
+  /// Every limit holds (exact check of every segment of every joint) and, when the task has a cell, the clearance is
+  /// proven (clearance->free()).
+  bool within_limits = false;
+  /// The clearance certificate against the task's cell (none without a cell).
+  std::optional<cell::ClearanceReport> clearance;
   double path_length_m = 0;                      ///< end-effector path length from FK at the control samples [m]
   std::vector<trajectory::Sample> samples;       ///< the trajectory at the task's control period
   std::vector<std::array<double, 3>> tool_path;  ///< end-effector origin at each sample [m]
@@ -70,6 +76,9 @@ struct PlanOutput {
   LowerBound bound;                              ///< physical lower bound of the cycle (bang-bang)
   LowerBound jerk_bound;                         ///< jerk-aware lower bound under the effective limits (plan/bound.hpp)
   std::vector<std::array<double, 3>> tool_waypoints;  ///< end-effector origin at each waypoint [m]
+  /// With a cell: the pairs checked and the robot's self pairs left out, with the reason (collision_model.hpp).
+  std::size_t clearance_pairs = 0;
+  std::vector<cell::ExcludedPair> excluded_pairs;
   /// Every result, the baseline first when there is one.
   [[nodiscard]] std::vector<const MethodResult*> all_results() const;
 };

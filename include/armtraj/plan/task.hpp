@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "armtraj/cell/cell.hpp"
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/robot/robot.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
@@ -81,6 +82,11 @@ struct Task {
   /// Per joint (velocity [rad/s], acceleration [rad/s²]) at the first / last waypoint (task keys start, end);
   /// empty = at rest. Only the smooth method plans from or to a moving state.
   std::vector<std::array<double, 2>> start_state, end_state;
+  /// The robot's cell (task key cell, CLI --cell): when given, every result's clearance is certified against it and
+  /// the robot's own bodies (cell/clearance.hpp), and Cartesian waypoints take a collision-free IK solution.
+  std::optional<cell::Cell> cell;
+  /// Distance every checked pair must keep over the whole motion [m] (task key clearance; needs a cell).
+  double clearance = 0;
 
   [[nodiscard]] std::size_t joints() const { return robot.dof(); }
   /// True when start_state or end_state has a non-zero velocity or acceleration (`which`: 0 start, 1 end, 2 either).

@@ -29,6 +29,15 @@ std::string limit_violation(const plan::MethodResult& r, const std::vector<traje
     if (p.j_abs > L.max_jerk * (1 + tol))
       what.push_back(fmt::format("{} |jerk| {:.6g} {} > limit {:.6g}", n, p.j_abs, u(3), L.max_jerk));
   }
+  if (r.clearance && !r.clearance->free()) {
+    const auto& c = *r.clearance;
+    if (c.status == cell::ClearanceStatus::Unproven)
+      what.push_back(
+          fmt::format("clearance {} m unproven: '{}' and '{}' graze it at {:.6g} s", c.clearance, c.a, c.b, c.time));
+    else
+      what.push_back(fmt::format("clearance {}: '{}' and '{}' {:.6g} m apart at {:.6g} s (required {} m)",
+                                 util::name_of(c.status), c.a, c.b, c.min_distance, c.time, c.clearance));
+  }
   if (what.empty() && !r.within_limits) what.push_back("the exact limit check failed");
   if (what.empty()) return {};
   std::string s = "WARNING: this trajectory violates a limit: ";

@@ -20,6 +20,20 @@ std::vector<std::string> joint_names(const plan::Task& t) {
   return n;
 }
 
+/// A result's clearance certificate (cell/clearance.hpp), distances in m, time in s.
+nlohmann::json clearance_json(const cell::ClearanceReport& c) {
+  return {{"status", util::name_of(c.status)},
+          {"collision_free", c.free()},
+          {"required_m", c.clearance},
+          {"certified_m", num(c.certified)},
+          {"min_distance_m", num(c.min_distance)},
+          {"between", c.a.empty() ? nlohmann::json(nullptr) : nlohmann::json::array({c.a, c.b})},
+          {"time_s", c.time},
+          {"pairs", c.pairs},
+          {"distance_queries", c.queries},
+          {"bound_queries", c.bound_queries}};
+}
+
 /// One result; `jerk_bound` is the jerk-aware lower bound of the cycle under the effective limits [s].
 nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, double jerk_bound) {
   nlohmann::json j;
@@ -40,6 +54,7 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, dou
   j["runtime_ms"] = r.runtime_ms;
   j["within_limits"] = r.within_limits;
   j["path_length_m"] = r.path_length_m;
+  if (r.clearance) j["clearance"] = clearance_json(*r.clearance);
   j["joints"] = nlohmann::json::array();
   double wind_up = 0;  // the largest over joints
   for (std::size_t k = 0; k < r.joints.size(); ++k) {
@@ -99,6 +114,17 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
                    {"ik_solutions", k < out.ik_solutions.size() ? out.ik_solutions[k] : 0},
                    {"selected", t.waypoints[k]}});
     j["cartesian_waypoints"] = c;
+  }
+  if (t.cell) {
+    nlohmann::json objects = nlohmann::json::array(), excluded = nlohmann::json::array();
+    for (const auto& o : t.cell->objects) objects.push_back({{"name", o.name}, {"shape", util::name_of(o.shape.type)}});
+    for (const auto& e : out.excluded_pairs)
+      excluded.push_back({{"pair", {e.a, e.b}}, {"reason", util::name_of(e.reason)}});
+    nlohmann::json allowed = nlohmann::json::array();
+    for (const auto& a : t.cell->allowed_contacts) allowed.push_back({a[0], a[1]});
+    j["cell"] = {{"objects", objects},          {"tool_solids", t.cell->tool.size()},
+                 {"clearance_m", t.clearance},  {"pairs_checked", out.clearance_pairs},
+                 {"allowed_contacts", allowed}, {"excluded_self_pairs", excluded}};
   }
   const auto& limits = out.limits;
   nlohmann::json lim = nlohmann::json::array();
