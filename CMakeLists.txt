@@ -32,6 +32,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ARMTRAJ_TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # io/urdf_file reads the XML outline itself
 find_package(fcl 0.7 REQUIRED)  # distances between the robot's links and the cell (geometry/distance)
 find_package(assimp REQUIRED)   # meshes: STL, OBJ, DAE (io/mesh_file)
+find_package(ompl 1.5 REQUIRED)  # via points around obstacles (cell/via_points)
+# libompl.so alone: it links its Boost libraries itself (OMPL_LIBRARIES names Boost's development files too).
+find_library(ARMTRAJ_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
 
 set(ARMTRAJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ARMTRAJ_WERROR)
@@ -61,11 +64,13 @@ target_include_directories(armtraj PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(armtraj PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(armtraj SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON  # also linked into the Python module
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(armtraj PUBLIC Eigen3::Eigen
                       PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model
-                              ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML fcl assimp::assimp)
+                              ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML fcl assimp::assimp
+                              ${ARMTRAJ_OMPL_LIBRARY})
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 
 if(ARMTRAJ_BUILD_TESTS)

@@ -256,6 +256,10 @@ int cmd_plan(const PlanArgs& a) {
       throw io::InputError(fmt::format("--clearance {}: needs a cell (--cell FILE or the task key cell)", a.clearance));
     t.clearance = cli::parse_number("--clearance", a.clearance, 0.0, cell::kMaxClearance);
   }
+  if (a.avoid) {
+    if (!t.cell) throw io::InputError("--avoid: needs a cell (--cell FILE or the task key cell)");
+    t.avoid = true;
+  }
   io::WriteOptions wo;
   if (!t.outputs.empty()) wo.outputs = {t.outputs.begin(), t.outputs.end()};
   if (!a.outputs.empty()) {

@@ -206,6 +206,7 @@ Commands define(CLI::App& app, Args& a) {
                      "time between the ROS file's points [s] (default 0.008), or knots: the piece ends only");
   c.plan->add_option("--cell", a.plan.cell, "cell file (YAML): objects, tool, allowed contacts (replaces the task's)");
   c.plan->add_option("--clearance", a.plan.clearance, "distance every checked pair keeps [m] (needs a cell)");
+  c.plan->add_flag("--avoid", a.plan.avoid, "go around what a result collides with: OMPL via points, re-planned");
   c.plan->add_option("--out", a.plan.out, "output folder (default results/<task name>/)");
   c.plan->add_flag("--json", a.plan.json, "print summary.json on stdout");
   c.plan->add_flag("--quiet", a.plan.quiet, "no progress and no table");

@@ -50,7 +50,7 @@ struct PlanArgs {
   std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file, wind_up, ros_period, cell,
                     clearance;
   io::ChainEnds robot_ends;
-  bool json = false, quiet = false, no_plots = false;
+  bool json = false, quiet = false, no_plots = false, avoid = false;
 };
 struct ExperimentArgs {
   std::string task, shard = "1/1", out, seeds = "30", jobs = "0", robot_file;

@@ -79,7 +79,7 @@ class Advancer {
         frames_(model.kinematics().dof() + 2),
         q_(static_cast<Eigen::Index>(model.kinematics().dof())) {}
 
-  /// Conservative advancement of pair p over [0, duration] (docs/method.md §13).
+  /// Conservative advancement of pair p over [0, duration] (docs/method.md §14).
   PairResult run(const Pair& p) {
     PairResult r;
     const double c = o_.clearance, T = motion_.duration();

@@ -52,7 +52,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
                           "certify",    "max_samples",
                           "outputs",    "wind_up",
                           "start",      "end",
-                          "cell",       "clearance"});
+                          "cell",       "clearance",
+                          "avoid"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (!root["name"])
@@ -105,6 +106,10 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
       r.fail(root["clearance"], "clearance",
              fmt::format("value {} m, expected a distance from 0 to {} m", t.clearance, cell::kMaxClearance));
     if (!t.cell) r.fail(root["clearance"], "clearance", "a clearance needs a cell (key cell)");
+  }
+  if (root["avoid"]) {
+    t.avoid = r.boolean(root["avoid"], "avoid");
+    if (t.avoid && !t.cell) r.fail(root["avoid"], "avoid", "avoid: true needs a cell (key cell)");
   }
 
   const YAML::Node wp = r.required(root, "", "waypoints");

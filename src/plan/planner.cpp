@@ -1,5 +1,7 @@
 #include "armtraj/plan/planner.hpp"
 
+#include "armtraj/cell/via_points.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -315,12 +317,14 @@ MethodResult optimize(const Task& task, const std::string& name, const std::vect
 }
 }  // namespace
 
-PlanOutput run_plan(Task task, const Progress& progress) {
+namespace {
+/// One plan of the task; `solved`: its Cartesian waypoints are already in task.waypoints.
+PlanOutput plan_once(Task task, const Progress& progress, bool solved) {
   auto say = [&](const std::string& s) {
     if (progress) progress(s);
   };
   PlanOutput out;
-  if (!task.cartesian.empty()) out.ik_solutions = solve_waypoints(task);
+  if (!task.cartesian.empty() && !solved) out.ik_solutions = solve_waypoints(task);
   task.validate();
   const auto& entry = *scheme::find_scheme(task.method);
   out.limits = effective_limits(task);
@@ -368,6 +372,78 @@ PlanOutput run_plan(Task task, const Progress& progress) {
   }
   attach_certificates(out.results, groups, out.certificates, task.certify_tolerance);
   out.task = std::move(task);
+  return out;
+}
+
+/// The segment (waypoint k to k + 1) holding time t of result r.
+std::size_t segment_at(const MethodResult& r, double t) {
+  const auto& times = r.joints.front().segment_times;
+  double end = 0;
+  for (std::size_t k = 0; k < times.size(); ++k)
+    if (t <= (end += times[k])) return k;
+  return times.size() - 1;
+}
+
+/// Inserts `via` after waypoint k (its baseline duration split evenly); updates the user waypoints' indices.
+void insert_via(Task& task, std::vector<std::size_t>& user, std::size_t k, const std::vector<robot::JointVector>& via) {
+  std::vector<std::vector<double>> rows;
+  for (const auto& q : via) rows.emplace_back(q.data(), q.data() + q.size());
+  task.waypoints.insert(task.waypoints.begin() + static_cast<std::ptrdiff_t>(k + 1), rows.begin(), rows.end());
+  if (k < task.baseline_durations.size()) {
+    const double part = task.baseline_durations[k] / static_cast<double>(via.size() + 1);
+    task.baseline_durations[k] = part;
+    task.baseline_durations.insert(task.baseline_durations.begin() + static_cast<std::ptrdiff_t>(k + 1), via.size(),
+                                   part);
+  }
+  for (auto& u : user)
+    if (u > k) u += via.size();
+}
+}  // namespace
+
+PlanOutput run_plan(Task task, const Progress& progress) {
+  PlanOutput out = plan_once(std::move(task), progress, false);
+  for (std::size_t k = 0; k < out.task.waypoints.size(); ++k) out.user_waypoints.push_back(k);
+  if (!out.task.avoid) return out;
+  const auto ik = out.ik_solutions;
+  const cell::CollisionModel model(out.task.robot, *out.task.cell, out.task.settings.seed);
+  out.avoid_status = "clear";
+  while (true) {
+    const auto bad = std::find_if(out.results.begin(), out.results.end(),
+                                  [](const MethodResult& r) { return r.clearance && !r.clearance->free(); });
+    if (bad == out.results.end()) break;
+    if (out.avoid_rounds == kAvoidRounds) {
+      out.avoid_status = "rounds";
+      break;
+    }
+    const std::size_t k = segment_at(*bad, bad->clearance->time);
+    const auto& w = out.task.waypoints;
+    const robot::JointVector a = Eigen::Map<const Eigen::VectorXd>(w[k].data(), static_cast<Eigen::Index>(w[k].size()));
+    const robot::JointVector b =
+        Eigen::Map<const Eigen::VectorXd>(w[k + 1].data(), static_cast<Eigen::Index>(w[k + 1].size()));
+    cell::ViaOptions vo;
+    vo.clearance = out.task.clearance;
+    vo.margin = 0.02 * std::pow(1.5, static_cast<double>(out.avoid_rounds));
+    vo.seed = out.task.settings.seed + out.avoid_rounds;
+    auto via = cell::find_via_points(model, a, b, vo);
+    if (!via) {
+      out.avoid_status = "no path";
+      break;
+    }
+    if (via->empty()) via->push_back(0.5 * (a + b));  // the straight line is clear: make the motion follow it
+    if (progress)
+      progress(fmt::format("{}: {} between waypoints {} and {} at {:.4g} s; re-planning through {} via point(s)",
+                           bad->optimizer, util::name_of(bad->clearance->status), k, k + 1, bad->clearance->time,
+                           via->size()));
+    Task next = out.task;
+    auto user = out.user_waypoints;
+    insert_via(next, user, k, *via);
+    const std::size_t rounds = out.avoid_rounds + 1;
+    out = plan_once(std::move(next), progress, true);
+    out.user_waypoints = std::move(user);
+    out.ik_solutions = ik;
+    out.avoid_rounds = rounds;
+    out.avoid_status = "clear";
+  }
   return out;
 }
 

@@ -170,6 +170,7 @@ void Task::check() const {
     throw std::invalid_argument(
         fmt::format("clearance is {} m, expected a number from 0 to {} m", clearance, cell::kMaxClearance));
   if (clearance > 0 && !cell) throw std::invalid_argument("clearance is given, but the task has no cell (key cell)");
+  if (avoid && !cell) throw std::invalid_argument("avoid is true, but the task has no cell (key cell)");
   if (cell) {
     try {
       cell->validate(robot);

@@ -39,7 +39,9 @@ TEST(CellTask, Ur5eTakesCollisionFreeBranchesAndIsCertifiedFree) {
   }
   // The unoptimized baseline (a 3-5-3 spline with long segments) swings lower: its certificate says so.
   ASSERT_TRUE(out.baseline.clearance);
-  if (!out.baseline.clearance->free()) EXPECT_FALSE(out.baseline.within_limits);
+  if (!out.baseline.clearance->free()) {
+    EXPECT_FALSE(out.baseline.within_limits);
+  }
   EXPECT_GT(out.clearance_pairs, 100u);
 }
 
@@ -62,6 +64,39 @@ TEST(CellTask, ObjectInThePathIsReportedAndFailsTheLimits) {
     ASSERT_TRUE(r.clearance);
     EXPECT_NE(r.clearance->status, cell::ClearanceStatus::Free);
     EXPECT_FALSE(r.within_limits);
+  }
+}
+
+// --avoid: the same post in the way; OMPL via points lead around it, the result is certified free and still passes
+// every waypoint the task gives, at its own instant.
+TEST(CellTask, AvoidGoesAroundThePostThroughEveryWaypoint) {
+  Task task = io::load_task(kTask);
+  task.baseline_durations.clear();
+  cell::Object post;
+  post.name = "post";
+  post.shape = geometry::cylinder(0.03, 0.2);
+  post.pose.translation() = Eigen::Vector3d(-0.025, -0.4, 0.39);
+  task.cell->objects.push_back(post);
+  task.avoid = true;
+  Task solved = task;
+  (void)solve_waypoints(solved);
+  const PlanOutput out = run_plan(task);
+  EXPECT_EQ(out.avoid_status, "clear");
+  EXPECT_GE(out.avoid_rounds, 1u);
+  ASSERT_EQ(out.user_waypoints.size(), solved.waypoints.size());
+  EXPECT_GT(out.task.waypoints.size(), solved.waypoints.size());
+  for (const auto& r : out.results) {
+    ASSERT_TRUE(r.clearance);
+    EXPECT_EQ(r.clearance->status, cell::ClearanceStatus::Free);
+    EXPECT_TRUE(r.within_limits);
+    // Each user waypoint is passed: at the end of its segment the trajectory is at its configuration.
+    const auto& times = r.joints.front().segment_times;
+    for (std::size_t u = 0; u < out.user_waypoints.size(); ++u) {
+      double t = 0;
+      for (std::size_t k = 0; k < out.user_waypoints[u]; ++k) t += times[k];
+      for (std::size_t j = 0; j < 6; ++j)
+        EXPECT_NEAR(r.trajectory.derivative(j, t, 0), solved.waypoints[u][j], 1e-9) << "waypoint " << u;
+    }
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file clearance.hpp
 /// The clearance certificate of a trajectory: a proof that every checked pair stays at least `clearance` apart over
-/// the whole continuous motion, by conservative advancement (docs/method.md §13) — never "free" unless proven.
+/// the whole continuous motion, by conservative advancement (docs/method.md §14) — never "free" unless proven.
 #include <cstddef>
 #include <limits>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 /// @file collision_model.hpp
 /// The robot's bodies and the cell's objects ready for distance queries (FCL geometry built once), the pairs to check
-/// and, per pair, the weights of a certified bound on how fast their distance can change (docs/method.md §13).
+/// and, per pair, the weights of a certified bound on how fast their distance can change (docs/method.md §14).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,7 +33,7 @@ struct Pair {
   std::uint32_t a = 0, b = 0;
   bool self = false;
   /// |d/dt distance| ≤ Σ_j weight[j]·|q̇_j| (m per rad, or m per m of joint j): lever arms of the joints that move
-  /// one body relative to the other (docs/method.md §13). All zero: the distance never changes.
+  /// one body relative to the other (docs/method.md §14). All zero: the distance never changes.
   std::vector<double> weight;
 };
 

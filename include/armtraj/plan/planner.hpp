@@ -79,14 +79,23 @@ struct PlanOutput {
   /// With a cell: the pairs checked and the robot's self pairs left out, with the reason (collision_model.hpp).
   std::size_t clearance_pairs = 0;
   std::vector<cell::ExcludedPair> excluded_pairs;
+  /// Indices into task.waypoints of the waypoints the user gave (all of them unless `avoid` inserted via points).
+  std::vector<std::size_t> user_waypoints;
+  /// avoid: re-planning rounds run, and why the last one stopped ("clear", "no path", "rounds").
+  std::size_t avoid_rounds = 0;
+  std::string avoid_status;
   /// Every result, the baseline first when there is one.
   [[nodiscard]] std::vector<const MethodResult*> all_results() const;
 };
 
 using Progress = std::function<void(const std::string&)>;
 
-/// Plans the task's scheme with every optimizer of the task (or once, by the scheme's own solver). Throws
-/// InputError when the task is invalid or when no durations inside the search box satisfy the limits.
+/// Re-planning rounds of `avoid` at most.
+inline constexpr std::size_t kAvoidRounds = 6;
+
+/// Plans the task's scheme with every optimizer of the task (or once, by the scheme's own solver); with task.avoid,
+/// goes around what a result collides with (kAvoidRounds at most). Throws InputError when the task is invalid or when
+/// no durations inside the search box satisfy the limits.
 PlanOutput run_plan(Task task, const Progress& progress = {});
 
 /// Joint j's positions at the waypoints, q_0..q_{N−1} [rad].

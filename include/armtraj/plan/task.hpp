@@ -87,6 +87,10 @@ struct Task {
   std::optional<cell::Cell> cell;
   /// Distance every checked pair must keep over the whole motion [m] (task key clearance; needs a cell).
   double clearance = 0;
+  /// When a result is not proven clear, insert collision-free via points found by OMPL between the two waypoints where
+  /// it fails, re-plan and re-certify (task key avoid, CLI --avoid; needs a cell). Every waypoint given is still
+  /// passed.
+  bool avoid = false;
 
   [[nodiscard]] std::size_t joints() const { return robot.dof(); }
   /// True when start_state or end_state has a non-zero velocity or acceleration (`which`: 0 start, 1 end, 2 either).

@@ -111,7 +111,7 @@ struct Robot {
 Robot make_dh_robot(std::string name, DhConvention convention, std::vector<Joint> joints,
                     std::vector<DhParameters> rows);
 
-/// One capsule per link along the chain's fixed offsets (docs/method.md §13): link i (frame i, 0 the base) from its
+/// One capsule per link along the chain's fixed offsets (docs/method.md §14): link i (frame i, 0 the base) from its
 /// frame's origin to the next joint's origin (the tool's for the last), radius radii[i]; radii has dof()+1 entries
 /// (the base first). Offsets shorter than 1 µm give a sphere. Throws std::invalid_argument for a wrong count or a
 /// radius that is not finite and > 0.

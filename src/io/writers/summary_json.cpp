@@ -112,7 +112,7 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
       c.push_back({{"xyz", {t.cartesian[k].xyz.x(), t.cartesian[k].xyz.y(), t.cartesian[k].xyz.z()}},
                    {"rpy", {t.cartesian[k].rpy.x(), t.cartesian[k].rpy.y(), t.cartesian[k].rpy.z()}},
                    {"ik_solutions", k < out.ik_solutions.size() ? out.ik_solutions[k] : 0},
-                   {"selected", t.waypoints[k]}});
+                   {"selected", t.waypoints[k < out.user_waypoints.size() ? out.user_waypoints[k] : k]}});
     j["cartesian_waypoints"] = c;
   }
   if (t.cell) {
@@ -122,9 +122,15 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
       excluded.push_back({{"pair", {e.a, e.b}}, {"reason", util::name_of(e.reason)}});
     nlohmann::json allowed = nlohmann::json::array();
     for (const auto& a : t.cell->allowed_contacts) allowed.push_back({a[0], a[1]});
-    j["cell"] = {{"objects", objects},          {"tool_solids", t.cell->tool.size()},
-                 {"clearance_m", t.clearance},  {"pairs_checked", out.clearance_pairs},
-                 {"allowed_contacts", allowed}, {"excluded_self_pairs", excluded}};
+    nlohmann::json c = {{"objects", objects},          {"tool_solids", t.cell->tool.size()},
+                        {"clearance_m", t.clearance},  {"pairs_checked", out.clearance_pairs},
+                        {"allowed_contacts", allowed}, {"excluded_self_pairs", excluded}};
+    if (t.avoid)
+      c["avoid"] = {{"rounds", out.avoid_rounds},
+                    {"status", out.avoid_status},
+                    {"user_waypoints", out.user_waypoints},
+                    {"via_points", t.waypoints.size() - out.user_waypoints.size()}};
+    j["cell"] = c;
   }
   const auto& limits = out.limits;
   nlohmann::json lim = nlohmann::json::array();
