@@ -13,4 +13,4 @@ objects:
   - {name: pillar_4, shape: cylinder, radius: 0.04, length: 2.0, pose: {xyz: [0.95, -0.95, 0.92]}}
 # The gripper on the flange (the end-effector frame; its z axis points out of the flange).
 tool:
-  - {name: gripper, shape: box, size: [0.06, 0.06, 0.08], pose: {xyz: [0, 0, 0.04]}}
+  - {name: gripper, shape: box, size: [0.04, 0.04, 0.05], pose: {xyz: [0, 0, 0.045]}}  # 20 mm past the flange
