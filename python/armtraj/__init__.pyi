@@ -1,5 +1,5 @@
 import os
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -51,6 +51,9 @@ class Task:
         end: npt.ArrayLike | None = None,
         min_velocity: float | Sequence[float] | None = None,
         min_acceleration: float | Sequence[float] | None = None,
+        cell: str | os.PathLike[str] | None = None,
+        clearance: float = 0.0,
+        avoid: bool = False,
     ) -> None: ...
     @staticmethod
     def paper() -> Task: ...
@@ -74,6 +77,11 @@ class Task:
     joints: int
     robot: Robot
     def validate(self) -> None: ...
+    clearance: float  # [m]
+    avoid: bool
+    has_cell: bool
+    def set_cell(self, path: str | os.PathLike[str] | None) -> None: ...
+    def distance(self, q: npt.ArrayLike) -> dict[str, Any]: ...  # distance_m, between
 
 class Result:
     optimizer: str
@@ -87,6 +95,7 @@ class Result:
     lower_bound: float
     reference: float | None  # smooth: the stop baseline's cycle [s]
     within_limits: bool
+    clearance: dict[str, Any] | None  # status, collision_free, required_m, certified_m, min_distance_m, between, time_s
     evaluations: int
     runtime_ms: float
     path_length_m: float

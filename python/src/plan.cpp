@@ -110,6 +110,23 @@ void bind_plan(py::module_& m) {
           "reference", [](const plan::MethodResult& r) { return maybe(r.reference); },
           "smooth: the stop baseline's cycle [s] (stopping at every waypoint), or None")
       .def_readonly("within_limits", &plan::MethodResult::within_limits, "every limit holds (exact check)")
+      .def_property_readonly(
+          "clearance",
+          [](const plan::MethodResult& r) -> py::object {
+            if (!r.clearance) return py::none();
+            const auto& c = *r.clearance;
+            py::dict d;
+            d["status"] = util::name_of(c.status);
+            d["collision_free"] = c.free();
+            d["required_m"] = c.clearance;
+            d["certified_m"] = maybe(c.certified);
+            d["min_distance_m"] = maybe(c.min_distance);
+            d["between"] = c.a.empty() ? py::object(py::none()) : py::object(py::make_tuple(c.a, c.b));
+            d["time_s"] = c.time;
+            return d;
+          },
+          "the clearance certificate against the task's cell (None without one): status free | too_close | colliding "
+          "| unproven, certified_m (proven lower bound), min_distance_m with the pair and time_s")
       .def_readonly("evaluations", &plan::MethodResult::evaluations)
       .def_readonly("runtime_ms", &plan::MethodResult::runtime_ms, "optimizer wall time [ms]")
       .def_readonly("path_length_m", &plan::MethodResult::path_length_m,

@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <variant>
 
+#include "armtraj/cell/collision_model.hpp"
 #include "armtraj/error.hpp"
+#include "armtraj/io/cell_file.hpp"
 #include "armtraj/io/task_file.hpp"
 #include "armtraj/plan/task.hpp"
 #include "armtraj/robot/kinematics.hpp"
@@ -40,7 +42,8 @@ plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, con
                      double control_period, double ros_period, const std::optional<std::vector<double>>& baseline,
                      const std::string& name, const std::string& wind_up, const std::optional<Array>& start,
                      const std::optional<Array>& end, const std::optional<Limit>& min_velocity,
-                     const std::optional<Limit>& min_acceleration) {
+                     const std::optional<Limit>& min_acceleration, const std::optional<std::filesystem::path>& cell,
+                     double clearance, bool avoid) {
   plan::Task t;
   t.name = name;
   t.robot = robot.robot();
@@ -65,8 +68,26 @@ plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, con
   t.allow_wind_up = wind_up_allowed(wind_up);
   t.start_state = joint_states(start, n, "start");
   t.end_state = joint_states(end, n, "end");
+  if (cell) t.cell = io::load_cell(cell->string(), t.robot);
+  t.clearance = clearance;
+  t.avoid = avoid;
   t.validate();
   return t;
+}
+
+/// The smallest distance between the task's robot (at q) and its cell or itself: {distance_m, between: (a, b)}.
+py::dict cell_distance(const plan::Task& t, const Array& q) {
+  if (!t.cell) throw InputError("cell: the task has no cell (Task(..., cell=path) or set_cell)", "cell");
+  if (q.ndim() != 1 || q.shape(0) != static_cast<py::ssize_t>(t.joints()))
+    throw py::value_error("q: expected a 1-D array of " + std::to_string(t.joints()) + " joint values");
+  const Eigen::Map<const Eigen::VectorXd> qv(q.data(), q.shape(0));
+  if (!qv.allFinite()) throw py::value_error("q: expected finite joint values");
+  const cell::CollisionModel model(t.robot, *t.cell, t.settings.seed);
+  const auto [d, i] = model.min_distance(qv);
+  py::dict out;
+  out["distance_m"] = d;
+  out["between"] = i < model.pairs().size() ? py::cast(model.names(model.pairs()[i])) : py::none();
+  return out;
 }
 
 /// The joint-space waypoints; a Cartesian task's are solved by IK first (as planning does), so they are known before.
@@ -101,6 +122,8 @@ py::dict limits_dict(const plan::Task& t) {
 }
 
 py::dict task_state(const plan::Task& t) {
+  if (t.cell)
+    throw InputError("cell: a task with a cell cannot be pickled yet; pickle it without and set_cell() after", "cell");
   py::list limits, cartesian;
   for (const auto& l : t.limits)
     limits.append(py::make_tuple(l.lower, l.upper, l.max_velocity, l.max_acceleration, l.max_jerk));
@@ -184,13 +207,16 @@ void bind_task(py::module_& m) {
            py::arg("ros_period") = plan::Task{}.ros_period, py::arg("baseline_durations") = py::none(),
            py::arg("name") = "task", py::arg("wind_up") = "forbid", py::arg("start") = py::none(),
            py::arg("end") = py::none(), py::arg("min_velocity") = py::none(), py::arg("min_acceleration") = py::none(),
+           py::arg("cell") = py::none(), py::arg("clearance") = 0.0, py::arg("avoid") = false,
            "waypoints: (N, dof) array [rad, or m for a prismatic joint]; velocity, acceleration, jerk: one limit for "
            "every joint or one per joint [rad/s, rad/s², rad/s³ or m/s, m/s², m/s³]; ranges come from the robot. "
            "method: spline353, smooth, bspline or stop; wind_up: 'forbid' (default) or 'allow' (smooth); start, end: "
            "(dof, 2) [velocity, acceleration] per joint at the first / last waypoint (smooth; default rest); "
            "ros_period [s]: the ROS file's point spacing (0: the knots only); min_velocity, min_acceleration: "
            "asymmetric "
-           "lower limits (< 0, as Ruckig's; the methods plan in the symmetric box inside). Integers are range-checked "
+           "lower limits (< 0, as Ruckig's; the methods plan in the symmetric box inside). cell: a cell file (YAML) "
+           "whose clearance every result is certified against; clearance [m]: the distance every pair keeps; avoid: "
+           "go around collisions with OMPL via points. Integers are range-checked "
            "(ValueError / OverflowError naming them); other bad input raises InputError naming the field.")
       .def_static("paper", &plan::paper_task, "The paper's task (Table 3 waypoints, |q̇| ≤ 1.5, |q̈| ≤ 2).")
       .def_static(
@@ -228,6 +254,20 @@ void bind_task(py::module_& m) {
       .def_property_readonly("joints", &plan::Task::joints)
       .def_property_readonly("robot", [](const plan::Task& t) { return robot::Kinematics(t.robot); })
       .def("validate", &plan::Task::validate, "Raises InputError naming the field and the value.")
+      .def_readwrite("clearance", &plan::Task::clearance, "[m] the distance every checked pair keeps (needs a cell)")
+      .def_readwrite("avoid", &plan::Task::avoid, "go around collisions with OMPL via points (needs a cell)")
+      .def_property_readonly("has_cell", [](const plan::Task& t) { return t.cell.has_value(); })
+      .def(
+          "set_cell",
+          [](plan::Task& t, const std::optional<std::filesystem::path>& path) {
+            if (path)
+              t.cell = io::load_cell(path->string(), t.robot);
+            else
+              t.cell.reset();
+          },
+          py::arg("path"), "Reads a cell file (YAML; None removes the cell); raises InputError naming file and field.")
+      .def("distance", &cell_distance, py::arg("q"),
+           "Smallest distance [m] between the robot at q (dof,) and its cell or itself, with the two names.")
       .def(py::pickle(&task_state, &task_from_state))
       .def("__repr__", [](const plan::Task& t) {
         return "<armtraj.Task '" + t.name + "': " + std::to_string(std::max(t.waypoints.size(), t.cartesian.size())) +
