@@ -14,3 +14,5 @@ objects:
 # The gripper on the flange (the end-effector frame; its z axis points out of the flange).
 tool:
   - {name: gripper, shape: box, size: [0.04, 0.04, 0.05], pose: {xyz: [0, 0, 0.045]}}  # 20 mm past the flange
+# The casting, in the gripper from the pick (waypoint 1) to the place (waypoint 3).
+part: {name: casting, shape: box, size: [0.05, 0.05, 0.04], pose: {xyz: [0, 0, 0.09]}, from_waypoint: 1, to_waypoint: 3}

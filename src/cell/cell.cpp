@@ -67,6 +67,21 @@ void Cell::validate(const robot::Robot& robot) const {
       throw std::invalid_argument(fmt::format("tool solid '{}': {}", tool[i].name, e.what()));
     }
   }
+  if (part) {
+    add(part->body.name, "part");
+    if (part->body.shape.type == geometry::ShapeType::HalfSpace)
+      throw std::invalid_argument(fmt::format("part '{}': a half-space cannot be held", part->body.name));
+    if (!rigid(part->body.pose))
+      throw std::invalid_argument(fmt::format("part '{}': pose is not a finite rigid transform", part->body.name));
+    try {
+      part->body.shape.validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("part '{}': {}", part->body.name, e.what()));
+    }
+    if (part->from >= part->to)
+      throw std::invalid_argument(fmt::format("part '{}': held from waypoint {} to {}, expected from < to",
+                                              part->body.name, part->from, part->to));
+  }
   names.insert(own.begin(), own.end());
   check_pairs(allowed_contacts, names, "allowed_contacts");
   check_pairs(ignored_self_pairs, names, "ignored_self_pairs");

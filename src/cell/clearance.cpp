@@ -82,9 +82,11 @@ class Advancer {
   /// Conservative advancement of pair p over [0, duration] (docs/method.md §14).
   PairResult run(const Pair& p) {
     PairResult r;
-    const double c = o_.clearance, T = motion_.duration();
-    double best_bound = std::numeric_limits<double>::infinity(), best_bound_t = 0;
-    for (double t = 0;;) {
+    const double c = o_.clearance;
+    const double T = p.held ? std::min(o_.held[1], motion_.duration()) : motion_.duration();
+    const double start = p.held ? std::min(o_.held[0], T) : 0.0;
+    double best_bound = std::numeric_limits<double>::infinity(), best_bound_t = start;
+    for (double t = start;;) {
       const double d = distance(p, t, best_bound, best_bound_t, r);
       if (d < c) {  // a violation at an evaluated instant (within FCL's tolerance): evidence, not a bound
         r.status = d + geometry::kDistanceTolerance <= 0 ? ClearanceStatus::Colliding : ClearanceStatus::TooClose;
@@ -98,7 +100,7 @@ class Advancer {
       if (v == 0 || t + (d - target) / v >= T) break;
       const double h = (d - target) / v;
       if (h < o_.min_step || report_.queries + report_.bound_queries >= o_.max_queries) {
-        probe(p, t, r);  // the advancement stalls where the pair closes in: look ahead for the violation
+        probe(p, t, T, r);  // the advancement stalls where the pair closes in: look ahead for the violation
         return r;
       }
       t += h;
@@ -132,10 +134,10 @@ class Advancer {
 
   /// Evaluates instants t + 1 µs·2^k up to the end: the first closer than the clearance is the violation (r updated);
   /// without one the pair stays Unproven at t.
-  void probe(const Pair& p, double t, PairResult& r) {
+  void probe(const Pair& p, double t, double T, PairResult& r) {
     r.status = ClearanceStatus::Unproven, r.time = t;
-    for (double dt = 1e-6; t + dt <= motion_.duration() + dt / 2; dt *= 2) {
-      const double at = std::min(t + dt, motion_.duration());
+    for (double dt = 1e-6; t + dt <= T + dt / 2; dt *= 2) {
+      const double at = std::min(t + dt, T);
       motion_.positions(at, q_);
       model_.kinematics().body_frames(q_, frames_);
       ++report_.queries;

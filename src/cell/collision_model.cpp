@@ -34,6 +34,9 @@ CollisionModel::CollisionModel(const robot::Robot& robot, const Cell& cell, std:
                        "cell");
     bodies_.push_back({b.name, b.frame, b.pose, geometry::Collider(b.shape)});
   }
+  if (cell.part)
+    bodies_.push_back(
+        {cell.part->body.name, kin_.dof() + 1, cell.part->body.pose, geometry::Collider(cell.part->body.shape), true});
   for (const auto& o : cell.objects) objects_.push_back({o.name, 0, o.pose, geometry::Collider(o.shape)});
   add_world_pairs(cell);
   add_self_pairs(cell, seed);
@@ -60,7 +63,7 @@ void CollisionModel::add_world_pairs(const Cell& cell) {
   for (std::uint32_t a = 0; a < bodies_.size(); ++a)
     for (std::uint32_t o = 0; o < objects_.size(); ++o) {
       if (listed(cell.allowed_contacts, bodies_[a].name, objects_[o].name)) continue;
-      Pair p{a, o, false, lever(bodies_[a], 0)};
+      Pair p{a, o, false, bodies_[a].held, lever(bodies_[a], 0)};
       if (bodies_[a].frame == 0 && distance(p, frames) <= 0)
         throw InputError(fmt::format("cell: robot body '{}' and object '{}' overlap whatever the robot does (the body "
                                      "does not move); move the object or add [{}, {}] to allowed_contacts",
@@ -87,7 +90,7 @@ void CollisionModel::add_self_pairs(const Cell& cell, std::uint64_t seed) {
       }
       const auto ia = static_cast<std::uint32_t>(lo - bodies_.data()),
                  ib = static_cast<std::uint32_t>(hi - bodies_.data());
-      candidates.push_back({ia, ib, true, lever(*hi, lo->frame)});
+      candidates.push_back({ia, ib, true, lo->held || hi->held, lever(*hi, lo->frame)});
     }
   if (candidates.empty()) return;
   // Classify by sampling, as MoveIt's setup assistant does: pairs never near or always touching are left out.

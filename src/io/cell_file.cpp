@@ -34,7 +34,12 @@ Eigen::Isometry3d parse_pose(const YamlReader& r, const YAML::Node& n, const std
 robot::Body parse_solid(const YamlReader& r, const YAML::Node& n, const std::string& path, const std::string& dir,
                         bool tool) {
   r.require_map(n, path);
-  r.check_keys(n, path, {"name", "shape", "size", "radius", "length", "file", "scale", "pose"});
+  if (path == "part" || path.ends_with(".part"))
+    r.check_keys(
+        n, path,
+        {"name", "shape", "size", "radius", "length", "file", "scale", "pose", "from_waypoint", "to_waypoint"});
+  else
+    r.check_keys(n, path, {"name", "shape", "size", "radius", "length", "file", "scale", "pose"});
   robot::Body b;
   b.name = r.name(r.required(n, path, "name"), path + ".name");
   const std::string who = fmt::format("{} ('{}')", path, b.name);
@@ -104,7 +109,7 @@ cell::Cell parse_cell(const YamlReader& r, const YAML::Node& n, const std::strin
                       const robot::Robot& robot) {
   const auto field = [&](const char* k) { return path.empty() ? std::string(k) : path + "." + k; };
   r.require_map(n, path.empty() ? "cell" : path);
-  r.check_keys(n, path, {"objects", "tool", "allowed_contacts", "ignored_self_pairs"});
+  r.check_keys(n, path, {"objects", "tool", "part", "allowed_contacts", "ignored_self_pairs"});
   cell::Cell c;
   for (const char* key : {"objects", "tool"}) {
     const YAML::Node list = n[key];
@@ -118,6 +123,19 @@ cell::Cell parse_cell(const YamlReader& r, const YAML::Node& n, const std::strin
         c.objects.push_back({b.name, b.pose, b.shape});
       }
     }
+  }
+  if (const YAML::Node p = n["part"]) {
+    cell::Part part;
+    part.body = parse_solid(r, p, field("part"), dir, true);
+    const std::string who = fmt::format("{} ('{}')", field("part"), part.body.name);
+    part.from = static_cast<std::size_t>(r.integer(r.required(p, who, "from_waypoint"), who + ".from_waypoint", 0,
+                                                   static_cast<long long>(plan::kMaxWaypoints) - 2));
+    part.to = static_cast<std::size_t>(r.integer(r.required(p, who, "to_waypoint"), who + ".to_waypoint", 1,
+                                                 static_cast<long long>(plan::kMaxWaypoints) - 1));
+    if (part.to <= part.from)
+      r.fail(p["to_waypoint"], who + ".to_waypoint",
+             fmt::format("{}, expected a waypoint after from_waypoint {}", part.to, part.from));
+    c.part = std::move(part);
   }
   c.allowed_contacts = parse_pairs(r, n["allowed_contacts"], field("allowed_contacts"));
   c.ignored_self_pairs = parse_pairs(r, n["ignored_self_pairs"], field("ignored_self_pairs"));

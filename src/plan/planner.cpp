@@ -188,6 +188,22 @@ std::vector<const MethodResult*> PlanOutput::all_results() const {
 
 namespace {
 /// The cycle bound, samples, end-effector path and its length: what the writers and the tables need of a result.
+/// When the part is held [s]: from the earliest joint passing waypoint `from` to the latest passing `to` (one instant
+/// each in synchronized mode).
+std::array<double, 2> held_span(const MethodResult& r, std::size_t from, std::size_t to) {
+  std::array<double, 2> span{std::numeric_limits<double>::infinity(), 0};
+  for (const auto& j : r.joints) {
+    double t = 0;
+    for (std::size_t k = 0; k < j.segment_times.size() && k < to; ++k) {
+      if (k == from) span[0] = std::min(span[0], t);
+      t += j.segment_times[k];
+    }
+    if (from == 0) span[0] = 0;
+    span[1] = std::max(span[1], t);
+  }
+  return span;
+}
+
 /// With a cell (`model`), the clearance certificate too: a result not proven free is not within limits.
 void finish(const Task& task, const PlanOutput& out, MethodResult& r, const std::string& who,
             const cell::CollisionModel* model) {
@@ -199,6 +215,7 @@ void finish(const Task& task, const PlanOutput& out, MethodResult& r, const std:
   if (!model) return;
   cell::ClearanceOptions o;
   o.clearance = task.clearance;
+  if (const auto& part = task.cell->part) o.held = held_span(r, part->from, part->to);
   r.clearance = cell::certify_clearance(*model, r.trajectory, o);
   r.within_limits = r.within_limits && r.clearance->free();
 }
@@ -397,6 +414,10 @@ void insert_via(Task& task, std::vector<std::size_t>& user, std::size_t k, const
   }
   for (auto& u : user)
     if (u > k) u += via.size();
+  if (task.cell && task.cell->part) {  // the part stays held between the same waypoints
+    if (task.cell->part->from > k) task.cell->part->from += via.size();
+    if (task.cell->part->to > k) task.cell->part->to += via.size();
+  }
 }
 }  // namespace
 

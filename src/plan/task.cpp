@@ -177,6 +177,12 @@ void Task::check() const {
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(fmt::format("cell: {}", e.what()));
     }
+    const std::size_t given = std::max(waypoints.size(), cartesian.size());
+    if (cell->part && cell->part->to >= given)
+      throw std::invalid_argument(
+          fmt::format("cell: part '{}': held to waypoint {}, but the task has {} waypoints "
+                      "(indices from 0)",
+                      cell->part->body.name, cell->part->to, given));
   }
   if (allow_wind_up && !s->no_wind_up)
     throw std::invalid_argument(fmt::format(

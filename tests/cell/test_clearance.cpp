@@ -82,6 +82,36 @@ TEST(Clearance, ThinPlateBetweenTwoSamplesIsFound) {
   EXPECT_NEAR(f.min_distance, 0.03 - 0.025 - 0.0005, 2e-4);
 }
 
+// A held part is checked only while held: the plate in the tip's path is hit by the part when the part is held over
+// the crossing, and ignored when the span ends before it.
+TEST(Clearance, HeldPartCountsOnlyWhileHeld) {
+  robot::Robot arm = swing_arm();
+  arm.bodies.clear();
+  const Trajectory traj({JointTrack{{trajectory::cubic(0, 1, 0, 0, 0.25)}}});
+  const double angle = traj.joint(0).derivative(0.2, 0);
+  Cell cell;
+  Object plate;
+  plate.name = "plate";
+  plate.pose.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  plate.pose.translation() = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
+  plate.shape = geometry::box(0.05, 0.002, 0.05);
+  cell.objects = {plate};
+  Part part;
+  part.body = body("casting", 0, Eigen::Isometry3d::Identity(), geometry::sphere(0.005));
+  part.from = 0, part.to = 1;
+  cell.part = part;
+  const CollisionModel model(arm, cell);
+  ASSERT_EQ(model.pairs().size(), 1u);
+  EXPECT_TRUE(model.pairs()[0].held);
+  ClearanceOptions o;
+  o.held = {0.0, 0.25};
+  EXPECT_EQ(certify_clearance(model, traj, o).status, ClearanceStatus::Colliding);
+  o.held = {0.0, 0.15};  // released before the crossing at about 0.19 s
+  EXPECT_EQ(certify_clearance(model, traj, o).status, ClearanceStatus::Free);
+  o.held = {0.22, 0.25};  // picked after it
+  EXPECT_EQ(certify_clearance(model, traj, o).status, ClearanceStatus::Free);
+}
+
 /// Three revolute joints (z, then two about y) with capsule links and a sphere at the tool.
 robot::Robot three_link() {
   robot::Robot r;

@@ -3,6 +3,7 @@
 /// The robot's cell: fixed objects (floor, conveyor, bins, fence), the tool's geometry and the contacts allowed
 /// (the problem; io/cell_file.hpp reads it, cell/clearance.hpp certifies a motion against it). SI units: metres.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,15 @@ struct Object {
   geometry::Shape shape;
 };
 
+/// The part the tool holds (the casting) between two waypoints: from the instant the arm passes waypoint `from` (the
+/// pick) to the instant it passes `to` (the place) it moves with the end effector; outside that span it is not
+/// modelled (it rests on the conveyor or in the bin).
+struct Part {
+  robot::Body body;      ///< placed in the end-effector frame (frame dof() + 1 once attached)
+  std::size_t from = 0;  ///< waypoint index of the pick
+  std::size_t to = 0;    ///< waypoint index of the place, > from
+};
+
 /// Largest clearance a task may ask for [m].
 inline constexpr double kMaxClearance = 1.0;
 
@@ -28,6 +38,8 @@ struct Cell {
   /// The tool's solids (gripper, the casting it holds), each placed in the robot's end-effector frame (the TCP the
   /// robot file ends at); attach_tool() puts them on frame dof() + 1.
   std::vector<robot::Body> tool;
+  /// The held part, if any (its name is one allowed_contacts may use).
+  std::optional<Part> part;
   /// Pairs of names (objects, robot bodies, tool solids) whose contact is allowed (the gripper resting on the
   /// conveyor, the base on the floor).
   std::vector<std::array<std::string, 2>> allowed_contacts;

@@ -2,6 +2,7 @@
 /// @file clearance.hpp
 /// The clearance certificate of a trajectory: a proof that every checked pair stays at least `clearance` apart over
 /// the whole continuous motion, by conservative advancement (docs/method.md §14) — never "free" unless proven.
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -26,6 +27,9 @@ struct ClearanceOptions {
   /// Below this advancement step [s] the certificate gives up on the pair (status Unproven).
   double min_step = 1e-9;
   std::size_t max_queries = 20'000'000;  ///< distance queries in all, then Unproven
+  /// The span the part is held [s] (Cell::part: from passing its pick waypoint to passing its place waypoint); pairs
+  /// with the part are checked over it alone.
+  std::array<double, 2> held = {0, 0};
   /// Pairs whose bounding spheres are this much farther apart than the clearance advance on that bound alone [m].
   double far = 0.05;
 };

@@ -32,6 +32,7 @@ struct ExcludedPair {
 struct Pair {
   std::uint32_t a = 0, b = 0;
   bool self = false;
+  bool held = false;  ///< involves the held part: checked only while it is held (ClearanceOptions::held)
   /// |d/dt distance| ≤ Σ_j weight[j]·|q̇_j| (m per rad, or m per m of joint j): lever arms of the joints that move
   /// one body relative to the other (docs/method.md §14). All zero: the distance never changes.
   std::vector<double> weight;
@@ -64,6 +65,7 @@ class CollisionModel {
     std::size_t frame = 0;  ///< robot frame (bodies); objects: unused
     geometry::Pose pose;
     geometry::Collider collider;
+    bool held = false;  ///< the held part
   };
   void add_world_pairs(const Cell& cell);
   void add_self_pairs(const Cell& cell, std::uint64_t seed);

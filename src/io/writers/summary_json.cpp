@@ -125,6 +125,8 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
     nlohmann::json c = {{"objects", objects},          {"tool_solids", t.cell->tool.size()},
                         {"clearance_m", t.clearance},  {"pairs_checked", out.clearance_pairs},
                         {"allowed_contacts", allowed}, {"excluded_self_pairs", excluded}};
+    if (const auto& part = t.cell->part)
+      c["part"] = {{"name", part->body.name}, {"from_waypoint", part->from}, {"to_waypoint", part->to}};
     if (t.avoid)
       c["avoid"] = {{"rounds", out.avoid_rounds},
                     {"status", out.avoid_status},
