@@ -129,7 +129,8 @@ py::dict task_state(const plan::Task& t) {
     limits.append(py::make_tuple(l.lower, l.upper, l.max_velocity, l.max_acceleration, l.max_jerk));
   for (const auto& c : t.cartesian)
     cartesian.append(py::make_tuple(py::make_tuple(c.xyz.x(), c.xyz.y(), c.xyz.z()),
-                                    py::make_tuple(c.rpy.x(), c.rpy.y(), c.rpy.z())));
+                                    py::make_tuple(c.rpy.x(), c.rpy.y(), c.rpy.z()),
+                                    py::make_tuple(c.config.front, c.config.elbow_up, c.config.wrist_positive)));
   py::dict d;
   d["name"] = t.name;
   d["robot"] = robot_state(t.robot);
@@ -160,9 +161,11 @@ plan::Task task_from_state(const py::dict& d) {
   t.name = d["name"].cast<std::string>();
   t.robot = robot_from_state(d["robot"].cast<py::dict>());
   t.waypoints = d["waypoints"].cast<std::vector<std::vector<double>>>();
-  for (const auto& c : d["cartesian"].cast<std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>>>())
-    t.cartesian.push_back(
-        {Eigen::Vector3d(c.first[0], c.first[1], c.first[2]), Eigen::Vector3d(c.second[0], c.second[1], c.second[2])});
+  using Flags = std::tuple<std::optional<bool>, std::optional<bool>, std::optional<bool>>;
+  for (const auto& [x, r, f] :
+       d["cartesian"].cast<std::vector<std::tuple<std::array<double, 3>, std::array<double, 3>, Flags>>>())
+    t.cartesian.push_back({Eigen::Vector3d(x[0], x[1], x[2]), Eigen::Vector3d(r[0], r[1], r[2]),
+                           robot::Configuration{std::get<0>(f), std::get<1>(f), std::get<2>(f)}});
   t.ik_start = d["ik_start"].cast<std::optional<std::vector<double>>>();
   for (const auto& l : d["limits"].cast<std::vector<std::array<double, 5>>>())
     t.limits.push_back({l[0], l[1], l[2], l[3], l[4]});

@@ -30,6 +30,23 @@ std::vector<double> per_joint(const YamlReader& r, const YAML::Node& n, const st
   const double x = positive ? r.positive(n, path) : r.number(n, path);
   return std::vector<double>(joints, x);
 }
+/// An IK configuration: {shoulder: front|back, elbow: up|down, wrist: positive|negative}, each optional.
+robot::Configuration configuration(const YamlReader& r, const YAML::Node& n, const std::string& path, std::size_t nj) {
+  r.require_map(n, path);
+  r.check_keys(n, path, {"shoulder", "elbow", "wrist"});
+  robot::Configuration c;
+  const auto flag = [&](const char* key, const char* yes, const char* no, std::size_t needs) -> std::optional<bool> {
+    if (!n[key]) return std::nullopt;
+    const std::string field = path + "." + key, v = r.string(n[key], field);
+    if (nj < needs) r.fail(n[key], field, fmt::format("the arm has {} joints, the flag needs {}", nj, needs));
+    if (v != yes && v != no) r.fail(n[key], field, fmt::format("value '{}', expected {} or {}", v, yes, no));
+    return v == yes;
+  };
+  c.front = flag("shoulder", "front", "back", 1);
+  c.elbow_up = flag("elbow", "up", "down", 3);
+  c.wrist_positive = flag("wrist", "positive", "negative", 5);
+  return c;
+}
 }  // namespace
 
 plan::Task load_task(const std::string& path) {
@@ -113,7 +130,9 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   }
 
   const YAML::Node wp = r.required(root, "", "waypoints");
-  r.check_keys(wp, "waypoints", {"joint", "cartesian", "start"});
+  r.check_keys(wp, "waypoints", {"joint", "cartesian", "start", "config"});
+  if (wp["config"] && !wp["cartesian"])
+    r.fail(wp["config"], "waypoints.config", "a configuration needs cartesian waypoints");
   if (wp["joint"] && wp["cartesian"]) r.fail(wp, "waypoints", "give either 'joint' or 'cartesian', not both");
   if (wp["joint"]) {
     r.require_sequence(wp["joint"], "waypoints.joint");
@@ -130,13 +149,16 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
       r.fail(wp["joint"], "waypoints.joint", fmt::format("{} waypoints, expected at least 2", t.waypoints.size()));
   } else if (wp["cartesian"]) {
     r.require_sequence(wp["cartesian"], "waypoints.cartesian");
+    const robot::Configuration all =
+        wp["config"] ? configuration(r, wp["config"], "waypoints.config", nj) : robot::Configuration{};
     for (std::size_t k = 0; k < wp["cartesian"].size(); ++k) {
       const YAML::Node c = wp["cartesian"][k];
       const std::string p = fmt::format("waypoints.cartesian[{}]", k);
-      r.check_keys(c, p, {"xyz", "rpy"});
+      r.check_keys(c, p, {"xyz", "rpy", "config"});
       const auto xyz = r.numbers(r.required(c, p, "xyz"), p + ".xyz", 3);
       const auto rpy = r.numbers(r.required(c, p, "rpy"), p + ".rpy", 3);
-      t.cartesian.push_back({Eigen::Vector3d(xyz[0], xyz[1], xyz[2]), Eigen::Vector3d(rpy[0], rpy[1], rpy[2])});
+      t.cartesian.push_back({Eigen::Vector3d(xyz[0], xyz[1], xyz[2]), Eigen::Vector3d(rpy[0], rpy[1], rpy[2]),
+                             c["config"] ? configuration(r, c["config"], p + ".config", nj) : all});
     }
     if (t.cartesian.size() < 2)
       r.fail(wp["cartesian"], "waypoints.cartesian",

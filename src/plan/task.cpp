@@ -309,7 +309,16 @@ std::vector<std::size_t> solve_waypoints(Task& task) {
     if (sols.empty())
       throw InputError(fmt::format(
           "{}: unreachable: no inverse-kinematics solution (outside the arm's reach or orientation)", where));
-    const auto pick = robot::select_solution(model ? clear_solutions(*model, sols, task.clearance, where) : sols, prev);
+    std::vector<robot::IkSolution> fitting;
+    for (const auto& s : sols)
+      if (robot::matches(kin, s.q, c.config)) fitting.push_back(s);
+    if (fitting.empty())
+      throw InputError(fmt::format("{}: none of the {} inverse-kinematics solutions has the configuration asked "
+                                   "(config: {})",
+                                   where, sols.size(), robot::to_string(c.config)),
+                       "waypoints");
+    const auto pick =
+        robot::select_solution(model ? clear_solutions(*model, fitting, task.clearance, where) : fitting, prev);
     if (!pick)
       throw InputError(fmt::format(
           "{}: unreachable within the joint ranges: all {} inverse-kinematics solutions violate a joint range", where,

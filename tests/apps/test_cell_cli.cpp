@@ -48,6 +48,14 @@ TEST(CellCli, BadCellsNameFileObjectAndField) {
     EXPECT_FALSE(fs::exists(sb.work() / "out")) << "nothing written";
   }
   Sandbox sb;
+  // Configuration flags of Cartesian waypoints.
+  const fs::path ex = fs::path(ARMTRAJ_SOURCE_DIR) / "examples";
+  const std::string ur =
+      replace(slurp(ex / "ur5e_task.yaml"), "robot: robots/ur5e.urdf", "robot: " + (ex / "robots/ur5e.urdf").string());
+  sb.write("ur.yaml", replace(ur, "  cartesian:\n", "  config: {elbow: sideways}\n  cartesian:\n"));
+  expect_input_error(run(sb, {"plan", "--task", "ur.yaml", "--quiet"}), "waypoints.config.elbow: value 'sideways'");
+  sb.write("ur.yaml", replace(ur, "rpy: [pi, 0, pi/2]}   # pick", "rpy: [pi, 0, pi/2], config: {knee: up}}"));
+  expect_input_error(run(sb, {"plan", "--task", "ur.yaml", "--quiet"}), "knee");
   expect_input_error(plan_with_cell(sb, kGood, {"--clearance", "-0.1"}), "--clearance");
   expect_input_error(plan_with_cell(sb, kGood, {"--clearance", "nan"}), "--clearance");
   sb.write("task.yaml", small_task());

@@ -7,6 +7,7 @@
 #include "armtraj/cell/collision_model.hpp"
 #include "armtraj/io/task_file.hpp"
 #include "armtraj/plan/planner.hpp"
+#include "armtraj/robot/configuration.hpp"
 
 namespace armtraj::plan {
 namespace {
@@ -98,6 +99,35 @@ TEST(CellTask, AvoidGoesAroundThePostThroughEveryWaypoint) {
         EXPECT_NEAR(r.trajectory.derivative(j, t, 0), solved.waypoints[u][j], 1e-9) << "waypoint " << u;
     }
   }
+}
+
+// Pinned configurations: every waypoint takes the branch asked for; a branch that only collides is an input error.
+TEST(CellTask, PinnedConfigurationsAreHonoured) {
+  Task task = io::load_task(kTask);
+  const robot::Kinematics kin(task.robot);
+  for (const bool up : {true, false}) {
+    Task t = task;
+    t.cell.reset();
+    t.clearance = 0;
+    for (auto& c : t.cartesian) c.config = {true, up, std::nullopt};
+    (void)solve_waypoints(t);
+    for (const auto& w : t.waypoints) {
+      const auto c = robot::configuration_of(kin, Eigen::Map<const Eigen::VectorXd>(w.data(), 6));
+      EXPECT_TRUE(*c.front);
+      EXPECT_EQ(*c.elbow_up, up);
+    }
+  }
+  Task down = task;  // in the cell, the shoulder-back elbow-down branches put the arm into the floor or the conveyor
+  for (auto& c : down.cartesian) c.config = {false, false, std::nullopt};
+  try {
+    (void)solve_waypoints(down);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("collides"), std::string::npos) << e.what();
+    return;
+  }
+  // Reachable and clear: then the branch is the one asked for.
+  for (const auto& w : down.waypoints)
+    EXPECT_FALSE(*robot::configuration_of(kin, Eigen::Map<const Eigen::VectorXd>(w.data(), 6)).front);
 }
 
 }  // namespace

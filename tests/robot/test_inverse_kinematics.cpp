@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "armtraj/io/robot_file.hpp"
+#include "armtraj/robot/configuration.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "support.hpp"
 
@@ -171,6 +172,37 @@ TEST_P(ExampleArmIk, EverySolutionReproducesThePoseAndContainsTheGenerator) {
   RecordProperty("mean_solutions_x100", static_cast<int>(100 * solutions / static_cast<std::size_t>(total)));
   std::printf("%s: generator found %d/%d, mean %.2f solutions\n", GetParam(), found, total,
               static_cast<double>(solutions) / total);
+}
+
+// The configuration flags tell IK branches apart: on 300 random poses whose 8 solutions were all found, the eight
+// (shoulder, elbow, wrist) triples are distinct, and matches() accepts each solution for its own flags only.
+TEST_P(ExampleArmIk, ConfigurationFlagsTellTheEightBranchesApart) {
+  const robot::Kinematics kin(
+      io::load_robot(std::string(ARMTRAJ_SOURCE_DIR) + "/examples/robots/" + GetParam() + ".urdf"));
+  std::mt19937_64 g(5);
+  int checked = 0;
+  for (int n = 0; n < test::cases(300); ++n) {
+    const auto q = random_q(kin.robot(), g);
+    robot::NumericIkOptions opt;
+    opt.seed = static_cast<std::uint64_t>(n);
+    const auto sols = robot::inverse_kinematics(kin, kin.forward(q), robot::JointVector::Zero(6), opt);
+    if (sols.size() != 8) continue;
+    std::set<std::tuple<bool, bool, bool>> seen;
+    for (const auto& s : sols) {
+      const auto c = robot::configuration_of(kin, s.q);
+      ASSERT_TRUE(c.front && c.elbow_up && c.wrist_positive);
+      seen.insert({*c.front, *c.elbow_up, *c.wrist_positive});
+      EXPECT_TRUE(robot::matches(kin, s.q, c));
+      robot::Configuration other = c;
+      other.elbow_up = !*c.elbow_up;
+      int others = 0;
+      for (const auto& t : sols) others += robot::matches(kin, t.q, other);
+      EXPECT_GE(others, 1);
+    }
+    ++checked;
+    EXPECT_EQ(seen.size(), 8u) << GetParam() << " pose " << n;
+  }
+  EXPECT_GT(checked, test::cases(300) / 3) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Urdf, ExampleArmIk, ::testing::Values("ur5e", "irb120", "paper_arm"));

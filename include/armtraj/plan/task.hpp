@@ -11,6 +11,7 @@
 
 #include "armtraj/cell/cell.hpp"
 #include "armtraj/optim/optimizer.hpp"
+#include "armtraj/robot/configuration.hpp"
 #include "armtraj/robot/robot.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
 
@@ -27,6 +28,9 @@ const char* to_string(Mode m);
 struct CartesianPose {
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+  /// The IK branch wanted (task key waypoints.cartesian[k].config, or waypoints.config for all): shoulder, elbow,
+  /// wrist flags (robot/configuration.hpp); free flags are chosen by the clearance and the nearest-solution rule.
+  robot::Configuration config = {};
 };
 
 /// Resource guards (bad input beyond them is an input error naming the limit).
