@@ -33,8 +33,8 @@ pkg_check_modules(ARMTRAJ_TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # io/urdf_f
 find_package(fcl 0.7 REQUIRED)  # distances between the robot's links and the cell (geometry/distance)
 find_package(assimp REQUIRED)   # meshes: STL, OBJ, DAE (io/mesh_file)
 find_package(ompl 1.5 REQUIRED)  # via points around obstacles (cell/via_points)
-# libompl.so alone: it links its Boost libraries itself (OMPL_LIBRARIES names Boost's development files too).
-find_library(ARMTRAJ_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
+# Linked as -lompl (Debian's libompl.so, on the default library path; it links its Boost libraries itself): the
+# exported link interface keeps no absolute path, and OMPL_LIBRARIES would name Boost's development files too.
 
 set(ARMTRAJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ARMTRAJ_WERROR)
@@ -70,7 +70,7 @@ set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON  # also li
 target_link_libraries(armtraj PUBLIC Eigen3::Eigen
                       PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model
                               ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML fcl assimp::assimp
-                              ${ARMTRAJ_OMPL_LIBRARY})
+                              ompl)
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 
 if(ARMTRAJ_BUILD_TESTS)

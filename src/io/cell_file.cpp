@@ -152,4 +152,9 @@ cell::Cell load_cell(const std::string& path, const robot::Robot& robot) {
   return parse_cell(r, r.root(), "", std::filesystem::path(path).parent_path().string(), robot);
 }
 
+cell::Cell load_cell_text(const std::string& text, const std::string& path, const robot::Robot& robot) {
+  const auto r = YamlReader::from_text(text, path);
+  return parse_cell(r, r.root(), "", std::filesystem::path(path).parent_path().string(), robot);
+}
+
 }  // namespace armtraj::io

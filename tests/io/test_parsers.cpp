@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "armtraj/cell/collision_model.hpp"
+#include "armtraj/io/cell_file.hpp"
 #include "armtraj/io/error.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
@@ -75,6 +77,24 @@ TEST(FuzzRegressions, UrdfInputsEndInARobotOrAnInputError) {
   ASSERT_GE(files.size(), 4u);
   for (const auto& f : files) {
     const auto r = outcome([&] { io::load_urdf_text(test::slurp(f), f.string()).validate(); });
+    if (f.parent_path().parent_path().filename() == "regressions") {
+      EXPECT_NE(r, "ok") << f << " is malformed";
+    } else {
+      EXPECT_EQ(r, "ok") << f;
+    }
+  }
+}
+
+TEST(FuzzRegressions, CellInputsEndInACellOrAnInputError) {
+  const auto files = inputs("cell_file");
+  ASSERT_GE(files.size(), 2u);
+  const robot::Robot arm = robot::paper_robot();
+  for (const auto& f : files) {
+    const auto r = outcome([&] {
+      const auto c = io::load_cell_text(test::slurp(f), f.string(), arm);
+      const cell::CollisionModel model(arm, c, 1);
+      EXPECT_FALSE(std::isnan(model.min_distance(robot::JointVector::Zero(6)).first));
+    });
     if (f.parent_path().parent_path().filename() == "regressions") {
       EXPECT_NE(r, "ok") << f << " is malformed";
     } else {

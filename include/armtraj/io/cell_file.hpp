@@ -12,5 +12,7 @@ namespace armtraj::io {
 /// Reads a cell file for `robot` (the names of allowed_contacts are checked against its bodies). Mesh files resolve
 /// against the cell file's folder. Throws InputError naming file:line:column, the object and the field.
 cell::Cell load_cell(const std::string& path, const robot::Robot& robot);
+/// The same for text already read (`path` names it in messages; mesh files resolve against its folder).
+cell::Cell load_cell_text(const std::string& text, const std::string& path, const robot::Robot& robot);
 
 }  // namespace armtraj::io
