@@ -15,9 +15,9 @@ struct Configuration {
   /// joint 1's frame after its motion (front; the DH convention's direction of the arm) or on the −x side (back).
   std::optional<bool> front;
   /// Elbow: which side of the line from joint 2's origin S to the wrist point W (joint 4's origin when axes 2–4 are
-  /// parallel, as on a UR; else the wrist centre, joint 5's) the origin E of joint 3's frame is on,
-  /// the sign of ((E − S) × (W − S))·z₂ along joint 2's axis — "up" being the side where, in the shoulder-front branch,
-  /// the elbow is above the line. Like a controller's flag it follows the branch (shoulder back mirrors it). 3 joints.
+  /// parallel, as on a UR; else the wrist centre, joint 5's) the origin E of joint 3's frame is on: the sign of
+  /// ((E − S) × (W − S))·z₂ along joint 2's axis, "up" being the side where, in the shoulder-front branch, the
+  /// elbow is above the line. Like a controller's flag it follows the branch (shoulder back mirrors it). 3 joints.
   std::optional<bool> elbow_up;
   /// Wrist: the sign of sin q5 (positive: the wrist branch with q5 in [0, π] modulo 2π). Needs 5 joints.
   std::optional<bool> wrist_positive;
