@@ -59,6 +59,19 @@ std::string fmt_num(double x, int prec = 4) {
   return std::isfinite(x) ? fmt::format("{:.{}f}", x, prec) : std::string("—");
 }
 
+/// One line naming the robot bodies whose mesh could not be read ("" when none): kinematics work without them, a
+/// clearance check (a cell) refuses.
+std::string missing_geometry(const robot::Robot& robot) {
+  std::vector<std::string> missing;
+  for (const auto& b : robot.bodies)
+    if (!b.missing.empty()) missing.push_back(fmt::format("link '{}' ({})", b.name, b.missing));
+  if (missing.empty()) return "";
+  return fmt::format(
+      "{} collision mesh(es) not found, the robot is used for kinematics only (a cell would need "
+      "them): {}",
+      missing.size(), fmt::join(missing, ", "));
+}
+
 /// The table's clearance column: "free 0.0312" (the closest approach, m) or the failed status.
 std::string clearance_cell(const plan::MethodResult& r) {
   if (!r.clearance) return "";
@@ -286,6 +299,7 @@ int cmd_plan(const PlanArgs& a) {
       throw io::InputError(fmt::format("{}: {}", a.task, e.what()));
     throw;
   }
+  if (const auto m = missing_geometry(po.task.robot); !m.empty() && !a.quiet) cli::say("armtraj: warning: {}\n", m);
   progress(fmt::format("writing results to {}", folder.path().string()));
   const auto rep = io::write_plan(po, folder, wo);
   folder.commit();

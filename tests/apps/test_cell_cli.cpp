@@ -83,6 +83,26 @@ TEST(CellCli, GoodCellAddsTheClearance) {
   }
 }
 
+// A URDF whose mesh is missing plans without a cell (one warning line) and refuses a cell, naming the link and file.
+TEST(CellCli, MissingMeshWarnsAndOnlyTheCellRefuses) {
+  Sandbox sb;
+  sb.write("r.urdf",
+           "<robot name='r'><link name='base'/><link name='arm'><collision><geometry><mesh filename='arm.stl'/>"
+           "</geometry></collision></link><joint name='j' type='revolute'><parent link='base'/><child link='arm'/>"
+           "<origin xyz='0 0 0.3'/><axis xyz='0 1 0'/><limit lower='-1' upper='1' velocity='1' effort='1'/></joint>"
+           "</robot>");
+  sb.write("t.yaml",
+           "robot: r.urdf\nwaypoints:\n  joint: [[0], [0.5]]\nlimits: {velocity: 1, acceleration: 1}\n"
+           "optimizers: [gkso]\nsettings: {population: 10, iterations: 5}\n");
+  const auto ok = run(sb, {"plan", "--task", "t.yaml", "--out", "a", "--no-plots"});
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.err.find("warning: 1 collision mesh(es) not found"), std::string::npos) << ok.err;
+  EXPECT_NE(ok.err.find("link 'arm'"), std::string::npos) << ok.err;
+  sb.write("cell.yaml", kGood);
+  expect_input_error(run(sb, {"plan", "--task", "t.yaml", "--cell", "cell.yaml", "--out", "b", "--quiet"}),
+                     "robot body 'arm': its mesh");
+}
+
 // --avoid on the UR5e task with a post between the pick and the place: certified free, the same bytes twice.
 TEST(CellCli, AvoidIsDeterministic) {
   Sandbox sb;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
@@ -12,6 +13,7 @@
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/tree.hpp>
 
+#include "apps/cli_runner.hpp"
 #include "armtraj/error.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
@@ -378,4 +380,79 @@ TEST(Urdf, RobotFilesAreReadByTheirFormat) {
   }
   EXPECT_GE(io::robot_formats().size(), 3u);
   fs::remove_all(dir);
+}
+
+// URDF <collision> against the DH link capsules of the same arm: paper_arm.urdf's spheres sit at the joints and its
+// cylinders along the DH offsets, exactly where paper_robot()'s capsules start and are centred, at random
+// configurations (two loaders, one geometry).
+TEST(UrdfCollision, PaperArmSolidsSitWhereTheDhCapsulesAre) {
+  const robot::Robot urdf = io::load_urdf(std::string(ARMTRAJ_SOURCE_DIR) + "/examples/robots/paper_arm.urdf");
+  const robot::Robot dh = robot::paper_robot();
+  ASSERT_EQ(urdf.bodies.size(), 11u);  // link1..link6: a sphere each, a cylinder where the offset is not zero (not 5)
+  const robot::Kinematics ku(urdf), kd(dh);
+  std::vector<robot::Frame> fu(8), fd(8);
+  std::mt19937_64 g(3);
+  for (int n = 0; n < 200; ++n) {
+    robot::JointVector q(6);
+    for (int j = 0; j < 6; ++j)
+      q[j] = std::uniform_real_distribution<double>(dh.joints[j].lower, dh.joints[j].upper)(g);
+    ku.body_frames(q, fu);
+    kd.body_frames(q, fd);
+    for (const auto& b : urdf.bodies) {
+      const auto& cap = dh.bodies[b.frame];  // link k's capsule is body k of the DH arm (the base is body 0)
+      const Eigen::Vector3d centre = (fu[b.frame] * b.pose).translation();
+      if (b.shape.type == geometry::ShapeType::Sphere) {
+        const Eigen::Vector3d start = (fd[cap.frame] * cap.pose * Eigen::Vector3d(0, 0, -0.5 * cap.shape.length));
+        EXPECT_LT((centre - start).norm(), 1e-12) << b.name;
+      } else {
+        ASSERT_EQ(b.shape.type, geometry::ShapeType::Cylinder);
+        EXPECT_LT((centre - (fd[cap.frame] * cap.pose).translation()).norm(), 1e-12) << b.name;
+        EXPECT_NEAR(b.shape.length, cap.shape.length, 1e-12);
+        const Eigen::Vector3d au = (fu[b.frame] * b.pose).linear().col(2),
+                              ad = (fd[cap.frame] * cap.pose).linear().col(2);
+        EXPECT_LT(au.cross(ad).norm(), 1e-12) << b.name << ": the axes are parallel";
+      }
+    }
+  }
+}
+
+// Meshes: package:// through a package folder, relative paths, a missing file (the robot still loads; the body
+// names the file), and a bad primitive (an input error naming the link).
+TEST(UrdfCollision, MeshesResolveAndMissingOnesAreRecorded) {
+  test::Sandbox sb;
+  fs::create_directories(sb.work() / "pkgs" / "cell_description" / "meshes");
+  std::ofstream(sb.work() / "pkgs" / "cell_description" / "meshes" / "link.stl")
+      << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.1 0 0\nvertex 0 0.1 0\nendloop\nendfacet\n"
+         "endsolid t\n";
+  const auto xml = [](const std::string& mesh) {
+    return "<robot name='r'><link name='base'/><link name='arm'><collision><geometry><mesh filename='" + mesh +
+           "'/></geometry></collision><collision><geometry><box size='0.1 0.1 0.1'/></geometry></collision></link>"
+           "<joint name='j' type='revolute'><parent link='base'/><child link='arm'/><axis xyz='0 0 1'/>"
+           "<limit lower='-1' upper='1' velocity='1' effort='1'/></joint></robot>";
+  };
+  io::ChainEnds ends;
+  ends.package_path = {(sb.work() / "pkgs").string()};
+  const auto file = sb.write("r.urdf", xml("package://cell_description/meshes/link.stl"));
+  const auto r = io::load_urdf(file.string(), ends);
+  ASSERT_EQ(r.bodies.size(), 2u);
+  EXPECT_EQ(r.bodies[0].shape.type, geometry::ShapeType::Mesh);
+  EXPECT_EQ(r.bodies[0].shape.mesh->triangles.size(), 1u);
+  EXPECT_EQ(r.bodies[0].frame, 1u);
+  EXPECT_EQ(r.bodies[1].shape.type, geometry::ShapeType::Box);
+  // Without the package folder the mesh is missing: kinematics load, the body names what it needs.
+  const auto missing = io::load_urdf(file.string());
+  EXPECT_EQ(missing.bodies[0].missing, "package://cell_description/meshes/link.stl");
+  EXPECT_NO_THROW(robot::Kinematics{missing});
+  // Relative to the URDF's folder.
+  const auto rel = sb.write("rel.urdf", xml("pkgs/cell_description/meshes/link.stl"));
+  EXPECT_TRUE(io::load_urdf(rel.string()).bodies[0].missing.empty());
+  // A box of zero size: an input error naming the link.
+  std::string bad = xml("x.stl");
+  bad.replace(bad.find("0.1 0.1 0.1"), 11, "0.1 0 0.1");
+  try {
+    (void)io::load_urdf_text(bad, "bad.urdf");
+    FAIL() << "a zero box was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("link 'arm' <collision>: size[1] is 0"), std::string::npos) << e.what();
+  }
 }
