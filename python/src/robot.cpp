@@ -115,8 +115,23 @@ py::dict robot_state(const robot::Robot& r) {
     for (const auto& d : r.dh->rows) rows.append(py::make_tuple(d.alpha, d.a, d.d, d.offset));
     dh = py::make_tuple(robot::to_string(r.dh->convention), rows);
   }
+  py::list bodies;  // collision geometry, meshes with their triangles
+  for (const auto& b : r.bodies) {
+    py::list vertices, triangles;
+    if (b.shape.mesh) {
+      for (const auto& v : b.shape.mesh->vertices) vertices.append(py::make_tuple(v.x(), v.y(), v.z()));
+      for (const auto& t : b.shape.mesh->triangles) triangles.append(py::make_tuple(t[0], t[1], t[2]));
+    }
+    bodies.append(
+        py::dict(py::arg("name") = b.name, py::arg("frame") = b.frame, py::arg("pose") = matrix_list(b.pose.matrix()),
+                 py::arg("shape") = util::name_of(b.shape.type),
+                 py::arg("size") = py::make_tuple(b.shape.size.x(), b.shape.size.y(), b.shape.size.z()),
+                 py::arg("radius") = b.shape.radius, py::arg("length") = b.shape.length, py::arg("vertices") = vertices,
+                 py::arg("triangles") = triangles, py::arg("missing") = b.missing));
+  }
   return py::dict(py::arg("name") = r.name, py::arg("source") = r.source, py::arg("base_frame") = r.base_frame,
-                  py::arg("tool") = matrix_list(r.tool.matrix()), py::arg("joints") = joints, py::arg("dh") = dh);
+                  py::arg("tool") = matrix_list(r.tool.matrix()), py::arg("joints") = joints, py::arg("dh") = dh,
+                  py::arg("bodies") = bodies);
 }
 
 robot::Robot robot_from_state(const py::dict& d) {
@@ -148,6 +163,29 @@ robot::Robot robot_from_state(const py::dict& d) {
       table.rows.push_back({row.at(0), row.at(1), row.at(2), row.at(3)});
     r.dh = table;
   }
+  if (d.contains("bodies"))
+    for (const auto& h : d["bodies"].cast<py::list>()) {
+      const auto b = h.cast<py::dict>();
+      robot::Body x;
+      x.name = b["name"].cast<std::string>();
+      x.frame = b["frame"].cast<std::size_t>();
+      x.pose = frame_of_list(b["pose"]);
+      x.shape.type = util::parse_name<geometry::ShapeType>(b["shape"].cast<std::string>(), "shape");
+      const auto size = b["size"].cast<std::array<double, 3>>();
+      x.shape.size = {size[0], size[1], size[2]};
+      x.shape.radius = b["radius"].cast<double>();
+      x.shape.length = b["length"].cast<double>();
+      x.missing = b["missing"].cast<std::string>();
+      if (x.shape.type == geometry::ShapeType::Mesh && x.missing.empty()) {
+        auto mesh = std::make_shared<geometry::TriangleMesh>();
+        for (const auto& v : b["vertices"].cast<std::vector<std::array<double, 3>>>())
+          mesh->vertices.emplace_back(v[0], v[1], v[2]);
+        for (const auto& t : b["triangles"].cast<std::vector<std::array<std::uint32_t, 3>>>())
+          mesh->triangles.push_back(t);
+        x.shape.mesh = std::move(mesh);
+      }
+      r.bodies.push_back(std::move(x));
+    }
   r.validate();
   return r;
 }

@@ -46,6 +46,16 @@ def test_distance_and_bad_input(tmp_path):
     assert pickle.loads(pickle.dumps(t)).name == t.name
 
 
+def test_robot_pickles_keep_the_collision_geometry():
+    for robot in (armtraj.Robot.paper(), armtraj.Robot.from_file(SOURCE / "examples" / "robots" / "ur5e.urdf")):
+        copy = pickle.loads(pickle.dumps(robot))
+        cell = SOURCE / "examples" / "cells" / "foundry.yaml"
+        q = np.zeros(6)
+        a = armtraj.Task(robot, np.array([q, q + 0.1, q + 0.2, q + 0.3]), 1.0, 1.0, cell=cell).distance(q + 0.1)
+        b = armtraj.Task(copy, np.array([q, q + 0.1, q + 0.2, q + 0.3]), 1.0, 1.0, cell=cell).distance(q + 0.1)
+        assert a == b
+
+
 def test_avoid_from_python():
     t = armtraj.Task.from_file(SOURCE / "examples" / "ur5e_cell_task.yaml")
     t.avoid = True
