@@ -23,6 +23,15 @@ std::mutex& ompl_lock() {
   return m;
 }
 
+/// The joint space. RRT-Connect and the simplifier use no projection, so none is registered: OMPL's default one is
+/// drawn through Eigen's SVD, whose inline code this library (built with other Eigen settings under the sanitizer)
+/// would provide to libompl, allocating and freeing across the two builds.
+class JointSpace : public ob::RealVectorStateSpace {
+ public:
+  using ob::RealVectorStateSpace::RealVectorStateSpace;
+  void registerProjections() override {}
+};
+
 robot::JointVector to_vector(const ob::State* s, std::size_t n) {
   robot::JointVector q(static_cast<Eigen::Index>(n));
   const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
@@ -39,7 +48,7 @@ std::optional<std::vector<robot::JointVector>> find_via_points(const CollisionMo
   std::lock_guard<std::mutex> lock(ompl_lock());
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // the library prints nothing
   ompl::RNG::setSeed(o.seed ? o.seed : 1);
-  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
+  auto space = std::make_shared<JointSpace>(static_cast<unsigned>(n));
   ob::RealVectorBounds bounds(static_cast<unsigned>(n));
   for (std::size_t j = 0; j < n; ++j) {
     const auto [lo, hi] = joints[j].sampling_range();
