@@ -43,41 +43,30 @@ void Cell::validate(const robot::Robot& robot) const {
                       what, name));
     own.insert(name);
   };
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    const Object& o = objects[i];
-    add(o.name, fmt::format("objects[{}]", i));
-    if (!rigid(o.pose))
-      throw std::invalid_argument(fmt::format("object '{}': pose is not a finite rigid transform", o.name));
+  // One check for every solid: objects, tool solids and the held part (only objects may be half-spaces).
+  const auto solid = [&](const char* kind, const std::string& name, const Eigen::Isometry3d& pose,
+                         const geometry::Shape& shape, bool moves) {
+    if (moves && shape.type == geometry::ShapeType::HalfSpace)
+      throw std::invalid_argument(fmt::format("{} '{}': a half-space cannot move with the robot", kind, name));
+    if (!rigid(pose))
+      throw std::invalid_argument(fmt::format("{} '{}': pose is not a finite rigid transform", kind, name));
     try {
-      o.shape.validate();
+      shape.validate();
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(fmt::format("object '{}': {}", o.name, e.what()));
+      throw std::invalid_argument(fmt::format("{} '{}': {}", kind, name, e.what()));
     }
+  };
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    add(objects[i].name, fmt::format("objects[{}]", i));
+    solid("object", objects[i].name, objects[i].pose, objects[i].shape, false);
   }
   for (std::size_t i = 0; i < tool.size(); ++i) {
     add(tool[i].name, fmt::format("tool[{}]", i));
-    if (tool[i].shape.type == geometry::ShapeType::HalfSpace)
-      throw std::invalid_argument(
-          fmt::format("tool solid '{}': a half-space cannot be part of the tool", tool[i].name));
-    if (!rigid(tool[i].pose))
-      throw std::invalid_argument(fmt::format("tool solid '{}': pose is not a finite rigid transform", tool[i].name));
-    try {
-      tool[i].shape.validate();
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(fmt::format("tool solid '{}': {}", tool[i].name, e.what()));
-    }
+    solid("tool solid", tool[i].name, tool[i].pose, tool[i].shape, true);
   }
   if (part) {
     add(part->body.name, "part");
-    if (part->body.shape.type == geometry::ShapeType::HalfSpace)
-      throw std::invalid_argument(fmt::format("part '{}': a half-space cannot be held", part->body.name));
-    if (!rigid(part->body.pose))
-      throw std::invalid_argument(fmt::format("part '{}': pose is not a finite rigid transform", part->body.name));
-    try {
-      part->body.shape.validate();
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(fmt::format("part '{}': {}", part->body.name, e.what()));
-    }
+    solid("part", part->body.name, part->body.pose, part->body.shape, true);
     if (part->from >= part->to)
       throw std::invalid_argument(fmt::format("part '{}': held from waypoint {} to {}, expected from < to",
                                               part->body.name, part->from, part->to));

@@ -30,11 +30,11 @@ Eigen::Isometry3d parse_pose(const YamlReader& r, const YAML::Node& n, const std
   return robot::pose_from_xyz_rpy(xyz, rpy);
 }
 
-/// One solid: its shape keys and pose. `tool`: a half-space is refused.
+/// One solid: its shape keys and pose. `tool`: a half-space is refused; `held`: the part's waypoint keys are allowed.
 robot::Body parse_solid(const YamlReader& r, const YAML::Node& n, const std::string& path, const std::string& dir,
-                        bool tool) {
+                        bool tool, bool held = false) {
   r.require_map(n, path);
-  if (path == "part" || path.ends_with(".part"))
+  if (held)
     r.check_keys(
         n, path,
         {"name", "shape", "size", "radius", "length", "file", "scale", "pose", "from_waypoint", "to_waypoint"});
@@ -126,7 +126,7 @@ cell::Cell parse_cell(const YamlReader& r, const YAML::Node& n, const std::strin
   }
   if (const YAML::Node p = n["part"]) {
     cell::Part part;
-    part.body = parse_solid(r, p, field("part"), dir, true);
+    part.body = parse_solid(r, p, field("part"), dir, true, true);
     const std::string who = fmt::format("{} ('{}')", field("part"), part.body.name);
     part.from = static_cast<std::size_t>(r.integer(r.required(p, who, "from_waypoint"), who + ".from_waypoint", 0,
                                                    static_cast<long long>(plan::kMaxWaypoints) - 2));
