@@ -82,6 +82,22 @@ std::string clearance_cell(const plan::MethodResult& r) {
   return c.status == cell::ClearanceStatus::Colliding ? "COLLIDING" : fmt::format("CLOSE {:.4f}", c.min_distance);
 }
 
+/// A motion program's figures: the zones' gain, each LIN move's certificate.
+void print_program(const plan::MethodResult& r, const plan::Task& t) {
+  if (!r.program) return;
+  const auto& p = *r.program;
+  if (std::isfinite(p.exact_cycle))
+    fmt::print("{}: fly-by zones save {} s (every waypoint exact: {} s)\n", r.optimizer,
+               fmt_num(p.exact_cycle - r.total_time), fmt_num(p.exact_cycle));
+  for (const auto& l : p.lin)
+    fmt::print(
+        "{}: lin into {}: {:.4f} m in {} s (TCP limits alone: {} s), peak TCP speed ≤ {:.4f} m/s, off the line "
+        "≤ {:.2e} m and {:.2e} rad (certified)\n",
+        r.optimizer, t.waypoint_key(l.to), l.length, fmt_num(l.duration), fmt_num(l.lower_bound),
+        l.deviation.peak_speed, l.deviation.position, l.deviation.orientation);
+  if (!p.within) fmt::print("{}: program VIOLATED: {}\n", r.optimizer, p.violation);
+}
+
 void print_table(const plan::PlanOutput& out) {
   const auto& t = out.task;
   const std::size_t nseg = t.waypoints.size() - 1;
@@ -116,7 +132,7 @@ void print_table(const plan::PlanOutput& out) {
   // Every task prints both bounds: the physical one, and the one of this method's kind (plan/bound.hpp), which the
   // ratio uses (summary.json: physical_lower_bound, jerk_lower_bound with their `kind`, jerk_bound_ratio).
   fmt::print("physical lower bound of the cycle ({}): {} s\n", out.bound.kind, fmt_num(out.bound.cycle));
-  if (!out.results.empty()) {
+  if (!out.results.empty() && out.jerk_bound.cycle > 0) {
     const auto best = std::min_element(out.results.begin(), out.results.end(), [](const auto& a, const auto& b) {
                         return a.total_time < b.total_time;
                       })->total_time;
@@ -136,6 +152,7 @@ void print_table(const plan::PlanOutput& out) {
       fmt::print("{}: cycle {} s = {:.3f} × stopping at every waypoint ({} s); wind-up {}\n", r.optimizer,
                  fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference),
                  out.task.allow_wind_up ? "allowed" : "none (no joint moves against a run of its waypoints)");
+  for (const auto& r : out.results) print_program(r, out.task);
 }
 
 int cmd_fk(const std::string& robot_file, const io::ChainEnds& ends, const std::string& qtext, bool json) {

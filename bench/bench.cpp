@@ -340,4 +340,42 @@ static void BM_Distance(benchmark::State& st) {
 }
 BENCHMARK(BM_Distance)->DenseRange(0, 3)->Unit(benchmark::kNanosecond);
 
+// One 0.3-m LIN move of the UR5e (straight down, gripper vertical, 0.25 m/s): following the line, timing, the
+// quintic joint trajectory and its exact limit check (arg 1: and its certificate of the line).
+static void BM_LinMove(benchmark::State& st) {
+  const auto robot = io::load_robot(std::string(ARMTRAJ_SOURCE_DIR) + "/examples/robots/ur5e.urdf");
+  const robot::Kinematics kin(robot);
+  const std::vector<double> q0 = {0.5688, -1.6865, 1.776, -1.6603, -1.5708, 0.5688};
+  const auto from = kin.forward(Eigen::Map<const Eigen::VectorXd>(q0.data(), 6));
+  auto to = from;
+  to.translation().z() -= 0.3;
+  const auto L =
+      plan::joint_limits(robot, std::vector<double>(6, 3.14), std::vector<double>(6, 2.5), std::vector<double>(6, 25));
+  plan::LinMove m;
+  for (auto _ : st) {
+    m = plan::plan_lin(kin, q0, to, L, {}, "bench");
+    if (st.range(0) == 1) benchmark::DoNotOptimize(plan::lin_deviation(kin, m.trajectory, from, to, 2.5e-7, 1.25e-3));
+    benchmark::DoNotOptimize(m);
+  }
+  st.counters["duration_s"] = m.trajectory.duration();
+  st.counters["knots"] = static_cast<double>(m.knots);
+}
+BENCHMARK(BM_LinMove)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The whole example program examples/ur5e_pick_place.yaml (4 LIN moves, 2 dwells, 2 fly-by zones): run_plan with its
+// certificate and the comparison without zones (arg 0), or a program of the paper task with zones (arg 1).
+static void BM_Program(benchmark::State& st) {
+  const std::string src = ARMTRAJ_SOURCE_DIR;
+  const auto task =
+      io::load_task(src + (st.range(0) == 0 ? "/examples/ur5e_pick_place.yaml" : "/examples/paper_task_zones.yaml"));
+  double cycle = 0;
+  for (auto _ : st) {
+    const auto out = plan::run_plan(task);
+    cycle = out.results.front().total_time;
+    benchmark::DoNotOptimize(cycle);
+  }
+  st.counters["cycle_s"] = cycle;
+}
+BENCHMARK(BM_Program)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_MAIN();

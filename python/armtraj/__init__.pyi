@@ -82,6 +82,9 @@ class Task:
     has_cell: bool
     def set_cell(self, path: str | os.PathLike[str] | None) -> None: ...
     def distance(self, q: npt.ArrayLike) -> dict[str, Any]: ...  # distance_m, between
+    # one dict per waypoint: move ('ptp' | 'lin'), stop, dwell [s], zone [rad or m]; [] = exact PTP everywhere
+    program: list[dict[str, Any]]
+    tcp_limits: dict[str, float]  # velocity [m/s], acceleration, jerk, angular_velocity [rad/s], …
 
 class Result:
     optimizer: str
@@ -96,6 +99,7 @@ class Result:
     reference: float | None  # smooth: the stop baseline's cycle [s]
     within_limits: bool
     clearance: dict[str, Any] | None  # status, collision_free, required_m, certified_m, min_distance_m, between, time_s
+    program: dict[str, Any] | None  # waypoints, lin, exact_cycle_s, within, violation
     evaluations: int
     runtime_ms: float
     path_length_m: float

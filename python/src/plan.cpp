@@ -127,6 +127,31 @@ void bind_plan(py::module_& m) {
           },
           "the clearance certificate against the task's cell (None without one): status free | too_close | colliding "
           "| unproven, certified_m (proven lower bound), min_distance_m with the pair and time_s")
+      .def_property_readonly(
+          "program",
+          [](const plan::MethodResult& r) -> py::object {
+            if (!r.program) return py::none();
+            const auto& p = *r.program;
+            py::list w, lin;
+            for (const auto& x : p.waypoints)
+              w.append(py::dict(py::arg("time_s") = x.time, py::arg("deviation") = x.deviation,
+                                py::arg("zone") = x.zone, py::arg("stop") = x.stop, py::arg("dwell_s") = x.dwell,
+                                py::arg("rest_speed") = x.rest_speed,
+                                py::arg("rest_acceleration") = x.rest_acceleration));
+            for (const auto& l : p.lin)
+              lin.append(py::dict(py::arg("to") = l.to, py::arg("start_s") = l.start,
+                                  py::arg("duration_s") = l.duration, py::arg("length_m") = l.length,
+                                  py::arg("lower_bound_s") = l.lower_bound,
+                                  py::arg("deviation_m") = l.deviation.position,
+                                  py::arg("orientation_deviation_rad") = l.deviation.orientation,
+                                  py::arg("peak_tcp_speed_m_s") = l.deviation.peak_speed));
+            return py::dict(py::arg("waypoints") = w, py::arg("lin") = lin,
+                            py::arg("exact_cycle_s") = maybe(p.exact_cycle), py::arg("within") = p.within,
+                            py::arg("violation") = p.violation);
+          },
+          "a motion program's certificate (None without a program): per waypoint time_s, deviation (rad or m, an "
+          "upper bound of the closest approach), zone, stop, dwell_s, rest_speed; per LIN move deviation_m, "
+          "orientation_deviation_rad, peak_tcp_speed_m_s (certified); exact_cycle_s (every zone 0)")
       .def_readonly("evaluations", &plan::MethodResult::evaluations)
       .def_readonly("runtime_ms", &plan::MethodResult::runtime_ms, "optimizer wall time [ms]")
       .def_readonly("path_length_m", &plan::MethodResult::path_length_m,

@@ -121,6 +121,71 @@ py::dict limits_dict(const plan::Task& t) {
                   py::arg("jerk") = j, py::arg("min_velocity") = vmin, py::arg("min_acceleration") = amin);
 }
 
+/// The motion program as one dict per waypoint: move ('ptp' | 'lin'), stop, dwell [s], zone [rad or m].
+py::list program_list(const plan::Task& t) {
+  py::list out;
+  for (std::size_t k = 0; k < (t.program.empty() ? 0 : t.program.size()); ++k) {
+    const auto w = t.spec(k);
+    out.append(py::dict(py::arg("move") = util::name_of(w.move), py::arg("stop") = w.stop, py::arg("dwell") = w.dwell,
+                        py::arg("zone") = w.zone));
+  }
+  return out;
+}
+
+/// Sets the program from one dict per waypoint (keys move, stop, dwell, zone; missing keys: the defaults).
+void set_program_list(plan::Task& t, const py::list& entries) {
+  std::vector<plan::WaypointSpec> program;
+  for (const auto& e : entries) {
+    const auto d = e.cast<py::dict>();
+    plan::WaypointSpec w;
+    for (const auto& [key, value] : d) {
+      const auto k = key.cast<std::string>();
+      if (k == "move")
+        w.move = util::parse_name<plan::Move>(value.cast<std::string>(), "move");
+      else if (k == "stop")
+        w.stop = value.cast<bool>();
+      else if (k == "dwell")
+        w.dwell = value.cast<double>();
+      else if (k == "zone")
+        w.zone = value.cast<double>();
+      else
+        throw py::value_error("program: unknown key '" + k + "', expected move, stop, dwell or zone");
+    }
+    program.push_back(w);
+  }
+  t.program = std::move(program);
+}
+
+py::dict tcp_dict(const plan::TcpLimits& L) {
+  return py::dict(py::arg("velocity") = L.velocity, py::arg("acceleration") = L.acceleration, py::arg("jerk") = L.jerk,
+                  py::arg("angular_velocity") = L.angular_velocity,
+                  py::arg("angular_acceleration") = L.angular_acceleration, py::arg("angular_jerk") = L.angular_jerk);
+}
+
+plan::TcpLimits tcp_from(const py::dict& d) {
+  plan::TcpLimits L;
+  for (const auto& [key, value] : d) {
+    const auto k = key.cast<std::string>();
+    const double v = value.cast<double>();
+    if (k == "velocity")
+      L.velocity = v;
+    else if (k == "acceleration")
+      L.acceleration = v;
+    else if (k == "jerk")
+      L.jerk = v;
+    else if (k == "angular_velocity")
+      L.angular_velocity = v;
+    else if (k == "angular_acceleration")
+      L.angular_acceleration = v;
+    else if (k == "angular_jerk")
+      L.angular_jerk = v;
+    else
+      throw py::value_error("tcp_limits: unknown key '" + k + "'");
+  }
+  L.validate();
+  return L;
+}
+
 py::dict task_state(const plan::Task& t) {
   if (t.cell)
     throw InputError("cell: a task with a cell cannot be pickled yet; pickle it without and set_cell() after", "cell");
@@ -153,6 +218,8 @@ py::dict task_state(const plan::Task& t) {
   d["start_state"] = t.start_state;
   d["end_state"] = t.end_state;
   d["ranges"] = py::make_tuple(t.velocity_range, t.acceleration_range);
+  d["program"] = program_list(t);
+  d["tcp_limits"] = tcp_dict(t.tcp_limits);
   return d;
 }
 
@@ -196,6 +263,8 @@ plan::Task task_from_state(const py::dict& d) {
   const auto ranges = d["ranges"].cast<py::tuple>();
   t.velocity_range = ranges[0].cast<std::vector<std::array<double, 2>>>();
   t.acceleration_range = ranges[1].cast<std::vector<std::array<double, 2>>>();
+  if (d.contains("program")) set_program_list(t, d["program"].cast<py::list>());
+  if (d.contains("tcp_limits")) t.tcp_limits = tcp_from(d["tcp_limits"].cast<py::dict>());
   return t;
 }
 }  // namespace
@@ -260,6 +329,20 @@ void bind_task(py::module_& m) {
       .def_readwrite("clearance", &plan::Task::clearance, "[m] the distance every checked pair keeps (needs a cell)")
       .def_readwrite("avoid", &plan::Task::avoid, "go around collisions with OMPL via points (needs a cell)")
       .def_property_readonly("has_cell", [](const plan::Task& t) { return t.cell.has_value(); })
+      .def_property(
+          "program", &program_list,
+          [](plan::Task& t, const py::list& p) {
+            set_program_list(t, p);
+            t.validate();
+          },
+          "the motion program: one dict per waypoint, {move: 'ptp' | 'lin', stop: bool, dwell: s, zone: rad (joint "
+          "waypoints, Euclidean) or m (Cartesian, TCP)}; [] = through every waypoint exactly. Needs method smooth "
+          "or stop; lin needs Cartesian waypoints (Task.from_file)")
+      .def_property(
+          "tcp_limits", [](const plan::Task& t) { return tcp_dict(t.tcp_limits); },
+          [](plan::Task& t, const py::dict& d) { t.tcp_limits = tcp_from(d); },
+          "LIN moves' TCP limits: velocity [m/s], acceleration [m/s²], jerk [m/s³], angular_velocity [rad/s], "
+          "angular_acceleration [rad/s²], angular_jerk [rad/s³]")
       .def(
           "set_cell",
           [](plan::Task& t, const std::optional<std::filesystem::path>& path) {

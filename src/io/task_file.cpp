@@ -57,6 +57,33 @@ plan::Task load_task_text(const std::string& text, const std::string& path) {
   return parse_task(YamlReader::from_text(text, path), path);
 }
 
+namespace {
+/// A waypoint's motion-program keys (stop, dwell, zone, move) into task.program[k].
+void program_entry(const YamlReader& r, const YAML::Node& n, const std::string& p, plan::Task& t, std::size_t k) {
+  if (!n["stop"] && !n["dwell"] && !n["zone"] && !n["move"]) return;
+  if (t.program.size() <= k) t.program.resize(k + 1);
+  auto& w = t.program[k];
+  if (n["stop"]) w.stop = r.boolean(n["stop"], p + ".stop");
+  if (n["dwell"]) {
+    w.dwell = r.number(n["dwell"], p + ".dwell");
+    if (!(w.dwell >= 0 && w.dwell <= plan::kMaxDuration))
+      r.fail(n["dwell"], p + ".dwell", fmt::format("value {} s, expected 0 to {} s", w.dwell, plan::kMaxDuration));
+  }
+  if (n["zone"]) {
+    w.zone = r.number(n["zone"], p + ".zone");
+    if (!(w.zone >= 0))
+      r.fail(n["zone"], p + ".zone", fmt::format("value {}, expected a distance >= 0 (rad or m)", w.zone));
+  }
+  if (n["move"]) {
+    const auto m = r.string(n["move"], p + ".move");
+    if (const auto move = util::from_string<plan::Move>(m))
+      w.move = *move;
+    else
+      r.fail(n["move"], p + ".move", util::not_a_name<plan::Move>(m));
+  }
+}
+}  // namespace
+
 plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"name",       "robot",
@@ -70,7 +97,7 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
                           "outputs",    "wind_up",
                           "start",      "end",
                           "cell",       "clearance",
-                          "avoid"});
+                          "avoid",      "tcp_limits"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (!root["name"])
@@ -137,10 +164,18 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
   if (wp["joint"]) {
     r.require_sequence(wp["joint"], "waypoints.joint");
     for (std::size_t k = 0; k < wp["joint"].size(); ++k) {
-      const auto row = r.numbers(wp["joint"][k], fmt::format("waypoints.joint[{}]", k), nj);
+      // A row of joint values, or a mapping {q: row, stop, dwell, zone, move} (a motion program's waypoint).
+      const std::string p = fmt::format("waypoints.joint[{}]", k);
+      YAML::Node q = wp["joint"][k];
+      if (q.IsMap()) {
+        r.check_keys(q, p, {"q", "stop", "dwell", "zone", "move"});
+        program_entry(r, q, p, t, k);
+        q = r.required(q, p, "q");
+      }
+      const auto row = r.numbers(q, p + (wp["joint"][k].IsMap() ? ".q" : ""), nj);
       for (std::size_t j = 0; j < nj; ++j)
         if (row[j] < t.robot.joints[j].lower || row[j] > t.robot.joints[j].upper)
-          r.fail(wp["joint"][k][j], fmt::format("waypoints.joint[{}][{}]", k, j),
+          r.fail(q[j], fmt::format("{}[{}]", p, j),
                  fmt::format("joint {} value {} {} is outside its range [{}, {}]", j + 1, row[j],
                              t.robot.joints[j].unit(), t.robot.joints[j].lower, t.robot.joints[j].upper));
       t.waypoints.push_back(row);
@@ -154,7 +189,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     for (std::size_t k = 0; k < wp["cartesian"].size(); ++k) {
       const YAML::Node c = wp["cartesian"][k];
       const std::string p = fmt::format("waypoints.cartesian[{}]", k);
-      r.check_keys(c, p, {"xyz", "rpy", "config"});
+      r.check_keys(c, p, {"xyz", "rpy", "config", "stop", "dwell", "zone", "move"});
+      program_entry(r, c, p, t, k);
       const auto xyz = r.numbers(r.required(c, p, "xyz"), p + ".xyz", 3);
       const auto rpy = r.numbers(r.required(c, p, "rpy"), p + ".rpy", 3);
       t.cartesian.push_back({Eigen::Vector3d(xyz[0], xyz[1], xyz[2]), Eigen::Vector3d(rpy[0], rpy[1], rpy[2]),
@@ -166,6 +202,21 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     if (wp["start"]) t.ik_start = r.numbers(wp["start"], "waypoints.start", nj);
   } else {
     r.fail(wp, "waypoints", "missing 'joint' or 'cartesian'");
+  }
+
+  const std::size_t given = t.cartesian.empty() ? t.waypoints.size() : t.cartesian.size();
+  if (!t.program.empty()) t.program.resize(given);
+  if (const YAML::Node tl = root["tcp_limits"]) {
+    r.check_keys(tl, "tcp_limits",
+                 {"velocity", "acceleration", "jerk", "angular_velocity", "angular_acceleration", "angular_jerk"});
+    auto& L = t.tcp_limits;
+    for (auto [key, member] : {std::pair{"velocity", &plan::TcpLimits::velocity},
+                               {"acceleration", &plan::TcpLimits::acceleration},
+                               {"jerk", &plan::TcpLimits::jerk},
+                               {"angular_velocity", &plan::TcpLimits::angular_velocity},
+                               {"angular_acceleration", &plan::TcpLimits::angular_acceleration},
+                               {"angular_jerk", &plan::TcpLimits::angular_jerk}})
+      if (tl[key]) L.*member = r.positive(tl[key], std::string("tcp_limits.") + key);
   }
 
   const YAML::Node lim = r.required(root, "", "limits");

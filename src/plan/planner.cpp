@@ -260,6 +260,31 @@ MethodResult plan_own(const Task& task, const scheme::Entry& entry, const std::v
   return r;
 }
 
+/// A motion program planned by a scheme with its own solver: one synchronized result, certified (plan/program.hpp).
+MethodResult plan_own_program(const Task& task, const scheme::Entry& entry,
+                              const std::vector<trajectory::JointLimits>& L, const LinMoves& lin) {
+  optim::detail::Stopwatch clock;
+  auto planned = plan_program(task, entry, L, lin);
+  MethodResult r;
+  r.optimizer = entry.name;
+  r.method = entry.name;
+  r.mode = Mode::Synchronized;
+  r.trajectory = std::move(planned.trajectory);
+  fill_joint_reports(r, std::vector<std::vector<double>>(task.joints(), planned.durations), task);
+  r.optimum = r.gap = kNaN;
+  r.reference = planned.reference;
+  r.evaluations = planned.evaluations;
+  r.within_limits = check_limits(L, r);
+  if (!r.within_limits)
+    throw std::runtime_error(fmt::format("internal: the {} method's program fails the exact limit check", entry.name));
+  r.program = certify_program(task, r.trajectory, planned.durations, lin);
+  if (std::any_of(task.program.begin(), task.program.end(), [](const WaypointSpec& w) { return w.zone > 0; }))
+    r.program->exact_cycle = plan_program(task, entry, L, lin, false).trajectory.duration();
+  r.runtime_ms = clock.ms();
+  r.within_limits = r.program->within;
+  return r;
+}
+
 /// The problems of a scheme searched by optimizers: one shared problem, or one per joint.
 std::vector<std::vector<std::size_t>> groups_of(const Task& task) {
   std::vector<std::vector<std::size_t>> groups;
@@ -345,8 +370,18 @@ PlanOutput plan_once(Task task, const Progress& progress, bool solved) {
   task.validate();
   const auto& entry = *scheme::find_scheme(task.method);
   out.limits = effective_limits(task);
+  LinMoves lin;
+  if (task.has_program()) {
+    task.baseline_durations.clear();  // the 3-5-3 baseline passes every waypoint at speed: no program
+    lin = plan_lin_moves(task, out.limits);
+  }
   out.bound = physical_lower_bound(task);
   out.jerk_bound = jerk_aware_lower_bound(task);
+  if (std::any_of(task.program.begin(), task.program.end(), [](const WaypointSpec& w) { return w.zone > 0; })) {
+    // The bounds assume every waypoint passed exactly; fly-by zones move the pass points.
+    out.bound = {std::vector<double>(task.joints(), 0.0), 0.0, "none (fly-by zones move the pass points)"};
+    out.jerk_bound = out.bound;
+  }
   {
     robot::Kinematics kin(task.robot);
     for (const auto& w : task.waypoints) out.tool_waypoints.push_back(tool_position(kin, w));
@@ -365,7 +400,7 @@ PlanOutput plan_once(Task task, const Progress& progress, bool solved) {
 
   if (entry.own_solver) {
     say(fmt::format("planning with the {} method", entry.name));
-    auto r = plan_own(task, entry, out.limits);
+    auto r = task.has_program() ? plan_own_program(task, entry, out.limits, lin) : plan_own(task, entry, out.limits);
     finish(task, out, r, entry.name, cell_model);
     out.results.push_back(std::move(r));
     out.task = std::move(task);
@@ -412,6 +447,17 @@ void insert_via(Task& task, std::vector<std::size_t>& user, std::size_t k, const
     task.baseline_durations.insert(task.baseline_durations.begin() + static_cast<std::ptrdiff_t>(k + 1), via.size(),
                                    part);
   }
+  if (!task.program.empty())
+    task.program.insert(task.program.begin() + static_cast<std::ptrdiff_t>(k + 1), via.size(), WaypointSpec{});
+  if (!task.cartesian.empty()) {  // a via's pose (kept beside its joints, so the indices stay aligned)
+    const robot::Kinematics kin(task.robot);
+    std::vector<CartesianPose> poses;
+    for (const auto& q : via) {
+      const auto f = kin.forward(q);
+      poses.push_back({f.translation(), robot::matrix_to_rpy(f.linear()), {}});
+    }
+    task.cartesian.insert(task.cartesian.begin() + static_cast<std::ptrdiff_t>(k + 1), poses.begin(), poses.end());
+  }
   for (auto& u : user)
     if (u > k) u += via.size();
   if (task.cell && task.cell->part) {  // the part stays held between the same waypoints
@@ -437,6 +483,10 @@ PlanOutput run_plan(Task task, const Progress& progress) {
       break;
     }
     const std::size_t k = segment_at(*bad, bad->clearance->time);
+    if (out.task.spec(k + 1).move == Move::Lin) {  // a LIN move keeps its line: no via points on it
+      out.avoid_status = "lin move";
+      break;
+    }
     const auto& w = out.task.waypoints;
     const robot::JointVector a = Eigen::Map<const Eigen::VectorXd>(w[k].data(), static_cast<Eigen::Index>(w[k].size()));
     const robot::JointVector b =

@@ -211,6 +211,7 @@ void Task::check() const {
         fmt::format("certify_tolerance is {} s, expected a number in (0, 1]", certify_tolerance));
   if (max_samples < 2 || max_samples > kMaxSamplesCeiling)
     throw std::invalid_argument(fmt::format("max_samples is {}, expected 2 to {}", max_samples, kMaxSamplesCeiling));
+  check_program(*s);
   if (!baseline_durations.empty()) {
     if (baseline_durations.size() != waypoints.size() - 1)
       throw std::invalid_argument(fmt::format("baseline_durations has {} values, expected {} (one per segment)",
@@ -219,6 +220,74 @@ void Task::check() const {
       if (!(t >= kMinDuration && t <= kMaxDuration))
         throw std::invalid_argument(
             fmt::format("baseline_durations contains {} s, expected {} to {} s", t, kMinDuration, kMaxDuration));
+  }
+}
+
+bool Task::has_program() const {
+  return std::any_of(program.begin(), program.end(),
+                     [](const WaypointSpec& w) { return w.stops() || w.zone > 0 || w.move == Move::Lin; });
+}
+
+std::string Task::waypoint_key(std::size_t k) const {
+  return fmt::format("waypoints.{}[{}]", cartesian.empty() ? "joint" : "cartesian", k);
+}
+
+double Task::waypoint_distance(std::size_t a, std::size_t b) const {
+  if (!cartesian.empty()) return (cartesian.at(a).xyz - cartesian.at(b).xyz).norm();
+  double d2 = 0;
+  for (std::size_t j = 0; j < joints(); ++j) d2 += std::pow(waypoints.at(a)[j] - waypoints.at(b)[j], 2);
+  return std::sqrt(d2);
+}
+
+void Task::check_program(const scheme::Entry& entry) const {
+  tcp_limits.validate();
+  if (program.empty()) return;
+  const std::size_t nw = waypoints.size();
+  if (program.size() != nw)
+    throw std::invalid_argument(fmt::format("waypoints: a program of {} entries for {} waypoints", program.size(), nw));
+  if (has_program() && !entry.programs) {
+    std::size_t k = 0;
+    while (!(program[k].stops() || program[k].zone > 0 || program[k].move == Move::Lin)) ++k;
+    throw std::invalid_argument(
+        fmt::format("{}: stop, dwell, zone and move: lin need a method that plans motion programs (smooth or stop), "
+                    "but the method is {}",
+                    waypoint_key(k), method));
+  }
+  const char* unit = cartesian.empty() ? "rad" : "m";
+  for (std::size_t k = 0; k < nw; ++k) {
+    const auto& w = program[k];
+    const std::string key = waypoint_key(k);
+    if (!(std::isfinite(w.dwell) && w.dwell >= 0 && w.dwell <= kMaxDuration))
+      throw std::invalid_argument(fmt::format("{}.dwell: {} s, expected 0 to {} s", key, w.dwell, kMaxDuration));
+    if (!(std::isfinite(w.zone) && w.zone >= 0))
+      throw std::invalid_argument(fmt::format("{}.zone: {} {}, expected a finite number >= 0", key, w.zone, unit));
+    if (w.move == Move::Lin && k == 0)
+      throw std::invalid_argument(fmt::format("{}.move: lin on the first waypoint, which no move leads into", key));
+    if (w.move == Move::Lin && cartesian.empty())
+      throw std::invalid_argument(fmt::format(
+          "{}.move: lin needs a pose to move to, but the waypoint is a joint waypoint (give waypoints.cartesian)",
+          key));
+    if (w.move == Move::Lin && ((k == 1 && moving_ends(0)) || (k + 1 == nw && moving_ends(1))))
+      throw std::invalid_argument(fmt::format("{}.move: lin moves start and end at rest, but the task {}s moving", key,
+                                              k == 1 && moving_ends(0) ? "start" : "end"));
+    if (w.zone == 0) continue;
+    if (k == 0 || k + 1 == nw)
+      throw std::invalid_argument(fmt::format("{}.zone: the first and last waypoints are reached exactly", key));
+    if (w.stops())
+      throw std::invalid_argument(fmt::format("{}.zone: a waypoint with a stop or dwell is reached exactly", key));
+    if (w.move == Move::Lin || program[k + 1].move == Move::Lin)
+      throw std::invalid_argument(
+          fmt::format("{}.zone: a LIN move {} this waypoint, and LIN moves start and end at rest; give ptp on both "
+                      "sides or no zone",
+                      key, w.move == Move::Lin ? "ends at" : "starts from"));
+    for (const std::size_t n : {k - 1, k + 1}) {
+      const double half = 0.5 * waypoint_distance(k, n);
+      if (w.zone > half)
+        throw std::invalid_argument(
+            fmt::format("{}.zone: {} {} is more than half the distance to waypoint {} ({:.6g} "
+                        "{}), expected at most {:.6g} {}",
+                        key, w.zone, unit, n, 2 * half, unit, half, unit));
+    }
   }
 }
 

@@ -63,7 +63,39 @@ double JointTrack::derivative(double t, int order) const {
 }
 
 Trajectory::Trajectory(std::vector<JointTrack> joints) : joints_(std::move(joints)) {
-  for (const auto& j : joints_) duration_ = std::max(duration_, j.duration());
+  ends_.resize(joints_.size());
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    double end = 0;  // summed as JointTrack's own scan does, so both find the same segment
+    for (const auto& s : joints_[j].segments) ends_[j].push_back(end += s.duration);
+    duration_ = std::max(duration_, joints_[j].duration());
+  }
+}
+
+std::pair<const Segment*, double> Trajectory::locate(std::size_t j, double t) const {
+  const auto& segs = joints_[j].segments;
+  if (t <= 0) return {&segs.front(), 0.0};
+  const auto& e = ends_[j];
+  const auto i = static_cast<std::size_t>(std::lower_bound(e.begin(), e.end(), t) - e.begin());
+  if (i == e.size()) return {nullptr, 0.0};
+  return {&segs[i], t - (i ? e[i - 1] : 0.0)};
+}
+
+double Trajectory::derivative(std::size_t j, double t, int order) const {
+  if (order < 0 || order > 3) throw std::invalid_argument(fmt::format("derivative order {}, expected 0 to 3", order));
+  const auto& segs = joints_[j].segments;
+  if (segs.empty()) return 0;
+  const auto [s, tau] = locate(j, t);
+  if (!s) return order == 0 ? segs.back().position(segs.back().duration) : 0.0;  // holding
+  switch (order) {
+    case 0:
+      return s->position(tau);
+    case 1:
+      return s->velocity(tau);
+    case 2:
+      return s->acceleration(tau);
+    default:
+      return s->jerk(tau);
+  }
 }
 
 Sample Trajectory::at(double t) const {
@@ -72,7 +104,18 @@ Sample Trajectory::at(double t) const {
   s.q.resize(joints_.size());
   s.qd.resize(joints_.size());
   s.qdd.resize(joints_.size());
-  for (std::size_t j = 0; j < joints_.size(); ++j) joints_[j].at(t, s.q[j], s.qd[j], s.qdd[j]);
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    const auto& segs = joints_[j].segments;
+    if (segs.empty()) continue;
+    const auto [seg, tau] = locate(j, t);
+    if (!seg) {  // hold the final position
+      s.q[j] = segs.back().position(segs.back().duration);
+      continue;
+    }
+    s.q[j] = seg->position(tau);
+    s.qd[j] = seg->velocity(tau);
+    s.qdd[j] = seg->acceleration(tau);
+  }
   return s;
 }
 

@@ -14,6 +14,7 @@
 #include "armtraj/cell/clearance.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/plan/bound.hpp"
+#include "armtraj/plan/program.hpp"
 #include "armtraj/plan/task.hpp"
 #include "armtraj/scheme/scheme.hpp"
 #include "armtraj/trajectory/trajectory.hpp"
@@ -61,6 +62,9 @@ struct MethodResult {
   bool within_limits = false;
   /// The clearance certificate against the task's cell (none without a cell).
   std::optional<cell::ClearanceReport> clearance;
+  /// A motion program's certificate (tasks with stops, dwells, zones or LIN moves): per waypoint the pass instant and
+  /// deviation, per LIN move its line deviation and peak TCP speed; within_limits includes program->within.
+  std::optional<ProgramReport> program;
   double path_length_m = 0;                      ///< end-effector path length from FK at the control samples [m]
   std::vector<trajectory::Sample> samples;       ///< the trajectory at the task's control period
   std::vector<std::array<double, 3>> tool_path;  ///< end-effector origin at each sample [m]

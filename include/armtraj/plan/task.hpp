@@ -11,9 +11,14 @@
 
 #include "armtraj/cell/cell.hpp"
 #include "armtraj/optim/optimizer.hpp"
+#include "armtraj/plan/lin_move.hpp"
 #include "armtraj/robot/configuration.hpp"
 #include "armtraj/robot/robot.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
+
+namespace armtraj::scheme {
+struct Entry;
+}
 
 namespace armtraj::plan {
 
@@ -31,6 +36,23 @@ struct CartesianPose {
   /// The IK branch wanted (task key waypoints.cartesian[k].config, or waypoints.config for all): shoulder, elbow,
   /// wrist flags (robot/configuration.hpp); free flags are chosen by the clearance and the nearest-solution rule.
   robot::Configuration config = {};
+};
+
+/// How the motion into a waypoint moves (task key `move` on a waypoint).
+enum class Move {
+  Ptp,  ///< joint space (point to point, MoveJ; default)
+  Lin,  ///< the tool centre point on the straight line from the previous waypoint's pose, orientation by slerp
+};
+
+/// What a motion program says about one waypoint (task keys stop, dwell, zone, move on a waypoint; Python the same).
+struct WaypointSpec {
+  bool stop = false;  ///< exact stop: every joint at v = a = 0
+  double dwell = 0;   ///< rest at the waypoint for this long [s] (implies stop)
+  /// Fly-by zone: pass within this distance of the waypoint instead of through it: rad (Euclidean over the joints) for
+  /// a joint waypoint, m of the tool centre point for a Cartesian one. 0 = exactly (default).
+  double zone = 0;
+  Move move = Move::Ptp;  ///< the motion into this waypoint (the first waypoint's is unused)
+  [[nodiscard]] bool stops() const { return stop || dwell > 0; }
 };
 
 /// Resource guards (bad input beyond them is an input error naming the limit).
@@ -95,8 +117,18 @@ struct Task {
   /// it fails, re-plan and re-certify (task key avoid, CLI --avoid; needs a cell). Every waypoint given is still
   /// passed.
   bool avoid = false;
+  /// The motion program, one entry per waypoint (empty: PTP through every waypoint exactly, as without a program).
+  std::vector<WaypointSpec> program;
+  /// Limits of the tool centre point on LIN moves (task key tcp_limits).
+  TcpLimits tcp_limits;
 
   [[nodiscard]] std::size_t joints() const { return robot.dof(); }
+  /// True when a waypoint stops, dwells, flies by or is reached by a LIN move.
+  [[nodiscard]] bool has_program() const;
+  /// The program entry of waypoint k (the default when the task has none).
+  [[nodiscard]] WaypointSpec spec(std::size_t k) const { return k < program.size() ? program[k] : WaypointSpec{}; }
+  /// The task key of waypoint k ("waypoints.joint[k]" or "waypoints.cartesian[k]").
+  [[nodiscard]] std::string waypoint_key(std::size_t k) const;
   /// True when start_state or end_state has a non-zero velocity or acceleration (`which`: 0 start, 1 end, 2 either).
   [[nodiscard]] bool moving_ends(int which = 2) const;
   /// Throws InputError naming the task field and the value.
@@ -104,6 +136,9 @@ struct Task {
 
  private:
   void check() const;  // the checks of validate(), throwing std::invalid_argument
+  void check_program(const scheme::Entry& entry) const;
+  /// Between waypoints a and b: joint-space Euclidean distance [rad], or TCP distance of Cartesian ones [m].
+  [[nodiscard]] double waypoint_distance(std::size_t a, std::size_t b) const;
 };
 
 /// Planning limits per joint: the robot's ranges with the given velocity, acceleration and jerk limits (one value
@@ -137,6 +172,13 @@ Task with_robot(Task task, robot::Robot robot);
 std::vector<std::size_t> solve_waypoints(Task& task);
 
 }  // namespace armtraj::plan
+
+template <>
+struct armtraj::util::EnumNames<armtraj::plan::Move> {
+  static constexpr std::string_view what = "a move";
+  static constexpr std::array<std::pair<plan::Move, std::string_view>, 2> table{
+      {{plan::Move::Ptp, "ptp"}, {plan::Move::Lin, "lin"}}};
+};
 
 template <>
 struct armtraj::util::EnumNames<armtraj::plan::Mode> {

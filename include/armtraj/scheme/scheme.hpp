@@ -37,6 +37,11 @@ struct Input {
   std::vector<std::array<double, 2>> start, end;
   /// Smooth: let joints pass a waypoint where they reverse at speed and overshoot it (wind-up), within their ranges.
   bool allow_wind_up = false;
+  /// Per waypoint (empty: none): a fly-by zone, pass within this Euclidean joint-space distance of the waypoint [rad]
+  /// instead of through it (0: exactly; the ends are always passed exactly). Schemes that do not use zones pass
+  /// exactly, which keeps them.
+  std::vector<double> zones;
+  [[nodiscard]] double zone(std::size_t k) const { return k < zones.size() ? zones[k] : 0.0; }
   [[nodiscard]] std::size_t joints() const { return limits.size(); }
   [[nodiscard]] std::size_t points() const { return waypoints.empty() ? 0 : waypoints.front().size(); }
 };
@@ -85,6 +90,10 @@ struct Entry {
   std::function<std::unique_ptr<Scheme>(Input)> make;
   bool moving_ends = false;  ///< plans from and to moving states (Input::start, Input::end)
   bool no_wind_up = false;   ///< never moves a joint against a run of its waypoints unless Input::allow_wind_up
+  /// Plans motion programs (plan/program.hpp): the planner splits them at exact stops and LIN moves into pieces the
+  /// scheme plans rest to rest (schemes searched by optimizers over the whole task cannot).
+  bool programs = false;
+  bool zones = false;  ///< flies by within Input::zones (shortens the cycle; others pass exactly)
 };
 
 /// The registry's storage: a deque, so adding a scheme never moves the entries (pointers from find_scheme stay valid).

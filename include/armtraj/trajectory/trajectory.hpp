@@ -2,6 +2,7 @@
 /// @file trajectory.hpp
 /// A multi-joint piecewise-polynomial trajectory: evaluation at any time, sampling at a control
 /// period, and holding the final position after a joint arrives (the paper's per-joint mode).
+#include <utility>
 #include <vector>
 
 #include "armtraj/trajectory/polynomial.hpp"
@@ -35,7 +36,7 @@ class Trajectory {
   [[nodiscard]] double duration() const { return duration_; }
   [[nodiscard]] Sample at(double t) const;
   /// Joint j's `order`-th derivative (0 … 3) at t [s] (JointTrack::derivative).
-  [[nodiscard]] double derivative(std::size_t j, double t, int order) const { return joints_[j].derivative(t, order); }
+  [[nodiscard]] double derivative(std::size_t j, double t, int order) const;
   /// Samples at t = 0, Δ, 2Δ, … and exactly at duration() (appended when not on the grid).
   /// Throws std::invalid_argument for a non-positive or NaN period.
   [[nodiscard]] std::vector<Sample> sample(double period) const;
@@ -44,7 +45,10 @@ class Trajectory {
   [[nodiscard]] std::vector<double> knots() const;
 
  private:
+  /// Joint j's segment at t and the time into it, by binary search over its segment ends (as JointTrack::at).
+  [[nodiscard]] std::pair<const Segment*, double> locate(std::size_t j, double t) const;
   std::vector<JointTrack> joints_;
+  std::vector<std::vector<double>> ends_;  ///< per joint, the cumulative end of each segment [s]
   double duration_ = 0;
 };
 

@@ -38,6 +38,7 @@ std::string limit_violation(const plan::MethodResult& r, const std::vector<traje
       what.push_back(fmt::format("clearance {}: '{}' and '{}' {:.6g} m apart at {:.6g} s (required {} m)",
                                  util::name_of(c.status), c.a, c.b, c.min_distance, c.time, c.clearance));
   }
+  if (r.program && !r.program->within) what.push_back("motion program: " + r.program->violation);
   if (what.empty() && !r.within_limits) what.push_back("the exact limit check failed");
   if (what.empty()) return {};
   std::string s = "WARNING: this trajectory violates a limit: ";

@@ -34,6 +34,39 @@ nlohmann::json clearance_json(const cell::ClearanceReport& c) {
           {"bound_queries", c.bound_queries}};
 }
 
+/// A motion program's certificate (plan/program.hpp): times in s, deviations in rad (joint waypoints) or m.
+nlohmann::json program_json(const plan::ProgramReport& p, const plan::Task& t) {
+  nlohmann::json w = nlohmann::json::array(), lin = nlohmann::json::array();
+  const char* unit = t.cartesian.empty() ? "rad" : "m";
+  for (std::size_t k = 0; k < p.waypoints.size(); ++k) {
+    const auto& x = p.waypoints[k];
+    nlohmann::json e = {{"waypoint", k}, {"time_s", x.time}, {"deviation", x.deviation}, {"zone", x.zone},
+                        {"unit", unit},  {"stop", x.stop},   {"dwell_s", x.dwell}};
+    if (x.stop) {
+      e["rest_speed"] = x.rest_speed;
+      e["rest_acceleration"] = x.rest_acceleration;
+    }
+    w.push_back(e);
+  }
+  for (const auto& l : p.lin)
+    lin.push_back({{"to", l.to},
+                   {"start_s", l.start},
+                   {"duration_s", l.duration},
+                   {"length_m", l.length},
+                   {"angle_rad", l.angle},
+                   {"lower_bound_s", l.lower_bound},
+                   {"deviation_m", l.deviation.position},
+                   {"sampled_deviation_m", l.deviation.sampled_position},
+                   {"orientation_deviation_rad", l.deviation.orientation},
+                   {"peak_tcp_speed_m_s", l.deviation.peak_speed},
+                   {"samples", l.deviation.samples}});
+  return {{"waypoints", w},
+          {"lin", lin},
+          {"exact_cycle_s", num(p.exact_cycle)},
+          {"within", p.within},
+          {"violation", p.violation.empty() ? nlohmann::json(nullptr) : nlohmann::json(p.violation)}};
+}
+
 /// One result; `jerk_bound` is the jerk-aware lower bound of the cycle under the effective limits [s].
 nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, double jerk_bound) {
   nlohmann::json j;
@@ -55,6 +88,10 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, dou
   j["within_limits"] = r.within_limits;
   j["path_length_m"] = r.path_length_m;
   if (r.clearance) j["clearance"] = clearance_json(*r.clearance);
+  if (r.program) {
+    j["program"] = program_json(*r.program, t);
+    j["program"]["zone_gain_s"] = num(r.program->exact_cycle - r.total_time);
+  }
   j["joints"] = nlohmann::json::array();
   double wind_up = 0;  // the largest over joints
   for (std::size_t k = 0; k < r.joints.size(); ++k) {
@@ -102,17 +139,35 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
                    {"certify_tolerance", t.certify_tolerance}};
   j["robot"] = {{"name", t.robot.name}, {"convention", t.robot.source}, {"joints", joint_names(t)}};
   j["waypoints"] = t.waypoints;
+  if (t.has_program()) {
+    nlohmann::json prog = nlohmann::json::array();
+    for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
+      const auto w = t.spec(k);
+      prog.push_back({{"move", util::name_of(w.move)}, {"stop", w.stop}, {"dwell_s", w.dwell}, {"zone", w.zone}});
+    }
+    j["motion_program"] = prog;
+    const auto& L = t.tcp_limits;
+    j["tcp_limits"] = {{"velocity", L.velocity},
+                       {"acceleration", L.acceleration},
+                       {"jerk", L.jerk},
+                       {"angular_velocity", L.angular_velocity},
+                       {"angular_acceleration", L.angular_acceleration},
+                       {"angular_jerk", L.angular_jerk}};
+  }
   if (const auto* s = scheme::find_scheme(t.method); s && s->no_wind_up)
     j["wind_up"] = t.allow_wind_up ? "allow" : "forbid";
   if (!t.start_state.empty()) j["start_state"] = t.start_state;  // per joint [velocity, acceleration]
   if (!t.end_state.empty()) j["end_state"] = t.end_state;
   if (!t.cartesian.empty()) {
     nlohmann::json c = nlohmann::json::array();
-    for (std::size_t k = 0; k < t.cartesian.size(); ++k)
+    // The poses given (task.cartesian also holds the via points avoid inserted, at the same indices as waypoints).
+    for (std::size_t i = 0; i < out.user_waypoints.size(); ++i) {
+      const std::size_t k = out.user_waypoints[i];
       c.push_back({{"xyz", {t.cartesian[k].xyz.x(), t.cartesian[k].xyz.y(), t.cartesian[k].xyz.z()}},
                    {"rpy", {t.cartesian[k].rpy.x(), t.cartesian[k].rpy.y(), t.cartesian[k].rpy.z()}},
-                   {"ik_solutions", k < out.ik_solutions.size() ? out.ik_solutions[k] : 0},
-                   {"selected", t.waypoints[k < out.user_waypoints.size() ? out.user_waypoints[k] : k]}});
+                   {"ik_solutions", i < out.ik_solutions.size() ? out.ik_solutions[i] : 0},
+                   {"selected", t.waypoints[k]}});
+    }
     j["cartesian_waypoints"] = c;
   }
   if (t.cell) {

@@ -21,7 +21,10 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Moves of one waypoint state per trial, in units of the step: along v, along a, and the diagonals (the minimal
 /// durations have kinks where a profile changes its kind; a diagonal step passes where axis steps stall).
-constexpr double kMoves[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+/// In a fly-by zone also the pass point's position (third entry, in units of the zone radius), alone and with v.
+constexpr double kMoves[18][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0}, {0, -1, 0},  {1, 1, 0},  {-1, -1, 0},
+                                  {1, -1, 0}, {-1, 1, 0}, {0, 0, 1}, {0, 0, -1},  {1, 0, 1},  {-1, 0, -1},
+                                  {1, 0, -1}, {-1, 0, 1}, {0, 1, 1}, {0, -1, -1}, {0, 1, -1}, {0, -1, 1}};
 constexpr double kInside = 4e-12;  // relative margin of the planned limits
 using trajectory::JerkSegment;
 using trajectory::KinState;
@@ -40,9 +43,11 @@ enum class Pass {
 
 /// The search's view of one joint: its waypoint states, free coordinates and segment families.
 struct JointPlan {
-  std::vector<KinState> states;  // per waypoint
+  std::vector<double> q;         // per waypoint: the given position
+  std::vector<KinState> states;  // per waypoint (in a zone the pass point)
   std::vector<Pass> pass;        // per waypoint (ends: Rest, unused)
   std::vector<double> dir;       // per waypoint: s_in for Through/Turn
+  std::vector<char> zone_turn;   // per waypoint: reverses in a fly-by zone (passes Free, within the zone's radius)
   std::vector<JerkSegment> segments;
   trajectory::JointLimits lim;
 };
@@ -138,7 +143,7 @@ class Search {
  public:
   Search(const Input& in, const SmoothOptions& opt) : in_(&in), opt_(&opt), n_(in.points()), nj_(in.joints()) {
     plans_.resize(nj_);
-    coords_.assign(nj_ * n_ * 2, 0.0);
+    coords_.assign(nj_ * n_ * 3, 0.0);
     for (std::size_t j = 0; j < nj_; ++j) setup(j);
     T_.resize(n_ - 1);
     for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
@@ -157,14 +162,44 @@ class Search {
           for (std::size_t j = 0; j < nj_; ++j)
             for (const auto& m : kMoves) {
               if (evals >= opt_->max_evaluations) return evals;
-              const int r = try_move(j, k, m[0] * h, m[1] * h);
+              if (m[2] != 0 && !(zones_ && in_->zone(k) > 0)) break;  // the position moves come last
+              const int r = try_move(j, k, m[0] * h, m[1] * h, m[2] * h);
               evals += r >= 0;
               improved = improved || r == 1;
             }
+        // Every joint's coordinate at once: joints with equal motions block each other's single steps.
+        for (std::size_t k = 1; k + 1 < n_ && !improved; ++k)
+          for (const auto& m : kMoves) {
+            if (m[2] != 0) break;
+            if (evals >= opt_->max_evaluations) return evals;
+            const int r = try_group(k, m[0] * h, m[1] * h);
+            evals += r >= 0;
+            improved = improved || r == 1;
+          }
         if (!improved) break;
       }
     }
     return evals;
+  }
+
+  /// Opens the fly-by zones: the pass points may move within their zones' balls, and a joint reversing in a zone may
+  /// turn anywhere within the zone's radius of its waypoint (free mode between bounds, §15.1). The same states in
+  /// the new coordinates; the families are supersets, so no duration gets longer.
+  void open_zones() {
+    zones_ = true;
+    if (free_) return;
+    for (std::size_t j = 0; j < nj_; ++j) {
+      auto& jp = plans_[j];
+      for (std::size_t k = 1; k + 1 < n_; ++k) {
+        if (!(jp.pass[k] == Pass::Turn && in_->zone(k) > 0)) continue;
+        double* x = &coords_[(j * n_ + k) * 3];
+        x[1] *= -jp.dir[k];
+        jp.pass[k] = Pass::Free;
+        jp.zone_turn[k] = 1;
+      }
+      for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
+    }
+    for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
   }
 
   /// Lets every joint pass its interior waypoints in any state (wind-up allowed): the same states in the free
@@ -174,10 +209,11 @@ class Search {
     for (std::size_t j = 0; j < nj_; ++j) {
       auto& jp = plans_[j];
       for (std::size_t k = 1; k + 1 < n_; ++k) {
-        double* x = &coords_[(j * n_ + k) * 2];
+        double* x = &coords_[(j * n_ + k) * 3];
         if (jp.pass[k] == Pass::Through) x[0] *= jp.dir[k];
         if (jp.pass[k] == Pass::Turn) x[1] *= -jp.dir[k];
         jp.pass[k] = Pass::Free;
+        jp.zone_turn[k] = 0;  // every segment free within the joint's range
       }
       for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
     }
@@ -191,7 +227,7 @@ class Search {
     for (std::size_t j = 0; j < nj_; ++j) {
       auto& jp = plans_[j];
       for (std::size_t k = 1; k + 1 < n_; ++k) {
-        double* x = &coords_[(j * n_ + k) * 2];
+        double* x = &coords_[(j * n_ + k) * 3];
         x[0] = u(g);
         x[1] = std::isfinite(jp.lim.max_jerk) ? u(g) : 0.0;
         jp.states[k] = state_of(jp, k, jp.states[k].p, x[0], x[1]);
@@ -248,9 +284,11 @@ class Search {
     jp.lim.max_velocity *= 1 - kInside;
     jp.lim.max_acceleration *= 1 - kInside;
     jp.lim.max_jerk *= 1 - kInside;
+    jp.q = q;
     jp.states.resize(n_);
     jp.pass.assign(n_, Pass::Rest);
     jp.dir.assign(n_, 0.0);
+    jp.zone_turn.assign(n_, 0);
     for (std::size_t k = 0; k < n_; ++k) {
       jp.states[k] = {q[k], 0, 0};
       if (k == 0 || k + 1 == n_) continue;
@@ -266,7 +304,20 @@ class Search {
 
   [[nodiscard]] JerkSegment segment(std::size_t j, std::size_t k, const KinState& a, const KinState& b) const {
     const bool free_ends = (k == 0 && !in_->start.empty()) || (k + 2 == n_ && !in_->end.empty());
-    return family(a, b, plans_[j].lim, free_ends, !free_);
+    const auto& jp = plans_[j];
+    if (free_ || !(jp.zone_turn[k] || jp.zone_turn[k + 1])) return family(a, b, jp.lim, free_ends, !free_);
+    // A joint reversing in a zone: free mode, kept between the segment's ends and within the zone's radius of the
+    // waypoint where it reverses (its wind-up is bounded by the zone).
+    trajectory::JointLimits L = jp.lim;
+    double lo = std::min(a.p, b.p), hi = std::max(a.p, b.p);
+    for (const std::size_t t : {k, k + 1})
+      if (jp.zone_turn[t]) {
+        lo = std::min(lo, jp.q[t] - in_->zone(t));
+        hi = std::max(hi, jp.q[t] + in_->zone(t));
+      }
+    L.lower = std::max(L.lower, lo);
+    L.upper = std::min(L.upper, hi);
+    return family(a, b, L, free_ends, false);
   }
 
   /// Duration of segment k with joint `jx`'s family replaced by `alt` (jx = nj_: none replaced).
@@ -277,18 +328,28 @@ class Search {
     return synchronized(segs);
   }
 
-  /// Tries coordinate c (0: velocity, 1: acceleration) of joint j at waypoint k moved by d. Returns 1 when kept,
-  /// 0 when tried and dropped, −1 when there was nothing to try (fixed coordinate or at its bound).
-  int try_move(std::size_t j, std::size_t k, double dv, double da) {
+  /// Tries the coordinates of joint j at waypoint k moved by (dv, da, dp): velocity, acceleration, and in a zone the
+  /// pass point (dp in zone radii; the group's pass point stays in the zone's ball). Returns 1 when kept, 0 when tried
+  /// and dropped, −1 when there was nothing to try (fixed coordinate or at its bound).
+  int try_move(std::size_t j, std::size_t k, double dv, double da, double dp) {
     auto& jp = plans_[j];
-    if (jp.pass[k] == Pass::Rest) return -1;
+    if (jp.pass[k] == Pass::Rest && (dv != 0 || da != 0)) return -1;
     if (dv != 0 && jp.pass[k] == Pass::Turn) return -1;
     if (da != 0 && !std::isfinite(jp.lim.max_jerk)) return -1;
-    double* x = &coords_[(j * n_ + k) * 2];
+    double* x = &coords_[(j * n_ + k) * 3];
     const double vlo = jp.pass[k] == Pass::Free ? -1.0 : 0.0, alo = jp.pass[k] == Pass::Turn ? 0.0 : -1.0;
     const double nv = std::clamp(x[0] + dv, vlo, 1.0), na = std::clamp(x[1] + da, alo, 1.0);
-    if (nv == x[0] && na == x[1]) return -1;
-    const KinState s = state_of(jp, k, jp.states[k].p, nv, na);
+    double np = x[2];
+    if (dp != 0) {
+      double others = 0;  // Σ of the other joints' squared offsets (in zone radii)
+      for (std::size_t i = 0; i < nj_; ++i)
+        if (i != j) others += coords_[(i * n_ + k) * 3 + 2] * coords_[(i * n_ + k) * 3 + 2];
+      const double room = std::sqrt(std::max(0.0, 1 - others)) * (1 - 1e-9);  // strictly inside: rounding
+      np = std::clamp(x[2] + dp, -room, room);
+    }
+    if (nv == x[0] && na == x[1] && np == x[2]) return -1;
+    const double p = jp.q[k] + np * in_->zone(k);
+    const KinState s = state_of(jp, k, p, nv, na);
     const double now = T_[k - 1] + T_[k];
     const JerkSegment before = segment(j, k - 1, jp.states[k - 1], s);
     if (before.status() != trajectory::ProfileStatus::Ok) return 0;
@@ -305,6 +366,7 @@ class Search {
     if (!(now - t0 - t1 > 1e-13 * now)) return 0;
     x[0] = nv;
     x[1] = na;
+    x[2] = np;
     jp.states[k] = s;
     jp.segments[k - 1] = before;
     jp.segments[k] = after;
@@ -313,13 +375,70 @@ class Search {
     return 1;
   }
 
+  /// Moves the velocity and acceleration coordinates of every joint at waypoint k by (dv, da) together (each joint
+  /// clamped to its bounds; joints that cannot move keep theirs). Returns as try_move.
+  int try_group(std::size_t k, double dv, double da) {
+    group_.clear();
+    for (std::size_t j = 0; j < nj_; ++j) {
+      auto& jp = plans_[j];
+      const double* x = &coords_[(j * n_ + k) * 3];
+      double nv = x[0], na = x[1];
+      if (jp.pass[k] != Pass::Rest && jp.pass[k] != Pass::Turn) {
+        const double vlo = jp.pass[k] == Pass::Free ? -1.0 : 0.0;
+        nv = std::clamp(x[0] + dv, vlo, 1.0);
+      }
+      if (jp.pass[k] != Pass::Rest && std::isfinite(jp.lim.max_jerk))
+        na = std::clamp(x[1] + da, jp.pass[k] == Pass::Turn ? 0.0 : -1.0, 1.0);
+      if (nv == x[0] && na == x[1]) continue;
+      const KinState st = state_of(jp, k, jp.states[k].p, nv, na);
+      GroupMove g{j, nv, na, st, segment(j, k - 1, jp.states[k - 1], st), segment(j, k, st, jp.states[k + 1])};
+      if (g.before.status() != trajectory::ProfileStatus::Ok || g.after.status() != trajectory::ProfileStatus::Ok)
+        return 0;
+      group_.push_back(g);
+    }
+    if (group_.size() < 2) return -1;  // one joint: a single step, tried already
+    const double now = T_[k - 1] + T_[k];
+    const auto durations = [&](std::size_t seg, bool after) {
+      scratch_.clear();
+      std::size_t g = 0;
+      for (std::size_t j = 0; j < nj_; ++j) {
+        const bool moved = g < group_.size() && group_[g].joint == j;
+        scratch_.push_back(moved ? (after ? &group_[g].after : &group_[g].before) : &plans_[j].segments[seg]);
+        g += moved;
+      }
+      return synchronized(scratch_);
+    };
+    const double t0 = durations(k - 1, false), t1 = durations(k, true);
+    if (!std::isfinite(t0 + t1) || !(now - t0 - t1 > 1e-13 * now)) return 0;
+    for (const auto& g : group_) {
+      double* x = &coords_[(g.joint * n_ + k) * 3];
+      x[0] = g.v;
+      x[1] = g.a;
+      plans_[g.joint].states[k] = g.state;
+      plans_[g.joint].segments[k - 1] = g.before;
+      plans_[g.joint].segments[k] = g.after;
+    }
+    T_[k - 1] = t0;
+    T_[k] = t1;
+    return 1;
+  }
+
+  struct GroupMove {
+    std::size_t joint;
+    double v, a;
+    KinState state;
+    JerkSegment before, after;
+  };
+
   const Input* in_;
   const SmoothOptions* opt_;
+  std::vector<GroupMove> group_;
   std::size_t n_, nj_;
   std::vector<JointPlan> plans_;
   std::vector<double> coords_;  // (joint, waypoint, {v, a})
   std::vector<double> T_;
-  bool free_ = false;  // wind-up allowed: every segment's family in free mode (with the position range)
+  bool zones_ = false;  // fly-by zones open (open_zones)
+  bool free_ = false;   // wind-up allowed: every segment's family in free mode (with the position range)
   mutable std::vector<const JerkSegment*> scratch_;
 };
 }  // namespace
@@ -351,6 +470,11 @@ Solved Smooth::solve(const SolveContext& context) const {
   Solved out;
   const int levels = options_.levels;
   out.evaluations = search.run(1, levels);
+  if (std::any_of(input_.zones.begin(), input_.zones.end(), [](double r) { return r > 0; })) {
+    // From the best exact pass: the zones' freedom is a superset, so the result is never slower than without.
+    search.open_zones();
+    out.evaluations += search.run(1, levels);
+  }
   if (input_.allow_wind_up) {
     // Continue from the best motion without wind-up; then search coarsely from scattered states (seeded) and
     // refine whichever start is best.
