@@ -298,7 +298,8 @@ LinDeviation lin_deviation(const robot::Kinematics& kin, const trajectory::Traje
   const Line line(from, to);
   const double len = line.dp.norm();
   const auto [acc, ang_acc] = tcp_acceleration_bound(kin.robot(), trajectory::exact_peaks(traj));
-  // h²/8·Ā ≤ resolution: a distance's excess between samples (eq. 15.5); h/2·Ā ≤ speed_resolution for the speed.
+  // h²/8·Ā ≤ resolution: a distance's excess between samples (eq. 15.5);
+  // h/2·Ā ≤ speed_resolution for the speed.
   const double h = std::min(std::sqrt(8 * resolution / std::max({acc, ang_acc, 1e-12})),
                             2 * speed_resolution / std::max(acc, 1e-12));
   LinDeviation d;

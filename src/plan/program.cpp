@@ -22,8 +22,8 @@ Eigen::VectorXd vec(const std::vector<double>& q) {
   return Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
 }
 
-/// The joint-space zone radius of waypoint k [rad]: the task's, or for a Cartesian waypoint r / ‖ρ‖₂ with ρ the TCP
-/// lever arms (a joint motion of Euclidean length δ moves the TCP by at most ‖ρ‖₂·δ).
+/// The joint-space zone radius of waypoint k [rad]: the task's, or for a Cartesian waypoint r / ‖ρ‖₂ with ρ the
+/// TCP lever arms (a joint motion of Euclidean length δ moves the TCP by at most ‖ρ‖₂·δ).
 double joint_zone(const Task& task, std::size_t k, const std::vector<double>& levers) {
   const double r = task.spec(k).zone;
   if (task.cartesian.empty() || r == 0) return r;

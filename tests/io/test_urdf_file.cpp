@@ -285,8 +285,9 @@ TEST(Urdf, ChainsUpAndDownTheTreeMatchKdlTreeGetChain) {
 TEST(Urdf, EveryExampleTaskMatchesItsUrdfOracleInMetres) {
   const fs::path dir = fs::path(ARMTRAJ_SOURCE_DIR) / "examples";
   const std::map<std::string, std::string> oracle = {
-      {"paper_task.yaml", "paper_arm"}, {"cartesian_task.yaml", "paper_arm"}, {"paper_arm_task.yaml", "paper_arm"},
-      {"ur5e_task.yaml", "ur5e"},       {"ur5e_cell_task.yaml", "ur5e"},      {"irb120_task.yaml", "irb120"}};
+      {"paper_task.yaml", "paper_arm"}, {"cartesian_task.yaml", "paper_arm"},  {"paper_arm_task.yaml", "paper_arm"},
+      {"ur5e_task.yaml", "ur5e"},       {"ur5e_cell_task.yaml", "ur5e"},       {"irb120_task.yaml", "irb120"},
+      {"ur5e_pick_place.yaml", "ur5e"}, {"paper_task_zones.yaml", "paper_arm"}};
   std::size_t tasks = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".yaml" || e.path().filename() == "paper_robot.yaml") continue;

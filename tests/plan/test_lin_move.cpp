@@ -135,7 +135,8 @@ TEST(LinMove, PureReorientationKeepsThePosition) {
   EXPECT_EQ(m.length, 0);
   EXPECT_NEAR(m.angle, 0.5, 1e-12);
   EXPECT_LE(sample_line(kin, m.trajectory, a, b, 1e-4).distance, 1e-6);
-  // The rotation's limit sets the pace: at least the rest-to-rest time of 0.5 rad under 1.5 rad/s, 6 rad/s², 60 rad/s³.
+  // The rotation's limit sets the pace: at least the rest-to-rest time of 0.5 rad under 1.5 rad/s, 6 rad/s²,
+  // 60 rad/s³.
   EXPECT_GE(m.trajectory.duration(), m.lower_bound);
   EXPECT_GT(m.lower_bound, 0.5 / 1.5);
 }

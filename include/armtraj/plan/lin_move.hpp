@@ -3,8 +3,9 @@
 /// A LIN move (docs/method.md §15.2): the tool centre point (the end-effector origin) on the straight line from the
 /// start pose to the target, its orientation by slerp, from rest to rest. The path X(s), s ∈ [0, 1], is followed in
 /// joint space by Newton steps from the start configuration (no branch change on the way); its derivatives
-/// q′(s) = J⁻¹X′ and q″(s) = −J⁻¹J̇′q′ (X″ = 0 on a line with slerp) bound the joints' motion, and s(t) is the
-/// time-optimal jerk-limited rest-to-rest profile under path limits that keep every joint limit and the TCP limits.
+/// q′(s) = J⁻¹X′ and q″(s) = −J⁻¹J̇q′ (X″ = 0 on a line with slerp) bound the joints' motion, and
+/// s(t) is the time-optimal jerk-limited rest-to-rest profile under path limits that keep every joint limit and the TCP
+/// limits.
 /// The joint trajectory is the quintic Hermite interpolant of (q, q̇, q̈) at knots ≤ kLinKnot apart (and at the
 /// profile's switch times), re-planned slower until the exact limit check of every piece passes.
 #include <string>
