@@ -368,13 +368,12 @@ static void BM_Program(benchmark::State& st) {
   const std::string src = ARMTRAJ_SOURCE_DIR;
   const auto task =
       io::load_task(src + (st.range(0) == 0 ? "/examples/ur5e_pick_place.yaml" : "/examples/paper_task_zones.yaml"));
-  double cycle = 0;
+  plan::PlanOutput out;
   for (auto _ : st) {
-    const auto out = plan::run_plan(task);
-    cycle = out.results.front().total_time;
-    benchmark::DoNotOptimize(cycle);
+    out = plan::run_plan(task);
+    benchmark::DoNotOptimize(out);
   }
-  st.counters["cycle_s"] = cycle;
+  st.counters["cycle_s"] = out.results.empty() ? 0.0 : out.results.front().total_time;
 }
 BENCHMARK(BM_Program)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -29,7 +29,7 @@ void TcpLimits::validate() const {
 namespace {
 using robot::Frame;
 using robot::JointVector;
-constexpr int kPathSamples = 200;         // path samples for the derivative bounds
+constexpr int kPathSamples = 100;         // path samples for the derivative bounds
 constexpr double kSingular = 1e-4;        // smallest |det J| relative to the arm's length scale³ that is not singular
 constexpr double kDerivativeSlack = 1.1;  // bounds between path samples
 constexpr double kPlanned = 0.99;         // TCP limits planned at this share (room for the certificate, §15.3)

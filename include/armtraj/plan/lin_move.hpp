@@ -28,7 +28,7 @@ struct TcpLimits {
   void validate() const;
 };
 
-inline constexpr double kLinKnot = 0.004;  ///< longest knot interval of a LIN move's joint trajectory [s]
+inline constexpr double kLinKnot = 0.008;  ///< longest knot interval of a LIN move's joint trajectory [s]
 
 /// A planned LIN move.
 struct LinMove {

@@ -398,6 +398,12 @@ class Search {
     }
     if (group_.size() < 2) return -1;  // one joint: a single step, tried already
     const double now = T_[k - 1] + T_[k];
+    // Only where two joints or more hold a segment at its duration: otherwise the single steps see every gain.
+    std::size_t holding = 0;
+    for (std::size_t j = 0; j < nj_; ++j)
+      holding += plans_[j].segments[k - 1].min_duration() >= T_[k - 1] * (1 - 1e-9) ||
+                 plans_[j].segments[k].min_duration() >= T_[k] * (1 - 1e-9);
+    if (holding < 2) return -1;
     const auto durations = [&](std::size_t seg, bool after) {
       scratch_.clear();
       std::size_t g = 0;
