@@ -147,6 +147,11 @@ void check_name_at(const std::string& path, int row, const char* what, const std
 Outline outline(const std::string& xml, const std::string& path) {
   if (const auto nul = xml.find('\0'); nul != std::string::npos)
     fail(path, 0, fmt::format("a NUL byte at offset {}, expected XML text", nul));
+  // TinyXML's UTF-8 scanner steps over a truncated sequence's missing bytes, past the end of the text.
+  if (const auto bad = util::invalid_utf8(xml); bad != std::string::npos)
+    fail(path, 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(bad), '\n')),
+         fmt::format("not valid UTF-8 text (byte 0x{:02x} at offset {}); save the file as UTF-8",
+                     static_cast<unsigned char>(xml[bad]), bad));
   if (const int row = too_deep(xml))
     fail(path, row, fmt::format("elements nested more than {} levels deep, expected a URDF", kMaxXmlDepth));
   TiXmlDocument doc;

@@ -35,41 +35,6 @@ std::pair<std::size_t, std::size_t> line_col(const std::string& text, std::size_
   return {line, col};
 }
 
-/// Position of the first byte that is not part of well-formed UTF-8, or npos.
-std::size_t invalid_utf8(const std::string& s) {
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    std::size_t n = 0;
-    std::uint32_t cp = 0;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    if ((c & 0xE0) == 0xC0) {
-      n = 1;
-      cp = c & 0x1F;
-    } else if ((c & 0xF0) == 0xE0) {
-      n = 2;
-      cp = c & 0x0F;
-    } else if ((c & 0xF8) == 0xF0) {
-      n = 3;
-      cp = c & 0x07;
-    } else
-      return i;
-    for (std::size_t k = 1; k <= n; ++k) {
-      if (i + k >= s.size()) return i;
-      const auto d = static_cast<unsigned char>(s[i + k]);
-      if ((d & 0xC0) != 0x80) return i;
-      cp = (cp << 6) | (d & 0x3F);
-    }
-    const bool overlong = (n == 1 && cp < 0x80) || (n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000);
-    if (overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
-    i += n + 1;
-  }
-  return std::string::npos;
-}
-
 /// Counts the documents of a stream (at most 2). yaml-cpp 0.7's LoadAll loops forever on some malformed
 /// streams (e.g. a lone ','), restarting a document at the same place: that is reported as `stuck`.
 struct DocumentCount {
@@ -139,7 +104,7 @@ YamlReader YamlReader::from_file(const std::string& path) {
 }
 
 YamlReader YamlReader::from_text(const std::string& text, const std::string& file) {
-  if (const auto bad = invalid_utf8(text); bad != std::string::npos) {
+  if (const auto bad = util::invalid_utf8(text); bad != std::string::npos) {
     const auto [l, c] = line_col(text, bad);
     throw InputError(fmt::format("{}:{}:{}: not UTF-8 text (byte 0x{:02x}); save the file as UTF-8", file, l, c,
                                  static_cast<unsigned char>(text[bad])));

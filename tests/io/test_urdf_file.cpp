@@ -20,6 +20,7 @@
 #include "armtraj/io/urdf_file.hpp"
 #include "armtraj/plan/task.hpp"
 #include "armtraj/robot/kinematics.hpp"
+#include "armtraj/util/names.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
@@ -457,3 +458,23 @@ TEST(UrdfCollision, MeshesResolveAndMissingOnesAreRecorded) {
     EXPECT_NE(std::string(e.what()).find("link 'arm' <collision>: size[1] is 0"), std::string::npos) << e.what();
   }
 }
+
+namespace armtraj {
+namespace {
+// Text that is not UTF-8 (here a lead byte cut off at the end, which TinyXML's scanner would step past) is an input
+// error naming the file, line and byte before any XML parser sees it.
+TEST(Urdf, TextThatIsNotUtf8IsAnInputError) {
+  const std::string xml = "<robot name=\"r\">\n  <link name=\"a\"/>\n</robot>\n  \xc4";
+  try {
+    (void)io::load_urdf_text(xml, "cut.urdf");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.urdf:4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not valid UTF-8 text (byte 0xc4"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(util::invalid_utf8("caf\xc3\xa9"), std::string::npos);
+  EXPECT_EQ(util::invalid_utf8("caf\xc3"), 3u);
+  EXPECT_EQ(util::invalid_utf8("\xe0\x80\x80"), 0u);  // overlong
+}
+}  // namespace
+}  // namespace armtraj

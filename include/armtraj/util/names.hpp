@@ -70,6 +70,10 @@ E parse_name(std::string_view text, const std::string& field) {
 inline constexpr std::size_t kMaxNameBytes = 200;
 std::string name_problem(std::string_view name);
 
+/// Position of the first byte of `s` that is not part of well-formed UTF-8 (a truncated, overlong or surrogate
+/// sequence, or a stray byte), or npos.
+std::size_t invalid_utf8(std::string_view s);
+
 /// "a, b or c".
 std::string or_list(const std::vector<std::string>& names);
 
