@@ -232,8 +232,8 @@ LinMove plan_lin(const robot::Kinematics& kin, const std::vector<double>& q0v, c
   m1 *= kDerivativeSlack;
   m2 *= kDerivativeSlack;
   m3 *= kDerivativeSlack;
-  out.end.assign(samples.back().q.data(), samples.back().q.data() + nj);
   if (out.length == 0 && out.angle == 0) {  // no motion: a 1-ns hold
+    out.end = q0v;
     std::vector<trajectory::JointTrack> tr(kin.dof());
     for (std::size_t j = 0; j < kin.dof(); ++j) tr[j].segments.push_back(trajectory::cubic(q0v[j], q0v[j], 0, 0, 1e-9));
     out.trajectory = trajectory::Trajectory(std::move(tr));

@@ -238,11 +238,10 @@ MethodResult plan_baseline(const Task& task, const std::vector<trajectory::Joint
   return b;
 }
 
-/// A scheme with its own solver: one synchronized result named after it.
-MethodResult plan_own(const Task& task, const scheme::Entry& entry, const std::vector<trajectory::JointLimits>& L) {
-  optim::detail::Stopwatch clock;
-  const auto s = entry.make(scheme_input(task, {}, L));
-  auto solved = s->solve({task.settings, task.certify_tolerance});
+/// One synchronized result named after a scheme with its own solver, from what it solved; it must pass the exact limit
+/// check.
+MethodResult own_result(const Task& task, const scheme::Entry& entry, const std::vector<trajectory::JointLimits>& L,
+                        scheme::Solved solved) {
   MethodResult r;
   r.optimizer = entry.name;
   r.method = entry.name;
@@ -252,7 +251,6 @@ MethodResult plan_own(const Task& task, const scheme::Entry& entry, const std::v
   r.optimum = r.gap = kNaN;
   r.reference = solved.reference;
   r.evaluations = solved.evaluations;
-  r.runtime_ms = clock.ms();
   r.within_limits = check_limits(L, r);
   if (!r.within_limits)
     throw std::runtime_error(
@@ -260,24 +258,22 @@ MethodResult plan_own(const Task& task, const scheme::Entry& entry, const std::v
   return r;
 }
 
-/// A motion program planned by a scheme with its own solver: one synchronized result, certified (plan/program.hpp).
+/// A scheme with its own solver through every waypoint.
+MethodResult plan_own(const Task& task, const scheme::Entry& entry, const std::vector<trajectory::JointLimits>& L) {
+  optim::detail::Stopwatch clock;
+  auto r =
+      own_result(task, entry, L, entry.make(scheme_input(task, {}, L))->solve({task.settings, task.certify_tolerance}));
+  r.runtime_ms = clock.ms();
+  return r;
+}
+
+/// A motion program planned by a scheme with its own solver, certified (plan/program.hpp).
 MethodResult plan_own_program(const Task& task, const scheme::Entry& entry,
                               const std::vector<trajectory::JointLimits>& L, const LinMoves& lin) {
   optim::detail::Stopwatch clock;
-  auto planned = plan_program(task, entry, L, lin);
-  MethodResult r;
-  r.optimizer = entry.name;
-  r.method = entry.name;
-  r.mode = Mode::Synchronized;
-  r.trajectory = std::move(planned.trajectory);
-  fill_joint_reports(r, std::vector<std::vector<double>>(task.joints(), planned.durations), task);
-  r.optimum = r.gap = kNaN;
-  r.reference = planned.reference;
-  r.evaluations = planned.evaluations;
-  r.within_limits = check_limits(L, r);
-  if (!r.within_limits)
-    throw std::runtime_error(fmt::format("internal: the {} method's program fails the exact limit check", entry.name));
-  r.program = certify_program(task, r.trajectory, planned.durations, lin);
+  auto r = own_result(task, entry, L, plan_program(task, entry, L, lin));
+  const std::vector<double> durations = r.joints.front().segment_times;
+  r.program = certify_program(task, r.trajectory, durations, lin);
   if (std::any_of(task.program.begin(), task.program.end(), [](const WaypointSpec& w) { return w.zone > 0; }))
     r.program->exact_cycle = plan_program(task, entry, L, lin, false).trajectory.duration();
   r.runtime_ms = clock.ms();

@@ -99,12 +99,12 @@ LinMoves plan_lin_moves(Task& task, const std::vector<trajectory::JointLimits>& 
   return out;
 }
 
-PlannedProgram plan_program(const Task& task, const scheme::Entry& entry,
+scheme::Solved plan_program(const Task& task, const scheme::Entry& entry,
                             const std::vector<trajectory::JointLimits>& limits, const LinMoves& lin, bool zones) {
   const std::size_t n = task.waypoints.size();
   const auto levers = tcp_levers(task.robot);
   std::vector<trajectory::JointTrack> tracks(task.joints());
-  PlannedProgram out;
+  scheme::Solved out;
   out.durations.assign(n - 1, 0.0);
   double reference = 0;
   std::size_t a = 0;  // the first waypoint of the open PTP chain

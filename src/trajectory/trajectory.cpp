@@ -27,6 +27,25 @@ std::pair<const Segment*, double> locate(const std::vector<Segment>& segments, d
   }
   return {nullptr, 0.0};
 }
+
+void check_order(int order) {
+  if (order < 0 || order > 3) throw std::invalid_argument(fmt::format("derivative order {}, expected 0 to 3", order));
+}
+
+/// The `order`-th derivative in segment s at tau; s = nullptr: after the end, holding the last position.
+double derivative_at(const std::vector<Segment>& segments, const Segment* s, double tau, int order) {
+  if (!s) return order == 0 ? segments.back().position(segments.back().duration) : 0.0;
+  switch (order) {
+    case 0:
+      return s->position(tau);
+    case 1:
+      return s->velocity(tau);
+    case 2:
+      return s->acceleration(tau);
+    default:
+      return s->jerk(tau);
+  }
+}
 }  // namespace
 
 void JointTrack::at(double t, double& q, double& qd, double& qdd) const {
@@ -46,20 +65,10 @@ void JointTrack::at(double t, double& q, double& qd, double& qdd) const {
 }
 
 double JointTrack::derivative(double t, int order) const {
-  if (order < 0 || order > 3) throw std::invalid_argument(fmt::format("derivative order {}, expected 0 to 3", order));
+  check_order(order);
   if (segments.empty()) return 0;
   const auto [s, tau] = locate(segments, t);
-  if (!s) return order == 0 ? segments.back().position(segments.back().duration) : 0.0;  // holding
-  switch (order) {
-    case 0:
-      return s->position(tau);
-    case 1:
-      return s->velocity(tau);
-    case 2:
-      return s->acceleration(tau);
-    default:
-      return s->jerk(tau);
-  }
+  return derivative_at(segments, s, tau, order);
 }
 
 Trajectory::Trajectory(std::vector<JointTrack> joints) : joints_(std::move(joints)) {
@@ -81,21 +90,10 @@ std::pair<const Segment*, double> Trajectory::locate(std::size_t j, double t) co
 }
 
 double Trajectory::derivative(std::size_t j, double t, int order) const {
-  if (order < 0 || order > 3) throw std::invalid_argument(fmt::format("derivative order {}, expected 0 to 3", order));
-  const auto& segs = joints_[j].segments;
-  if (segs.empty()) return 0;
+  check_order(order);
+  if (joints_[j].segments.empty()) return 0;
   const auto [s, tau] = locate(j, t);
-  if (!s) return order == 0 ? segs.back().position(segs.back().duration) : 0.0;  // holding
-  switch (order) {
-    case 0:
-      return s->position(tau);
-    case 1:
-      return s->velocity(tau);
-    case 2:
-      return s->acceleration(tau);
-    default:
-      return s->jerk(tau);
-  }
+  return derivative_at(joints_[j].segments, s, tau, order);
 }
 
 Sample Trajectory::at(double t) const {

@@ -26,19 +26,11 @@ using LinMoves = std::vector<std::optional<LinMove>>;
 /// waypoint's move when a line cannot be followed.
 LinMoves plan_lin_moves(Task& task, const std::vector<trajectory::JointLimits>& limits);
 
-/// A planned program.
-struct PlannedProgram {
-  trajectory::Trajectory trajectory;
-  /// Per segment k (waypoint k to k + 1) [s]: from the arrival at k (its dwell included) to the arrival at k + 1.
-  std::vector<double> durations;
-  std::size_t evaluations = 0;
-  /// Σ of the pieces' references (smooth: stopping at every waypoint), LIN moves and dwells [s]; NaN if none.
-  double reference = std::numeric_limits<double>::quiet_NaN();
-};
-
 /// Plans the program with the task's scheme (which must plan programs, scheme::Entry::programs) and the planned LIN
-/// moves. `zones`: false plans every waypoint exactly (the comparison without zones).
-PlannedProgram plan_program(const Task& task, const scheme::Entry& entry,
+/// moves. `zones`: false plans every waypoint exactly (the comparison without zones). The result's durations: per
+/// segment k (waypoint k to k + 1) from the arrival at k (its dwell included) to the arrival at k + 1 [s]; its
+/// reference: Σ of the pieces' references (smooth: stopping at every waypoint), LIN moves and dwells [s], NaN if none.
+scheme::Solved plan_program(const Task& task, const scheme::Entry& entry,
                             const std::vector<trajectory::JointLimits>& limits, const LinMoves& lin, bool zones = true);
 
 /// One waypoint of a program result.
@@ -75,7 +67,7 @@ struct ProgramReport {
   std::string violation;  ///< the first failed check, for messages ("" when within)
 };
 
-/// Certifies a program result (`durations` as in PlannedProgram).
+/// Certifies a program result (`durations` as plan_program's).
 ProgramReport certify_program(const Task& task, const trajectory::Trajectory& traj,
                               const std::vector<double>& durations, const LinMoves& lin);
 
