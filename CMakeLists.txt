@@ -32,6 +32,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ARMTRAJ_TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # io/urdf_file reads the XML outline itself
 find_package(fcl 0.7 REQUIRED)  # distances between the robot's links and the cell (geometry/distance)
 find_package(assimp REQUIRED)   # meshes: STL, OBJ, DAE (io/mesh_file)
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Interval: certified torque bounds (robot/dynamics)
 find_package(ompl 1.5 REQUIRED)  # via points around obstacles (cell/via_points)
 # Linked as -lompl (Debian's libompl.so, on the default library path; it links its Boost libraries itself): the
 # exported link interface keeps no absolute path, and OMPL_LIBRARIES would name Boost's development files too.
@@ -70,7 +71,7 @@ set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON  # also li
 target_link_libraries(armtraj PUBLIC Eigen3::Eigen
                       PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model
                               ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML fcl assimp::assimp
-                              ompl)
+                              ompl Boost::headers)
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 
 if(ARMTRAJ_BUILD_TESTS)

@@ -19,7 +19,8 @@ endfunction()
 
 include(GoogleTest)
 armtraj_test(test_robot robot/test_robot_file.cpp robot/test_kinematics.cpp robot/test_inverse_kinematics.cpp
-             robot/test_workspace.cpp)
+             robot/test_workspace.cpp robot/test_dynamics.cpp)
+target_link_libraries(test_robot PRIVATE urdfdom::urdfdom_model)  # the KDL dynamics oracle reads the URDF itself
 armtraj_test(test_trajectory trajectory/test_polynomial.cpp trajectory/test_spline353.cpp trajectory/test_multipoint.cpp
              trajectory/test_objective.cpp trajectory/test_trajectory.cpp trajectory/test_scurve.cpp
              trajectory/test_jerk_profile.cpp)

@@ -61,6 +61,31 @@ ARMS = {
 }
 
 
+# Mass properties per link: mass [kg] and centre of mass in the DH frame of the link (None: halfway along the DH
+# offset), and the joint torque limits [N m] (URDF effort). The inertia about the centre of mass is a solid cylinder
+# along the offset with the collision radius (length at least its diameter): tables of these arms publish no tensors.
+DYNAMICS = {
+    # Universal Robots' published dynamics parameters of the UR5e (masses, centres of mass in its DH frames);
+    # joint torque limits 150 N m (size-3 joints) and 28 N m (size-1 wrist joints).
+    "ur5e": (
+        [
+            (3.761, (0.0, -0.02561, 0.00193)),
+            (8.058, (0.2125, 0.0, 0.11336)),
+            (2.846, (0.15, 0.0, 0.0265)),
+            (1.37, (0.0, -0.0018, 0.01634)),
+            (1.3, (0.0, 0.0018, 0.01634)),
+            (0.365, (0.0, 0.0, -0.001159)),
+        ],
+        [150.0, 150.0, 150.0, 28.0, 28.0, 28.0],
+    ),
+    # Assumed (the paper gives no masses or motors): the same values as armtraj::robot::paper_robot().
+    "paper_arm": (
+        [(1.2, None), (1.0, None), (0.6, None), (0.5, None), (0.3, None), (0.1, None)],
+        [12.0, 12.0, 6.0, 2.0, 2.0, 1.0],
+    ),
+}
+
+
 def matmul(A, B):
     return [[sum(A[i][k] * B[k][j] for k in range(4)) for j in range(4)] for i in range(4)]
 
@@ -113,13 +138,36 @@ def collision(link, radius, T):
     ET.SubElement(ET.SubElement(c, "geometry"), "cylinder", radius=fmt(radius), length=fmt(length))
 
 
+def inertial(link, mass, com_dh, radius, T):
+    """<inertial> in the link's frame: the centre of mass T·com_dh (halfway along T's offset when None), a solid
+    cylinder's inertia about it along the offset."""
+    p = [T[i][3] for i in range(3)]
+    length = math.sqrt(sum(v * v for v in p))
+    if com_dh is None:
+        com = [v / 2 for v in p]
+    else:
+        com = [sum(T[i][k] * com_dh[k] for k in range(3)) + T[i][3] for i in range(3)]
+    u = [v / length for v in p] if length > 1e-9 else [0.0, 0.0, 1.0]
+    l = max(length, 2 * radius)
+    axial, across = mass * radius * radius / 2, mass * (3 * radius * radius + l * l) / 12
+    I = [[axial * u[i] * u[j] + across * ((1.0 if i == j else 0.0) - u[i] * u[j]) for j in range(3)] for i in range(3)]
+    el = ET.SubElement(link, "inertial")
+    ET.SubElement(el, "origin", xyz=" ".join(fmt(v) for v in com), rpy="0.0 0.0 0.0")
+    ET.SubElement(el, "mass", value=fmt(mass))
+    ET.SubElement(el, "inertia", ixx=fmt(I[0][0]), ixy=fmt(I[0][1]), ixz=fmt(I[0][2]), iyy=fmt(I[1][1]),
+                  iyz=fmt(I[1][2]), izz=fmt(I[2][2]))
+
+
 def urdf(name, description, rows, radii):
     robot = ET.Element("robot", name=name)
     robot.append(ET.Comment(" " + description + "; written by examples/robots/dh_to_urdf.py "))
     links = ["base_link"] + [f"link{i + 1}" for i in range(len(rows))] + ["tool0"]
+    masses, efforts = DYNAMICS.get(name, (None, [0.0] * len(rows)))
     for k, link in enumerate(links):
         el = ET.SubElement(robot, "link", name=link)
         if 1 <= k <= len(rows):
+            if masses:
+                inertial(el, *masses[k - 1], radii[k - 1], post(*rows[k - 1][:4]))
             collision(el, radii[k - 1], post(*rows[k - 1][:4]))
     placement = [[1 if i == j else 0 for j in range(4)] for i in range(4)]
     for i, (alpha, a, d, offset, lower, upper, velocity) in enumerate(rows):
@@ -128,7 +176,7 @@ def urdf(name, description, rows, radii):
         ET.SubElement(j, "child", link=links[i + 1])
         origin(j, placement)
         ET.SubElement(j, "axis", xyz="0 0 1")
-        ET.SubElement(j, "limit", lower=fmt(lower), upper=fmt(upper), velocity=fmt(velocity), effort="0")
+        ET.SubElement(j, "limit", lower=fmt(lower), upper=fmt(upper), velocity=fmt(velocity), effort=fmt(efforts[i]))
         placement = post(alpha, a, d, offset)
     j = ET.SubElement(robot, "joint", name="flange", type="fixed")
     ET.SubElement(j, "parent", link=links[-2])

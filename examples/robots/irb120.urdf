@@ -80,42 +80,42 @@
     <child link="link1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="0 0 1" />
-    <limit lower="-2.8797932657906435" upper="2.8797932657906435" velocity="4.363323129985824" effort="0" />
+    <limit lower="-2.8797932657906435" upper="2.8797932657906435" velocity="4.363323129985824" effort="0.0" />
   </joint>
   <joint name="joint2" type="revolute">
     <parent link="link1" />
     <child link="link2" />
     <origin xyz="0.0 0.0 0.29" rpy="-1.5707963267948966 0.0 0.0" />
     <axis xyz="0 0 1" />
-    <limit lower="-1.9198621771937625" upper="1.9198621771937625" velocity="4.363323129985824" effort="0" />
+    <limit lower="-1.9198621771937625" upper="1.9198621771937625" velocity="4.363323129985824" effort="0.0" />
   </joint>
   <joint name="joint3" type="revolute">
     <parent link="link2" />
     <child link="link3" />
     <origin xyz="0.0 -0.27 0.0" rpy="0.0 0.0 -1.5707963267948966" />
     <axis xyz="0 0 1" />
-    <limit lower="-1.9198621771937625" upper="1.2217304763960306" velocity="4.363323129985824" effort="0" />
+    <limit lower="-1.9198621771937625" upper="1.2217304763960306" velocity="4.363323129985824" effort="0.0" />
   </joint>
   <joint name="joint4" type="revolute">
     <parent link="link3" />
     <child link="link4" />
     <origin xyz="0.07 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0" />
     <axis xyz="0 0 1" />
-    <limit lower="-2.792526803190927" upper="2.792526803190927" velocity="5.585053606381854" effort="0" />
+    <limit lower="-2.792526803190927" upper="2.792526803190927" velocity="5.585053606381854" effort="0.0" />
   </joint>
   <joint name="joint5" type="revolute">
     <parent link="link4" />
     <child link="link5" />
     <origin xyz="0.0 0.0 0.302" rpy="1.5707963267948966 0.0 0.0" />
     <axis xyz="0 0 1" />
-    <limit lower="-2.0943951023931953" upper="2.0943951023931953" velocity="5.585053606381854" effort="0" />
+    <limit lower="-2.0943951023931953" upper="2.0943951023931953" velocity="5.585053606381854" effort="0.0" />
   </joint>
   <joint name="joint6" type="revolute">
     <parent link="link5" />
     <child link="link6" />
     <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0" />
     <axis xyz="0 0 1" />
-    <limit lower="-6.981317007977318" upper="6.981317007977318" velocity="7.3303828583761845" effort="0" />
+    <limit lower="-6.981317007977318" upper="6.981317007977318" velocity="7.3303828583761845" effort="0.0" />
   </joint>
   <joint name="flange" type="fixed">
     <parent link="link6" />

@@ -16,6 +16,34 @@
 
 namespace armtraj::io {
 
+robot::Inertial parse_inertial(const YamlReader& r, const YAML::Node& n, const std::string& path,
+                               double length_unit) {
+  r.require_map(n, path);
+  r.check_keys(n, path, {"mass", "com", "inertia"});
+  robot::Inertial in;
+  if (n["mass"]) {
+    in.mass = r.number(n["mass"], path + ".mass");
+    if (in.mass < 0) r.fail(n["mass"], path + ".mass", fmt::format("{} is negative, expected a mass >= 0 [kg]", in.mass));
+  }
+  if (n["com"]) {
+    const auto c = r.numbers(n["com"], path + ".com", 3);
+    in.com = length_unit * Eigen::Vector3d(c[0], c[1], c[2]);
+  }
+  if (const YAML::Node t = n["inertia"]) {
+    const std::string tp = path + ".inertia";
+    r.require_map(t, tp);
+    r.check_keys(t, tp, {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
+    const auto v = [&](const char* k) { return t[k] ? r.number(t[k], tp + "." + k) : 0.0; };
+    in.inertia << v("ixx"), v("ixy"), v("ixz"), v("ixy"), v("iyy"), v("iyz"), v("ixz"), v("iyz"), v("izz");
+  }
+  try {
+    in.validate(path);
+  } catch (const std::invalid_argument& e) {
+    r.fail(n, path, e.what());
+  }
+  return in;
+}
+
 robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::string& path) {
   r.check_keys(n, path, {"name", "convention", "length_unit", "joints", "link_radius"});
   const auto p = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
@@ -41,7 +69,9 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
     const YAML::Node j = joints[i];
     const std::string jp = fmt::format("{}[{}]", p("joints"), i);
     r.check_keys(
-        j, jp, {"name", "type", "alpha", "a", "d", "offset", "range", "max_velocity", "max_acceleration", "max_jerk"});
+        j, jp,
+        {"name", "type", "alpha", "a", "d", "offset", "range", "max_velocity", "max_acceleration", "max_jerk",
+         "inertial", "max_torque", "armature", "viscous", "coulomb"});
     robot::Joint jt;
     jt.name = j["name"] ? r.name(j["name"], jp + ".name") : fmt::format("joint{}", i + 1);
     if (j["type"]) {
@@ -74,12 +104,22 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
     if (j["max_acceleration"])
       jt.max_acceleration = q_unit * r.positive(j["max_acceleration"], jp + ".max_acceleration");
     if (j["max_jerk"]) jt.max_jerk = q_unit * r.positive(j["max_jerk"], jp + ".max_jerk");
+    if (j["max_torque"]) jt.max_torque = r.positive(j["max_torque"], jp + ".max_torque");
+    for (auto [key, field] : {std::pair{"armature", &robot::Joint::armature}, {"viscous", &robot::Joint::viscous},
+                              {"coulomb", &robot::Joint::coulomb}}) {
+      if (!j[key]) continue;
+      jt.*field = r.number(j[key], jp + "." + key);
+      if (jt.*field < 0) r.fail(j[key], jp + "." + key, fmt::format("{} is negative, expected a value >= 0", jt.*field));
+    }
+    if (j["inertial"]) jt.inertial = parse_inertial(r, j["inertial"], jp + ".inertial", unit);
     js.push_back(jt);
     rows.push_back(dh);
   }
   robot::Robot rb;
   try {
     rb = robot::make_dh_robot(name, *convention, std::move(js), std::move(rows));
+    for (std::size_t i = 0; i < rb.dof(); ++i)  // mass properties are given in the DH link frame
+      rb.joints[i].inertial = rb.joints[i].inertial.moved(robot::dh_link_frame(rb, i));
     rb.validate();
   } catch (const std::invalid_argument& e) {
     r.fail(n, path.empty() ? "robot" : path, e.what());
@@ -184,6 +224,20 @@ std::string robot_to_yaml(const robot::Robot& rb) {
     e << YAML::Key << "max_velocity" << YAML::Value << j.max_velocity;
     if (j.max_acceleration) e << YAML::Key << "max_acceleration" << YAML::Value << *j.max_acceleration;
     if (j.max_jerk) e << YAML::Key << "max_jerk" << YAML::Value << *j.max_jerk;
+    if (j.max_torque) e << YAML::Key << "max_torque" << YAML::Value << *j.max_torque;
+    for (const auto& [key, v] : {std::pair{"armature", j.armature}, {"viscous", j.viscous}, {"coulomb", j.coulomb}})
+      if (v > 0) e << YAML::Key << key << YAML::Value << v;
+    if (j.inertial.mass > 0) {
+      const robot::Inertial in = j.inertial.moved(robot::dh_link_frame(rb, i).inverse());
+      const auto& I = in.inertia;
+      e << YAML::Key << "inertial" << YAML::Value << YAML::BeginMap << YAML::Key << "mass" << YAML::Value << in.mass;
+      e << YAML::Key << "com" << YAML::Value << YAML::Flow << YAML::BeginSeq << in.com.x() << in.com.y() << in.com.z()
+        << YAML::EndSeq << YAML::Key << "inertia" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      const std::pair<const char*, double> entries[] = {{"ixx", I(0, 0)}, {"ixy", I(0, 1)}, {"ixz", I(0, 2)},
+                                                        {"iyy", I(1, 1)}, {"iyz", I(1, 2)}, {"izz", I(2, 2)}};
+      for (const auto& [k, v] : entries) e << YAML::Key << k << YAML::Value << v;
+      e << YAML::EndMap << YAML::EndMap;
+    }
     e << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;

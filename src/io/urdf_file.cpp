@@ -363,6 +363,41 @@ void add_bodies(const urdf::Link& link, std::size_t frame, const robot::Frame& o
   }
 }
 
+/// The <inertial> of `link` merged into the link joint `frame` moves (frame 0, the base, carries no joint: skipped),
+/// the link placed at `offset` in that frame. Also checks the mass properties, naming the link.
+void add_inertial(const urdf::Link& link, std::size_t frame, const robot::Frame& offset, const std::string& path,
+                  int row, robot::Robot& r) {
+  if (!link.inertial) return;
+  const auto& u = *link.inertial;
+  robot::Inertial in;
+  in.mass = u.mass;
+  in.inertia << u.ixx, u.ixy, u.ixz, u.ixy, u.iyy, u.iyz, u.ixz, u.iyz, u.izz;
+  try {
+    in.validate(fmt::format("link '{}' <inertial>", link.name));
+  } catch (const std::invalid_argument& e) {
+    fail(path, row, e.what());
+  }
+  if (frame == 0) return;
+  auto& target = r.joints[frame - 1].inertial;
+  target = target.combined(in.moved(offset * frame_of(u.origin)));
+}
+
+/// <limit effort> (> 0: the torque limit; URDF files often write 0 for none) and <dynamics damping friction>.
+void add_joint_dynamics(const urdf::Joint& u, const std::string& path, int row, robot::Joint& j) {
+  const auto bad = [&](const char* what, double v) {
+    fail(path, row, fmt::format("joint '{}': {} is {}, expected a finite number >= 0", u.name, what, v));
+  };
+  const double effort = u.limits->effort;
+  if (!std::isfinite(effort) || effort < 0) bad("<limit effort>", effort);
+  if (effort > 0) j.max_torque = effort;
+  if (!u.dynamics) return;
+  if (!std::isfinite(u.dynamics->damping) || u.dynamics->damping < 0) bad("<dynamics damping>", u.dynamics->damping);
+  if (!std::isfinite(u.dynamics->friction) || u.dynamics->friction < 0)
+    bad("<dynamics friction>", u.dynamics->friction);
+  j.viscous = u.dynamics->damping;
+  j.coulomb = u.dynamics->friction;
+}
+
 robot::Robot load_urdf_text(const std::string& xml, const std::string& path, const ChainEnds& ends) {
   const Outline o = outline(xml, path);
   const auto model = parse(xml, path);
@@ -375,16 +410,20 @@ robot::Robot load_urdf_text(const std::string& xml, const std::string& path, con
   // Down the tree a joint is origin · motion(q); up it, (origin · motion(q))⁻¹ = motion(−axis, q) · origin⁻¹
   robot::Frame fixed = robot::Frame::Identity();
   add_bodies(*base, 0, fixed, path, ends, r.bodies);
+  add_inertial(*base, 0, fixed, path, o.link_row.count(base->name) ? o.link_row.at(base->name) : 0, r);
   for (const auto& [u, up] : chain(base, tip)) {
     const auto row = o.joint_row.count(u->name) ? o.joint_row.at(u->name) : 0;
     const robot::Frame origin = frame_of(u->parent_to_joint_origin_transform);
     const auto reached = model->getLink(up ? u->parent_link_name : u->child_link_name);
+    const auto link_row = [&] { return reached && o.link_row.count(reached->name) ? o.link_row.at(reached->name) : 0; };
     if (u->type == urdf::Joint::FIXED) {
       fixed = fixed * (up ? origin.inverse() : origin);
       if (reached) add_bodies(*reached, r.joints.size(), fixed, path, ends, r.bodies);
+      if (reached) add_inertial(*reached, r.joints.size(), fixed, path, link_row(), r);
       continue;
     }
     robot::Joint j = make_joint(*u, path, row);
+    add_joint_dynamics(*u, path, row, j);
     if (up) {
       j.placement = fixed;
       j.axis = -j.axis;
@@ -395,6 +434,7 @@ robot::Robot load_urdf_text(const std::string& xml, const std::string& path, con
     }
     r.joints.push_back(std::move(j));
     if (reached) add_bodies(*reached, r.joints.size(), fixed, path, ends, r.bodies);
+    if (reached) add_inertial(*reached, r.joints.size(), fixed, path, link_row(), r);
   }
   if (r.joints.empty())
     fail(path, 0,

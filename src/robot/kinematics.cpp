@@ -50,6 +50,13 @@ Kinematics::Kinematics(Robot robot) : robot_(std::move(robot)) {
   length_scale_ = std::max(1e-3, length + tool_p_.norm());
 }
 
+Frame Kinematics::internal_tool() const {
+  Frame T = Frame::Identity();
+  T.linear() = tool_R_;
+  T.translation() = tool_p_;
+  return T;
+}
+
 Frame Kinematics::forward(const JointVector& q) const {
   check_size(q, dof());
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();

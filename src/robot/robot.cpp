@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 #include "armtraj/util/names.hpp"
 
@@ -50,6 +51,60 @@ std::pair<Frame, Frame> dh_split(DhConvention c, bool prismatic, const DhParamet
   return {rot_x(p.alpha) * trans(p.a, 0, 0) * rot_z(p.offset), trans(0, 0, p.d)};
 }
 }  // namespace
+
+void Inertial::validate(const std::string& what) const {
+  const auto bad = [&](const char* field, const std::string& expected) {
+    throw std::invalid_argument(fmt::format("{}: field '{}' {}", what, field, expected));
+  };
+  if (!std::isfinite(mass) || mass < 0) bad("mass", fmt::format("is {}, expected a finite number >= 0 [kg]", mass));
+  if (!com.allFinite()) bad("com", "is not finite, expected a point [m]");
+  if (!inertia.allFinite()) bad("inertia", "is not finite, expected a tensor [kg m^2]");
+  const double scale = inertia.cwiseAbs().maxCoeff();
+  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) bad("inertia", "is not symmetric");
+  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia, Eigen::EigenvaluesOnly).eigenvalues();
+  const double tol = 1e-9 * scale;
+  if (l[0] < -tol)
+    bad("inertia", fmt::format("has principal moment {:g}, expected positive semi-definite [kg m^2]", l[0]));
+  if (l[0] + l[1] < l[2] - tol)
+    bad("inertia", fmt::format("has principal moments {:g}, {:g}, {:g}: the two smaller add up to less than the "
+                               "largest, which no body has (triangle inequality)",
+                               l[0], l[1], l[2]));
+}
+
+Inertial Inertial::combined(const Inertial& o) const {
+  Inertial out;
+  out.mass = mass + o.mass;
+  if (out.mass <= 0) return out;
+  out.com = (mass * com + o.mass * o.com) / out.mass;
+  // Each inertia moved from its own centre to the common one (parallel-axis theorem).
+  const auto shift = [&](const Inertial& b) {
+    const Eigen::Vector3d d = b.com - out.com;
+    return (b.inertia + b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose())).eval();
+  };
+  out.inertia = shift(*this) + shift(o);
+  return out;
+}
+
+Inertial Inertial::moved(const Eigen::Isometry3d& f) const {
+  Inertial out = *this;
+  out.com = f * com;
+  out.inertia = f.linear() * inertia * f.linear().transpose();
+  return out;
+}
+
+bool Robot::has_dynamics() const {
+  return std::any_of(joints.begin(), joints.end(), [](const Joint& j) { return j.inertial.mass > 0; });
+}
+
+Frame dh_link_frame(const Robot& robot, std::size_t i) {
+  if (!robot.dh || i >= robot.dh->rows.size()) throw std::invalid_argument("dh_link_frame: no such DH row");
+  return dh_split(robot.dh->convention, robot.joints[i].type == JointType::Prismatic, robot.dh->rows[i]).second;
+}
+
+Eigen::Matrix3d cylinder_inertia(double m, double r, double l, const Eigen::Vector3d& u) {
+  const double axial = m * r * r / 2, across = m * (3 * r * r + l * l) / 12;
+  return axial * u * u.transpose() + across * (Eigen::Matrix3d::Identity() - u * u.transpose());
+}
 
 double Robot::reach_bound() const {
   double r = tool.translation().norm();
@@ -104,6 +159,12 @@ void Robot::validate() const {
     require_positive(j, "max_velocity", j.max_velocity);
     if (j.max_acceleration) require_positive(j, "max_acceleration", *j.max_acceleration);
     if (j.max_jerk) require_positive(j, "max_jerk", *j.max_jerk);
+    if (j.max_torque) require_positive(j, "max_torque", *j.max_torque);
+    for (const auto& [field, v] : {std::pair{"armature", j.armature}, {"viscous", j.viscous}, {"coulomb", j.coulomb}})
+      if (!std::isfinite(v) || v < 0)
+        throw std::invalid_argument(
+            fmt::format("joint '{}': field '{}' is {}, expected a finite number >= 0", j.name, field, v));
+    j.inertial.validate(fmt::format("joint '{}' link inertial", j.name));
   }
   if (reach_bound() > kMaxReach)
     throw std::invalid_argument(
@@ -192,7 +253,27 @@ Robot paper_robot() {
   }
   Robot r = make_dh_robot("paper_casting_sorter", DhConvention::Standard, std::move(joints), std::move(rows));
   r.bodies = link_capsules(r, {0.040, 0.030, 0.030, 0.025, 0.020, 0.020, 0.015});
+  const auto inertials = paper_link_inertials(r);
+  constexpr double torque[6] = {12, 12, 6, 2, 2, 1};  // assumed motor limits [N·m]
+  for (int i = 0; i < 6; ++i) {
+    r.joints[i].inertial = inertials[i];
+    r.joints[i].max_torque = torque[i];
+  }
   return r;
+}
+
+std::vector<Inertial> paper_link_inertials(const Robot& robot) {
+  constexpr double mass[6] = {1.2, 1.0, 0.6, 0.5, 0.3, 0.1};       // assumed [kg]
+  constexpr double radius[6] = {0.030, 0.030, 0.025, 0.020, 0.020, 0.015};  // the link capsules' [m]
+  std::vector<Inertial> out;
+  for (std::size_t i = 0; i < robot.dof() && i < 6; ++i) {
+    const Eigen::Vector3d p = i + 1 < robot.dof() ? robot.joints[i + 1].placement.translation()
+                                                  : robot.tool.translation();
+    const double l = std::max(p.norm(), 2 * radius[i]);
+    const Eigen::Vector3d u = p.norm() > 1e-9 ? Eigen::Vector3d(p.normalized()) : Eigen::Vector3d::UnitZ();
+    out.push_back({mass[i], 0.5 * p, cylinder_inertia(mass[i], radius[i], l, u)});
+  }
+  return out;
 }
 
 }  // namespace armtraj::robot

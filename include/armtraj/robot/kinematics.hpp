@@ -38,12 +38,19 @@ class Kinematics {
   /// Sum of the chain's fixed translation lengths [m] (≥ 0.001): the scale of IK tolerances.
   [[nodiscard]] double length_scale() const { return length_scale_; }
 
- private:
+  /// Joint i's placement in the internal frames (its parent's internal frame → its own before the motion).
   struct Link {
     Eigen::Matrix3d R;  ///< placement rotation, axis turned onto z
     Eigen::Vector3d p;  ///< placement translation [m]
     bool prismatic;
   };
+  [[nodiscard]] const Link& link(std::size_t i) const { return links_[i]; }
+  /// Joint i's internal frame → the robot's frame i (A_iᵀ, a rotation).
+  [[nodiscard]] const Eigen::Matrix3d& turn(std::size_t i) const { return turn_[i]; }
+  /// The end-effector frame in the last joint's internal frame.
+  [[nodiscard]] Frame internal_tool() const;
+
+ private:
   Robot robot_;
   std::vector<Link> links_;
   std::vector<Eigen::Matrix3d> turn_;  ///< A_iᵀ per joint: internal frame i → the robot's frame i

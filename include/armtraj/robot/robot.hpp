@@ -44,6 +44,22 @@ struct DhTable {
   std::vector<DhParameters> rows;
 };
 
+/// The mass properties of one rigid body (URDF <inertial>), in the frame it is fixed to. SI units.
+struct Inertial {
+  double mass = 0.0;                                     ///< [kg], ≥ 0
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();         ///< centre of mass in the frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();     ///< about the centre of mass, frame axes [kg·m²]
+
+  /// Throws std::invalid_argument naming `what` and the field: a mass that is negative or not finite, a centre of
+  /// mass that is not finite, an inertia that is not finite, not symmetric, not positive semi-definite, or whose
+  /// principal moments break the triangle inequality (I₁ + I₂ ≥ I₃: no physical body has them).
+  void validate(const std::string& what) const;
+  /// This body and `other` (given in the same frame) as one body.
+  [[nodiscard]] Inertial combined(const Inertial& other) const;
+  /// The same body described in the frame `f` is given in: f maps this body's frame into that frame.
+  [[nodiscard]] Inertial moved(const Eigen::Isometry3d& f) const;
+};
+
 /// One joint of a serial arm: where it sits on its parent, how it moves, its range and limits.
 struct Joint {
   std::string name;  ///< e.g. "joint1"
@@ -56,6 +72,13 @@ struct Joint {
   double max_velocity = 1.0;                        ///< [rad/s] or [m/s], > 0
   std::optional<double> max_acceleration;           ///< [rad/s²] or [m/s²], > 0 when given
   std::optional<double> max_jerk;                   ///< [rad/s³] or [m/s³], > 0 when given
+  /// The link this joint moves, in this joint's frame after its motion (Body::frame numbering): links fixed to it
+  /// by fixed joints are merged in. Zero mass when the description gives none.
+  Inertial inertial;
+  std::optional<double> max_torque;  ///< [N·m] or [N], > 0 when given (URDF <limit effort>, 0 there = none)
+  double armature = 0.0;             ///< rotor inertia × gear ratio² reflected to the joint [kg·m²] or [kg], ≥ 0
+  double viscous = 0.0;              ///< viscous friction [N·m·s/rad] or [N·s/m], ≥ 0 (URDF <dynamics damping>)
+  double coulomb = 0.0;              ///< Coulomb friction [N·m] or [N], ≥ 0 (URDF <dynamics friction>)
 
   [[nodiscard]] bool rotates() const { return type != JointType::Prismatic; }
   /// The SI unit of the joint's `order`-th derivative (0 position … 3 jerk): rad, rad/s, rad/s^2, rad/s^3 for a joint
@@ -99,6 +122,8 @@ struct Robot {
   std::vector<Body> bodies;
 
   [[nodiscard]] std::size_t dof() const { return joints.size(); }
+  /// True when some link has mass: the dynamics (robot/dynamics.hpp) can be computed.
+  [[nodiscard]] bool has_dynamics() const;
   /// An upper bound of the distance from the base to the end-effector [m]: the lengths of every offset and of
   /// each prismatic joint's travel, added.
   [[nodiscard]] double reach_bound() const;
@@ -111,6 +136,11 @@ struct Robot {
 Robot make_dh_robot(std::string name, DhConvention convention, std::vector<Joint> joints,
                     std::vector<DhParameters> rows);
 
+/// The frame DH link i (0-based) is described in — the standard convention's frame i at the far end of the link,
+/// the modified convention's frame i at joint i — relative to joint i's frame after its motion (its Body::frame).
+/// Mass properties in DH robot files are given in that frame. Throws std::invalid_argument without a DH table.
+Frame dh_link_frame(const Robot& robot, std::size_t i);
+
 /// One capsule per link along the chain's fixed offsets (docs/method.md §14): link i (frame i, 0 the base) from its
 /// frame's origin to the next joint's origin (the tool's for the last), radius radii[i]; radii has dof()+1 entries
 /// (the base first). Offsets shorter than 1 µm give a sphere. Throws std::invalid_argument for a wrong count or a
@@ -118,10 +148,18 @@ Robot make_dh_robot(std::string name, DhConvention convention, std::vector<Joint
 std::vector<Body> link_capsules(const Robot& robot, const std::vector<double>& radii);
 
 /// The paper's 6-axis casting-sorting arm: Table 1 read as standard DH (see docs/decisions.md,
-/// errata item 5), Table 2 ranges, velocity and acceleration limits. Its links are capsules of assumed radii (the
+/// errata item 5), Table 2 ranges, velocity and acceleration limits. Its mass properties and torque limits are
+/// assumed (the paper gives none; docs/method.md §16, paper_link_inertials). Its links are capsules of assumed radii (the
 /// paper gives no geometry; link_capsules): 40 mm base, 30 mm shoulder and upper arm, 25 mm forearm, 20 mm wrist,
 /// 15 mm flange.
 Robot paper_robot();
+
+/// The assumed mass properties of the paper arm's links, in each joint's frame (Joint::inertial): masses 1.2, 1.0, 0.6,
+/// 0.5, 0.3, 0.1 kg, each a solid cylinder along its DH offset (radius the link capsule's), centred halfway along it.
+std::vector<Inertial> paper_link_inertials(const Robot& robot);
+/// The inertia of a solid cylinder of mass m [kg], radius r and length l [m], axis along the unit vector u, about its
+/// centre [kg·m²].
+Eigen::Matrix3d cylinder_inertia(double m, double r, double l, const Eigen::Vector3d& u);
 
 const char* to_string(DhConvention c);
 
