@@ -98,6 +98,20 @@ void print_program(const plan::MethodResult& r, const plan::Task& t) {
   if (!p.within) fmt::print("{}: program VIOLATED: {}\n", r.optimizer, p.violation);
 }
 
+/// The torque certificate: per joint the certified peak as a share of its limit, the worst joint named.
+void print_torque(const plan::MethodResult& r, const plan::Task& t) {
+  if (!r.torque) return;
+  std::string parts;
+  for (std::size_t k = 0; k < r.torque->joints.size(); ++k) {
+    const auto& x = r.torque->joints[k];
+    parts += fmt::format("{}{} {:.3g}", k ? ", " : "", t.robot.joints[k].name, x.bound);
+    if (std::isfinite(x.limit)) parts += fmt::format("/{:.3g}", x.limit);
+  }
+  fmt::print("{}: torque ≤ {} N m (certified/limit){}{}\n", r.optimizer, parts,
+             r.torque_slowdown > 1 ? fmt::format(", slowed down {:.4f}× to keep them", r.torque_slowdown) : "",
+             r.torque->within ? "" : " — VIOLATED: " + r.torque->violation);
+}
+
 void print_table(const plan::PlanOutput& out) {
   const auto& t = out.task;
   const std::size_t nseg = t.waypoints.size() - 1;
@@ -153,6 +167,7 @@ void print_table(const plan::PlanOutput& out) {
                  fmt_num(r.total_time), r.total_time / r.reference, fmt_num(r.reference),
                  out.task.allow_wind_up ? "allowed" : "none (no joint moves against a run of its waypoints)");
   for (const auto& r : out.results) print_program(r, out.task);
+  for (const auto* r : out.all_results()) print_torque(*r, out.task);
 }
 
 int cmd_fk(const std::string& robot_file, const io::ChainEnds& ends, const std::string& qtext, bool json) {

@@ -12,6 +12,7 @@
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/planner.hpp"
+#include "armtraj/robot/dynamics.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/scheme/scheme.hpp"
 #include "armtraj/trajectory/jerk_profile.hpp"
@@ -255,6 +256,69 @@ static void BM_Jacobian(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(kin.jacobian(q));
 }
 BENCHMARK(BM_Jacobian)->DenseRange(0, 1);
+
+/// τ(q, q̇, q̈) by recursive Newton–Euler, 6 joints (0 the paper arm, 1 the UR5e): target ≤ 1 µs.
+static void BM_InverseDynamics(benchmark::State& st) {
+  const robot::Kinematics kin(bench_arm(st.range(0)));
+  const robot::Dynamics dyn(kin);
+  const double q[6] = {0.1, -0.2, 0.3, 0.4, -0.5, 0.6}, qd[6] = {0.5, -0.4, 0.3, 0.2, -0.1, 0.6},
+               qdd[6] = {1.0, -0.8, 0.6, -0.4, 0.2, 0.1};
+  double tau[6];
+  for (auto _ : st) {
+    dyn.inverse_dynamics(q, qd, qdd, tau);
+    benchmark::DoNotOptimize(tau);
+  }
+}
+BENCHMARK(BM_InverseDynamics)->DenseRange(0, 1)->Unit(benchmark::kNanosecond);
+
+/// M(q) by composite rigid bodies, 6 joints: target ≤ 2 µs.
+static void BM_MassMatrix(benchmark::State& st) {
+  const robot::Kinematics kin(bench_arm(st.range(0)));
+  const robot::Dynamics dyn(kin);
+  const double q[6] = {0.1, -0.2, 0.3, 0.4, -0.5, 0.6};
+  Eigen::MatrixXd M(6, 6);
+  for (auto _ : st) {
+    dyn.mass_matrix(q, M);
+    benchmark::DoNotOptimize(M.data());
+  }
+}
+BENCHMARK(BM_MassMatrix)->DenseRange(0, 1)->Unit(benchmark::kNanosecond);
+
+/// The interval enclosure of τ over a box of states (the torque certificate's step), 6 joints.
+static void BM_TorqueBounds(benchmark::State& st) {
+  const robot::Kinematics kin(bench_arm(1));
+  const robot::Dynamics dyn(kin);
+  double lo[6], hi[6], dlo[6], dhi[6], alo[6], ahi[6], tlo[6], thi[6];
+  for (int i = 0; i < 6; ++i) {
+    lo[i] = 0.1 * i - 1e-3, hi[i] = 0.1 * i + 1e-3, dlo[i] = 0.2 - 1e-3, dhi[i] = 0.2 + 1e-3;
+    alo[i] = -0.5 - 1e-2, ahi[i] = -0.5 + 1e-2;
+  }
+  for (auto _ : st) {
+    dyn.torque_bounds({lo, hi}, {dlo, dhi}, {alo, ahi}, tlo, thi);
+    benchmark::DoNotOptimize(thi);
+  }
+}
+BENCHMARK(BM_TorqueBounds)->Unit(benchmark::kNanosecond);
+
+/// The torque certificate of the smooth result of the paper task (3.60 s, paper arm with its assumed masses).
+static void BM_CertifyTorque(benchmark::State& st) {
+  auto t = paper();
+  t.method = "smooth";
+  t.optimizers.clear();
+  const auto out = plan::run_plan(t);
+  const robot::Kinematics kin(t.robot);
+  const robot::Dynamics dyn(kin, t.gravity, t.payload);
+  const std::vector<plan::TorquePhase> phases{{0.0, &dyn}};
+  const auto limits = t.torque_limit();
+  std::size_t boxes = 0;
+  for (auto _ : st) {
+    const auto rep = plan::certify_torque(phases, out.results.front().trajectory, limits);
+    boxes = rep.boxes;
+    benchmark::DoNotOptimize(rep.joints.data());
+  }
+  st.counters["boxes"] = static_cast<double>(boxes);
+}
+BENCHMARK(BM_CertifyTorque)->Unit(benchmark::kMillisecond);
 
 /// Every solution of one UR5e pose by the multi-start numeric solver (default options: ≤ 97 starts, patience 48).
 static void BM_NumericIK(benchmark::State& st) {

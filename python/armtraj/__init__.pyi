@@ -25,6 +25,24 @@ class Robot:
     def fk(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # (4, 4) or (K, 4, 4) for q (K, dof); m
     def jacobian(self, q: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # (6, dof) or (K, 6, dof)
     def ik(self, pose: npt.ArrayLike, *, near: npt.ArrayLike | None = None) -> list[npt.NDArray[np.float64]]: ...
+    has_dynamics: bool  # the links have mass properties
+    torque_limits: list[float]  # [N m] per joint (URDF effort); inf: none
+    link_inertials: list[dict[str, Any]]  # mass [kg], com [m], inertia (3, 3) [kg m^2] in each joint's frame
+    # (dof,) or (K, dof) [N m]; payload {mass, com, inertia} at the tool, gravity [m/s^2] in the base frame
+    def inverse_dynamics(
+        self,
+        q: npt.ArrayLike,
+        qd: npt.ArrayLike,
+        qdd: npt.ArrayLike,
+        *,
+        payload: dict[str, Any] | None = None,
+        gravity: Sequence[float] | None = None,
+    ) -> npt.NDArray[np.float64]: ...
+    # (dof, dof) or (K, dof, dof) [kg m^2]
+    def mass_matrix(self, q: npt.ArrayLike, *, payload: dict[str, Any] | None = None) -> npt.NDArray[np.float64]: ...
+    def gravity(
+        self, q: npt.ArrayLike, *, payload: dict[str, Any] | None = None, gravity: Sequence[float] | None = None
+    ) -> npt.NDArray[np.float64]: ...  # (dof,) or (K, dof) [N m]
 
 class Task:
     def __init__(
@@ -54,6 +72,9 @@ class Task:
         cell: str | os.PathLike[str] | None = None,
         clearance: float = 0.0,
         avoid: bool = False,
+        payload: dict[str, Any] | None = None,
+        torque: float | Sequence[float] | None = None,
+        gravity: Sequence[float] | None = None,
     ) -> None: ...
     @staticmethod
     def paper() -> Task: ...
@@ -85,6 +106,10 @@ class Task:
     # one dict per waypoint: move ('ptp' | 'lin'), stop, dwell [s], zone [rad or m]; [] = exact PTP everywhere
     program: list[dict[str, Any]]
     tcp_limits: dict[str, float]  # velocity [m/s], acceleration, jerk, angular_velocity [rad/s], …
+    payload: dict[str, Any]  # mass [kg], com (3,) [m], inertia (3, 3) [kg m^2] in the end-effector frame
+    torque_limits: list[float]  # [N m] per joint in force; inf: none
+    gravity: tuple[float, float, float]  # [m/s^2] in the base frame
+    torque_policy: str  # "slow_down" (default) | "report"
 
 class Result:
     optimizer: str
@@ -100,6 +125,8 @@ class Result:
     within_limits: bool
     clearance: dict[str, Any] | None  # status, collision_free, required_m, certified_m, min_distance_m, between, time_s
     program: dict[str, Any] | None  # waypoints, lin, exact_cycle_s, within, violation
+    torque: dict[str, Any] | None  # joints [{limit, peak, peak_time_s, certified_bound}], within, violation [N m]
+    torques: npt.NDArray[np.float64]  # (K, dof) [N m] at the control samples
     evaluations: int
     runtime_ms: float
     path_length_m: float
@@ -123,6 +150,7 @@ class Plan:
     within_limits: bool
     evaluations: int
     convergence: list[npt.NDArray[np.float64]]
+    torques: npt.NDArray[np.float64]  # the best result's (K, dof) [N m]
     def evaluate(self, t: float | npt.ArrayLike, order: int = 0, result: str | None = None) -> npt.NDArray[np.float64]: ...
     def at(
         self, t: float, result: str | None = None

@@ -94,6 +94,9 @@ void require_finite(const double* x, std::size_t n, const char* what);
 
 /// A robot as plain Python data (dict of names, numbers and lists) and back: what pickle stores.
 py::dict robot_state(const robot::Robot& r);
+/// Mass properties as {mass [kg], com (3,) [m], inertia (3, 3) [kg·m²]} and back (ValueError naming `what`).
+py::dict inertial_dict(const robot::Inertial& in);
+robot::Inertial inertial_from(const py::handle& d, const std::string& what);
 robot::Robot robot_from_state(const py::dict& d);
 
 }  // namespace armtraj::python

@@ -152,6 +152,33 @@ void bind_plan(py::module_& m) {
           "a motion program's certificate (None without a program): per waypoint time_s, deviation (rad or m, an "
           "upper bound of the closest approach), zone, stop, dwell_s, rest_speed; per LIN move deviation_m, "
           "orientation_deviation_rad, peak_tcp_speed_m_s (certified); exact_cycle_s (every zone 0)")
+      .def_property_readonly(
+          "torque",
+          [](const plan::MethodResult& r) -> py::object {
+            if (!r.torque) return py::none();
+            py::list joints;
+            for (const auto& x : r.torque->joints)
+              joints.append(py::dict(py::arg("limit") = x.limit, py::arg("peak") = x.peak,
+                                     py::arg("peak_time_s") = x.peak_time, py::arg("certified_bound") = x.bound));
+            return py::dict(py::arg("joints") = joints, py::arg("within") = r.torque->within,
+                            py::arg("violation") = r.torque->violation, py::arg("boxes") = r.torque->boxes,
+                            py::arg("slowdown") = r.torque_slowdown);
+          },
+          "the torque certificate (None for a robot without mass properties): per joint limit, peak at the samples, "
+          "peak_time_s and certified_bound over the whole motion [N m]; within, violation; slowdown (the uniform "
+          "slow-down factor applied to keep them, 1 if none)")
+      .def_property_readonly(
+          "torques",
+          [](const plan::MethodResult& r) {
+            const auto K = static_cast<py::ssize_t>(r.torques.size()), n = static_cast<py::ssize_t>(r.joints.size());
+            auto a = new_array({K, n});
+            for (py::ssize_t i = 0; i < K; ++i)
+              std::copy(r.torques[static_cast<std::size_t>(i)].begin(), r.torques[static_cast<std::size_t>(i)].end(),
+                        a.mutable_data() + i * n);
+            return a;
+          },
+          "(K, dof) joint torques [N m] at the control samples (the times of sample()); (0, dof) without mass "
+          "properties")
       .def_readonly("evaluations", &plan::MethodResult::evaluations)
       .def_readonly("runtime_ms", &plan::MethodResult::runtime_ms, "optimizer wall time [ms]")
       .def_readonly("path_length_m", &plan::MethodResult::path_length_m,

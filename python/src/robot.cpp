@@ -5,7 +5,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "armtraj/error.hpp"
 #include "armtraj/io/robot_file.hpp"
+#include "armtraj/robot/dynamics.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/robot/kinematics.hpp"
 #include "bindings.hpp"
@@ -86,6 +88,43 @@ std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const Array& p
   return out;
 }
 
+/// τ, M or g for one state (shape (dof,)) or a batch (K, dof): `f(q, qd, qdd)` gives the per-state matrix.
+template <class F>
+py::array_t<double> per_state(const robot::Kinematics& k, const Array& q, const Array* qd, const Array* qdd,
+                              std::vector<py::ssize_t> one, const F& f) {
+  if (q.ndim() != 1 && q.ndim() != 2) throw py::value_error("q: expected shape (dof,) or (K, dof)");
+  for (const auto* a : {qd, qdd})
+    if (a && (a->ndim() != q.ndim() || a->size() != q.size()))
+      throw py::value_error("qd, qdd: expected the shape of q");
+  const bool batch = q.ndim() == 2;
+  const py::ssize_t K = batch ? q.shape(0) : 1, n = q.shape(batch ? 1 : 0);
+  std::vector<py::ssize_t> shape = one;
+  if (batch) shape.insert(shape.begin(), K);
+  auto out = new_array(shape);
+  py::ssize_t size = 1;
+  for (auto s : one) size *= s;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k.dof()));
+  for (py::ssize_t i = 0; i < K; ++i) {
+    const auto qi = joint_vector(k, q.data() + i * n, static_cast<std::size_t>(n), "q");
+    const auto vi = qd ? joint_vector(k, qd->data() + i * n, static_cast<std::size_t>(n), "qd") : zero;
+    const auto ai = qdd ? joint_vector(k, qdd->data() + i * n, static_cast<std::size_t>(n), "qdd") : zero;
+    const Eigen::MatrixXd m = f(qi, vi, ai);
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      for (Eigen::Index c = 0; c < m.cols(); ++c) out.mutable_data()[i * size + r * m.cols() + c] = m(r, c);
+  }
+  return out;
+}
+
+robot::Dynamics dynamics_of(const robot::Kinematics& k, const std::optional<py::dict>& payload,
+                            const std::optional<std::array<double, 3>>& gravity) {
+  if (!k.robot().has_dynamics())
+    throw InputError("robot '" + k.robot().name + "' has no mass properties (URDF <inertial>, DH inertial)", "robot");
+  Eigen::Vector3d g = robot::kStandardGravity;
+  if (gravity) g = Eigen::Vector3d((*gravity)[0], (*gravity)[1], (*gravity)[2]);
+  if (!g.allFinite()) throw py::value_error("gravity: expected 3 finite numbers [m/s^2]");
+  return robot::Dynamics(k, g, payload ? inertial_from(*payload, "payload") : robot::Inertial{});
+}
+
 py::list matrix_list(const Eigen::Matrix4d& m) {
   py::list rows;
   for (int r = 0; r < 4; ++r) rows.append(py::make_tuple(m(r, 0), m(r, 1), m(r, 2), m(r, 3)));
@@ -100,6 +139,42 @@ robot::Frame frame_of_list(const py::handle& rows) {
 }
 }  // namespace
 
+py::dict inertial_dict(const robot::Inertial& in) {
+  py::list I;
+  for (int r = 0; r < 3; ++r) I.append(py::make_tuple(in.inertia(r, 0), in.inertia(r, 1), in.inertia(r, 2)));
+  return py::dict(py::arg("mass") = in.mass, py::arg("com") = py::make_tuple(in.com.x(), in.com.y(), in.com.z()),
+                  py::arg("inertia") = I);
+}
+
+robot::Inertial inertial_from(const py::handle& h, const std::string& what) {
+  const auto d = h.cast<py::dict>();
+  robot::Inertial in;
+  for (const auto& [key, value] : d) {
+    const auto k = key.cast<std::string>();
+    if (k == "mass") {
+      in.mass = value.cast<double>();
+    } else if (k == "com") {
+      const auto c = value.cast<std::vector<double>>();
+      if (c.size() != 3) throw py::value_error(what + ".com: expected 3 numbers [m]");
+      in.com = Eigen::Vector3d(c[0], c[1], c[2]);
+    } else if (k == "inertia") {
+      const auto rows = value.cast<std::vector<std::vector<double>>>();
+      if (rows.size() != 3 || rows[0].size() != 3 || rows[1].size() != 3 || rows[2].size() != 3)
+        throw py::value_error(what + ".inertia: expected a 3×3 matrix [kg m^2]");
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) in.inertia(r, c) = rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+    } else {
+      throw py::value_error(what + ": unknown key '" + k + "', expected mass, com, inertia");
+    }
+  }
+  try {
+    in.validate(what);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what(), what);
+  }
+  return in;
+}
+
 py::dict robot_state(const robot::Robot& r) {
   py::list joints;
   for (const auto& j : r.joints)
@@ -108,7 +183,9 @@ py::dict robot_state(const robot::Robot& r) {
                            py::arg("axis") = py::make_tuple(j.axis.x(), j.axis.y(), j.axis.z()),
                            py::arg("lower") = j.lower, py::arg("upper") = j.upper,
                            py::arg("max_velocity") = j.max_velocity, py::arg("max_acceleration") = j.max_acceleration,
-                           py::arg("max_jerk") = j.max_jerk));
+                           py::arg("max_jerk") = j.max_jerk, py::arg("inertial") = inertial_dict(j.inertial),
+                           py::arg("max_torque") = j.max_torque,
+                           py::arg("friction") = py::make_tuple(j.armature, j.viscous, j.coulomb)));
   py::object dh = py::none();
   if (r.dh) {
     py::list rows;
@@ -153,6 +230,10 @@ robot::Robot robot_from_state(const py::dict& d) {
     x.max_velocity = j["max_velocity"].cast<double>();
     x.max_acceleration = j["max_acceleration"].cast<std::optional<double>>();
     x.max_jerk = j["max_jerk"].cast<std::optional<double>>();
+    if (j.contains("inertial")) x.inertial = inertial_from(j["inertial"], "inertial");
+    if (j.contains("max_torque")) x.max_torque = j["max_torque"].cast<std::optional<double>>();
+    if (j.contains("friction"))
+      std::tie(x.armature, x.viscous, x.coulomb) = j["friction"].cast<std::tuple<double, double, double>>();
     r.joints.push_back(std::move(x));
   }
   if (!d["dh"].is_none()) {
@@ -248,6 +329,61 @@ void bind_robot(py::module_& m) {
           py::arg("q"),
           "Geometric Jacobian, 6 × dof (or (K, 6, dof) for a batch): rows vx, vy, vz [m/s], ωx, ωy, ωz [rad/s] per "
           "joint rate [rad/s or m/s].")
+      .def_property_readonly(
+          "has_dynamics", [](const robot::Kinematics& k) { return k.robot().has_dynamics(); },
+          "True when the links have mass properties (URDF <inertial>, DH inertial): the dynamics can be computed")
+      .def_property_readonly(
+          "torque_limits",
+          [](const robot::Kinematics& k) {
+            std::vector<double> t;
+            for (const auto& j : k.robot().joints) t.push_back(j.max_torque.value_or(INFINITY));
+            return t;
+          },
+          "per joint [N m, or N for a prismatic joint] (URDF effort; inf: none)")
+      .def_property_readonly(
+          "link_inertials",
+          [](const robot::Kinematics& k) {
+            py::list l;
+            for (const auto& j : k.robot().joints) l.append(inertial_dict(j.inertial));
+            return l;
+          },
+          "per joint the link it moves: {mass [kg], com [m], inertia [kg m^2] about the centre of mass}, in the "
+          "joint's frame")
+      .def(
+          "inverse_dynamics",
+          [](const robot::Kinematics& k, const Array& q, const Array& qd, const Array& qdd,
+             const std::optional<py::dict>& payload, const std::optional<std::array<double, 3>>& gravity) {
+            const auto dyn = dynamics_of(k, payload, gravity);
+            return per_state(
+                k, q, &qd, &qdd, {static_cast<py::ssize_t>(k.dof())},
+                [&](const auto& a, const auto& b, const auto& c) { return dyn.inverse_dynamics(a, b, c); });
+          },
+          py::arg("q"), py::arg("qd"), py::arg("qdd"), py::kw_only(), py::arg("payload") = py::none(),
+          py::arg("gravity") = py::none(),
+          "Joint torques tau(q, qd, qdd) [N m, or N for a prismatic joint] by recursive Newton-Euler, friction "
+          "included: "
+          "shape (dof,), or (K, dof) for a batch. payload: {mass, com, inertia} in the end-effector frame; gravity: "
+          "[m/s²] in the base frame (default 9.80665 down z). InputError for a robot without mass properties.")
+      .def(
+          "mass_matrix",
+          [](const robot::Kinematics& k, const Array& q, const std::optional<py::dict>& payload) {
+            const auto dyn = dynamics_of(k, payload, std::nullopt);
+            const auto n = static_cast<py::ssize_t>(k.dof());
+            return per_state(k, q, nullptr, nullptr, {n, n},
+                             [&](const auto& a, const auto&, const auto&) { return dyn.mass_matrix(a); });
+          },
+          py::arg("q"), py::kw_only(), py::arg("payload") = py::none(),
+          "Joint-space inertia M(q) [kg m^2], armatures included: (dof, dof), or (K, dof, dof) for a batch.")
+      .def(
+          "gravity",
+          [](const robot::Kinematics& k, const Array& q, const std::optional<py::dict>& payload,
+             const std::optional<std::array<double, 3>>& gravity) {
+            const auto dyn = dynamics_of(k, payload, gravity);
+            return per_state(k, q, nullptr, nullptr, {static_cast<py::ssize_t>(k.dof())},
+                             [&](const auto& a, const auto&, const auto&) { return dyn.gravity(a); });
+          },
+          py::arg("q"), py::kw_only(), py::arg("payload") = py::none(), py::arg("gravity") = py::none(),
+          "g(q): the torque that holds the arm still [N m]: (dof,) or (K, dof).")
       .def("ik", &ik, py::arg("pose"), py::kw_only(), py::arg("near") = py::none(),
            "Every inverse-kinematics solution of a 4×4 pose inside the joint ranges, nearest to `near` first. "
            "ValueError when the pose is not a rigid transform or holds NaN.")

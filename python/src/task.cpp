@@ -43,7 +43,8 @@ plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, con
                      const std::string& name, const std::string& wind_up, const std::optional<Array>& start,
                      const std::optional<Array>& end, const std::optional<Limit>& min_velocity,
                      const std::optional<Limit>& min_acceleration, const std::optional<std::filesystem::path>& cell,
-                     double clearance, bool avoid) {
+                     double clearance, bool avoid, const std::optional<py::dict>& payload,
+                     const std::optional<Limit>& torque, const std::optional<std::array<double, 3>>& gravity) {
   plan::Task t;
   t.name = name;
   t.robot = robot.robot();
@@ -71,6 +72,9 @@ plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, con
   if (cell) t.cell = io::load_cell(cell->string(), t.robot);
   t.clearance = clearance;
   t.avoid = avoid;
+  if (payload) t.payload = inertial_from(*payload, "payload");
+  if (torque) t.torque_limits = per_joint(*torque, n, "limits.torque");
+  if (gravity) t.gravity = Eigen::Vector3d((*gravity)[0], (*gravity)[1], (*gravity)[2]);
   t.validate();
   return t;
 }
@@ -220,6 +224,10 @@ py::dict task_state(const plan::Task& t) {
   d["ranges"] = py::make_tuple(t.velocity_range, t.acceleration_range);
   d["program"] = program_list(t);
   d["tcp_limits"] = tcp_dict(t.tcp_limits);
+  d["payload"] = inertial_dict(t.payload);
+  d["gravity"] = py::make_tuple(t.gravity.x(), t.gravity.y(), t.gravity.z());
+  d["torque_limits"] = t.torque_limits;
+  d["torque_slow_down"] = t.torque_slow_down;
   return d;
 }
 
@@ -265,6 +273,13 @@ plan::Task task_from_state(const py::dict& d) {
   t.acceleration_range = ranges[1].cast<std::vector<std::array<double, 2>>>();
   if (d.contains("program")) set_program_list(t, d["program"].cast<py::list>());
   if (d.contains("tcp_limits")) t.tcp_limits = tcp_from(d["tcp_limits"].cast<py::dict>());
+  if (d.contains("payload")) t.payload = inertial_from(d["payload"], "payload");
+  if (d.contains("gravity")) {
+    const auto g = d["gravity"].cast<std::array<double, 3>>();
+    t.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
+  }
+  if (d.contains("torque_limits")) t.torque_limits = d["torque_limits"].cast<std::vector<double>>();
+  if (d.contains("torque_slow_down")) t.torque_slow_down = d["torque_slow_down"].cast<bool>();
   return t;
 }
 }  // namespace
@@ -280,6 +295,7 @@ void bind_task(py::module_& m) {
            py::arg("name") = "task", py::arg("wind_up") = "forbid", py::arg("start") = py::none(),
            py::arg("end") = py::none(), py::arg("min_velocity") = py::none(), py::arg("min_acceleration") = py::none(),
            py::arg("cell") = py::none(), py::arg("clearance") = 0.0, py::arg("avoid") = false,
+           py::arg("payload") = py::none(), py::arg("torque") = py::none(), py::arg("gravity") = py::none(),
            "waypoints: (N, dof) array [rad, or m for a prismatic joint]; velocity, acceleration, jerk: one limit for "
            "every joint or one per joint [rad/s, rad/s², rad/s³ or m/s, m/s², m/s³]; ranges come from the robot. "
            "method: spline353, smooth, bspline or stop; wind_up: 'forbid' (default) or 'allow' (smooth); start, end: "
@@ -288,7 +304,10 @@ void bind_task(py::module_& m) {
            "asymmetric "
            "lower limits (< 0, as Ruckig's; the methods plan in the symmetric box inside). cell: a cell file (YAML) "
            "whose clearance every result is certified against; clearance [m]: the distance every pair keeps; avoid: "
-           "go around collisions with OMPL via points. Integers are range-checked "
+           "go around collisions with OMPL via points. payload: {mass [kg], com [m], inertia 3x3 [kg m^2]} held at "
+           "the "
+           "tool (end-effector frame); torque: torque limits [N m] (default the robot's effort); gravity [m/s²] in "
+           "the base frame. Integers are range-checked "
            "(ValueError / OverflowError naming them); other bad input raises InputError naming the field.")
       .def_static("paper", &plan::paper_task, "The paper's task (Table 3 waypoints, |q̇| ≤ 1.5, |q̈| ≤ 2).")
       .def_static(
@@ -343,6 +362,37 @@ void bind_task(py::module_& m) {
           [](plan::Task& t, const py::dict& d) { t.tcp_limits = tcp_from(d); },
           "LIN moves' TCP limits: velocity [m/s], acceleration [m/s²], jerk [m/s³], angular_velocity [rad/s], "
           "angular_acceleration [rad/s²], angular_jerk [rad/s³]")
+      .def_property(
+          "payload", [](const plan::Task& t) { return inertial_dict(t.payload); },
+          [](plan::Task& t, const py::dict& d) {
+            t.payload = inertial_from(d, "payload");
+            if (!t.waypoints.empty()) t.validate();  // a Cartesian task is checked when planned (IK first)
+          },
+          "the body the tool holds: {mass [kg], com (3,) [m], inertia (3, 3) [kg m^2] about the centre of mass}, in "
+          "the end-effector frame")
+      .def_property(
+          "torque_limits", &plan::Task::torque_limit,
+          [](plan::Task& t, const std::vector<double>& v) {
+            t.torque_limits = v;
+            if (!t.waypoints.empty()) t.validate();
+          },
+          "per joint torque limit in force [N m, or N] (the robot's effort unless set; inf: none)")
+      .def_property(
+          "torque_policy", [](const plan::Task& t) { return std::string(t.torque_slow_down ? "slow_down" : "report"); },
+          [](plan::Task& t, const std::string& v) {
+            if (v != "slow_down" && v != "report")
+              throw InputError("torque_policy: '" + v + "', expected slow_down or report", "torque_policy");
+            t.torque_slow_down = v == "slow_down";
+          },
+          "'slow_down' (default): a result over a torque limit is slowed down uniformly until certified within; "
+          "'report': only reported")
+      .def_property(
+          "gravity", [](const plan::Task& t) { return py::make_tuple(t.gravity.x(), t.gravity.y(), t.gravity.z()); },
+          [](plan::Task& t, const std::array<double, 3>& g) {
+            t.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
+            if (!t.waypoints.empty()) t.validate();
+          },
+          "gravitational acceleration in the base frame [m/s²]")
       .def(
           "set_cell",
           [](plan::Task& t, const std::optional<std::filesystem::path>& path) {

@@ -10,7 +10,8 @@ namespace armtraj::io {
 
 /// Reads a robot from a YAML mapping (also used for robots written inline in task files).
 robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::string& path);
-/// Reads mass properties {mass [kg], com [m × length_unit], inertia {ixx, ixy, ixz, iyy, iyz, izz} [kg·m²]} (every key
+/// Reads mass properties {mass [kg], com [m × length_unit], inertia {ixx, ixy, ixz, iyy, iyz, izz} [kg m²]}
+/// (every key
 /// optional, 0 when absent) and validates them, naming the field.
 robot::Inertial parse_inertial(const YamlReader& r, const YAML::Node& n, const std::string& path,
                                double length_unit = 1.0);

@@ -16,14 +16,14 @@
 
 namespace armtraj::io {
 
-robot::Inertial parse_inertial(const YamlReader& r, const YAML::Node& n, const std::string& path,
-                               double length_unit) {
+robot::Inertial parse_inertial(const YamlReader& r, const YAML::Node& n, const std::string& path, double length_unit) {
   r.require_map(n, path);
   r.check_keys(n, path, {"mass", "com", "inertia"});
   robot::Inertial in;
   if (n["mass"]) {
     in.mass = r.number(n["mass"], path + ".mass");
-    if (in.mass < 0) r.fail(n["mass"], path + ".mass", fmt::format("{} is negative, expected a mass >= 0 [kg]", in.mass));
+    if (in.mass < 0)
+      r.fail(n["mass"], path + ".mass", fmt::format("{} is negative, expected a mass >= 0 [kg]", in.mass));
   }
   if (n["com"]) {
     const auto c = r.numbers(n["com"], path + ".com", 3);
@@ -68,10 +68,9 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const YAML::Node j = joints[i];
     const std::string jp = fmt::format("{}[{}]", p("joints"), i);
-    r.check_keys(
-        j, jp,
-        {"name", "type", "alpha", "a", "d", "offset", "range", "max_velocity", "max_acceleration", "max_jerk",
-         "inertial", "max_torque", "armature", "viscous", "coulomb"});
+    r.check_keys(j, jp,
+                 {"name", "type", "alpha", "a", "d", "offset", "range", "max_velocity", "max_acceleration", "max_jerk",
+                  "inertial", "max_torque", "armature", "viscous", "coulomb"});
     robot::Joint jt;
     jt.name = j["name"] ? r.name(j["name"], jp + ".name") : fmt::format("joint{}", i + 1);
     if (j["type"]) {
@@ -105,11 +104,13 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
       jt.max_acceleration = q_unit * r.positive(j["max_acceleration"], jp + ".max_acceleration");
     if (j["max_jerk"]) jt.max_jerk = q_unit * r.positive(j["max_jerk"], jp + ".max_jerk");
     if (j["max_torque"]) jt.max_torque = r.positive(j["max_torque"], jp + ".max_torque");
-    for (auto [key, field] : {std::pair{"armature", &robot::Joint::armature}, {"viscous", &robot::Joint::viscous},
+    for (auto [key, field] : {std::pair{"armature", &robot::Joint::armature},
+                              {"viscous", &robot::Joint::viscous},
                               {"coulomb", &robot::Joint::coulomb}}) {
       if (!j[key]) continue;
       jt.*field = r.number(j[key], jp + "." + key);
-      if (jt.*field < 0) r.fail(j[key], jp + "." + key, fmt::format("{} is negative, expected a value >= 0", jt.*field));
+      if (jt.*field < 0)
+        r.fail(j[key], jp + "." + key, fmt::format("{} is negative, expected a value >= 0", jt.*field));
     }
     if (j["inertial"]) jt.inertial = parse_inertial(r, j["inertial"], jp + ".inertial", unit);
     js.push_back(jt);

@@ -86,18 +86,20 @@ void program_entry(const YamlReader& r, const YAML::Node& n, const std::string& 
 
 plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
-  r.check_keys(root, "", {"name",       "robot",
-                          "waypoints",  "limits",
-                          "optimizers", "settings",
-                          "seed",       "mode",
-                          "method",     "control_period",
-                          "ros_period", "baseline_durations",
-                          "search",     "certify_tolerance",
-                          "certify",    "max_samples",
-                          "outputs",    "wind_up",
-                          "start",      "end",
-                          "cell",       "clearance",
-                          "avoid",      "tcp_limits"});
+  r.check_keys(root, "", {"name",         "robot",
+                          "waypoints",    "limits",
+                          "optimizers",   "settings",
+                          "seed",         "mode",
+                          "method",       "control_period",
+                          "ros_period",   "baseline_durations",
+                          "search",       "certify_tolerance",
+                          "certify",      "max_samples",
+                          "outputs",      "wind_up",
+                          "start",        "end",
+                          "cell",         "clearance",
+                          "avoid",        "tcp_limits",
+                          "payload",      "gravity",
+                          "torque_policy"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (!root["name"])
@@ -219,9 +221,23 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
       if (tl[key]) L.*member = r.positive(tl[key], std::string("tcp_limits.") + key);
   }
 
+  if (root["payload"]) t.payload = parse_inertial(r, root["payload"], "payload");
+  if (const YAML::Node tp = root["torque_policy"]) {
+    const auto v = r.string(tp, "torque_policy");
+    if (v != "slow_down" && v != "report")
+      r.fail(tp, "torque_policy", fmt::format("'{}', expected slow_down or report", v));
+    t.torque_slow_down = v == "slow_down";
+  }
+  if (root["gravity"]) {
+    const auto g = r.numbers(root["gravity"], "gravity", 3);
+    t.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
+  }
+
   const YAML::Node lim = r.required(root, "", "limits");
-  r.check_keys(lim, "limits",
-               {"velocity", "acceleration", "jerk", "smooth_jerk", "from_robot", "min_velocity", "min_acceleration"});
+  r.check_keys(
+      lim, "limits",
+      {"velocity", "acceleration", "jerk", "smooth_jerk", "from_robot", "min_velocity", "min_acceleration", "torque"});
+  if (lim["torque"]) t.torque_limits = per_joint(r, lim["torque"], "limits.torque", nj, true);
   const bool from_robot = lim["from_robot"] && r.boolean(lim["from_robot"], "limits.from_robot");
   std::vector<double> v(nj), a(nj), jk(nj, std::numeric_limits<double>::infinity());
   for (std::size_t j = 0; j < nj; ++j) {

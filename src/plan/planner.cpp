@@ -204,14 +204,47 @@ std::array<double, 2> held_span(const MethodResult& r, std::size_t from, std::si
   return span;
 }
 
+/// The torque certificate (§16.4); with torque_policy slow_down a violating result (without a motion program, whose
+/// instants the program certificate fixed) is slowed down uniformly until it is certified within (eq. 16.8).
+void certify_torques(const Task& task, MethodResult& r) {
+  const robot::Kinematics kin(task.robot);
+  const robot::Dynamics dyn(kin, task.gravity, task.payload);
+  const std::vector<TorquePhase> phases{{0.0, &dyn}};
+  TorqueOptions o;
+  for (const auto& j : task.robot.joints) o.names.push_back(j.name), o.prismatic.push_back(!j.rotates());
+  r.torque = certify_torque(phases, r.trajectory, task.torque_limit(), o);
+  if (!r.torque->within && task.torque_slow_down && !r.program) {
+    auto slow = slow_down_for_torque(phases, r.trajectory, task.torque_limit(), o);
+    if (slow.report.within) {
+      r.torque_slowdown = slow.factor;
+      r.torque = std::move(slow.report);
+      r.trajectory = r.trajectory.scaled_in_time(slow.factor);
+      std::vector<std::vector<double>> durations;
+      for (const auto& j : r.joints) {
+        durations.push_back(j.segment_times);
+        for (auto& d : durations.back()) d *= slow.factor;
+      }
+      fill_joint_reports(r, durations, task);  // slower: every box limit still holds
+      r.optimum = kNaN;
+    }
+  }
+  r.within_limits = r.within_limits && r.torque->within;
+}
+
 /// With a cell (`model`), the clearance certificate too: a result not proven free is not within limits.
 void finish(const Task& task, const PlanOutput& out, MethodResult& r, const std::string& who,
             const cell::CollisionModel* model) {
   r.lower_bound = out.bound.cycle;
+  if (task.checks_torque()) certify_torques(task, r);
   check_sample_count(task, r.trajectory, who);
   r.samples = r.trajectory.sample(task.control_period);
   r.tool_path = tool_path(task.robot, r.samples);
   r.path_length_m = length(r.tool_path);
+  if (r.torque) {
+    const robot::Kinematics kin(task.robot);
+    const robot::Dynamics dyn(kin, task.gravity, task.payload);
+    r.torques = sample_torques({{0.0, &dyn}}, r.samples);
+  }
   if (!model) return;
   cell::ClearanceOptions o;
   o.clearance = task.clearance;

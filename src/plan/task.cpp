@@ -77,6 +77,53 @@ bool Task::moving_ends(int which) const {
   return (which != 1 && moving(start_state)) || (which != 0 && moving(end_state));
 }
 
+std::vector<double> Task::torque_limit() const {
+  if (!torque_limits.empty()) return torque_limits;
+  std::vector<double> out;
+  for (const auto& j : robot.joints) out.push_back(j.max_torque.value_or(std::numeric_limits<double>::infinity()));
+  return out;
+}
+
+namespace {
+/// The mass properties, gravity and torque limits: finite, one limit per joint, and every waypoint holdable against
+/// gravity (a limit below g(q) at a waypoint can never be met, whatever the timing).
+void check_dynamics(const Task& t) {
+  if (!t.gravity.allFinite())
+    throw std::invalid_argument("gravity: not finite, expected a vector [m/s^2] in the base frame");
+  t.payload.validate("payload");
+  const std::size_t n = t.joints();
+  if (!t.torque_limits.empty() && t.torque_limits.size() != n)
+    throw std::invalid_argument(fmt::format("limits.torque: {} values, expected {}", t.torque_limits.size(), n));
+  for (std::size_t j = 0; j < t.torque_limits.size(); ++j)
+    if (!(t.torque_limits[j] > 0) || std::isnan(t.torque_limits[j]))
+      throw std::invalid_argument(fmt::format("limits.torque[{}]: {}, expected a number > 0 [{}]", j,
+                                              t.torque_limits[j], t.robot.joints[j].rotates() ? "N m" : "N"));
+  if (!t.checks_torque()) {
+    if (!t.torque_limits.empty())
+      throw std::invalid_argument(
+          fmt::format("limits.torque: robot '{}' has no mass properties (URDF <inertial>, DH inertial), so torques "
+                      "cannot be computed; give them or remove limits.torque",
+                      t.robot.name));
+    return;
+  }
+  const robot::Kinematics kin(t.robot);
+  const robot::Dynamics dyn(kin, t.gravity, t.payload);
+  const auto limit = t.torque_limit();
+  for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
+    const Eigen::VectorXd g =
+        dyn.gravity(Eigen::Map<const Eigen::VectorXd>(t.waypoints[k].data(), static_cast<Eigen::Index>(n)));
+    for (std::size_t j = 0; j < n; ++j)
+      if (std::abs(g[static_cast<Eigen::Index>(j)]) > limit[j])
+        throw std::invalid_argument(fmt::format(
+            "{}: joint '{}' needs {:.6g} {} to hold the arm still at {} (payload {} kg), more than its limit {:.6g}",
+            t.torque_limits.empty() ? "robot torque limit (max_torque, URDF effort)"
+                                    : fmt::format("limits.torque[{}]", j),
+            t.robot.joints[j].name, std::abs(g[static_cast<Eigen::Index>(j)]),
+            t.robot.joints[j].rotates() ? "N m" : "N", t.waypoint_key(k), t.payload.mass, limit[j]));
+  }
+}
+}  // namespace
+
 void Task::validate() const {
   try {
     check();
@@ -166,6 +213,7 @@ void Task::check() const {
         fmt::format("mode: per-joint, but method {} times every joint together; expected mode synchronized (or method "
                     "spline353 for per-joint timing)",
                     method));
+  check_dynamics(*this);
   if (!std::isfinite(clearance) || clearance < 0 || clearance > cell::kMaxClearance)
     throw std::invalid_argument(
         fmt::format("clearance is {} m, expected a number from 0 to {} m", clearance, cell::kMaxClearance));

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <boost/numeric/interval.hpp>
 #include <fmt/format.h>
+#include <boost/numeric/interval.hpp>
 
 namespace armtraj::robot {
 
@@ -14,9 +14,8 @@ namespace {
 /// Interval arithmetic without switching the rounding mode (deterministic and fast); torque_bounds widens the result
 /// by far more than the rounding of the few hundred operations (docs/method.md §16.4).
 namespace bi = boost::numeric::interval_lib;
-using Interval =
-    boost::numeric::interval<double, bi::policies<bi::save_state_nothing<bi::rounded_transc_exact<double>>,
-                                                  bi::checking_base<double>>>;
+using Interval = boost::numeric::interval<
+    double, bi::policies<bi::save_state_nothing<bi::rounded_transc_exact<double>>, bi::checking_base<double>>>;
 
 template <class S>
 struct V3 {
@@ -128,7 +127,8 @@ Dynamics::Dynamics(const Kinematics& kin, const Eigen::Vector3d& gravity, const 
     l.com = in.com;
     l.h = in.mass * in.com;
     l.inertia = in.inertia;
-    l.inertia_o = in.inertia + in.mass * (in.com.squaredNorm() * Eigen::Matrix3d::Identity() - in.com * in.com.transpose());
+    l.inertia_o =
+        in.inertia + in.mass * (in.com.squaredNorm() * Eigen::Matrix3d::Identity() - in.com * in.com.transpose());
     l.armature = j.armature;
     l.viscous = j.viscous;
     l.coulomb = j.coulomb;

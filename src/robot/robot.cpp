@@ -61,7 +61,8 @@ void Inertial::validate(const std::string& what) const {
   if (!inertia.allFinite()) bad("inertia", "is not finite, expected a tensor [kg m^2]");
   const double scale = inertia.cwiseAbs().maxCoeff();
   if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) bad("inertia", "is not symmetric");
-  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia, Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::Vector3d l =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia, Eigen::EigenvaluesOnly).eigenvalues();
   const double tol = 1e-9 * scale;
   if (l[0] < -tol)
     bad("inertia", fmt::format("has principal moment {:g}, expected positive semi-definite [kg m^2]", l[0]));
@@ -263,12 +264,12 @@ Robot paper_robot() {
 }
 
 std::vector<Inertial> paper_link_inertials(const Robot& robot) {
-  constexpr double mass[6] = {1.2, 1.0, 0.6, 0.5, 0.3, 0.1};       // assumed [kg]
+  constexpr double mass[6] = {1.2, 1.0, 0.6, 0.5, 0.3, 0.1};                // assumed [kg]
   constexpr double radius[6] = {0.030, 0.030, 0.025, 0.020, 0.020, 0.015};  // the link capsules' [m]
   std::vector<Inertial> out;
   for (std::size_t i = 0; i < robot.dof() && i < 6; ++i) {
-    const Eigen::Vector3d p = i + 1 < robot.dof() ? robot.joints[i + 1].placement.translation()
-                                                  : robot.tool.translation();
+    const Eigen::Vector3d p =
+        i + 1 < robot.dof() ? robot.joints[i + 1].placement.translation() : robot.tool.translation();
     const double l = std::max(p.norm(), 2 * radius[i]);
     const Eigen::Vector3d u = p.norm() > 1e-9 ? Eigen::Vector3d(p.normalized()) : Eigen::Vector3d::UnitZ();
     out.push_back({mass[i], 0.5 * p, cylinder_inertia(mass[i], radius[i], l, u)});

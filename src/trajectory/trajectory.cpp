@@ -96,6 +96,18 @@ double Trajectory::derivative(std::size_t j, double t, int order) const {
   return derivative_at(joints_[j].segments, s, tau, order);
 }
 
+Trajectory Trajectory::scaled_in_time(double k) const {
+  if (!(k > 0) || !std::isfinite(k)) throw std::invalid_argument("scaled_in_time: the factor must be finite and > 0");
+  std::vector<JointTrack> out = joints_;
+  for (auto& track : out)
+    for (auto& s : track.segments) {
+      double f = 1;
+      for (auto& c : s.c) c /= f, f *= k;
+      s.duration *= k;
+    }
+  return Trajectory(std::move(out));
+}
+
 Sample Trajectory::at(double t) const {
   Sample s;
   s.t = t;

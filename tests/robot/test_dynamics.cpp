@@ -3,11 +3,11 @@
 // prismatic joints — plus an energy balance along a simulated motion and the interval enclosure against samples.
 #include <gtest/gtest.h>
 
+#include <urdf_parser/urdf_parser.h>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/frames.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Cholesky>
 #include <random>
@@ -156,7 +156,8 @@ Gap compare_with_kdl(const robot::Robot& r, const KDL::Chain& chain, const robot
     const double scale = std::max(1.0, tau.data.cwiseAbs().maxCoeff());
     gap.tau = std::max(gap.tau, (ours - tau.data).cwiseAbs().maxCoeff() / scale);
     gap.mass = std::max(gap.mass, (M - H.data).cwiseAbs().maxCoeff() / std::max(1.0, H.data.cwiseAbs().maxCoeff()));
-    gap.gravity = std::max(gap.gravity, (og - kg.data).cwiseAbs().maxCoeff() / std::max(1.0, kg.data.cwiseAbs().maxCoeff()));
+    gap.gravity =
+        std::max(gap.gravity, (og - kg.data).cwiseAbs().maxCoeff() / std::max(1.0, kg.data.cwiseAbs().maxCoeff()));
     gap.coriolis =
         std::max(gap.coriolis, (oc - kc.data).cwiseAbs().maxCoeff() / std::max(1.0, kc.data.cwiseAbs().maxCoeff()));
     // Symmetric positive definite.
@@ -274,8 +275,8 @@ TEST(Dynamics, ForwardSimulationConservesEnergyUpToTheAppliedWork) {
   const double h = 1e-4;
   double t = 0;
   for (int k = 0; k < 5000; ++k, t += h) {  // 0.5 s of classical Runge–Kutta
-    const Eigen::VectorXd k1 = deriv(t, x), k2 = deriv(t + h / 2, x + h / 2 * k1), k3 = deriv(t + h / 2, x + h / 2 * k2),
-                          k4 = deriv(t + h, x + h * k3);
+    const Eigen::VectorXd k1 = deriv(t, x), k2 = deriv(t + h / 2, x + h / 2 * k1),
+                          k3 = deriv(t + h / 2, x + h / 2 * k2), k4 = deriv(t + h, x + h * k3);
     x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   const double e1 = energy(kin, dyn, payload, x.head(n), x.segment(n, n));

@@ -16,6 +16,7 @@
 #include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/program.hpp"
 #include "armtraj/plan/task.hpp"
+#include "armtraj/plan/torque.hpp"
 #include "armtraj/scheme/scheme.hpp"
 #include "armtraj/trajectory/trajectory.hpp"
 
@@ -65,6 +66,14 @@ struct MethodResult {
   /// A motion program's certificate (tasks with stops, dwells, zones or LIN moves): per waypoint the pass instant and
   /// deviation, per LIN move its line deviation and peak TCP speed; within_limits includes program->within.
   std::optional<ProgramReport> program;
+  /// The torque certificate (robots with mass properties): peaks, certified bounds, limits; within_limits includes
+  /// torque->within.
+  std::optional<TorqueReport> torque;
+  /// The uniform slow-down applied to bring the method's trajectory within its torque limits (1: none needed; task
+  /// key torque_policy); the trajectory, durations and peaks are those after it.
+  double torque_slowdown = 1;
+  /// τ at each control sample [N·m or N] (robots with mass properties; empty otherwise).
+  std::vector<std::vector<double>> torques;
   double path_length_m = 0;                      ///< end-effector path length from FK at the control samples [m]
   std::vector<trajectory::Sample> samples;       ///< the trajectory at the task's control period
   std::vector<std::array<double, 3>> tool_path;  ///< end-effector origin at each sample [m]

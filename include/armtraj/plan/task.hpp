@@ -13,6 +13,7 @@
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/lin_move.hpp"
 #include "armtraj/robot/configuration.hpp"
+#include "armtraj/robot/dynamics.hpp"
 #include "armtraj/robot/robot.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
 
@@ -121,8 +122,23 @@ struct Task {
   std::vector<WaypointSpec> program;
   /// Limits of the tool centre point on LIN moves (task key tcp_limits).
   TcpLimits tcp_limits;
+  /// The body the tool holds (task key payload: mass [kg], com [m] and inertia about it [kg·m²] in the end-effector
+  /// frame; Python the same); zero mass = none.
+  robot::Inertial payload;
+  /// Gravitational acceleration in the base frame [m/s²] (task key gravity).
+  Eigen::Vector3d gravity = robot::kStandardGravity;
+  /// Per joint torque limit [N·m, or N for a prismatic joint] (task key limits.torque; Python the same); empty = the
+  /// robot's max_torque (URDF effort). Checked on every result when the robot has mass properties.
+  std::vector<double> torque_limits;
+  /// A result whose certified torque exceeds a limit is slowed down uniformly until it is within (true, default;
+  /// task key torque_policy: slow_down), or only reported (false; torque_policy: report).
+  bool torque_slow_down = true;
 
   [[nodiscard]] std::size_t joints() const { return robot.dof(); }
+  /// Per joint the torque limit in force [N·m or N]: torque_limits, else the robot's max_torque; +∞ where none.
+  [[nodiscard]] std::vector<double> torque_limit() const;
+  /// True when every result's torque is certified: the robot has mass properties.
+  [[nodiscard]] bool checks_torque() const { return robot.has_dynamics(); }
   /// True when a waypoint stops, dwells, flies by or is reached by a LIN move.
   [[nodiscard]] bool has_program() const;
   /// The program entry of waypoint k (the default when the task has none).

@@ -1,6 +1,7 @@
 #pragma once
 /// @file dynamics.hpp
-/// Rigid-body dynamics of a serial arm with a fixed base: τ = M(q)q̈ + C(q, q̇)q̇ + g(q) + friction (docs/method.md §16).
+/// Rigid-body dynamics of a serial arm with a fixed base: τ = M(q)q̈ + C(q, q̇)q̇ + g(q) + friction
+/// (docs/method.md §16).
 /// Inverse dynamics by the recursive Newton–Euler algorithm (eq. 16.1–16.4), the mass matrix by composite rigid
 /// bodies (eq. 16.5), both without allocation for up to kStackJoints joints, and a certified enclosure of τ over boxes
 /// of states by the same recursion in interval arithmetic (eq. 16.6). SI units: N·m (revolute), N (prismatic).
@@ -54,8 +55,8 @@ class Dynamics {
   /// Viscous and Coulomb friction at q̇ (sign(0) = 0).
   [[nodiscard]] Eigen::VectorXd friction(const Eigen::VectorXd& qd) const;
 
-  /// An enclosure [lo, hi] of τ_i(q, q̇, q̈) over every state in the boxes (eq. 16.6): interval Newton–Euler, widened
-  /// by 1e-9 relative for rounding. Coulomb friction contributes [−F, F] where the velocity box holds 0.
+  /// An enclosure [lo, hi] of τ_i(q, q̇, q̈) over every state in the boxes (eq. 16.6): interval Newton–Euler,
+  /// widened by 1e-9 relative for rounding. Coulomb friction contributes [−F, F] where the velocity box holds 0.
   void torque_bounds(JointBox q, JointBox qd, JointBox qdd, double* lo, double* hi) const;
 
  private:
@@ -63,11 +64,11 @@ class Dynamics {
     Eigen::Matrix3d R;  ///< parent internal frame → this joint's internal frame before the motion
     Eigen::Vector3d p;  ///< origin in the parent internal frame [m]
     bool prismatic = false;
-    double mass = 0;           ///< [kg]
-    Eigen::Vector3d com;       ///< in the internal frame [m]
-    Eigen::Vector3d h;         ///< first moment mass·com [kg·m]
-    Eigen::Matrix3d inertia;   ///< about the centre of mass, internal axes [kg·m²]
-    Eigen::Matrix3d inertia_o; ///< about the frame origin, internal axes [kg·m²]
+    double mass = 0;            ///< [kg]
+    Eigen::Vector3d com;        ///< in the internal frame [m]
+    Eigen::Vector3d h;          ///< first moment mass·com [kg·m]
+    Eigen::Matrix3d inertia;    ///< about the centre of mass, internal axes [kg·m²]
+    Eigen::Matrix3d inertia_o;  ///< about the frame origin, internal axes [kg·m²]
     double armature = 0, viscous = 0, coulomb = 0;
   };
   template <class S>

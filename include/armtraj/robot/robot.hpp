@@ -46,9 +46,9 @@ struct DhTable {
 
 /// The mass properties of one rigid body (URDF <inertial>), in the frame it is fixed to. SI units.
 struct Inertial {
-  double mass = 0.0;                                     ///< [kg], ≥ 0
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();         ///< centre of mass in the frame [m]
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();     ///< about the centre of mass, frame axes [kg·m²]
+  double mass = 0.0;                                  ///< [kg], ≥ 0
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< centre of mass in the frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the centre of mass, frame axes [kg·m²]
 
   /// Throws std::invalid_argument naming `what` and the field: a mass that is negative or not finite, a centre of
   /// mass that is not finite, an inertia that is not finite, not symmetric, not positive semi-definite, or whose
@@ -149,8 +149,8 @@ std::vector<Body> link_capsules(const Robot& robot, const std::vector<double>& r
 
 /// The paper's 6-axis casting-sorting arm: Table 1 read as standard DH (see docs/decisions.md,
 /// errata item 5), Table 2 ranges, velocity and acceleration limits. Its mass properties and torque limits are
-/// assumed (the paper gives none; docs/method.md §16, paper_link_inertials). Its links are capsules of assumed radii (the
-/// paper gives no geometry; link_capsules): 40 mm base, 30 mm shoulder and upper arm, 25 mm forearm, 20 mm wrist,
+/// assumed (the paper gives none; docs/method.md §16, paper_link_inertials). Its links are capsules of assumed radii
+/// (the paper gives no geometry; link_capsules): 40 mm base, 30 mm shoulder and upper arm, 25 mm forearm, 20 mm wrist,
 /// 15 mm flange.
 Robot paper_robot();
 

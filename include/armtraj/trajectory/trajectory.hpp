@@ -43,10 +43,15 @@ class Trajectory {
   /// The ends of every polynomial piece of every joint, 0 and duration() included, sorted, without repeats
   /// (closer than 1e-12 s): a cubic Hermite interpolation through the states there is exact for cubic pieces.
   [[nodiscard]] std::vector<double> knots() const;
+  /// The same motion k times slower (k > 0): q_k(t) = q(t/k), each coefficient c_i divided by k^i and each duration
+  /// multiplied by k, so velocities shrink by k, accelerations by k², jerks by k³.
+  [[nodiscard]] Trajectory scaled_in_time(double k) const;
+
+  /// Joint j's segment at t and the time into it [s], by binary search over its segment ends (as JointTrack::at; at
+  /// a boundary the earlier segment); nullptr after the last segment, where the joint holds its final position.
+  [[nodiscard]] std::pair<const Segment*, double> locate(std::size_t j, double t) const;
 
  private:
-  /// Joint j's segment at t and the time into it, by binary search over its segment ends (as JointTrack::at).
-  [[nodiscard]] std::pair<const Segment*, double> locate(std::size_t j, double t) const;
   std::vector<JointTrack> joints_;
   std::vector<std::vector<double>> ends_;  ///< per joint, the cumulative end of each segment [s]
   double duration_ = 0;

@@ -39,6 +39,7 @@ std::string limit_violation(const plan::MethodResult& r, const std::vector<traje
                                  util::name_of(c.status), c.a, c.b, c.min_distance, c.time, c.clearance));
   }
   if (r.program && !r.program->within) what.push_back("motion program: " + r.program->violation);
+  if (r.torque && !r.torque->within) what.push_back("torque: " + r.torque->violation);
   if (what.empty() && !r.within_limits) what.push_back("the exact limit check failed");
   if (what.empty()) return {};
   std::string s = "WARNING: this trajectory violates a limit: ";

@@ -67,6 +67,26 @@ nlohmann::json program_json(const plan::ProgramReport& p, const plan::Task& t) {
           {"violation", p.violation.empty() ? nlohmann::json(nullptr) : nlohmann::json(p.violation)}};
 }
 
+/// A result's torque certificate (plan/torque.hpp): N·m (N for prismatic joints), s.
+nlohmann::json torque_json(const plan::TorqueReport& q, const plan::Task& t) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (std::size_t k = 0; k < q.joints.size(); ++k) {
+    const auto& x = q.joints[k];
+    joints.push_back({{"joint", t.robot.joints[k].name},
+                      {"unit", t.robot.joints[k].rotates() ? "N m" : "N"},
+                      {"limit", num(x.limit)},
+                      {"peak", x.peak},
+                      {"peak_time_s", x.peak_time},
+                      {"certified_bound", x.bound},
+                      {"ratio", std::isfinite(x.limit) ? num(x.bound / x.limit) : nlohmann::json(nullptr)}});
+  }
+  return {{"joints", joints},
+          {"within", q.within},
+          {"violation", q.violation.empty() ? nlohmann::json(nullptr) : nlohmann::json(q.violation)},
+          {"boxes", q.boxes},
+          {"sample_step_s", q.sample_step}};
+}
+
 /// One result; `jerk_bound` is the jerk-aware lower bound of the cycle under the effective limits [s].
 nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, double jerk_bound) {
   nlohmann::json j;
@@ -88,6 +108,10 @@ nlohmann::json result_json(const plan::MethodResult& r, const plan::Task& t, dou
   j["within_limits"] = r.within_limits;
   j["path_length_m"] = r.path_length_m;
   if (r.clearance) j["clearance"] = clearance_json(*r.clearance);
+  if (r.torque) {
+    j["torque"] = torque_json(*r.torque, t);
+    j["torque"]["slowdown"] = r.torque_slowdown;
+  }
   if (r.program) {
     j["program"] = program_json(*r.program, t);
     j["program"]["zone_gain_s"] = num(r.program->exact_cycle - r.total_time);
@@ -156,6 +180,20 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
   }
   if (const auto* s = scheme::find_scheme(t.method); s && s->no_wind_up)
     j["wind_up"] = t.allow_wind_up ? "allow" : "forbid";
+  if (t.checks_torque()) {
+    const auto& p = t.payload;
+    j["dynamics"] = {
+        {"gravity_m_s2", {t.gravity.x(), t.gravity.y(), t.gravity.z()}},
+        {"payload",
+         {{"mass_kg", p.mass},
+          {"com_m", {p.com.x(), p.com.y(), p.com.z()}},
+          {"inertia_kg_m2",
+           {p.inertia(0, 0), p.inertia(0, 1), p.inertia(0, 2), p.inertia(1, 1), p.inertia(1, 2), p.inertia(2, 2)}}}}};
+    nlohmann::json lim = nlohmann::json::array();
+    for (const double l : t.torque_limit()) lim.push_back(num(l));
+    j["dynamics"]["torque_limits"] = lim;
+    j["dynamics"]["torque_policy"] = t.torque_slow_down ? "slow_down" : "report";
+  }
   if (!t.start_state.empty()) j["start_state"] = t.start_state;  // per joint [velocity, acceleration]
   if (!t.end_state.empty()) j["end_state"] = t.end_state;
   if (!t.cartesian.empty()) {
