@@ -4,6 +4,7 @@
 ///
 ///   robot::Robot            a serial arm (DH), robot::paper_robot(); io::load_robot(path)
 ///   robot::Kinematics       forward kinematics, Jacobian; analytic_ik / numeric_ik (robot/inverse_kinematics.hpp)
+///   robot::Dynamics         inverse dynamics, mass matrix, gravity [N·m]; plan::certify_torque over a trajectory
 ///   plan::Task              the problem: robot, waypoints, limits, method, optimizers, seed — validate() names
 ///                           the bad field; plan::paper_task(); io::load_task(path)
 ///   plan::run_plan(task)    the algorithm: PlanOutput with one MethodResult per optimizer (or per scheme with its
@@ -26,6 +27,8 @@
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/plan/task.hpp"
+#include "armtraj/plan/torque.hpp"
+#include "armtraj/robot/dynamics.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/robot/kinematics.hpp"
 #include "armtraj/robot/robot.hpp"

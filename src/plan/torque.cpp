@@ -10,9 +10,9 @@
 namespace armtraj::plan {
 
 namespace {
-/// Joint j's position, velocity and acceleration over [t − r, t + r] (inside one of its segments or its hold), as
-/// centre ± radius: the Taylor expansion of the segment's polynomial at t, exact for degree ≤ 5, each term bounded by
-/// its magnitude at r (eq. 16.7).
+/// Joint j's position, velocity and acceleration over [t − r, t + r] (inside one of its segments or its hold),
+/// as centre ± radius: the Taylor expansion of the segment's polynomial at t, exact for degree ≤ 5, each term
+/// bounded by its magnitude at r (eq. 16.7).
 struct StateBox {
   std::array<double, 3> centre{}, radius{};
 };

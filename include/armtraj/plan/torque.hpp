@@ -44,8 +44,8 @@ struct TorqueOptions {
   std::vector<bool> prismatic;     ///< per joint: force in N rather than torque in N·m (default: all revolute)
 };
 
-/// Certifies |τ_j(t)| ≤ limits[j] over t ∈ [0, traj.duration()] (limits: one per joint, +∞ = none); phases sorted by
-/// `from`, the first from 0. Throws std::invalid_argument for a wrong count or no phase.
+/// Certifies |τ_j(t)| ≤ limits[j] over t ∈ [0, traj.duration()] (limits: one per joint, +∞ = none);
+/// phases sorted by `from`, the first from 0. Throws std::invalid_argument for a wrong count or no phase.
 TorqueReport certify_torque(const std::vector<TorquePhase>& phases, const trajectory::Trajectory& traj,
                             const std::vector<double>& limits, const TorqueOptions& options = {});
 
