@@ -9,6 +9,7 @@
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/frames.hpp>
 
+#include <fmt/format.h>
 #include <Eigen/Cholesky>
 #include <random>
 
@@ -103,7 +104,7 @@ robot::Robot random_chain(std::mt19937& rng, std::size_t n) {
   r.name = "random";
   for (std::size_t i = 0; i < n; ++i) {
     robot::Joint j;
-    j.name = "j" + std::to_string(i);
+    j.name = fmt::format("j{}", i);
     j.type = u(rng) > 0.6 ? robot::JointType::Prismatic : robot::JointType::Revolute;
     j.lower = -2;
     j.upper = 2;
