@@ -88,8 +88,10 @@ namespace {
 /// The mass properties, gravity and torque limits: finite, one limit per joint, and every waypoint holdable against
 /// gravity (a limit below g(q) at a waypoint can never be met, whatever the timing).
 void check_dynamics(const Task& t) {
-  if (!t.gravity.allFinite())
-    throw std::invalid_argument("gravity: not finite, expected a vector [m/s^2] in the base frame");
+  if (!t.gravity.allFinite() || t.gravity.norm() > 1e3)
+    throw std::invalid_argument(
+        fmt::format("gravity: [{}, {}, {}], expected a finite vector of at most 1000 m/s^2 in the base frame",
+                    t.gravity.x(), t.gravity.y(), t.gravity.z()));
   t.payload.validate("payload");
   const std::size_t n = t.joints();
   if (!t.torque_limits.empty() && t.torque_limits.size() != n)

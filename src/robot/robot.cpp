@@ -52,13 +52,21 @@ std::pair<Frame, Frame> dh_split(DhConvention c, bool prismatic, const DhParamet
 }
 }  // namespace
 
+/// Heaviest body Inertial::validate() accepts [kg]: beyond it a mass is in the wrong unit (and torques stay far from
+/// overflow).
+constexpr double kMaxMass = 1e6;
+
 void Inertial::validate(const std::string& what) const {
   const auto bad = [&](const char* field, const std::string& expected) {
     throw std::invalid_argument(fmt::format("{}: field '{}' {}", what, field, expected));
   };
   if (!std::isfinite(mass) || mass < 0) bad("mass", fmt::format("is {}, expected a finite number >= 0 [kg]", mass));
-  if (!com.allFinite()) bad("com", "is not finite, expected a point [m]");
-  if (!inertia.allFinite()) bad("inertia", "is not finite, expected a tensor [kg m^2]");
+  if (mass > kMaxMass)
+    bad("mass", fmt::format("is {:g}, expected at most {:g} kg (a mass in the wrong unit?)", mass, kMaxMass));
+  if (!com.allFinite() || com.norm() > kMaxReach)
+    bad("com", fmt::format("is not a finite point within {:g} m, expected a point [m]", kMaxReach));
+  if (!inertia.allFinite() || inertia.cwiseAbs().maxCoeff() > kMaxMass * kMaxReach * kMaxReach)
+    bad("inertia", "is not finite (or beyond any arm), expected a tensor [kg m^2]");
   const double scale = inertia.cwiseAbs().maxCoeff();
   if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) bad("inertia", "is not symmetric");
   const Eigen::Vector3d l =

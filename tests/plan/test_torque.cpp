@@ -83,9 +83,16 @@ TEST(Torque, CertifiedBoundIsAboveEveryDenseSampleAndAgreesWithIt) {
         EXPECT_LE(r->torque->joints[j].bound, 1.05 * dense[j] + 0.02 * scale) << "task " << k << " joint " << j;
         limits[j] = dense[j] * (0.97 + 0.06 * std::uniform_real_distribution<double>(0, 1)(rng));
       }
+      limits[static_cast<std::size_t>(k) % 6] = 0.98 * dense[static_cast<std::size_t>(k) % 6];  // one joint surely over
       // Re-certify under limits around the peaks: "within" must never hide a dense sample over a limit, and a dense
       // sample over a limit must make it fail.
       const std::vector<plan::TorquePhase> phases{{0.0, &dyn}};
+      // Limits 1 % above the certified bounds: proven within, with no sample over them.
+      std::vector<double> roomy(6);
+      for (std::size_t j = 0; j < 6; ++j) roomy[j] = 1.01 * r->torque->joints[j].bound + 1e-12;
+      const auto proven = plan::certify_torque(phases, r->trajectory, roomy);
+      EXPECT_TRUE(proven.within) << "task " << k << ": " << proven.violation;
+      ++within;
       const auto rep = plan::certify_torque(phases, r->trajectory, limits);
       bool dense_over = false;
       for (std::size_t j = 0; j < 6; ++j) dense_over = dense_over || dense[j] > limits[j];
@@ -93,8 +100,6 @@ TEST(Torque, CertifiedBoundIsAboveEveryDenseSampleAndAgreesWithIt) {
         EXPECT_FALSE(rep.within) << "task " << k;
         EXPECT_FALSE(rep.violation.empty());
         ++over;
-      } else if (rep.within) {
-        ++within;
       }
     }
   }
