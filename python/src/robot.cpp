@@ -47,47 +47,6 @@ py::array_t<double> vector_array(const Eigen::VectorXd& v) {
   return a;
 }
 
-/// f(q) for q of shape (dof,) → shape `one`, or (K, dof) → (K, *one), filled row by row.
-template <class F>
-py::array_t<double> per_configuration(const robot::Kinematics& k, const Array& q, std::vector<py::ssize_t> one,
-                                      const F& f) {
-  if (q.ndim() != 1 && q.ndim() != 2) throw py::value_error("q: expected shape (dof,) or (K, dof)");
-  const bool batch = q.ndim() == 2;
-  const py::ssize_t K = batch ? q.shape(0) : 1, n = q.shape(batch ? 1 : 0);
-  std::vector<py::ssize_t> shape = one;
-  if (batch) shape.insert(shape.begin(), K);
-  auto out = new_array(shape);
-  py::ssize_t size = 1;
-  for (auto s : one) size *= s;
-  for (py::ssize_t i = 0; i < K; ++i) {
-    const auto qi = joint_vector(k, q.data() + i * n, static_cast<std::size_t>(n), "q");
-    const Eigen::MatrixXd m = f(qi);  // row-major copy below
-    for (Eigen::Index r = 0; r < m.rows(); ++r)
-      for (Eigen::Index c = 0; c < m.cols(); ++c) out.mutable_data()[i * size + r * m.cols() + c] = m(r, c);
-  }
-  return out;
-}
-
-/// Every IK solution of `pose` inside the ranges (analytic for a spherical wrist, else every one the multi-start
-/// numeric solver finds), sorted by joint distance to `near` (default zeros).
-std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const Array& pose, const std::optional<Array>& near) {
-  const auto T = frame(pose);
-  robot::JointVector start = robot::JointVector::Zero(static_cast<Eigen::Index>(kin.dof()));
-  if (near) {
-    if (near->ndim() != 1) throw py::value_error("near: expected shape (dof,)");
-    start = joint_vector(kin, near->data(), static_cast<std::size_t>(near->size()), "near");
-  }
-  std::vector<robot::IkSolution> sols;
-  {
-    py::gil_scoped_release release;
-    sols = robot::inverse_kinematics(kin, T, start);
-  }
-  std::erase_if(sols, [](const auto& s) { return !s.within_limits; });
-  std::vector<py::array_t<double>> out;
-  for (const auto& s : sols) out.push_back(vector_array(s.q));
-  return out;
-}
-
 /// τ, M or g for one state (shape (dof,)) or a batch (K, dof): `f(q, qd, qdd)` gives the per-state matrix.
 template <class F>
 py::array_t<double> per_state(const robot::Kinematics& k, const Array& q, const Array* qd, const Array* qdd,
@@ -112,6 +71,34 @@ py::array_t<double> per_state(const robot::Kinematics& k, const Array& q, const 
     for (Eigen::Index r = 0; r < m.rows(); ++r)
       for (Eigen::Index c = 0; c < m.cols(); ++c) out.mutable_data()[i * size + r * m.cols() + c] = m(r, c);
   }
+  return out;
+}
+
+/// f(q) for q of shape (dof,) → shape `one`, or (K, dof) → (K, *one), filled row by row.
+template <class F>
+py::array_t<double> per_configuration(const robot::Kinematics& k, const Array& q, std::vector<py::ssize_t> one,
+                                      const F& f) {
+  return per_state(k, q, nullptr, nullptr, std::move(one),
+                   [&](const auto& qi, const auto&, const auto&) { return f(qi); });
+}
+
+/// Every IK solution of `pose` inside the ranges (analytic for a spherical wrist, else every one the multi-start
+/// numeric solver finds), sorted by joint distance to `near` (default zeros).
+std::vector<py::array_t<double>> ik(const robot::Kinematics& kin, const Array& pose, const std::optional<Array>& near) {
+  const auto T = frame(pose);
+  robot::JointVector start = robot::JointVector::Zero(static_cast<Eigen::Index>(kin.dof()));
+  if (near) {
+    if (near->ndim() != 1) throw py::value_error("near: expected shape (dof,)");
+    start = joint_vector(kin, near->data(), static_cast<std::size_t>(near->size()), "near");
+  }
+  std::vector<robot::IkSolution> sols;
+  {
+    py::gil_scoped_release release;
+    sols = robot::inverse_kinematics(kin, T, start);
+  }
+  std::erase_if(sols, [](const auto& s) { return !s.within_limits; });
+  std::vector<py::array_t<double>> out;
+  for (const auto& s : sols) out.push_back(vector_array(s.q));
   return out;
 }
 

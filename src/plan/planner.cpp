@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -206,10 +207,7 @@ std::array<double, 2> held_span(const MethodResult& r, std::size_t from, std::si
 
 /// The torque certificate (§16.4); with torque_policy slow_down a violating result (without a motion program, whose
 /// instants the program certificate fixed) is slowed down uniformly until it is certified within (eq. 16.8).
-void certify_torques(const Task& task, MethodResult& r) {
-  const robot::Kinematics kin(task.robot);
-  const robot::Dynamics dyn(kin, task.gravity, task.payload);
-  const std::vector<TorquePhase> phases{{0.0, &dyn}};
+void certify_torques(const Task& task, const std::vector<TorquePhase>& phases, MethodResult& r) {
   TorqueOptions o;
   for (const auto& j : task.robot.joints) o.names.push_back(j.name), o.prismatic.push_back(!j.rotates());
   r.torque = certify_torque(phases, r.trajectory, task.torque_limit(), o);
@@ -235,16 +233,20 @@ void certify_torques(const Task& task, MethodResult& r) {
 void finish(const Task& task, const PlanOutput& out, MethodResult& r, const std::string& who,
             const cell::CollisionModel* model) {
   r.lower_bound = out.bound.cycle;
-  if (task.checks_torque()) certify_torques(task, r);
+  std::optional<robot::Kinematics> kin;
+  std::optional<robot::Dynamics> dyn;
+  std::vector<TorquePhase> phases;
+  if (task.checks_torque()) {
+    kin.emplace(task.robot);
+    dyn.emplace(*kin, task.gravity, task.payload);
+    phases = {{0.0, &*dyn}};
+    certify_torques(task, phases, r);
+  }
   check_sample_count(task, r.trajectory, who);
   r.samples = r.trajectory.sample(task.control_period);
   r.tool_path = tool_path(task.robot, r.samples);
   r.path_length_m = length(r.tool_path);
-  if (r.torque) {
-    const robot::Kinematics kin(task.robot);
-    const robot::Dynamics dyn(kin, task.gravity, task.payload);
-    r.torques = sample_torques({{0.0, &dyn}}, r.samples);
-  }
+  if (r.torque) r.torques = sample_torques(phases, r.samples);
   if (!model) return;
   cell::ClearanceOptions o;
   o.clearance = task.clearance;

@@ -54,7 +54,7 @@ class Certifier {
   Certifier(const std::vector<TorquePhase>& phases, const trajectory::Trajectory& traj, const std::vector<double>& lim,
             const TorqueOptions& o, TorqueReport& rep)
       : phases_(phases), traj_(traj), limits_(lim), options_(o), rep_(rep), n_(lim.size()) {
-    for (auto* v : {&qlo_, &qhi_, &vlo_, &vhi_, &alo_, &ahi_, &tlo_, &thi_}) v->resize(n_);
+    for (auto* v : {&qlo_, &qhi_, &vlo_, &vhi_, &alo_, &ahi_, &tlo_, &thi_, &tau_}) v->resize(n_);
   }
 
   void box(double a, double b, int depth) {
@@ -89,9 +89,7 @@ class Certifier {
 
   /// A point sample: the peaks, and a violation when over a limit.
   void sample(double t) {
-    const auto s = traj_.at(t);
-    std::vector<double> tau(n_);
-    phase_at(phases_, t).inverse_dynamics(s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+    const auto& tau = torque_at(t);
     for (std::size_t j = 0; j < n_; ++j) {
       auto& J = rep_.joints[j];
       if (std::abs(tau[j]) > J.peak) J.peak = std::abs(tau[j]), J.peak_time = t;
@@ -100,15 +98,19 @@ class Certifier {
   }
 
  private:
+  /// τ at time t under its phase's model (into tau_, reused).
+  const std::vector<double>& torque_at(double t) {
+    const auto s = traj_.at(t);
+    phase_at(phases_, t).inverse_dynamics(s.q.data(), s.qd.data(), s.qdd.data(), tau_.data());
+    return tau_;
+  }
   void record_bounds() {
     for (std::size_t j = 0; j < n_; ++j)
       rep_.joints[j].bound = std::max(rep_.joints[j].bound, std::max(-tlo_[j], thi_[j]));
   }
   /// True (and recorded) when joint j's torque at t is over its limit.
   bool centre_over(std::size_t j, double t) {
-    const auto s = traj_.at(t);
-    std::vector<double> tau(n_);
-    phase_at(phases_, t).inverse_dynamics(s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+    const auto& tau = torque_at(t);
     if (!(std::abs(tau[j]) > limits_[j])) return false;
     over(j, t, std::abs(tau[j]), true);
     return true;
@@ -135,7 +137,7 @@ class Certifier {
   const TorqueOptions& options_;
   TorqueReport& rep_;
   std::size_t n_;
-  std::vector<double> qlo_, qhi_, vlo_, vhi_, alo_, ahi_, tlo_, thi_;
+  std::vector<double> qlo_, qhi_, vlo_, vhi_, alo_, ahi_, tlo_, thi_, tau_;
   bool worst_sampled_ = false;
   double worst_ratio_ = 0;
 };

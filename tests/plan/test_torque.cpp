@@ -35,6 +35,15 @@ robot::Inertial random_payload(std::mt19937& rng, double max_mass) {
   return p;
 }
 
+/// The paper task with one small optimizer run (the torque figures, not the optimum, are under test).
+plan::Task quick_paper_task() {
+  plan::Task t = plan::paper_task();
+  t.optimizers = {"gkso"};
+  t.settings.population = 10;
+  t.settings.iterations = 10;
+  return t;
+}
+
 plan::Task random_ur5e_task(std::mt19937& rng) {
   plan::Task t = plan::paper_task();
   t = plan::with_robot(t, io::load_urdf(std::string(ARMTRAJ_SOURCE_DIR) + "/examples/robots/ur5e.urdf"));
@@ -108,10 +117,7 @@ TEST(Torque, CertifiedBoundIsAboveEveryDenseSampleAndAgreesWithIt) {
 }
 
 TEST(Torque, PlannerReportsAViolationNamingTheJoint) {
-  plan::Task t = plan::paper_task();
-  t.optimizers = {"gkso"};
-  t.settings.population = 10;
-  t.settings.iterations = 10;
+  plan::Task t = quick_paper_task();
   const auto free = plan::run_plan(t);
   const auto& peaks = free.results.front().torque->joints;
   // Joint 2 limited to 90 % of its sampled peak, but above what holding the arm needs at the waypoints.
@@ -147,10 +153,7 @@ TEST(Torque, ALimitThatCannotHoldTheArmIsAnInputError) {
 }
 
 TEST(Torque, PhasesSwitchTheModelAtTheirStart) {
-  plan::Task t = plan::paper_task();
-  t.optimizers = {"gkso"};
-  t.settings.population = 10;
-  t.settings.iterations = 10;
+  plan::Task t = quick_paper_task();
   const auto out = plan::run_plan(t);
   const auto& traj = out.results.front().trajectory;
   const robot::Kinematics kin(t.robot);
