@@ -15,6 +15,7 @@
 #include "armtraj/robot/dynamics.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/scheme/scheme.hpp"
+#include "armtraj/scheme/topp.hpp"
 #include "armtraj/trajectory/jerk_profile.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
 
@@ -319,6 +320,54 @@ static void BM_CertifyTorque(benchmark::State& st) {
   st.counters["boxes"] = static_cast<double>(boxes);
 }
 BENCHMARK(BM_CertifyTorque)->Unit(benchmark::kMillisecond);
+
+/// The topp method's grid solution on the paper path with 1,000 stages (range(0) = 1: with the torque limits of the
+/// paper arm and a 2.5-kg payload): the path, its torque coefficients (three recursions per grid point), the backward
+/// reachability pass and the forward pass. BM_ToppSolve adds the quintics, the exact checks and the torque
+/// certificate of the result (everything plan_own does).
+scheme::Input topp_input(const plan::Task& t, const robot::Dynamics* dyn) {
+  auto in = plan::scheme_input(t, {}, plan::effective_limits(t));
+  if (dyn) in.model.dynamics = dyn, in.model.torque_limits = t.torque_limit();
+  return in;
+}
+plan::Task topp_task() {
+  auto t = paper();
+  t.payload.mass = 2.5;
+  t.payload.inertia = robot::cylinder_inertia(2.5, 0.04, 0.1, Eigen::Vector3d::UnitZ());
+  return t;
+}
+static void BM_Topp(benchmark::State& st) {
+  const auto t = topp_task();
+  const robot::Kinematics kin(t.robot);
+  const robot::Dynamics dyn(kin, t.gravity, t.payload);
+  const auto in = topp_input(t, st.range(0) ? &dyn : nullptr);
+  double cycle = 0;
+  for (auto _ : st) {
+    const scheme::Topp topp(in);
+    cycle = topp.profile().duration;
+    benchmark::DoNotOptimize(cycle);
+  }
+  st.counters["cycle_s"] = cycle;
+}
+BENCHMARK(BM_Topp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+static void BM_ToppSolve(benchmark::State& st) {
+  const auto t = topp_task();
+  const robot::Kinematics kin(t.robot);
+  const robot::Dynamics dyn(kin, t.gravity, t.payload);
+  auto in = topp_input(t, &dyn);
+  const std::vector<plan::TorquePhase> phases{{0.0, &dyn}};
+  in.model.violations = [&](const trajectory::Trajectory& traj, const std::vector<double>&) {
+    return plan::certify_torque(phases, traj, in.model.torque_limits).spans;
+  };
+  double cycle = 0;
+  for (auto _ : st) {
+    cycle = scheme::Topp(in).solve({}).trajectory.duration();
+    benchmark::DoNotOptimize(cycle);
+  }
+  st.counters["cycle_s"] = cycle;
+}
+BENCHMARK(BM_ToppSolve)->Unit(benchmark::kMillisecond);
 
 /// Every solution of one UR5e pose by the multi-start numeric solver (default options: ≤ 97 starts, patience 48).
 static void BM_NumericIK(benchmark::State& st) {

@@ -33,7 +33,8 @@ armtraj_test(test_plan plan/test_planner.cpp plan/test_cell_task.cpp plan/test_l
 armtraj_test(test_geometry geometry/test_distance.cpp)
 armtraj_test(test_cell cell/test_clearance.cpp)
 armtraj_test(test_experiment experiment/test_experiment.cpp)
-armtraj_test(test_scheme scheme/test_bspline.cpp scheme/test_registry.cpp scheme/test_stop.cpp scheme/test_smooth.cpp)
+armtraj_test(test_scheme scheme/test_bspline.cpp scheme/test_registry.cpp scheme/test_stop.cpp scheme/test_smooth.cpp
+             scheme/test_topp.cpp)
 armtraj_test(test_io io/test_parsers.cpp io/test_urdf_file.cpp io/test_writers.cpp)
 target_link_libraries(test_io PRIVATE urdfdom::urdfdom_model)  # the KDL oracle reads the URDF itself
 
@@ -64,6 +65,13 @@ if(NOT ARMTRAJ_SANITIZE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak/output_folders.sh 40 10 $<TARGET_FILE:armtraj_cli>)
   set_tests_properties(Soak.OutputFoldersShort PROPERTIES TIMEOUT 900)
 endif()
+
+# The long run of the torque study over every method (`make soak`, not a ctest).
+add_executable(armtraj_soak_torque soak/torque_soak.cpp)
+target_link_libraries(armtraj_soak_torque PRIVATE armtraj::armtraj fmt::fmt)
+target_include_directories(armtraj_soak_torque PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(armtraj_soak_torque PRIVATE ${ARMTRAJ_WARNINGS} -Wno-conversion)
+target_compile_definitions(armtraj_soak_torque PRIVATE ARMTRAJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The long run of the state-to-state solver (`make soak`, not a ctest).
 add_executable(armtraj_soak_jerk soak/jerk_profile_soak.cpp)

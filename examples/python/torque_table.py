@@ -13,8 +13,12 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def task(which, method):
     t = armtraj.Task.paper() if which == "paper" else armtraj.Task.from_file(ROOT / "examples" / "ur5e_task.yaml")
+    if method == "topp" and which == "ur5e":
+        # topp has no jerk limit and refuses a task with one: the same task without the jerk limit.
+        L = t.limits
+        t = armtraj.Task(t.robot, t.waypoints, L["velocity"], L["acceleration"], method="topp")
     t.method = method
-    if method == "smooth":
+    if method in ("smooth", "topp"):
         t.optimizers = []
     return t
 
@@ -22,7 +26,7 @@ def task(which, method):
 for which in ("paper", "ur5e"):
     for mass in (0.0, 2.5, 5.0):
         row = []
-        for method in ("spline353", "smooth"):
+        for method in ("spline353", "smooth", "topp"):
             t = task(which, method)
             inertia = (np.eye(3) * 0.4 * mass * 0.04**2).tolist()  # solid sphere, r = 0.04 m [kg m^2]
             try:

@@ -119,7 +119,7 @@ def plan(task: Task, optimizer: str | None = None, mode: str | None = None, meth
          seed: int | None = None, wind_up: str | None = None) -> Plan:
     """Plans `task` (on a worker thread, the GIL released; Ctrl-C stops it at its next batch of evaluations and
     raises KeyboardInterrupt). optimizer: one registered name, "all" or None (the
-    task's list); mode: "synchronized" | "per-joint"; method: "spline353" | "smooth" | "bspline" | "stop"; seed
-    overrides the task's; wind_up: "forbid" | "allow" (smooth) overrides the task's. Raises InputError (a
+    task's list); mode: "synchronized" | "per-joint"; method: "spline353" | "smooth" | "bspline" | "stop" | "topp";
+    seed overrides the task's; wind_up: "forbid" | "allow" (smooth) overrides the task's. Raises InputError (a
     ValueError) with the same message as `armtraj plan`; ValueError / OverflowError for an out-of-range seed."""
     return Plan(_plan(task, optimizer, mode, method, seed, wind_up))

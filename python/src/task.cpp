@@ -34,6 +34,30 @@ std::vector<std::array<double, 2>> joint_states(const std::optional<Array>& a, s
   return out;
 }
 
+/// The payload dict: the body (inertial_dict) and, when it is picked or placed at waypoints, from_waypoint and
+/// to_waypoint (indices from 0).
+py::dict payload_dict(const plan::Task& t) {
+  py::dict d = inertial_dict(t.payload);
+  if (t.payload_from > 0) d["from_waypoint"] = t.payload_from;
+  if (t.payload_to) d["to_waypoint"] = *t.payload_to;
+  return d;
+}
+void set_payload(plan::Task& t, const py::handle& h) {
+  py::dict body;
+  t.payload_from = 0;
+  t.payload_to.reset();
+  for (const auto& [key, value] : h.cast<py::dict>()) {
+    const auto k = key.cast<std::string>();
+    if (k == "from_waypoint")
+      t.payload_from = value.cast<std::size_t>();
+    else if (k == "to_waypoint")
+      t.payload_to = value.cast<std::size_t>();
+    else
+      body[key] = value;
+  }
+  t.payload = inertial_from(body, "payload");
+}
+
 plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, const Limit& velocity,
                      const Limit& acceleration, const std::optional<Limit>& jerk,
                      const std::optional<double>& smooth_jerk,
@@ -72,7 +96,7 @@ plan::Task make_task(const robot::Kinematics& robot, const Array& waypoints, con
   if (cell) t.cell = io::load_cell(cell->string(), t.robot);
   t.clearance = clearance;
   t.avoid = avoid;
-  if (payload) t.payload = inertial_from(*payload, "payload");
+  if (payload) set_payload(t, *payload);
   if (torque) t.torque_limits = per_joint(*torque, n, "limits.torque");
   if (gravity) t.gravity = Eigen::Vector3d((*gravity)[0], (*gravity)[1], (*gravity)[2]);
   t.validate();
@@ -224,7 +248,7 @@ py::dict task_state(const plan::Task& t) {
   d["ranges"] = py::make_tuple(t.velocity_range, t.acceleration_range);
   d["program"] = program_list(t);
   d["tcp_limits"] = tcp_dict(t.tcp_limits);
-  d["payload"] = inertial_dict(t.payload);
+  d["payload"] = payload_dict(t);
   d["gravity"] = py::make_tuple(t.gravity.x(), t.gravity.y(), t.gravity.z());
   d["torque_limits"] = t.torque_limits;
   d["torque_slow_down"] = t.torque_slow_down;
@@ -273,7 +297,7 @@ plan::Task task_from_state(const py::dict& d) {
   t.acceleration_range = ranges[1].cast<std::vector<std::array<double, 2>>>();
   if (d.contains("program")) set_program_list(t, d["program"].cast<py::list>());
   if (d.contains("tcp_limits")) t.tcp_limits = tcp_from(d["tcp_limits"].cast<py::dict>());
-  if (d.contains("payload")) t.payload = inertial_from(d["payload"], "payload");
+  if (d.contains("payload")) set_payload(t, d["payload"]);
   if (d.contains("gravity")) {
     const auto g = d["gravity"].cast<std::array<double, 3>>();
     t.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
@@ -298,7 +322,8 @@ void bind_task(py::module_& m) {
            py::arg("payload") = py::none(), py::arg("torque") = py::none(), py::arg("gravity") = py::none(),
            "waypoints: (N, dof) array [rad, or m for a prismatic joint]; velocity, acceleration, jerk: one limit for "
            "every joint or one per joint [rad/s, rad/s², rad/s³ or m/s, m/s², m/s³]; ranges come from the robot. "
-           "method: spline353, smooth, bspline or stop; wind_up: 'forbid' (default) or 'allow' (smooth); start, end: "
+           "method: spline353, smooth, bspline, stop or topp; wind_up: 'forbid' (default) or 'allow' (smooth); start, "
+           "end: "
            "(dof, 2) [velocity, acceleration] per joint at the first / last waypoint (smooth; default rest); "
            "ros_period [s]: the ROS file's point spacing (0: the knots only); min_velocity, min_acceleration: "
            "asymmetric "
@@ -314,7 +339,7 @@ void bind_task(py::module_& m) {
           "from_file", [](const std::filesystem::path& path) { return io::load_task(path.string()); }, py::arg("path"),
           "A task file (YAML; str or os.PathLike); raises InputError with the same message as `armtraj plan --task`.")
       .def_readwrite("name", &plan::Task::name)
-      .def_readwrite("method", &plan::Task::method, "trajectory scheme: spline353, smooth, bspline or stop")
+      .def_readwrite("method", &plan::Task::method, "trajectory scheme: spline353, smooth, bspline, stop or topp")
       .def_readwrite("optimizers", &plan::Task::optimizers)
       .def_readwrite("control_period", &plan::Task::control_period, "[s] (the CSV samples)")
       .def_readwrite("ros_period", &plan::Task::ros_period, "[s] the ROS file's point spacing; 0: the knots only")
@@ -363,13 +388,13 @@ void bind_task(py::module_& m) {
           "LIN moves' TCP limits: velocity [m/s], acceleration [m/s²], jerk [m/s³], angular_velocity [rad/s], "
           "angular_acceleration [rad/s²], angular_jerk [rad/s³]")
       .def_property(
-          "payload", [](const plan::Task& t) { return inertial_dict(t.payload); },
+          "payload", [](const plan::Task& t) { return payload_dict(t); },
           [](plan::Task& t, const py::dict& d) {
-            t.payload = inertial_from(d, "payload");
+            set_payload(t, d);
             if (!t.waypoints.empty()) t.validate();  // a Cartesian task is checked when planned (IK first)
           },
           "the body the tool holds: {mass [kg], com (3,) [m], inertia (3, 3) [kg m^2] about the centre of mass}, in "
-          "the end-effector frame")
+          "the end-effector frame; optional from_waypoint, to_waypoint (indices from 0): picked and placed there")
       .def_property(
           "torque_limits", &plan::Task::torque_limit,
           [](plan::Task& t, const std::vector<double>& v) {

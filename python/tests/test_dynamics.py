@@ -84,3 +84,28 @@ def test_cli_refuses_bad_inertials_naming_file_link_and_field(cli, tmp_path):
     (tmp_path / "tri.urdf").write_text(tri, encoding="utf-8")
     code, _, err = cli("fk", "--robot", "tri.urdf", "--q", "0,0,0,0,0,0")
     assert code == 2 and "link1" in err and "triangle" in err, err
+
+
+def test_payload_picked_and_placed_round_trips_and_bad_spans_exit_2(cli, tmp_path):
+    task = armtraj.Task.paper()
+    task.method = "topp"
+    task.payload = {"mass": 2.0, "com": [0, 0, 0.05], "inertia": np.diag([0.002, 0.002, 0.001]).tolist(),
+                    "from_waypoint": 1, "to_waypoint": 2}
+    assert task.payload["from_waypoint"] == 1 and task.payload["to_waypoint"] == 2
+    back = pickle.loads(pickle.dumps(task))
+    assert back.payload == task.payload
+    p = armtraj.plan(task)
+    assert p.best.within_limits
+    # Before the pick the sampled torques are the bare arm's.
+    t, q, qd, qdd = p.sample()
+    pick = p.best.segment_times[0, 0]
+    before = t < pick - 1e-9
+    np.testing.assert_allclose(p.torques[before], task.robot.inverse_dynamics(q[before], qd[before], qdd[before]),
+                               atol=1e-9)
+    text = (SOURCE / "examples" / "paper_task.yaml").read_text(encoding="utf-8")
+    bad = text + "\npayload: {mass: 1.0, from_waypoint: 2, to_waypoint: 1}\n"
+    (tmp_path / "task.yaml").write_text(bad, encoding="utf-8")
+    code, out, err = cli("plan", "--task", "task.yaml", "--out", "o")
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "payload.to_waypoint" in err, err
+    assert not (tmp_path / "o").exists()

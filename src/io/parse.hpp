@@ -14,7 +14,7 @@ robot::Robot parse_robot(const YamlReader& r, const YAML::Node& n, const std::st
 /// (every key
 /// optional, 0 when absent) and validates them, naming the field.
 robot::Inertial parse_inertial(const YamlReader& r, const YAML::Node& n, const std::string& path,
-                               double length_unit = 1.0);
+                               double length_unit = 1.0, bool waypoint_span = false);
 /// Reads a cell from a YAML mapping (a cell file's root, path "", or a task's inline `cell`); mesh files resolve
 /// against `dir`; names are checked against `robot`'s bodies.
 cell::Cell parse_cell(const YamlReader& r, const YAML::Node& n, const std::string& path, const std::string& dir,

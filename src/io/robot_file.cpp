@@ -16,9 +16,13 @@
 
 namespace armtraj::io {
 
-robot::Inertial parse_inertial(const YamlReader& r, const YAML::Node& n, const std::string& path, double length_unit) {
+robot::Inertial parse_inertial(const YamlReader& r, const YAML::Node& n, const std::string& path, double length_unit,
+                               bool waypoint_span) {
   r.require_map(n, path);
-  r.check_keys(n, path, {"mass", "com", "inertia"});
+  if (waypoint_span)  // a task's payload: also when it is picked and placed (read by the task parser)
+    r.check_keys(n, path, {"mass", "com", "inertia", "from_waypoint", "to_waypoint"});
+  else
+    r.check_keys(n, path, {"mass", "com", "inertia"});
   robot::Inertial in;
   if (n["mass"]) {
     in.mass = r.number(n["mass"], path + ".mass");

@@ -221,7 +221,15 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
       if (tl[key]) L.*member = r.positive(tl[key], std::string("tcp_limits.") + key);
   }
 
-  if (root["payload"]) t.payload = parse_inertial(r, root["payload"], "payload");
+  if (const YAML::Node p = root["payload"]) {
+    t.payload = parse_inertial(r, p, "payload", 1.0, true);
+    if (p["from_waypoint"])
+      t.payload_from = static_cast<std::size_t>(
+          r.integer(p["from_waypoint"], "payload.from_waypoint", 0, static_cast<long long>(plan::kMaxWaypoints) - 2));
+    if (p["to_waypoint"])
+      t.payload_to = static_cast<std::size_t>(
+          r.integer(p["to_waypoint"], "payload.to_waypoint", 1, static_cast<long long>(plan::kMaxWaypoints) - 1));
+  }
   if (const YAML::Node tp = root["torque_policy"]) {
     const auto v = r.string(tp, "torque_policy");
     if (v != "slow_down" && v != "report")

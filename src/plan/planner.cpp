@@ -205,11 +205,51 @@ std::array<double, 2> held_span(const MethodResult& r, std::size_t from, std::si
   return span;
 }
 
-/// The torque certificate (§16.4); with torque_policy slow_down a violating result (without a motion program, whose
-/// instants the program certificate fixed) is slowed down uniformly until it is certified within (eq. 16.8).
-void certify_torques(const Task& task, const std::vector<TorquePhase>& phases, MethodResult& r) {
+/// The dynamics models of a task: with the payload (`held`) and without (`bare`, the tool alone).
+struct TaskModels {
+  robot::Kinematics kin;
+  robot::Dynamics held, bare;
+  explicit TaskModels(const Task& task)
+      : kin(task.robot), held(kin, task.gravity, task.payload), bare(kin, task.gravity) {}
+};
+
+/// The models the arm moves with over a motion that passes the waypoints after `durations` [s] (synchronized: one
+/// instant per waypoint): the payload from the instant it passes payload_from to the instant it passes payload_to.
+std::vector<TorquePhase> torque_phases(const Task& task, const std::vector<double>& durations, const TaskModels& m) {
+  if (!task.payload_changes()) return {{0.0, &m.held}};
+  const auto pass = [&](std::size_t k) {
+    double t = 0;
+    for (std::size_t i = 0; i < k && i < durations.size(); ++i) t += durations[i];
+    return t;
+  };
+  std::vector<TorquePhase> p;
+  if (task.payload_from == 0)
+    p.push_back({0.0, &m.held});
+  else
+    p.push_back({0.0, &m.bare}), p.push_back({pass(task.payload_from), &m.held});
+  if (task.payload_to) p.push_back({pass(*task.payload_to), &m.bare});
+  return p;
+}
+
+/// The scheme's view of the same models: the payload's changes at waypoints.
+void set_scheme_models(const Task& task, const TaskModels& m, scheme::Model& model) {
+  model.dynamics = task.payload_from == 0 ? &m.held : &m.bare;
+  if (task.payload_from > 0) model.changes.push_back({task.payload_from, &m.held});
+  if (task.payload_to) model.changes.push_back({*task.payload_to, &m.bare});
+  model.torque_limits = task.torque_limit();
+}
+
+TorqueOptions torque_options(const Task& task) {
   TorqueOptions o;
   for (const auto& j : task.robot.joints) o.names.push_back(j.name), o.prismatic.push_back(!j.rotates());
+  return o;
+}
+
+/// The torque certificate (§16.4); with torque_policy slow_down a violating result (without a motion program, whose
+/// instants the program certificate fixed) is slowed down uniformly until it is certified within (eq. 16.8).
+void certify_torques(const Task& task, const TaskModels& models, MethodResult& r) {
+  const auto phases = torque_phases(task, r.joints.front().segment_times, models);
+  const TorqueOptions o = torque_options(task);
   r.torque = certify_torque(phases, r.trajectory, task.torque_limit(), o);
   if (!r.torque->within && task.torque_slow_down && !r.program) {
     auto slow = slow_down_for_torque(phases, r.trajectory, task.torque_limit(), o);
@@ -233,20 +273,16 @@ void certify_torques(const Task& task, const std::vector<TorquePhase>& phases, M
 void finish(const Task& task, const PlanOutput& out, MethodResult& r, const std::string& who,
             const cell::CollisionModel* model) {
   r.lower_bound = out.bound.cycle;
-  std::optional<robot::Kinematics> kin;
-  std::optional<robot::Dynamics> dyn;
-  std::vector<TorquePhase> phases;
+  std::optional<TaskModels> models;
   if (task.checks_torque()) {
-    kin.emplace(task.robot);
-    dyn.emplace(*kin, task.gravity, task.payload);
-    phases = {{0.0, &*dyn}};
-    certify_torques(task, phases, r);
+    models.emplace(task);
+    certify_torques(task, *models, r);
   }
   check_sample_count(task, r.trajectory, who);
   r.samples = r.trajectory.sample(task.control_period);
   r.tool_path = tool_path(task.robot, r.samples);
   r.path_length_m = length(r.tool_path);
-  if (r.torque) r.torques = sample_torques(phases, r.samples);
+  if (r.torque) r.torques = sample_torques(torque_phases(task, r.joints.front().segment_times, *models), r.samples);
   if (!model) return;
   cell::ClearanceOptions o;
   o.clearance = task.clearance;
@@ -296,8 +332,19 @@ MethodResult own_result(const Task& task, const scheme::Entry& entry, const std:
 /// A scheme with its own solver through every waypoint.
 MethodResult plan_own(const Task& task, const scheme::Entry& entry, const std::vector<trajectory::JointLimits>& L) {
   optim::detail::Stopwatch clock;
-  auto r =
-      own_result(task, entry, L, entry.make(scheme_input(task, {}, L))->solve({task.settings, task.certify_tolerance}));
+  auto in = scheme_input(task, {}, L);
+  // The model a scheme may plan with: the dynamics, the torque limits, and the torque certificate (§16.4) as the
+  // check of what it planned.
+  std::optional<TaskModels> models;
+  const TorqueOptions options = torque_options(task);
+  if (task.checks_torque()) {
+    models.emplace(task);
+    set_scheme_models(task, *models, in.model);
+    in.model.violations = [&](const trajectory::Trajectory& t, const std::vector<double>& durations) {
+      return certify_torque(torque_phases(task, durations, *models), t, in.model.torque_limits, options).spans;
+    };
+  }
+  auto r = own_result(task, entry, L, entry.make(in)->solve({task.settings, task.certify_tolerance}));
   r.runtime_ms = clock.ms();
   return r;
 }

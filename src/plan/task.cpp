@@ -100,6 +100,21 @@ void check_dynamics(const Task& t) {
     if (!(t.torque_limits[j] > 0) || std::isnan(t.torque_limits[j]))
       throw std::invalid_argument(fmt::format("limits.torque[{}]: {}, expected a number > 0 [{}]", j,
                                               t.torque_limits[j], t.robot.joints[j].rotates() ? "N m" : "N"));
+  const std::size_t points = t.waypoints.size();
+  if (t.payload_changes()) {
+    if (points >= 2 && t.payload_from + 2 > points)
+      throw std::invalid_argument(
+          fmt::format("payload.from_waypoint: {}, expected a waypoint index from 0 to {}", t.payload_from, points - 2));
+    if (t.payload_to && (*t.payload_to <= t.payload_from || (points >= 2 && *t.payload_to >= points)))
+      throw std::invalid_argument(
+          fmt::format("payload.to_waypoint: {}, expected a waypoint index after "
+                      "from_waypoint {} and at most {}",
+                      *t.payload_to, t.payload_from, points - 1));
+    if (t.mode == Mode::PerJoint)
+      throw std::invalid_argument(
+          "payload: picked or placed at a waypoint (from_waypoint, to_waypoint) needs "
+          "mode synchronized (in per-joint mode the arm is at no waypoint at one instant)");
+  }
   if (!t.checks_torque()) {
     if (!t.torque_limits.empty())
       throw std::invalid_argument(
@@ -109,20 +124,22 @@ void check_dynamics(const Task& t) {
     return;
   }
   const robot::Kinematics kin(t.robot);
-  const robot::Dynamics dyn(kin, t.gravity, t.payload);
+  const robot::Dynamics held(kin, t.gravity, t.payload), bare(kin, t.gravity);
   const auto limit = t.torque_limit();
-  for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
-    const Eigen::VectorXd g =
-        dyn.gravity(Eigen::Map<const Eigen::VectorXd>(t.waypoints[k].data(), static_cast<Eigen::Index>(n)));
-    for (std::size_t j = 0; j < n; ++j)
-      if (std::abs(g[static_cast<Eigen::Index>(j)]) > limit[j])
-        throw std::invalid_argument(fmt::format(
-            "{}: joint '{}' needs {:.6g} {} to hold the arm still at {} (payload {} kg), more than its limit {:.6g}",
-            t.torque_limits.empty() ? "robot torque limit (max_torque, URDF effort)"
-                                    : fmt::format("limits.torque[{}]", j),
-            t.robot.joints[j].name, std::abs(g[static_cast<Eigen::Index>(j)]),
-            t.robot.joints[j].rotates() ? "N m" : "N", t.waypoint_key(k), t.payload.mass, limit[j]));
-  }
+  for (std::size_t k = 0; k < points; ++k)
+    for (const bool holds : {t.holds_payload(k, -1) || (k == 0 && t.holds_payload(0, 1)), t.holds_payload(k, 1)}) {
+      const Eigen::VectorXd g =
+          (holds ? held : bare)
+              .gravity(Eigen::Map<const Eigen::VectorXd>(t.waypoints[k].data(), static_cast<Eigen::Index>(n)));
+      for (std::size_t j = 0; j < n; ++j)
+        if (std::abs(g[static_cast<Eigen::Index>(j)]) > limit[j])
+          throw std::invalid_argument(fmt::format(
+              "{}: joint '{}' needs {:.6g} {} to hold the arm still at {} (payload {} kg), more than its limit {:.6g}",
+              t.torque_limits.empty() ? "robot torque limit (max_torque, URDF effort)"
+                                      : fmt::format("limits.torque[{}]", j),
+              t.robot.joints[j].name, std::abs(g[static_cast<Eigen::Index>(j)]),
+              t.robot.joints[j].rotates() ? "N m" : "N", t.waypoint_key(k), holds ? t.payload.mass : 0.0, limit[j]));
+    }
 }
 }  // namespace
 

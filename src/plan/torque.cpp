@@ -74,7 +74,11 @@ class Certifier {
     bool split = false;
     for (std::size_t j = 0; j < n_; ++j) {
       if (!(std::max(-tlo_[j], thi_[j]) > limits_[j])) continue;
-      if (centre_over(j, m)) return record_bounds();
+      if (centre_over(j, m)) {
+        record_bounds();
+        span(a, b);
+        return;
+      }
       split = true;
     }
     if (split && depth < options_.max_depth) {
@@ -83,7 +87,10 @@ class Certifier {
       return;
     }
     for (std::size_t j = 0; j < n_; ++j)
-      if (std::max(-tlo_[j], thi_[j]) > limits_[j]) over(j, m, std::max(-tlo_[j], thi_[j]), false);
+      if (std::max(-tlo_[j], thi_[j]) > limits_[j]) {
+        over(j, m, std::max(-tlo_[j], thi_[j]), false);
+        span(a, b);
+      }
     record_bounds();
   }
 
@@ -93,7 +100,10 @@ class Certifier {
     for (std::size_t j = 0; j < n_; ++j) {
       auto& J = rep_.joints[j];
       if (std::abs(tau[j]) > J.peak) J.peak = std::abs(tau[j]), J.peak_time = t;
-      if (std::abs(tau[j]) > limits_[j]) over(j, t, std::abs(tau[j]), true);
+      if (std::abs(tau[j]) > limits_[j]) {
+        over(j, t, std::abs(tau[j]), true);
+        span(t, t);
+      }
     }
   }
 
@@ -103,6 +113,14 @@ class Certifier {
     const auto s = traj_.at(t);
     phase_at(phases_, t).inverse_dynamics(s.q.data(), s.qd.data(), s.qdd.data(), tau_.data());
     return tau_;
+  }
+  /// Adds [a, b] to the report's spans, merged with the last one where they touch.
+  void span(double a, double b) {
+    auto& s = rep_.spans;
+    if (!s.empty() && (a <= s.back()[1] || s.size() >= kMaxSpans))
+      s.back()[1] = std::max(s.back()[1], b);
+    else
+      s.push_back({a, b});
   }
   void record_bounds() {
     for (std::size_t j = 0; j < n_; ++j)

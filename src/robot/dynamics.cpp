@@ -188,6 +188,18 @@ void Dynamics::inverse_dynamics(const double* q, const double* qd, const double*
   rnea(q, qd, qdd, gravity_, true, tau);
 }
 
+void Dynamics::path_torque(const double* q, const double* qs, const double* qss, double* a, double* b,
+                           double* c) const {
+  std::array<double, kStackJoints> zero_stack{};
+  std::vector<double> zero_heap;
+  const double* zero = zero_stack.data();
+  if (dof() > kStackJoints) zero_heap.assign(dof(), 0.0), zero = zero_heap.data();
+  const Eigen::Vector3d none = Eigen::Vector3d::Zero();
+  rnea(q, zero, qs, none, false, a);  // M q′ (the velocity terms vanish at q̇ = 0)
+  rnea(q, qs, qss, none, false, b);   // M q″ + C(q, q′)q′
+  rnea(q, zero, zero, gravity_, false, c);
+}
+
 Eigen::VectorXd Dynamics::inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                            const Eigen::VectorXd& qdd) const {
   const auto n = static_cast<Eigen::Index>(dof());

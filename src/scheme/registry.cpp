@@ -3,6 +3,7 @@
 #include "armtraj/scheme/smooth.hpp"
 #include "armtraj/scheme/spline353.hpp"
 #include "armtraj/scheme/stop.hpp"
+#include "armtraj/scheme/topp.hpp"
 
 namespace armtraj::scheme {
 
@@ -37,6 +38,12 @@ Entries& builtin_schemes() {
        .make = [](Input in) { return std::make_unique<Stop>(std::move(in)); },
        .no_wind_up = true,
        .programs = true},
+      {.name = "topp",
+       .label = "TOPP (time-optimal on the spline path, torque)",
+       .summary = "time-optimal timing of the C2 spline path by reachability, velocity/acceleration/torque, certified",
+       .own_solver = true,
+       .synchronized_only = true,
+       .make = [](Input in) { return std::make_unique<Topp>(std::move(in)); }},
   };
   return r;
 }

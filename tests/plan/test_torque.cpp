@@ -2,12 +2,14 @@
 // results of random tasks with random payloads and torque limits; the planner's reports and the gravity-hold check.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 #include "armtraj/error.hpp"
 #include "armtraj/io/urdf_file.hpp"
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/plan/torque.hpp"
+#include "plan/torque_study.hpp"
 
 using namespace armtraj;
 
@@ -69,7 +71,7 @@ TEST(Torque, CertifiedBoundIsAboveEveryDenseSampleAndAgreesWithIt) {
   int within = 0, over = 0;
   for (int k = 0; k < kTasks; ++k) {
     plan::Task t = random_ur5e_task(rng);
-    t.method = k % 2 ? "smooth" : "spline353";
+    t.method = std::array<const char*, 3>{"spline353", "smooth", "topp"}[static_cast<std::size_t>(k) % 3];
     // Torque limits near the motion's own peaks, so that some results pass and some fail.
     const robot::Kinematics kin(t.robot);
     const robot::Dynamics dyn(kin, t.gravity, t.payload);
@@ -214,4 +216,67 @@ TEST(Torque, ScaledTrajectoryIsTheSameMotionSlower) {
     for (std::size_t j = 0; j < 6; ++j)
       for (int o = 0; o < 4; ++o)
         EXPECT_NEAR(slow.derivative(j, k * s, o), traj.derivative(j, s, o) / std::pow(k, o), 1e-9);
+}
+
+// The short run of the torque study (6 tasks; `make soak` runs 1,000): every method, random payloads and torque limits
+// that bite; no result reported within has a dense sample over any limit, and the certificate agrees with the samples.
+TEST(Torque, StudyEveryMethodKeepsEveryLimitAtDenseSamples) {
+  const auto study = test::torque_study(0, ARMTRAJ_SANITIZED ? 1 : 6);
+  for (const auto& f : study.failures) ADD_FAILURE() << f;
+  std::size_t within = 0, slowed = 0;
+  for (const auto& [name, m] : study.methods) within += m.within, slowed += m.slowed;
+  EXPECT_GT(within, 0u);
+  if (!ARMTRAJ_SANITIZED) {
+    EXPECT_GT(slowed, 0u);  // the limits bite: some results needed the slow-down
+  }
+  EXPECT_GT(study.methods.at("topp").within, 0u);
+}
+
+// A casting picked at waypoint 1 and placed at waypoint 2: the certificate and the sampled torques switch models at
+// the instants the result passes them (dense samples with the model of each span), for the smooth and topp methods.
+TEST(Torque, PayloadPickedAndPlacedSwitchesTheModelAtThoseWaypoints) {
+  plan::Task t = quick_paper_task();
+  t.payload.mass = 2.0;
+  t.payload.com = Eigen::Vector3d(0, 0, 0.05);
+  t.payload.inertia = robot::cylinder_inertia(2.0, 0.04, 0.1, Eigen::Vector3d::UnitZ());
+  t.payload_from = 1;
+  t.payload_to = 2;
+  const robot::Kinematics kin(t.robot);
+  const robot::Dynamics held(kin, t.gravity, t.payload), bare(kin, t.gravity);
+  for (const char* method : {"smooth", "topp"}) {
+    t.method = method;
+    const auto out = plan::run_plan(t);
+    const auto& r = out.results.front();
+    ASSERT_TRUE(r.torque.has_value());
+    EXPECT_TRUE(r.within_limits) << method << ": " << r.torque->violation;
+    const auto& d = r.joints.front().segment_times;
+    const double pick = d[0], place = d[0] + d[1];
+    std::vector<double> tau(6);
+    std::size_t checked = 0;
+    for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      const auto& s = r.samples[k];
+      if (std::abs(s.t - pick) < 1e-9 || std::abs(s.t - place) < 1e-9) continue;  // either model at the instant
+      const auto& dyn = s.t > pick && s.t < place ? held : bare;
+      dyn.inverse_dynamics(s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+      for (std::size_t j = 0; j < 6; ++j) {
+        ASSERT_NEAR(r.torques[k][j], tau[j], 1e-9 * (1 + std::abs(tau[j]))) << method << " t " << s.t;
+        ASSERT_LE(std::abs(tau[j]), r.torque->joints[j].bound * (1 + 1e-9)) << method << " t " << s.t;
+      }
+      ++checked;
+    }
+    EXPECT_GT(checked, r.samples.size() / 2);
+  }
+  // Out-of-range spans and per-joint mode are refused, naming the key.
+  plan::Task bad = t;
+  bad.payload_to = 1;
+  EXPECT_THROW(bad.validate(), InputError);
+  try {
+    bad.validate();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("payload.to_waypoint"), std::string::npos) << e.what();
+  }
+  bad = t;
+  bad.method = "spline353";
+  bad.mode = plan::Mode::PerJoint;
+  EXPECT_THROW(bad.validate(), InputError);
 }

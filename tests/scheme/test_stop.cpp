@@ -83,7 +83,7 @@ TEST(JerkAwareBound, NoSchemeBeatsItOnRandomTasks) {
     t.optimizers = {"gkso"};
     t.settings.iterations = 20;
     t.settings.population = 20;  // the bound is compared with every cycle, certified or not
-    for (const std::string m : {"stop", "bspline", "spline353"}) {
+    for (const std::string m : {"stop", "bspline", "spline353", "topp"}) {
       t.method = m;
       try {
         const auto out = plan::run_plan(t);

@@ -125,6 +125,18 @@ struct Task {
   /// The body the tool holds (task key payload: mass [kg], com [m] and inertia about it [kg·m²] in the end-effector
   /// frame; Python the same); zero mass = none.
   robot::Inertial payload;
+  /// The tool holds the payload from the instant the arm passes waypoint payload_from to the instant it passes
+  /// payload_to (task keys payload.from_waypoint / to_waypoint, indices from 0: picked and placed); the bare tool
+  /// outside that span. Default: the whole motion.
+  std::size_t payload_from = 0;
+  std::optional<std::size_t> payload_to;
+  /// True when the payload is picked or placed during the motion (a model change at a waypoint).
+  [[nodiscard]] bool payload_changes() const { return payload_from > 0 || payload_to.has_value(); }
+  /// Whether the tool holds the payload just before (side −1) / just after (side +1) waypoint k.
+  [[nodiscard]] bool holds_payload(std::size_t k, int side) const {
+    return (side < 0 ? k > payload_from : k >= payload_from) &&
+           (!payload_to || (side < 0 ? k <= *payload_to : k < *payload_to));
+  }
   /// Gravitational acceleration in the base frame [m/s²] (task key gravity).
   Eigen::Vector3d gravity = robot::kStandardGravity;
   /// Per joint torque limit [N·m, or N for a prismatic joint] (task key limits.torque; Python the same); empty = the

@@ -3,6 +3,8 @@
 /// The torque constraint on a built trajectory (docs/method.md §16.4): per joint the peak |τ| at samples and a
 /// certified bound of |τ| over the whole continuous motion, by interval Newton–Euler over boxes of the trajectory's
 /// states, bisected where a box's bound crosses a limit. Units: N·m (revolute), N (prismatic), s.
+#include <array>
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <vector>
@@ -18,6 +20,9 @@ struct TorquePhase {
   const robot::Dynamics* dynamics = nullptr;
 };
 
+/// At most this many violation spans are kept in a TorqueReport (the rest merge into the last).
+inline constexpr std::size_t kMaxSpans = 4096;
+
 struct JointTorque {
   double limit = std::numeric_limits<double>::infinity();  ///< [N·m or N]; +∞ = none
   double peak = 0;                                         ///< largest |τ| at the samples [N·m or N]
@@ -32,6 +37,9 @@ struct TorqueReport {
   /// Empty when within; else the worst joint: "joint2: |tau| 13.1 N m > limit 12 N m at t = 1.234 s" (a sample over
   /// its limit), or "... not proven within ..." (no sample over, but no box small enough to prove it).
   std::string violation;
+  /// The time spans [s] of the samples and boxes over a limit or not proven within (merged where they touch, at most
+  /// kMaxSpans): where a scheme re-times (topp).
+  std::vector<std::array<double, 2>> spans;
   std::size_t boxes = 0;   ///< interval evaluations made
   double sample_step = 0;  ///< the spacing of the samples and of the first boxes [s]
 };

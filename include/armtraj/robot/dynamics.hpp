@@ -55,6 +55,14 @@ class Dynamics {
   /// Viscous and Coulomb friction at q̇ (sign(0) = 0).
   [[nodiscard]] Eigen::VectorXd friction(const Eigen::VectorXd& qd) const;
 
+  /// The torque along a path q(s) in terms of x = ṡ² and u = s̈ (the `topp` method, eq. 17.2): since q̇ = q′ṡ
+  /// and q̈ = q′u + q″x, τ = a·u + b·x + c + friction with a = M(q)q′, b = M(q)q″ + C(q, q′)q′,
+  /// c = g(q), q′ = dq/ds (`qs`), q″ = d²q/ds² (`qss`). Arrays of dof() entries; no allocation
+  /// (dof() ≤ kStackJoints).
+  void path_torque(const double* q, const double* qs, const double* qss, double* a, double* b, double* c) const;
+  /// Joint j's viscous [N·m·s/rad or N·s/m] and Coulomb [N·m or N] friction coefficients.
+  [[nodiscard]] double viscous(std::size_t j) const { return links_[j].viscous; }
+  [[nodiscard]] double coulomb(std::size_t j) const { return links_[j].coulomb; }
   /// An enclosure [lo, hi] of τ_i(q, q̇, q̈) over every state in the boxes (eq. 16.6): interval Newton–Euler,
   /// widened by 1e-9 relative for rounding. Coulomb friction contributes [−F, F] where the velocity box holds 0.
   void torque_bounds(JointBox q, JointBox qd, JointBox qdd, double* lo, double* hi) const;

@@ -22,9 +22,38 @@
 
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/optimizer.hpp"
+#include "armtraj/robot/dynamics.hpp"
 #include "armtraj/trajectory/trajectory.hpp"
 
 namespace armtraj::scheme {
+
+/// A time span [from, to] [s].
+using Span = std::array<double, 2>;
+
+/// The robot a scheme may plan with (read-only, built once per task; docs/architecture.md "the model a scheme may
+/// see"): its dynamics and torque limits for a scheme that plans with them (topp), and the certificate of the task's
+/// constraints beyond the joint boxes for a scheme that repairs what fails between its grid points.
+struct Model {
+  /// From the first waypoint on (nullptr: no mass properties; torque is not planned with).
+  const robot::Dynamics* dynamics = nullptr;
+  /// From waypoint `waypoint` on, the arm moves with `dynamics` (a payload picked or placed there); sorted.
+  struct Change {
+    std::size_t waypoint = 0;
+    const robot::Dynamics* dynamics = nullptr;
+  };
+  std::vector<Change> changes;
+  std::vector<double> torque_limits;  ///< per joint of the group [N·m or N], +∞ = none (empty: none)
+  /// The time spans of `trajectory` (passing the waypoints after `durations` [s]) where a constraint of the task
+  /// (torque) is violated or not proven; empty when every one is certified. Unset: the task has none.
+  std::function<std::vector<Span>(const trajectory::Trajectory&, const std::vector<double>& durations)> violations;
+  /// The model of segment k (from waypoint k to k + 1).
+  [[nodiscard]] const robot::Dynamics* segment(std::size_t k) const {
+    const robot::Dynamics* d = dynamics;
+    for (const auto& c : changes)
+      if (c.waypoint <= k) d = c.dynamics;
+    return d;
+  }
+};
 
 /// What a scheme plans: one group of joints through N ≥ 2 waypoints, at rest at both ends unless start/end say.
 struct Input {
@@ -41,6 +70,8 @@ struct Input {
   /// instead of through it (0: exactly; the ends are always passed exactly). Schemes that do not use zones pass
   /// exactly, which keeps them.
   std::vector<double> zones;
+  /// The robot's dynamics and the certificate of further constraints (empty for schemes planned without them).
+  Model model;
   [[nodiscard]] double zone(std::size_t k) const { return k < zones.size() ? zones[k] : 0.0; }
   [[nodiscard]] std::size_t joints() const { return limits.size(); }
   [[nodiscard]] std::size_t points() const { return waypoints.empty() ? 0 : waypoints.front().size(); }

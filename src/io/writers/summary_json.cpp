@@ -193,6 +193,8 @@ nlohmann::json summary_json(const plan::PlanOutput& out) {
     for (const double l : t.torque_limit()) lim.push_back(num(l));
     j["dynamics"]["torque_limits"] = lim;
     j["dynamics"]["torque_policy"] = t.torque_slow_down ? "slow_down" : "report";
+    if (t.payload_from > 0) j["dynamics"]["payload"]["from_waypoint"] = t.payload_from;
+    if (t.payload_to) j["dynamics"]["payload"]["to_waypoint"] = *t.payload_to;
   }
   if (!t.start_state.empty()) j["start_state"] = t.start_state;  // per joint [velocity, acceleration]
   if (!t.end_state.empty()) j["end_state"] = t.end_state;
