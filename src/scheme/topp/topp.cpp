@@ -271,21 +271,23 @@ ToppProfile Topp::profile(const std::vector<double>& scale) const {
   const std::size_t g = grid_.size();
   if (!scale.empty() && scale.size() + 1 != g) throw std::invalid_argument("topp: one scale per stage");
   const auto scale_at = [&](std::size_t i) { return scale.empty() ? 1.0 : scale[i]; };
-  std::vector<std::vector<Row>> R(g);
   std::vector<double> x_max(g), K_lo(g, 0.0), K_hi(g, 0.0);
-  const auto envelope = [&](std::size_t i, double target_lo, double target_hi) {
-    Envelope e;
+  // Stage i's (u, x) set with its target x_{i+1} ∈ K_{i+1} (eq. 17.4), kept for the forward pass.
+  std::vector<Envelope> E(g - 1);
+  const auto envelope = [&](std::size_t i) -> const Envelope& {
+    Envelope& e = E[i];
+    const auto rows = stage_rows(i, scale_at(i), x_max[i]);
+    e.up.reserve(rows.size() + 1), e.low.reserve(rows.size() + 1);
     e.hi = std::min(x_max[i], kMaxX);
-    for (const auto& r : R[i]) e.add(r.alpha, r.beta, r.gamma);
-    const double two_delta = 2 * (grid_[i + 1] - grid_[i]);  // x_{i+1} = x_i + 2Δ u (eq. 17.4)
-    e.up.push_back({target_hi / two_delta, -1 / two_delta});
-    e.low.push_back({target_lo / two_delta, -1 / two_delta});
+    for (const auto& r : rows) e.add(r.alpha, r.beta, r.gamma);
+    const double two_delta = 2 * (grid_[i + 1] - grid_[i]);  // x_{i+1} = x_i + 2Δ u
+    e.up.push_back({K_hi[i + 1] / two_delta, -1 / two_delta});
+    e.low.push_back({K_lo[i + 1] / two_delta, -1 / two_delta});
     return e;
   };
   // Backward: K_N = {0} (at rest), K_i = the x from which a feasible u reaches K_{i+1}.
   for (std::size_t i = g - 1; i-- > 0;) {
-    R[i] = stage_rows(i, scale_at(i), x_max[i]);
-    const Envelope e = envelope(i, K_lo[i + 1], K_hi[i + 1]);
+    const Envelope& e = envelope(i);
     if (!e.end(+1, K_hi[i]) || !e.end(-1, K_lo[i]) || (i == 0 && K_lo[0] > 1e-12 * (1 + K_hi[0]))) {
       const auto k = static_cast<std::size_t>(std::upper_bound(waypoint_points_.begin(), waypoint_points_.end(), i) -
                                               waypoint_points_.begin());
@@ -303,7 +305,7 @@ ToppProfile Topp::profile(const std::vector<double>& scale) const {
   p.x.assign(g, 0.0);
   p.u.assign(g - 1, 0.0);
   for (std::size_t i = 0; i + 1 < g; ++i) {
-    const Envelope e = envelope(i, K_lo[i + 1], K_hi[i + 1]);
+    const Envelope& e = E[i];
     double slope = 0, u_up = 0, u_low = 0;
     e.h(p.x[i], +1, slope, u_up, u_low);
     const double two_delta = 2 * (grid_[i + 1] - grid_[i]);
