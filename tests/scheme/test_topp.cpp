@@ -1,8 +1,8 @@
 // The topp scheme: on a straight joint-space line it equals the bang-bang closed form; on the paper path (with a
 // payload that makes the torque limits bite) its cycle is within 0.5 % of an independent dynamic-programming solution
-// on a fine grid computed here from the path and the point inverse dynamics; the torque decomposition τ = a u + b x + c
-// against the point recursion; every limit holds on the continuous result (exact peaks, dense samples, the torque
-// certificate); refusals.
+// on a fine grid computed here from the path and the point inverse dynamics; the torque decomposition against the
+// point recursion; every limit holds on the continuous result (exact peaks, dense samples, the torque certificate);
+// refusals.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -57,8 +57,8 @@ struct PaperModel {
 
 /// Time-optimal timing of `topp`'s path by dynamic programming over (stage, ṡ level): stages uniform in s, each
 /// with constant s̈ = (x_b − x_a)/(2Δ); every limit checked at both ends of a stage from the path and the point
-/// inverse dynamics (velocity, acceleration, torque τ(q, q′ṡ, q′s̈ + q″ṡ²)). Levels uniform in ṡ up to the largest
-/// velocity-feasible one.
+/// inverse dynamics (velocity, acceleration, torque τ(q, q′ṡ, q′s̈ + q″ṡ²)). Levels uniform in ṡ up to
+/// the largest velocity-feasible one.
 double dp_cycle(const scheme::Topp& topp, const scheme::Input& in, std::size_t stages, std::size_t levels) {
   const std::size_t n = in.joints();
   const double S = topp.path_end(), delta = S / static_cast<double>(stages);
@@ -197,8 +197,8 @@ TEST(Topp, PaperPathIsWithinHalfAPercentOfFineGridDynamicProgramming) {
   PaperModel m;
   const scheme::Topp topp(m.input);
   const auto solved = topp.solve({});
-  // The DP converges from above as its grid gets finer (measured: 4.0209 s at 100 stages × 1,000 ṡ levels, 4.0028 s at
-  // 200 × 2,000, 3.9942 s at 400 × 4,000; topp 3.9823 s).
+  // The DP converges from above as its grid gets finer (measured: 4.0209 s at 100 stages × 1,000 ṡ levels,
+  // 4.0028 s at 200 × 2,000, 3.9942 s at 400 × 4,000; topp 4.0069 s with its torque margin, 3.9823 s without).
   const double dp = dp_cycle(topp, m.input, 400, 4000);
   ASSERT_TRUE(std::isfinite(dp));
   EXPECT_NEAR(solved.trajectory.duration(), dp, 0.005 * dp) << "topp " << solved.trajectory.duration() << " s";

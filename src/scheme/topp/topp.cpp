@@ -28,8 +28,8 @@ struct Line {
   [[nodiscard]] double at(double x) const { return p + m * x; }
 };
 
-/// The set {(u, x)} of one stage as bounds on u per x, and x ∈ [lo, hi]: h(x) = min upper − max lower is concave and
-/// piecewise linear, so its feasible x form an interval whose ends Newton's method on h finds in a few steps.
+/// The set {(u, x)} of one stage as bounds on u per x, and x ∈ [lo, hi]: h(x) = min upper − max lower is concave
+/// and piecewise linear, so its feasible x form an interval whose ends Newton's method on h finds in a few steps.
 struct Envelope {
   std::vector<Line> up, low;
   double lo = 0, hi = kInf;
