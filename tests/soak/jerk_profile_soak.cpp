@@ -5,21 +5,12 @@
 #include <cstdio>
 #include <string>
 
+#include "soak/shard.hpp"
 #include "trajectory/jerk_profile_cases.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: %s BEGIN COUNT\n", argv[0]);
-    return 2;
-  }
   std::uint64_t begin = 0, count = 0;
-  try {
-    begin = std::stoull(argv[1]);
-    count = std::stoull(argv[2]);
-  } catch (const std::exception&) {
-    std::fprintf(stderr, "BEGIN and COUNT: expected non-negative integers, got '%s' '%s'\n", argv[1], argv[2]);
-    return 2;
-  }
+  if (!armtraj::test::read_shard(argc, argv, begin, count)) return 2;
   std::uint64_t failures = 0, no_motion = 0;
   for (std::uint64_t i = begin; i < begin + count; ++i) {
     const auto r = armtraj::test::jerk_profile_case(i);

@@ -1,30 +1,22 @@
 // The long run of the torque study (tests/plan/torque_study.hpp): tasks [begin, begin + count), every registered
 // method. `make soak` runs 1,000 tasks in shards, one per core. Prints per method the results within their limits,
 // those slowed down for torque, those flagged and the tasks refused, and the first failures; exits 1 on any failure.
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
 #include "plan/torque_study.hpp"
+#include "soak/shard.hpp"
 
 int main(int argc, char** argv) try {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: %s BEGIN COUNT\n", argv[0]);
-    return 2;
-  }
-  std::size_t begin = 0, count = 0;
-  try {
-    begin = std::stoull(argv[1]);
-    count = std::stoull(argv[2]);
-  } catch (const std::exception&) {
-    std::fprintf(stderr, "BEGIN and COUNT: expected non-negative integers, got '%s' '%s'\n", argv[1], argv[2]);
-    return 2;
-  }
-  const auto study = armtraj::test::torque_study(begin, count);
+  std::uint64_t begin = 0, count = 0;
+  if (!armtraj::test::read_shard(argc, argv, begin, count)) return 2;
+  const auto study = armtraj::test::torque_study(static_cast<std::size_t>(begin), static_cast<std::size_t>(count));
   for (const auto& [name, m] : study.methods)
     std::printf(
         "torque soak: tasks %zu..%zu %-10s within %zu (slowed %zu), flagged %zu, refused %zu, mean cycle %.4f s\n",
-        begin, begin + count - 1, name.c_str(), m.within, m.slowed, m.flagged, m.refused,
-        m.within ? m.cycle / static_cast<double>(m.within) : 0.0);
+        static_cast<std::size_t>(begin), static_cast<std::size_t>(begin + count - 1), name.c_str(), m.within, m.slowed,
+        m.flagged, m.refused, m.within ? m.cycle / static_cast<double>(m.within) : 0.0);
   std::printf("torque soak: %zu dense samples, %zu failures\n", study.samples, study.failures.size());
   for (std::size_t k = 0; k < study.failures.size() && k < 5; ++k)
     std::fprintf(stderr, "FAIL %s\n", study.failures[k].c_str());

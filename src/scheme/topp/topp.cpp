@@ -234,10 +234,8 @@ std::vector<Topp::Row> Topp::rows(std::size_t i, int side, double scale, double&
     r.push_back({-qs[j], -qss[j], a});
   }
   if (!input_.model.dynamics) return r;
-  const auto segment = static_cast<std::size_t>(
-      std::upper_bound(waypoint_points_.begin(), waypoint_points_.end(), side ? i - 1 : i) - waypoint_points_.begin());
-  const auto& dyn = *input_.model.segment(std::min(segment, waypoint_points_.size() - 1) - 1);
-  for (std::size_t j = 0; j < n; ++j) {  // |a u + b x + c + friction| ≤ τ_max (eq. 17.2–17.3)
+  const auto& dyn = *input_.model.dynamics;  // friction is the robot's, whatever the payload
+  for (std::size_t j = 0; j < n; ++j) {      // |a u + b x + c + friction| ≤ τ_max (eq. 17.2–17.3)
     const double limit = scale * (1 - options_.torque_margin) * input_.model.torque_limits[j];
     if (!std::isfinite(limit)) continue;
     const double a = ta_[side][i * n + j], b = tb_[side][i * n + j], c = tc_[side][i * n + j];
