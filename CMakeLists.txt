@@ -73,6 +73,26 @@ target_link_libraries(armtraj PUBLIC Eigen3::Eigen
                               ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML fcl assimp::assimp
                               ompl Boost::headers)
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
+# The viewer page's files (io/viewer): our page, three.js r111 with its orbit controls (Debian libjs-three) and
+# Chart.js 3 (libjs-chart.js), embedded as byte arrays so the program writes a self-contained page without them.
+set(ARMTRAJ_JS /usr/share/javascript CACHE PATH "Debian's JavaScript libraries (libjs-three, libjs-chart.js)")
+set(ARMTRAJ_VIEWER_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/src/io/viewer)
+set(ARMTRAJ_VIEWER_FILES ${ARMTRAJ_VIEWER_PAGE}/page.html ${ARMTRAJ_VIEWER_PAGE}/page.css
+    ${ARMTRAJ_VIEWER_PAGE}/page.js ${ARMTRAJ_JS}/three/three.min.js
+    ${ARMTRAJ_JS}/three/examples/js/controls/OrbitControls.js ${ARMTRAJ_JS}/chart.js/chart.min.js)
+foreach(f IN LISTS ARMTRAJ_VIEWER_FILES)
+  if(NOT EXISTS ${f})
+    message(FATAL_ERROR "armtraj: ${f} not found (apt-get install libjs-three libjs-chart.js)")
+  endif()
+endforeach()
+set(ARMTRAJ_VIEWER_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_assets.cpp)
+add_custom_command(OUTPUT ${ARMTRAJ_VIEWER_ASSETS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ARMTRAJ_VIEWER_ASSETS}
+          "-DNAMES=page_html;page_css;page_js;three_js;orbit_js;chart_js"
+          "-DFILES=${ARMTRAJ_VIEWER_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${ARMTRAJ_VIEWER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake VERBATIM
+  COMMENT "Embedding the viewer page's files")
+target_sources(armtraj PRIVATE ${ARMTRAJ_VIEWER_ASSETS})
 
 if(ARMTRAJ_BUILD_TESTS)
   enable_testing()  # before the folders that add tests (python/)

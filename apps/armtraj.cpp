@@ -30,6 +30,7 @@
 #include "armtraj/io/results.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
+#include "armtraj/io/viewer.hpp"
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/plan/reliability.hpp"
 #include "armtraj/plan/smooth_study.hpp"
@@ -345,7 +346,21 @@ int cmd_plan(const PlanArgs& a) {
     print_table(po);
     fmt::print("\nwrote {} files to {}/\n", rep.files.size(), folder.path().string());
     for (const auto& f : rep.files) fmt::print("  {}\n", f);
+    if (wo.outputs.count("html"))
+      fmt::print("\nviewer: open {} in a browser (works offline)\n", (folder.path() / io::kViewerPage).string());
   }
+  return 0;
+}
+
+/// armtraj view DIR: the viewer page of a results folder from its scene document, the folder's other files kept.
+int cmd_view(const std::string& dir) {
+  const std::string scene = io::read_viewer_scene(dir);
+  const std::string page = io::viewer_page(scene, (std::filesystem::path(dir) / io::kViewerScene).string());
+  io::OutputFolder folder(dir, "view " + dir);
+  folder.keep_others();
+  folder.write(io::kViewerPage, page);
+  folder.commit();
+  fmt::print("viewer: open {} in a browser (works offline)\n", (folder.path() / io::kViewerPage).string());
   return 0;
 }
 
@@ -599,6 +614,7 @@ int run(int argc, char** argv) {
                          cli::parse_count("--samples", a.samples, 1, cli::kMaxWorkspaceSamples),
                          cli::parse_count("--seed", a.seed, 0, UINT64_MAX), a.out, a.json, a.quiet);
   if (*c.plan) return cmd_plan(a.plan);
+  if (*c.view) return cmd_view(a.view_dir);
   if (*c.experiment) return cmd_experiment(a.experiment, static_cast<bool>(*c.merge));
   if (*c.reliability) return cmd_reliability(a.reliability, static_cast<bool>(*c.reliability_merge));
   if (*c.study) return cmd_study(a);

@@ -200,7 +200,7 @@ Commands define(CLI::App& app, Args& a) {
       ->add_option("--wind-up", a.plan.wind_up, "smooth: forbid (default) or allow passing reversal waypoints at speed")
       ->check(CLI::IsMember({"allow", "forbid"}));
   c.plan->add_option("--outputs", a.plan.outputs,
-                     "comma-separated outputs to write: csv, ros, json, plots (default: all; plots adds csv)");
+                     "comma-separated outputs to write: csv, ros, json, plots, html (default: all; plots adds csv)");
   c.plan->add_option("--seed", a.plan.seed, "seed of every optimizer (overrides the task's)");
   c.plan->add_option("--ros-period", a.plan.ros_period,
                      "time between the ROS file's points [s] (default 0.008), or knots: the piece ends only");
@@ -262,6 +262,8 @@ Commands define(CLI::App& app, Args& a) {
   c.reliability_merge->add_option("dirs", r.merge_dirs, "shard output folders")->required();
   c.reliability_merge->add_option("--out", r.out, "output folder (default results/study)");
   c.reliability_merge->add_flag("--quiet", r.quiet, "no summary");
+  c.view = app.add_subcommand("view", "write the 3-D viewer page (viewer.html) of a results folder again, no planning");
+  c.view->add_option("dir", a.view_dir, "a results folder of armtraj plan (it holds viewer_scene.json)")->required();
   return c;
 }
 

@@ -75,11 +75,12 @@ struct Args {
               study_wind_up = "forbid";
   bool study_quiet = false, study_no_reference = false;
   StudyArgs reliability;
+  std::string view_dir;  ///< armtraj view DIR
 };
 
 struct Commands {
   CLI::App *fk = nullptr, *ik = nullptr, *workspace = nullptr, *plan = nullptr, *experiment = nullptr, *merge = nullptr,
-           *study = nullptr, *reliability = nullptr, *reliability_merge = nullptr;
+           *study = nullptr, *reliability = nullptr, *reliability_merge = nullptr, *view = nullptr;
 };
 
 /// "k/n" with 1 <= k <= n <= max (InputError naming the flag).

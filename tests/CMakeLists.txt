@@ -35,7 +35,7 @@ armtraj_test(test_cell cell/test_clearance.cpp)
 armtraj_test(test_experiment experiment/test_experiment.cpp)
 armtraj_test(test_scheme scheme/test_bspline.cpp scheme/test_registry.cpp scheme/test_stop.cpp scheme/test_smooth.cpp
              scheme/test_topp.cpp)
-armtraj_test(test_io io/test_parsers.cpp io/test_urdf_file.cpp io/test_writers.cpp)
+armtraj_test(test_io io/test_parsers.cpp io/test_urdf_file.cpp io/test_writers.cpp io/test_viewer.cpp)
 target_link_libraries(test_io PRIVATE urdfdom::urdfdom_model)  # the KDL oracle reads the URDF itself
 
 # The C++ example plans the paper task with every scheme (the cycles it prints are checked by their form).
@@ -78,3 +78,16 @@ add_executable(armtraj_soak_jerk soak/jerk_profile_soak.cpp)
 target_link_libraries(armtraj_soak_jerk PRIVATE armtraj::armtraj fmt::fmt)
 target_include_directories(armtraj_soak_jerk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(armtraj_soak_jerk PRIVATE ${ARMTRAJ_WARNINGS} -Wno-conversion)
+
+# The viewer page in headless Chromium (DevTools protocol over a pipe, no network): release build only, it plans the
+# paper task with the program and drives the page it wrote.
+find_program(ARMTRAJ_CHROMIUM NAMES chromium PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT ARMTRAJ_SANITIZE AND ARMTRAJ_PYTHON3 AND ARMTRAJ_CHROMIUM)
+  add_test(NAME Viewer.BrowserShowsTheArmAndItsPlots
+           COMMAND ${ARMTRAJ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.py $<TARGET_FILE:armtraj_cli>
+                   ${ARMTRAJ_CHROMIUM})
+  set_tests_properties(Viewer.BrowserShowsTheArmAndItsPlots PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+elseif(NOT ARMTRAJ_SANITIZE)
+  message(WARNING "armtraj: chromium not found: no browser test of the viewer (apt-get install chromium)")
+endif()

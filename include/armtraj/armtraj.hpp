@@ -10,7 +10,8 @@
 ///   plan::run_plan(task)    the algorithm: PlanOutput with one MethodResult per optimizer (or per scheme with its
 ///                           own solver): trajectory, segment times, exact peaks, certified optimum interval, gap
 ///   trajectory::Trajectory  sample(period) → t, q, q̇, q̈ per joint; exact_peaks()
-///   io::write_plan          CSV, ROS YAML, summary.json, plots into a results folder (io::OutputFolder)
+///   io::write_plan          CSV, ROS YAML, summary.json, plots, the viewer page into a results folder
+///   io::viewer_page         the self-contained 3-D viewer page of a scene document (io/viewer.hpp)
 ///   scheme::schemes()       the trajectory schemes (spline353, smooth, bspline; add_scheme for your own)
 ///   optim::optimizers()     the metaheuristics (gkso, pso, ipso; add_optimizer for your own)
 ///   InputError              bad input (message names the field); OutputError: a result could not be written
@@ -24,6 +25,7 @@
 #include "armtraj/io/results.hpp"
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
+#include "armtraj/io/viewer.hpp"
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/plan/task.hpp"

@@ -410,11 +410,12 @@ void OutputFolder::commit() {
   for (const auto& f : files_)
     if (::rename((staging_ / f).c_str(), (dest_ / f).c_str()) != 0)
       throw OutputError(fmt::format("cannot move {} into place: {}", (dest_ / f).string(), errno_text(errno)));
-  for (const auto& f : previous_) {
-    if (std::find(files_.begin(), files_.end(), f) != files_.end()) continue;
-    if (fs::is_regular_file(fs::symlink_status(dest_ / f, ec))) fs::remove(dest_ / f, ec);
-  }
-  write_marker(files_);
+  if (!keep_others_)
+    for (const auto& f : previous_) {
+      if (std::find(files_.begin(), files_.end(), f) != files_.end()) continue;
+      if (fs::is_regular_file(fs::symlink_status(dest_ / f, ec))) fs::remove(dest_ / f, ec);
+    }
+  if (!keep_others_) write_marker(files_);
   remove_staging(staging_);
   fsync_dir(dest_);
   committed_ = true;

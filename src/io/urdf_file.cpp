@@ -325,10 +325,13 @@ std::string mesh_path(const std::string& name, const std::string& urdf, const Ch
   return "";
 }
 
-/// The <collision> elements of `link` as bodies on robot frame `frame`, the link placed at `offset` in that frame.
-void add_bodies(const urdf::Link& link, std::size_t frame, const robot::Frame& offset, const std::string& path,
-                const ChainEnds& ends, std::vector<robot::Body>& out) {
-  for (const auto& c : link.collision_array) {
+/// The <collision> (or <visual>) elements `elements` of `link` as bodies on robot frame `frame`, the link placed at
+/// `offset` in that frame.
+template <class Element>
+void add_elements(const urdf::Link& link, const std::vector<std::shared_ptr<Element>>& elements, const char* tag,
+                  std::size_t frame, const robot::Frame& offset, const std::string& path, const ChainEnds& ends,
+                  std::vector<robot::Body>& out) {
+  for (const auto& c : elements) {
     if (!c || !c->geometry) continue;
     robot::Body b;
     b.name = link.name;
@@ -357,10 +360,18 @@ void add_bodies(const urdf::Link& link, std::size_t frame, const robot::Frame& o
     try {
       if (b.missing.empty()) b.shape.validate();
     } catch (const std::invalid_argument& e) {
-      fail(path, 0, fmt::format("link '{}' <collision>: {}", link.name, e.what()));
+      if (std::string_view(tag) == "visual") continue;  // only drawn: an invalid one is not, the robot still loads
+      fail(path, 0, fmt::format("link '{}' <{}>: {}", link.name, tag, e.what()));
     }
     out.push_back(std::move(b));
   }
+}
+
+/// The collision bodies and the visual elements of `link` (add_elements).
+void add_bodies(const urdf::Link& link, std::size_t frame, const robot::Frame& offset, const std::string& path,
+                const ChainEnds& ends, robot::Robot& r) {
+  add_elements(link, link.collision_array, "collision", frame, offset, path, ends, r.bodies);
+  add_elements(link, link.visual_array, "visual", frame, offset, path, ends, r.visuals);
 }
 
 /// The <inertial> of `link` merged into the link joint `frame` moves (frame 0, the base, carries no joint: skipped),
@@ -409,7 +420,7 @@ robot::Robot load_urdf_text(const std::string& xml, const std::string& path, con
   r.base_frame = base->name;
   // Down the tree a joint is origin · motion(q); up it, (origin · motion(q))⁻¹ = motion(−axis, q) · origin⁻¹
   robot::Frame fixed = robot::Frame::Identity();
-  add_bodies(*base, 0, fixed, path, ends, r.bodies);
+  add_bodies(*base, 0, fixed, path, ends, r);
   add_inertial(*base, 0, fixed, path, o.link_row.count(base->name) ? o.link_row.at(base->name) : 0, r);
   for (const auto& [u, up] : chain(base, tip)) {
     const auto row = o.joint_row.count(u->name) ? o.joint_row.at(u->name) : 0;
@@ -418,7 +429,7 @@ robot::Robot load_urdf_text(const std::string& xml, const std::string& path, con
     const auto link_row = [&] { return reached && o.link_row.count(reached->name) ? o.link_row.at(reached->name) : 0; };
     if (u->type == urdf::Joint::FIXED) {
       fixed = fixed * (up ? origin.inverse() : origin);
-      if (reached) add_bodies(*reached, r.joints.size(), fixed, path, ends, r.bodies);
+      if (reached) add_bodies(*reached, r.joints.size(), fixed, path, ends, r);
       if (reached) add_inertial(*reached, r.joints.size(), fixed, path, link_row(), r);
       continue;
     }
@@ -433,7 +444,7 @@ robot::Robot load_urdf_text(const std::string& xml, const std::string& path, con
       fixed = robot::Frame::Identity();
     }
     r.joints.push_back(std::move(j));
-    if (reached) add_bodies(*reached, r.joints.size(), fixed, path, ends, r.bodies);
+    if (reached) add_bodies(*reached, r.joints.size(), fixed, path, ends, r);
     if (reached) add_inertial(*reached, r.joints.size(), fixed, path, link_row(), r);
   }
   if (r.joints.empty())

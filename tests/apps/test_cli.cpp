@@ -422,3 +422,42 @@ TEST(Cli, EveryTaskPrintsTheBoundOfItsMethodsKind) {
     EXPECT_NE(line.find(s["jerk_lower_bound"]["kind"].get<std::string>()), std::string::npos) << "the same words";
   }
 }
+
+TEST(ViewCli, WritesThePageAgainAndKeepsTheFolder) {
+  const auto dir = scratch() / "view_results";
+  fs::remove_all(dir);
+  const auto plan = run("plan --quiet --outputs csv,json,html --method smooth --out " + dir.string());
+  ASSERT_EQ(plan.code, 0) << plan.err;
+  const std::string page = slurp(dir / "viewer.html");
+  const auto before = nlohmann::json::parse(slurp(dir / ".armtraj-results"))["files"];
+  fs::remove(dir / "viewer.html");  // the user deleted the page
+  const auto v = run("view " + dir.string());
+  ASSERT_EQ(v.code, 0) << v.err;
+  EXPECT_NE(v.out.find((fs::canonical(dir) / "viewer.html").string()), std::string::npos) << v.out;
+  EXPECT_EQ(slurp(dir / "viewer.html"), page);
+  const auto after = nlohmann::json::parse(slurp(dir / ".armtraj-results"))["files"];
+  EXPECT_EQ(after, before);  // every file of the plan still listed, and there
+  for (const auto& f : after) EXPECT_TRUE(fs::exists(dir / f.get<std::string>())) << f;
+}
+
+TEST(ViewCli, RefusesAFolderWithoutAScene) {
+  const auto check = [](const std::string& args, const std::string& says) {
+    const auto r = run(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+  };
+  const auto missing = scratch() / "view_nothing_here";
+  fs::remove_all(missing);
+  check("view " + missing.string(), "not a folder");
+  const auto empty = scratch() / "view_empty";
+  fs::create_directories(empty);
+  check("view " + empty.string(), "viewer_scene.json: not found");
+  const auto wrong = scratch() / "view_wrong";  // a folder of someone else's with a scene-named file
+  fs::create_directories(wrong);
+  std::ofstream(wrong / "viewer_scene.json") << "{\"format\": \"something else\"}";
+  check("view " + wrong.string(), "expected \"armtraj viewer scene 1\"");
+  std::ofstream(wrong / "viewer_scene.json") << "{\"format\": \"armtraj viewer scene 1\"}";
+  check("view " + wrong.string(), "not an armtraj results folder");  // not armtraj's folder: nothing written
+  EXPECT_FALSE(fs::exists(wrong / "viewer.html"));
+}

@@ -1,6 +1,6 @@
 // The paper task's outputs against files committed before the architecture refactor (tests/golden/): the
-// trajectory CSVs and ROS YAML byte for byte (by SHA-256), summary.json field for field without its
-// wall-clock fields (runtime_ms). Regenerate only for an intended change of results, and say so.
+// trajectory CSVs, ROS YAML and the viewer's scene documents byte for byte (by SHA-256), summary.json field for field
+// without its wall-clock fields (runtime_ms). Regenerate only for an intended change of results, and say so.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -40,5 +40,5 @@ TEST(Golden, PaperTaskOutputsAreUnchanged) {
     EXPECT_EQ(test::sha256_of(sb, sb.work() / file), hash) << file;
     ++files;
   }
-  EXPECT_EQ(files, 12);
+  EXPECT_EQ(files, 14);
 }

@@ -44,6 +44,9 @@ class OutputFolder {
   [[nodiscard]] const std::vector<std::string>& files() const { return files_; }
   /// Moves the staged files into place and records them in the marker.
   void commit();
+  /// Makes commit() add this run's files to the previous run's instead of replacing them (`armtraj view` writes the
+  /// page into a results folder and keeps the rest).
+  void keep_others() { keep_others_ = true; }
   /// For the signal cleanup (registry lock held): removes the staging folder and the new folders of a run
   /// that has not committed.
   void release_for_exit() noexcept;
@@ -61,6 +64,7 @@ class OutputFolder {
   std::vector<std::string> previous_, files_;
   std::vector<std::filesystem::path> created_;  ///< folders this run created (removed again if left empty)
   bool committed_ = false;
+  bool keep_others_ = false;
 };
 
 /// Writes `bytes` to a new file `path` (must not exist), flushed and fsynced; OutputError on failure.

@@ -7,6 +7,8 @@
 ///   ros   — ros_joint_trajectory_<r>.yaml (ROS 2 trajectory_msgs/JointTrajectory)
 ///   json  — summary.json (every figure of the table, the task, settings, seed, version, file list)
 ///   plots — gnuplot PNGs (needs the csv files, so it adds them)
+///   html  — viewer.html, the 3-D page of the arm moving through its cell with linked plots, and viewer_scene.json,
+///           its data (io/viewer.hpp)
 /// A trajectory that violates a limit carries a first-line warning naming the limit in every file that holds
 /// it (and in summary.json's "warnings"). The writers only format what the planner returned (PlanOutput).
 #include <set>
@@ -44,13 +46,13 @@ std::string limit_violation(const plan::MethodResult& r, const std::vector<traje
 /// summary.json's text: the warnings first, then every figure, and `files` as the list of files written.
 std::string summary_text(const plan::PlanOutput& out, const std::vector<std::string>& files);
 
-/// The output names, in the order they are written: csv, ros, json, plots.
+/// The output names: csv, ros, json, plots, html.
 std::vector<std::string> output_names();
-/// "" when `name` is an output, else "value 'x' is not an output, expected csv, ros, json or plots".
+/// "" when `name` is an output, else "value 'x' is not an output, expected csv, ros, json, plots or html".
 std::string not_an_output(const std::string& name);
 
 struct WriteOptions {
-  std::set<std::string> outputs = {"csv", "ros", "json", "plots"};  ///< which outputs to write (output_names())
+  std::set<std::string> outputs = {"csv", "ros", "json", "plots", "html"};  ///< which outputs to write (output_names())
 };
 
 struct WriteReport {

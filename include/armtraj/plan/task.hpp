@@ -95,7 +95,7 @@ struct Task {
   double certify_tolerance = 1e-6;         ///< [s]
   /// Run the branch-and-bound certificate (task key certify); false skips it (no optimum, no gap).
   bool certify = true;
-  /// The outputs `armtraj plan` writes (task key outputs; io/results.hpp: csv, ros, json, plots); empty = all.
+  /// The outputs `armtraj plan` writes (task key outputs; io/results.hpp: csv, ros, json, plots, html); empty = all.
   std::vector<std::string> outputs;
   /// Resource guard: at most this many control samples per written trajectory (task key max_samples).
   std::size_t max_samples = 1'000'000;

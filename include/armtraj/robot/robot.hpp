@@ -120,6 +120,9 @@ struct Robot {
   std::string source = "chain";          ///< how the kinematics were given: "standard"/"modified" (DH), "urdf", "chain"
   /// Collision geometry (URDF <collision> elements, DH link capsules); empty = none given.
   std::vector<Body> bodies;
+  /// What the robot looks like (URDF <visual> elements; the viewer draws these, else `bodies`); never checked for
+  /// clearance. A visual mesh that could not be read keeps its file name in Body::missing and is not drawn.
+  std::vector<Body> visuals;
 
   [[nodiscard]] std::size_t dof() const { return joints.size(); }
   /// True when some link has mass: the dynamics (robot/dynamics.hpp) can be computed.

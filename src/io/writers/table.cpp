@@ -21,17 +21,15 @@ const std::vector<ResultFile>& result_files() {
 }
 const std::vector<PlanFile>& plan_files() {
   static const std::vector<PlanFile> t = {
-      {"csv", write_ee_waypoints_csv},
-      {"csv", write_convergence_csv},
-      {"plots", write_plots},
-      {"json", write_summary},  // last: it lists every file written
+      {"csv", write_ee_waypoints_csv}, {"csv", write_convergence_csv}, {"plots", write_plots},
+      {"html", write_viewer},          {"json", write_summary},  // last: it lists every file written
   };
   return t;
 }
 }  // namespace writers
 
 std::vector<std::string> output_names() {
-  return {"csv", "ros", "json", "plots"};
+  return {"csv", "ros", "json", "plots", "html"};
 }
 
 std::string not_an_output(const std::string& name) {

@@ -46,6 +46,7 @@ void write_ee_waypoints_csv(const Context& c, OutputFolder& f, WriteReport& rep)
 void write_convergence_csv(const Context& c, OutputFolder& f, WriteReport& rep);   // trajectory_csv.cpp
 void write_ros_yaml(const Context& c, std::size_t r, OutputFolder& f);             // ros_yaml.cpp
 void write_plots(const Context& c, OutputFolder& f, WriteReport& rep);             // plots.cpp
+void write_viewer(const Context& c, OutputFolder& f, WriteReport& rep);            // viewer_html.cpp
 void write_summary(const Context& c, OutputFolder& f, WriteReport& rep);           // summary_json.cpp
 
 }  // namespace armtraj::io::writers
