@@ -12,7 +12,8 @@ FUZZ_SECONDS ?= 60
 
 PYTHON ?= /usr/bin/python3
 
-.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke style format bench docs clean python uninstall-python soak
+.PHONY: deps build demo test test-asan fuzz fuzz-build fuzz-smoke style format bench docs clean python uninstall-python soak \
+        viewer-screenshot
 
 # One dpkg-query for every package; apt-get runs only when something is missing.
 deps:
@@ -38,6 +39,11 @@ test: build
 	ctest --preset release -j$(JOBS)
 	$(MAKE) --no-print-directory test-asan
 	$(MAKE) --no-print-directory fuzz-smoke
+
+# The README's screenshot of the viewer, made by its browser test (headless Chromium) on the paper task.
+viewer-screenshot: build
+	ARMTRAJ_VIEWER_SCREENSHOT=$(CURDIR)/docs/images/viewer.png $(PYTHON) tests/viewer/browser_test.py \
+	  $(BUILD)/release/apps/armtraj /usr/bin/chromium
 
 test-asan: deps
 	cmake --preset asan -DARMTRAJ_WERROR=$(WERROR) >/dev/null

@@ -75,7 +75,7 @@ def open_page(browser, page):
     browser.navigate(page.as_uri())
     while not browser.evaluate("!!(window.armtrajViewer && window.armtrajViewer.ready)"):
         time.sleep(0.01)
-        if time.monotonic() - start > 60:
+        if time.monotonic() - start > 300:  # a loaded machine (ctest -j) can be slow; the time is reported
             raise TimeoutError("the viewer did not become ready")
     return time.monotonic() - start
 

@@ -62,7 +62,7 @@ class Browser:
         message, self._buffer = self._buffer.split(b"\0", 1)
         return json.loads(message)
 
-    def call(self, method, params=None, session=False, timeout=60):
+    def call(self, method, params=None, session=False, timeout=300):
         wanted = self._send(method, params, session)
         deadline = time.monotonic() + timeout
         while True:
@@ -74,7 +74,7 @@ class Browser:
             if "method" in message:
                 self.events.append(message)
 
-    def evaluate(self, expression, timeout=60):
+    def evaluate(self, expression, timeout=300):
         """The value of a JavaScript expression in the page (promises awaited); raises on an exception."""
         result = self.call("Runtime.evaluate", {"expression": expression, "returnByValue": True, "awaitPromise": True},
                            session=True, timeout=timeout)
@@ -82,7 +82,7 @@ class Browser:
             raise RuntimeError(f"{expression}: {result['exceptionDetails']}")
         return result["result"].get("value")
 
-    def navigate(self, url, timeout=60):
+    def navigate(self, url, timeout=300):
         self.call("Page.navigate", {"url": url}, session=True)
         deadline = time.monotonic() + timeout
         while not any(e["method"] == "Page.loadEventFired" for e in self.events):
