@@ -92,6 +92,18 @@ std::vector<double> Tables::finals(const std::string& mode, const std::string& c
   return v;
 }
 
+std::vector<util::Summary> Tables::convergence(const std::string& mode, const std::string& config,
+                                               const std::string& algorithm, int group) const {
+  const auto& rs = runs(mode, config, algorithm, group);
+  std::vector<util::Summary> band;
+  for (std::size_t i = 0; !rs.empty() && i < rs.front()->curve.size(); ++i) {
+    std::vector<double> v;
+    for (const auto* r : rs) v.push_back(r->curve[i]);
+    band.push_back(util::summarize(v));
+  }
+  return band;
+}
+
 void Tables::certify() {
   for (int g = -1; g < static_cast<int>(task_.joints()); ++g) {
     const auto s = make_scheme(task_, g, false);
@@ -251,21 +263,18 @@ std::vector<std::pair<std::string, std::string>> Tables::csv_files() const {
     std::ostringstream fi, fe;
     fi << "mode,algorithm,group,iteration,median,q1,q3\n";
     fe << "mode,algorithm,group,evaluations,median,q1,q3\n";
-    auto band = [&](std::ostringstream& f, const std::vector<const RunRecord*>& rs, const std::string& m,
-                    const std::string& a, int g, std::size_t step) {
-      for (std::size_t i = 0; i < rs.front()->curve.size(); ++i) {
-        std::vector<double> v;
-        for (const auto* r : rs) v.push_back(r->curve[i]);
-        const auto s = util::summarize(v);
-        f << fmt::format("{},{},{},{},{},{},{}\n", m, a, group_name(g), (i + 1) * step, csv_number(s.median),
-                         csv_number(s.q1), csv_number(s.q3));
-      }
+    auto band = [&](std::ostringstream& f, const std::string& config, const std::string& m, const std::string& a, int g,
+                    std::size_t step) {
+      const auto b = convergence(m, config, a, g);
+      for (std::size_t i = 0; i < b.size(); ++i)
+        f << fmt::format("{},{},{},{},{},{},{}\n", m, a, group_name(g), (i + 1) * step, csv_number(b[i].median),
+                         csv_number(b[i].q1), csv_number(b[i].q3));
     };
     for (const auto& m : modes_)
       for (const auto& a : algs)
         for (int g : groups(m)) {
-          band(fi, runs(m, "50x50", a, g), m, a, g, 1);
-          band(fe, runs(m, "budget", a, g), m, a, g, kBudgetStep);
+          band(fi, "50x50", m, a, g, 1);
+          band(fe, "budget", m, a, g, kBudgetStep);
         }
     files.emplace_back("fig9_convergence_iterations.csv", fi.str());
     files.emplace_back("fig9_convergence_evaluations.csv", fe.str());

@@ -12,6 +12,7 @@
 #include "armtraj/io/error.hpp"
 #include "armtraj/io/gnuplot.hpp"
 #include "armtraj/io/task_file.hpp"
+#include "armtraj/io/viewer.hpp"
 #include "armtraj/version.hpp"
 
 namespace fs = std::filesystem;
@@ -127,6 +128,7 @@ void write_experiment_report(const plan::Task& task, std::vector<experiment::Run
     if (!render_gnuplot(folder, "figures.gp", fig.script, fig.files, true, &produced)) pngs = produced;
   }
   folder.write("report.md", experiment::report_markdown(tables, pngs));
+  folder.write("report.html", experiment_page(tables));
 }
 
 }  // namespace armtraj::io

@@ -20,8 +20,9 @@
 namespace armtraj::io {
 
 namespace assets {  // the page's files, embedded by cmake/embed_files.cmake
-extern const char page_html[], page_css[], page_js[], three_js[], orbit_js[], chart_js[];
-extern const std::size_t page_html_size, page_css_size, page_js_size, three_js_size, orbit_js_size, chart_js_size;
+extern const char page_html[], page_css[], page_js[], three_js[], orbit_js[], chart_js[], report_html[], report_js[];
+extern const std::size_t page_html_size, page_css_size, page_js_size, three_js_size, orbit_js_size, chart_js_size,
+    report_html_size, report_js_size;
 }  // namespace assets
 
 namespace {
@@ -294,6 +295,56 @@ std::string viewer_page(const std::string& scene, const std::string& what) {
                {"CHART", asset(assets::chart_js, assets::chart_js_size)},
                {"SCENE", safe},
                {"VIEWER", asset(assets::page_js, assets::page_js_size)}});
+}
+
+namespace {
+json summary_json(const util::Summary& s) {
+  return {{"min", num(s.min)}, {"q1", num(s.q1)}, {"median", num(s.median)}, {"q3", num(s.q3)}, {"max", num(s.max)}};
+}
+
+/// One convergence band as arrays (median, q1, q3) with the x of each entry (iteration or evaluations).
+json band_json(const std::vector<util::Summary>& band, std::size_t step) {
+  json x = json::array(), median = json::array(), q1 = json::array(), q3 = json::array();
+  for (std::size_t i = 0; i < band.size(); ++i) {
+    x.push_back((i + 1) * step);
+    median.push_back(num(band[i].median));
+    q1.push_back(num(band[i].q1));
+    q3.push_back(num(band[i].q3));
+  }
+  return {{"x", std::move(x)}, {"median", std::move(median)}, {"q1", std::move(q1)}, {"q3", std::move(q3)}};
+}
+}  // namespace
+
+std::string experiment_page(const experiment::Tables& tables) {
+  json algorithms = json::array(), cells = json::array();
+  for (const auto& a : tables.algorithms()) algorithms.push_back({{"name", a}, {"label", tables.label(a)}});
+  for (const auto& mode : tables.modes())
+    for (const int g : tables.groups(mode)) {
+      json per = json::object();
+      for (const auto& a : tables.algorithms()) {
+        const auto finals = tables.finals(mode, "50x50", a, g);
+        per[a] = {{"iterations", band_json(tables.convergence(mode, "50x50", a, g), 1)},
+                  {"evaluations", band_json(tables.convergence(mode, "budget", a, g), experiment::kBudgetStep)},
+                  {"finals", finals},
+                  {"box", summary_json(util::summarize(finals))}};
+      }
+      cells.push_back({{"mode", mode},
+                       {"group", tables.group_name(g)},
+                       {"optimum", num(tables.optimum(g))},
+                       {"algorithms", std::move(per)}});
+    }
+  const json data = {{"format", "armtraj experiment report 1"},
+                     {"armtraj", kVersion},
+                     {"task", tables.task().name},
+                     {"seeds", tables.seeds()},
+                     {"bound_s", num(tables.bound())},
+                     {"algorithms", std::move(algorithms)},
+                     {"cells", std::move(cells)}};
+  return fill(asset(assets::report_html, assets::report_html_size),
+              {{"CSS", asset(assets::page_css, assets::page_css_size)},
+               {"CHART", asset(assets::chart_js, assets::chart_js_size)},
+               {"DATA", script_safe(data.dump(-1, ' ', false, json::error_handler_t::replace))},
+               {"REPORT", asset(assets::report_js, assets::report_js_size)}});
 }
 
 std::string read_viewer_scene(const std::string& dir) {

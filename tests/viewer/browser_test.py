@@ -8,6 +8,7 @@ besides the page itself, a canvas that is not blank, screenshots at t = 0 and t 
 the drawn TCP of every result equal to `armtraj fk` of its trajectory (the CSV's exact samples) within 1e-6 m, a plot
 cursor that follows playback, a click on a plot that moves the scene to that instant, the page at most 2 MB. Then a
 URDF robot with odd names (quotes, </script>, unicode) and visual geometry: nothing injected, the names shown as given.
+Last the experiment's report.html (3 seeds): its charts hold the numbers of the CSV tables of the same run.
 Prints the opening time (measured, not asserted). With ARMTRAJ_VIEWER_SCREENSHOT=PATH it also saves the screenshot
 at T/2 there (docs/viewer.png is made so)."""
 import csv
@@ -198,6 +199,35 @@ def odd_page(tmp, browser):
     check(max(abs(a - b) for a, b in zip(drawn, fk)) <= 1e-6, "odd robot: drawn TCP at the end = armtraj fk")
 
 
+def experiment_page(tmp, browser):
+    """The experiment's report.html: every cell's charted medians and boxes against the CSV tables the same run wrote."""
+    out = tmp / "experiment"
+    run("experiment", "--seeds", "3", "--out", str(out), "--quiet")
+    browser.navigate((out / "report.html").as_uri())
+    while not browser.evaluate("!!(window.armtrajReport && window.armtrajReport.ready)"):
+        time.sleep(0.01)
+    r = "window.armtrajReport"
+    cells = browser.evaluate(r + ".cells")
+    with open(out / "fig9_convergence_iterations.csv", newline="") as f:
+        bands = list(csv.DictReader(f))
+    with open(out / "table5_final_times.csv", newline="") as f:
+        finals = [row for row in csv.DictReader(f) if row["config"] == "50x50"]
+    worst = 0.0
+    for i, cell in enumerate(cells):
+        mode, group = cell.split(" · ")
+        browser.evaluate(f"{r}.select({i})")
+        medians, boxes = browser.evaluate(r + ".medians()"), browser.evaluate(r + ".boxes()")
+        for algorithm, curve in medians.items():
+            want = [(float(b["iteration"]), float(b["median"])) for b in bands
+                    if b["mode"] == mode and b["group"] == group and b["algorithm"] == algorithm]
+            check(len(want) == len(curve), f"{cell} {algorithm}: {len(curve)} convergence points charted")
+            worst = max([worst] + [abs(a[1] - b[1]) for a, b in zip(curve, want)])
+            row = next(x for x in finals if x["mode"] == mode and x["group"] == group and x["algorithm"] == algorithm)
+            q1, median, q3 = boxes[algorithm]
+            worst = max(worst, abs(q1 - float(row["q1"])), abs(median - float(row["median"])), abs(q3 - float(row["q3"])))
+    check(len(cells) == 7 and worst <= 1e-12, f"experiment report: {len(cells)} cells, charts = CSV tables (worst {worst:.1e} s)")
+
+
 def main():
     tmp = Path(tempfile.mkdtemp(prefix="armtraj_viewer_"))
     browser = None
@@ -205,8 +235,10 @@ def main():
         browser = Browser(CHROMIUM, str(tmp / "profile"))
         paper_page(tmp, browser)
         odd_page(tmp, browser)
+        experiment_page(tmp, browser)
         errors, requests = browser.errors(), browser.requests()
-        pages = {(tmp / "paper" / "viewer.html").as_uri(), (tmp / "odd" / "viewer.html").as_uri()}
+        pages = {(tmp / d / f).as_uri() for d, f in (("paper", "viewer.html"), ("odd", "viewer.html"),
+                                                      ("experiment", "report.html"))}
         others = [u for u in requests if u not in pages]
         check(not errors, f"no console errors ({errors[:3]})")
         check(not others, f"no network requests besides the pages ({others[:3]})")

@@ -58,6 +58,10 @@ class Tables {
                                                           const std::string& algorithm, int group) const;
   [[nodiscard]] std::vector<double> finals(const std::string& mode, const std::string& config,
                                            const std::string& algorithm, int group) const;
+  /// Fig. 9's band of one cell: per entry of the runs' curves (iteration, or 100 evaluations for "budget"), the
+  /// median, quartiles and extremes of the best total time so far over the seeds [s].
+  [[nodiscard]] std::vector<util::Summary> convergence(const std::string& mode, const std::string& config,
+                                                       const std::string& algorithm, int group) const;
   /// Certified optimum of group g's problem (upper end of the interval) [s]; NaN without a certificate.
   [[nodiscard]] double optimum(int group) const;
   /// The slowest joint's certified optimum: the per-joint mode's optimal cycle [s] (NaN without certificates).

@@ -12,6 +12,7 @@
 /// rad, s, N·m.
 #include <string>
 
+#include "armtraj/experiment/tables.hpp"
 #include "armtraj/plan/planner.hpp"
 
 namespace armtraj::io {
@@ -31,6 +32,12 @@ std::string viewer_scene(const plan::PlanOutput& out);
 /// a JSON object of kViewerFormat. Inside the page's script element the JSON has every '<', '>' and '&' written as a
 /// \u escape, so no name can end the element or start markup.
 std::string viewer_page(const std::string& scene, const std::string& what = "scene");
+
+/// The experiment's interactive report (report.html beside report.md): per mode and joint group, the convergence
+/// bands of every optimizer (median and quartiles of the best total time per iteration and per 100 evaluations, paper
+/// Fig. 9) and box plots of their final times over the seeds with each seed's value and the certified optimum
+/// (Table 5); hover shows the numbers. Self-contained as the viewer is (Chart.js embedded, the data as escaped JSON).
+std::string experiment_page(const experiment::Tables& tables);
 
 /// The scene document of results folder `dir` (dir/viewer_scene.json); InputError naming the file when it is missing,
 /// unreadable or larger than the input limit.
