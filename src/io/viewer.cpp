@@ -279,7 +279,19 @@ std::string viewer_scene(const plan::PlanOutput& out) {
 }
 
 std::string viewer_page(const std::string& scene, const std::string& what) {
-  const json data = json::parse(scene, nullptr, false);
+  // A scene nests a few levels; deeper input (an edited file) is refused before anything recurses over it.
+  constexpr int kMaxDepth = 64;
+  int deepest = 0;
+  const json data = json::parse(
+      scene,
+      [&](int depth, json::parse_event_t, json&) {
+        deepest = std::max(deepest, depth);
+        return depth <= kMaxDepth;
+      },
+      false);
+  if (deepest > kMaxDepth)
+    throw InputError(fmt::format("{}: nested deeper than {} levels, expected an armtraj viewer scene", what, kMaxDepth),
+                     what);
   if (data.is_discarded() || !data.is_object())
     throw InputError(fmt::format("{}: not a JSON object, expected an armtraj viewer scene", what), what);
   if (!data.contains("format") || data["format"] != kViewerFormat)
