@@ -87,7 +87,7 @@ if(NOT ARMTRAJ_SANITIZE AND ARMTRAJ_PYTHON3 AND ARMTRAJ_CHROMIUM)
            COMMAND ${ARMTRAJ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.py $<TARGET_FILE:armtraj_cli>
                    ${ARMTRAJ_CHROMIUM})
   set_tests_properties(Viewer.BrowserShowsTheArmAndItsPlots PROPERTIES TIMEOUT 600
-                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;ARMTRAJ_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 elseif(NOT ARMTRAJ_SANITIZE)
   message(WARNING "armtraj: chromium not found: no browser test of the viewer (apt-get install chromium)")
 endif()

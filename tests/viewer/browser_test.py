@@ -9,8 +9,9 @@ the drawn TCP of every result equal to `armtraj fk` of its trajectory (the CSV's
 cursor that follows playback, a click on a plot that moves the scene to that instant, the page at most 2 MB. Then a
 URDF robot with odd names (quotes, </script>, unicode) and visual geometry: nothing injected, the names shown as given.
 Last the experiment's report.html (3 seeds): its charts hold the numbers of the CSV tables of the same run.
-Prints the opening time (measured, not asserted). With ARMTRAJ_VIEWER_SCREENSHOT=PATH it also saves the screenshot
-at T/2 there (docs/viewer.png is made so)."""
+The UR5e in the foundry cell: its objects drawn, the casting held from pick to place only. Prints the opening time
+(measured, not asserted). With ARMTRAJ_VIEWER_SCREENSHOT=PATH it saves the cell page's screenshot there
+(docs/images/viewer.png is made so: make viewer-screenshot)."""
 import csv
 import io
 import json
@@ -106,13 +107,10 @@ def paper_page(tmp, browser):
     check(region.size > 0 and region.std() > 5 and colours > 50, f"canvas not blank ({colours} colours)")
     browser.evaluate(f"{v}.setTime({T / 2})")
     box1 = browser.evaluate(v + ".armBox()")
-    png_half = browser.screenshot()
-    shot1 = image(png_half)
+    shot1 = image(browser.screenshot())
     arm = union(box0, box1)
     moved = np.abs(crop(shot0, arm, dpr) - crop(shot1, arm, dpr)).max(axis=2) > 30
     check(moved.mean() > 0.01, f"t = 0 and t = T/2 differ where the arm is ({100 * moved.mean():.1f} % of its pixels)")
-    if os.environ.get("ARMTRAJ_VIEWER_SCREENSHOT"):
-        Path(os.environ["ARMTRAJ_VIEWER_SCREENSHOT"]).write_bytes(png_half)
 
     # The drawn TCP of every result against armtraj fk of the trajectory at the same instants.
     worst = 0.0
@@ -157,6 +155,40 @@ def paper_page(tmp, browser):
     written = page.read_bytes()
     run("view", str(out))
     check(page.read_bytes() == written, "armtraj view DIR writes the same page again")
+
+
+def cell_page(tmp, browser):
+    """The UR5e in the foundry cell (examples/ur5e_cell_task.yaml): its objects drawn, the casting held only from the
+    pick to the place, the drawn TCP = armtraj fk; the README's screenshot comes from here."""
+    source = Path(os.environ.get("ARMTRAJ_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+    out = tmp / "cell"
+    run("plan", "--task", str(source / "examples" / "ur5e_cell_task.yaml"), "--out", str(out), "--quiet")
+    scene = json.loads((out / "viewer_scene.json").read_text(encoding="utf-8"))
+    open_page(browser, out / "viewer.html")
+    v = "window.armtrajViewer"
+    counts = browser.evaluate(v + ".counts()")
+    check(counts["objects"] == len(scene["cell"]["objects"]) > 0, f"cell: {counts['objects']} objects drawn")
+    part = scene["cell"]["part"]
+    browser.evaluate(f"{v}.select(0, -1)")
+    instants = scene["results"][0]["passes"] or [max(a[k] for a in scene["results"][0]["arrivals"])
+                                                 for k in range(len(scene["waypoints"]))]
+    held_at = (instants[part["from"]] + instants[part["to"]]) / 2
+    browser.evaluate(f"{v}.setTime({held_at})")
+    held = browser.evaluate(v + ".counts()")["part"]
+    browser.evaluate(f"{v}.setTime({instants[part['from']] / 2})")
+    before = browser.evaluate(v + ".counts()")["part"]
+    check(held is True and (part["from"] == 0 or before is False), "the casting drawn from the pick to the place only")
+    rows = trajectory_rows(out / f"trajectory_{scene['results'][0]['name']}.csv")
+    t, q = rows[len(rows) // 3]
+    drawn = browser.evaluate(f"{v}.tcp({json.dumps(t)})")
+    urdf = source / "examples" / "robots" / "ur5e.urdf"
+    fk = json.loads(run("fk", "--robot", str(urdf), "--q", ",".join(repr(x) for x in q), "--json"))["position"]
+    check(max(abs(a - b) for a, b in zip(drawn, fk)) <= 1e-6, "cell: drawn TCP = armtraj fk")
+    if os.environ.get("ARMTRAJ_VIEWER_SCREENSHOT"):
+        best = min((r["cycle_s"], i) for i, r in enumerate(scene["results"]) if r["within_limits"])[1]
+        browser.evaluate(f"{v}.select({best}, -1)")
+        browser.evaluate(f"{v}.setTime({0.45 * browser.evaluate(v + '.duration()')})")
+        Path(os.environ["ARMTRAJ_VIEWER_SCREENSHOT"]).write_bytes(browser.screenshot())
 
 
 ODD = '</script><script>window.injected=1</script> "q\'s" ✓ Grüße'
@@ -234,10 +266,12 @@ def main():
     try:
         browser = Browser(CHROMIUM, str(tmp / "profile"))
         paper_page(tmp, browser)
+        cell_page(tmp, browser)
         odd_page(tmp, browser)
         experiment_page(tmp, browser)
         errors, requests = browser.errors(), browser.requests()
-        pages = {(tmp / d / f).as_uri() for d, f in (("paper", "viewer.html"), ("odd", "viewer.html"),
+        pages = {(tmp / d / f).as_uri() for d, f in (("paper", "viewer.html"), ("cell", "viewer.html"),
+                                                      ("odd", "viewer.html"),
                                                       ("experiment", "report.html"))}
         others = [u for u in requests if u not in pages]
         check(not errors, f"no console errors ({errors[:3]})")

@@ -175,11 +175,12 @@
     };
   }
 
+  const cellObjects = [];
   if (data.cell) {
     for (const o of data.cell.objects) {
       const translucent = o.shape.type === 'half_space';
       const object = placed(solid(o.shape, material(translucent ? 0xb0bec5 : 0x8d9ba3, translucent ? 0.35 : 0.75)), o.pose);
-      object.traverse((m) => { m.isHalfSpace = translucent; });  // not in the camera's fit
+      cellObjects.push(object);
       scene.add(object);
     }
   }
@@ -189,6 +190,7 @@
   data.waypoints.forEach((w) => {
     const ghost = makeArm(0x90a4ae, 0.14);
     ghost.pose(w.q);
+    ghost.root.traverse((o) => { o.isGhost = o.isMesh; });
     if (ghost.part) ghost.part.visible = false;
     const p = w.tcp || ghost.tcp();
     const marker = new THREE.Mesh(new THREE.SphereBufferGeometry(0.012, 16, 12),
@@ -217,12 +219,12 @@
 
   const armA = makeArm(0xff7043, 1), armB = makeArm(0x42a5f5, 1);
 
-  // The camera looks at the waypoint poses and the paths from the front right, far enough to see them whole.
+  // The camera looks at the ghost poses at the waypoints from the front right, far enough to see them whole.
   const seen = new THREE.Box3();
-  scene.traverse((o) => { if (o.isMesh && o.material.opacity < 1 && !o.isHalfSpace) seen.expandByObject(o); });
+  scene.traverse((o) => { if (o.isGhost) seen.expandByObject(o); });
   if (seen.isEmpty()) seen.setFromCenterAndSize(new THREE.Vector3(0, 0, 0.3 * reach), new THREE.Vector3(reach, reach, reach));
   const centre = seen.getCenter(new THREE.Vector3()), extent = seen.getSize(new THREE.Vector3()).length();
-  camera.position.copy(centre).add(new THREE.Vector3(0.55, -0.7, 0.45).multiplyScalar(0.95 * extent));
+  camera.position.copy(centre).add(new THREE.Vector3(0.55, -0.7, 0.45).multiplyScalar(1.25 * extent));
   controls.target.copy(centre);
   controls.update();
 
@@ -515,6 +517,9 @@
       return { x: rect.left + c.scales.x.getPixelForValue(t), y: rect.top + (c.chartArea.top + c.chartArea.bottom) / 2 };
     },
     plots: () => plots.map((p) => p.quantity.title),
+    /// What the scene holds: the cell's objects drawn, the shown arm's bodies, whether its held part is drawn now.
+    counts: () => ({ objects: cellObjects.length, bodies: data.robot.bodies.length,
+                     part: armA.part ? armA.part.visible : null }),
     /// The page rectangle the shown arm covers on the canvas (its bounding box's corners projected).
     armBox: () => {
       const b = new THREE.Box3().setFromObject(armA.root), rect = renderer.domElement.getBoundingClientRect();
