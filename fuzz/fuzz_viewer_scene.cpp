@@ -1,5 +1,6 @@
 // libFuzzer harness: the scene document `armtraj view DIR` reads (viewer_scene.json, a file the user may edit). Any
-// input must give a page or one InputError; anything else (a crash, a sanitizer report, another exception) is a finding.
+// input must give a page or one InputError; anything else (a crash, a sanitizer report, another exception) is a
+// finding.
 #include <cstddef>
 #include <cstdint>
 #include <string>

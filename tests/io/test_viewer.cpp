@@ -184,8 +184,9 @@ TEST(Viewer, PageRefusesADocumentThatIsNotAScene) {
   refused("[1, 2]", "not a JSON object");
   refused("{\"format\": \"armtraj viewer scene 0\"}", "expected \"armtraj viewer scene 1\"");
   refused("{}", "format is missing");
-  refused("{\"format\": \"armtraj viewer scene 1\", \"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}",
-          "nested deeper than 64 levels");
+  refused(
+      "{\"format\": \"armtraj viewer scene 1\", \"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}",
+      "nested deeper than 64 levels");
   EXPECT_NO_THROW((void)io::viewer_page(io::viewer_scene(plan::run_plan(quick_task()))));
 }
 
