@@ -77,8 +77,8 @@ target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 # Chart.js 3 (libjs-chart.js), embedded as byte arrays so the program writes a self-contained page without them.
 set(ARMTRAJ_JS /usr/share/javascript CACHE PATH "Debian's JavaScript libraries (libjs-three, libjs-chart.js)")
 set(ARMTRAJ_VIEWER_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/src/io/viewer)
-set(ARMTRAJ_VIEWER_FILES ${ARMTRAJ_VIEWER_PAGE}/page.html ${ARMTRAJ_VIEWER_PAGE}/page.css
-    ${ARMTRAJ_VIEWER_PAGE}/page.js ${ARMTRAJ_JS}/three/three.min.js
+set(ARMTRAJ_VIEWER_FILES ${ARMTRAJ_VIEWER_PAGE}/head.html ${ARMTRAJ_VIEWER_PAGE}/page.html
+    ${ARMTRAJ_VIEWER_PAGE}/page.css ${ARMTRAJ_VIEWER_PAGE}/page.js ${ARMTRAJ_JS}/three/three.min.js
     ${ARMTRAJ_JS}/three/examples/js/controls/OrbitControls.js ${ARMTRAJ_JS}/chart.js/chart.min.js
     ${ARMTRAJ_VIEWER_PAGE}/report.html ${ARMTRAJ_VIEWER_PAGE}/report.js)
 foreach(f IN LISTS ARMTRAJ_VIEWER_FILES)
@@ -89,7 +89,7 @@ endforeach()
 set(ARMTRAJ_VIEWER_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_assets.cpp)
 add_custom_command(OUTPUT ${ARMTRAJ_VIEWER_ASSETS}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ARMTRAJ_VIEWER_ASSETS}
-          "-DNAMES=page_html;page_css;page_js;three_js;orbit_js;chart_js;report_html;report_js"
+          "-DNAMES=head_html;page_html;page_css;page_js;three_js;orbit_js;chart_js;report_html;report_js"
           "-DFILES=${ARMTRAJ_VIEWER_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${ARMTRAJ_VIEWER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake VERBATIM
   COMMENT "Embedding the viewer page's files")

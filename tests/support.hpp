@@ -6,10 +6,12 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "armtraj/robot/robot.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
@@ -25,6 +27,23 @@ inline std::string slurp(const std::filesystem::path& p) {
   ss << f.rdbuf();
   return ss.str();
 }
+
+/// A folder of the test's own under the system's temporary folder (mkdtemp: `prefix` + six random characters),
+/// removed with everything in it at the end.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& prefix = "armtraj_test_") {
+    std::string t = (std::filesystem::temp_directory_path() / (prefix + "XXXXXX")).string();
+    if (!::mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
+    path = t;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
 
 /// Case counts shrink under the sanitizer build, which runs ~10× slower; the release run uses the full counts.
 inline int cases(int n) {

@@ -327,10 +327,11 @@ std::string mesh_path(const std::string& name, const std::string& urdf, const Ch
 
 /// The <collision> (or <visual>) elements `elements` of `link` as bodies on robot frame `frame`, the link placed at
 /// `offset` in that frame.
+/// `drawn_only` (visuals): an element whose geometry is invalid is left out instead of refusing the file.
 template <class Element>
 void add_elements(const urdf::Link& link, const std::vector<std::shared_ptr<Element>>& elements, const char* tag,
-                  std::size_t frame, const robot::Frame& offset, const std::string& path, const ChainEnds& ends,
-                  std::vector<robot::Body>& out) {
+                  bool drawn_only, std::size_t frame, const robot::Frame& offset, const std::string& path,
+                  const ChainEnds& ends, std::vector<robot::Body>& out) {
   for (const auto& c : elements) {
     if (!c || !c->geometry) continue;
     robot::Body b;
@@ -360,7 +361,7 @@ void add_elements(const urdf::Link& link, const std::vector<std::shared_ptr<Elem
     try {
       if (b.missing.empty()) b.shape.validate();
     } catch (const std::invalid_argument& e) {
-      if (std::string_view(tag) == "visual") continue;  // only drawn: an invalid one is not, the robot still loads
+      if (drawn_only) continue;
       fail(path, 0, fmt::format("link '{}' <{}>: {}", link.name, tag, e.what()));
     }
     out.push_back(std::move(b));
@@ -370,8 +371,8 @@ void add_elements(const urdf::Link& link, const std::vector<std::shared_ptr<Elem
 /// The collision bodies and the visual elements of `link` (add_elements).
 void add_bodies(const urdf::Link& link, std::size_t frame, const robot::Frame& offset, const std::string& path,
                 const ChainEnds& ends, robot::Robot& r) {
-  add_elements(link, link.collision_array, "collision", frame, offset, path, ends, r.bodies);
-  add_elements(link, link.visual_array, "visual", frame, offset, path, ends, r.visuals);
+  add_elements(link, link.collision_array, "collision", false, frame, offset, path, ends, r.bodies);
+  add_elements(link, link.visual_array, "visual", true, frame, offset, path, ends, r.visuals);
 }
 
 /// The <inertial> of `link` merged into the link joint `frame` moves (frame 0, the base, carries no joint: skipped),

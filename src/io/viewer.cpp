@@ -14,15 +14,17 @@
 #include "armtraj/error.hpp"
 #include "armtraj/io/results.hpp"
 #include "armtraj/robot/kinematics.hpp"
+#include "armtraj/util/escape.hpp"
 #include "armtraj/version.hpp"
 #include "io/text_file.hpp"
 
 namespace armtraj::io {
 
 namespace assets {  // the page's files, embedded by cmake/embed_files.cmake
-extern const char page_html[], page_css[], page_js[], three_js[], orbit_js[], chart_js[], report_html[], report_js[];
-extern const std::size_t page_html_size, page_css_size, page_js_size, three_js_size, orbit_js_size, chart_js_size,
-    report_html_size, report_js_size;
+extern const char head_html[], page_html[], page_css[], page_js[], three_js[], orbit_js[], chart_js[], report_html[],
+    report_js[];
+extern const std::size_t head_html_size, page_html_size, page_css_size, page_js_size, three_js_size, orbit_js_size,
+    chart_js_size, report_html_size, report_js_size;
 }  // namespace assets
 
 namespace {
@@ -221,24 +223,6 @@ json result_json(const plan::PlanOutput& out, const plan::MethodResult& r) {
           {"torque", torque_json(r)}};
 }
 
-/// Replaces each '<', '>' and '&' of JSON text by its \u escape: they occur only inside strings there, where the
-/// escape means the same character, and without them the text cannot close the script element it sits in.
-std::string script_safe(const std::string& text) {
-  std::string s;
-  s.reserve(text.size());
-  for (const char c : text) {
-    if (c == '<')
-      s += "\\u003c";
-    else if (c == '>')
-      s += "\\u003e";
-    else if (c == '&')
-      s += "\\u0026";
-    else
-      s += c;
-  }
-  return s;
-}
-
 std::string_view asset(const char* bytes, std::size_t size) {
   return {bytes, size};
 }
@@ -257,6 +241,17 @@ std::string fill(std::string_view page, const std::vector<std::pair<std::string,
     at = close + 2;
   }
   return s.append(page.substr(at));
+}
+/// The page around a scene document's text (valid JSON: '<', '>' and '&' can occur only inside its strings).
+std::string page_of(std::string_view scene) {
+  return fill(asset(assets::page_html, assets::page_html_size),
+              {{"HEAD", asset(assets::head_html, assets::head_html_size)},
+               {"CSS", asset(assets::page_css, assets::page_css_size)},
+               {"THREE", asset(assets::three_js, assets::three_js_size)},
+               {"ORBIT", asset(assets::orbit_js, assets::orbit_js_size)},
+               {"CHART", asset(assets::chart_js, assets::chart_js_size)},
+               {"SCENE", util::json_in_script(scene)},
+               {"VIEWER", asset(assets::page_js, assets::page_js_size)}});
 }
 }  // namespace
 
@@ -299,14 +294,13 @@ std::string viewer_page(const std::string& scene, const std::string& what) {
         fmt::format("{}: format is {}, expected \"{}\"", what,
                     data.contains("format") ? data["format"].dump() : std::string("missing"), kViewerFormat),
         what);
-  const std::string safe = script_safe(data.dump(-1, ' ', false, json::error_handler_t::replace));
-  return fill(asset(assets::page_html, assets::page_html_size),
-              {{"CSS", asset(assets::page_css, assets::page_css_size)},
-               {"THREE", asset(assets::three_js, assets::three_js_size)},
-               {"ORBIT", asset(assets::orbit_js, assets::orbit_js_size)},
-               {"CHART", asset(assets::chart_js, assets::chart_js_size)},
-               {"SCENE", safe},
-               {"VIEWER", asset(assets::page_js, assets::page_js_size)}});
+  return page_of(scene);
+}
+
+ViewerFiles viewer_files(const plan::PlanOutput& out) {
+  ViewerFiles f{viewer_scene(out), {}};
+  f.page = page_of(f.scene);
+  return f;
 }
 
 namespace {
@@ -353,9 +347,10 @@ std::string experiment_page(const experiment::Tables& tables) {
                      {"algorithms", std::move(algorithms)},
                      {"cells", std::move(cells)}};
   return fill(asset(assets::report_html, assets::report_html_size),
-              {{"CSS", asset(assets::page_css, assets::page_css_size)},
+              {{"HEAD", asset(assets::head_html, assets::head_html_size)},
+               {"CSS", asset(assets::page_css, assets::page_css_size)},
                {"CHART", asset(assets::chart_js, assets::chart_js_size)},
-               {"DATA", script_safe(data.dump(-1, ' ', false, json::error_handler_t::replace))},
+               {"DATA", util::json_in_script(data.dump(-1, ' ', false, json::error_handler_t::replace))},
                {"REPORT", asset(assets::report_js, assets::report_js_size)}});
 }
 

@@ -23,4 +23,20 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
+std::string json_in_script(std::string_view json) {
+  std::string s;
+  s.reserve(json.size());
+  for (const char c : json) {
+    if (c == '<')
+      s += "\\u003c";
+    else if (c == '>')
+      s += "\\u003e";
+    else if (c == '&')
+      s += "\\u0026";
+    else
+      s += c;
+  }
+  return s;
+}
+
 }  // namespace armtraj::util

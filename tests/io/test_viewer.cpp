@@ -24,19 +24,6 @@ using namespace armtraj;
 using nlohmann::json;
 
 namespace {
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "armtraj_viewer_XXXXXX").string();
-    if (!::mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
-    path = t;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 Eigen::Matrix4d matrix_of(const json& m) {
   Eigen::Matrix4d a;
   for (int r = 0; r < 4; ++r)
@@ -191,7 +178,7 @@ TEST(Viewer, PageRefusesADocumentThatIsNotAScene) {
 }
 
 TEST(Viewer, UrdfVisualsAreDrawnAndABrokenOneOnlyLeftOut) {
-  TempDir tmp;
+  test::TempDir tmp("armtraj_viewer_");
   const auto urdf = tmp.path / "arm.urdf";
   std::ofstream(urdf) << R"(<robot name="arm">
   <link name="base"><visual><geometry><box size="0.2 0.2 0.1"/></geometry></visual>

@@ -23,20 +23,6 @@ namespace fs = std::filesystem;
 using namespace armtraj;
 
 namespace {
-/// A folder of this test's own under the system's temporary folder, removed at the end.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "armtraj_writers_XXXXXX").string();
-    if (!::mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
-    path = t;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 /// One random joint as the test writes it: the numbers are the truth the outputs are checked against.
 struct RandomJoint {
   bool prismatic = false;
@@ -138,7 +124,7 @@ std::array<double, 3> hermite(double t0, double q0, double v0, double t1, double
 // test's values and an independent KDL chain — a factor 1000 anywhere fails.
 TEST(SiUnits, RandomChainsWithPrismaticJointsWriteSiNumbersInEveryFile) {
   std::mt19937_64 g(20261216);
-  TempDir tmp;
+  test::TempDir tmp("armtraj_writers_");
   for (int n = 0; n < test::cases(200); ++n) {
     const RandomChain c = random_chain(g);
     const std::size_t nj = c.joints.size();

@@ -33,6 +33,12 @@ std::string viewer_scene(const plan::PlanOutput& out);
 /// \u escape, so no name can end the element or start markup.
 std::string viewer_page(const std::string& scene, const std::string& what = "scene");
 
+/// Both files of the html output from one scene document: viewer_scene() and its page.
+struct ViewerFiles {
+  std::string scene, page;
+};
+ViewerFiles viewer_files(const plan::PlanOutput& out);
+
 /// The experiment's interactive report (report.html beside report.md): per mode and joint group, the convergence
 /// bands of every optimizer (median and quartiles of the best total time per iteration and per 100 evaluations, paper
 /// Fig. 9) and box plots of their final times over the seeds with each seed's value and the certified optimum

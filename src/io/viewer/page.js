@@ -356,12 +356,16 @@
     for (let j = 0; j < n; ++j) series.push(ts.map((t) => ({ x: t, y: evalTrack(res.tracks[j], t, quantity.order) })));
     return series;
   }
+  /// Joint j's limit of a plotted quantity (torque: the result's), null when it has none (position: see its range).
+  function limitOf(quantity, res, j) {
+    if (quantity.order < 0) return res.data.torque ? res.data.torque.limits[j] : null;
+    return quantity.limit ? quantity.limit(data.limits[j]) : null;
+  }
   /// The point nearest its limit over the plotted points: |x| / limit, or for position the nearness to a range end.
   function worstPoint(series, quantity, res) {
     let best = null;
     series.forEach((pts, j) => {
-      const lim = data.limits[j];
-      const L = quantity.order < 0 ? (res.data.torque ? res.data.torque.limits[j] : null) : quantity.limit ? quantity.limit(lim) : null;
+      const lim = data.limits[j], L = limitOf(quantity, res, j);
       for (const p of pts) {
         let ratio;
         if (quantity.order === 0) {
@@ -384,10 +388,9 @@
       const series = plotSeries(res, quantity);
       const datasets = series.map((pts, j) => ({
         label: data.robot.joints[j].name, data: pts, borderColor: PALETTE[j % 8], backgroundColor: PALETTE[j % 8] }));
-      const limitOf = (j) => quantity.order < 0 ? (res.data.torque ? res.data.torque.limits[j] : null)
-        : quantity.limit ? quantity.limit(data.limits[j]) : null;
       data.limits.forEach((l, j) => {
-        const lines = quantity.order === 0 ? l.range : (limitOf(j) ? [limitOf(j), -limitOf(j)] : []);
+        const L = limitOf(quantity, res, j);
+        const lines = quantity.order === 0 ? l.range : (L ? [L, -L] : []);
         for (const y of lines) {
           if (y === null) continue;
           datasets.push({ label: `_limit ${j}`, data: [{ x: 0, y: y }, { x: res.duration, y: y }],

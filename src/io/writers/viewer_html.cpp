@@ -5,9 +5,9 @@
 namespace armtraj::io::writers {
 
 void write_viewer(const Context& c, OutputFolder& f, WriteReport&) {
-  const std::string scene = viewer_scene(c.out);
-  f.write(kViewerScene, scene);
-  f.write(kViewerPage, viewer_page(scene));
+  const auto files = viewer_files(c.out);
+  f.write(kViewerScene, files.scene);
+  f.write(kViewerPage, files.page);
 }
 
 }  // namespace armtraj::io::writers
