@@ -9,6 +9,7 @@
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
 #include "armtraj/io/urdf_file.hpp"
+#include "armtraj/online/generator.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/planner.hpp"
@@ -489,5 +490,60 @@ static void BM_Program(benchmark::State& st) {
   st.counters["cycle_s"] = out.results.empty() ? 0.0 : out.results.front().total_time;
 }
 BENCHMARK(BM_Program)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// The online generator (online/generator.hpp): one state-to-state re-plan of 6 joints (a moving start, one
+/// target, synchronized) and the first setpoint; 64 random cases of the paper arm's limits, one per iteration.
+static std::vector<trajectory::JointLimits> online_limits() {
+  std::vector<trajectory::JointLimits> L(6);
+  const double V[6] = {2.0, 1.5, 2.5, 3.0, 3.0, 4.0};
+  for (std::size_t j = 0; j < 6; ++j) {
+    L[j].max_velocity = V[j];
+    L[j].max_acceleration = 2 * V[j];
+    L[j].max_jerk = 20 * V[j];
+  }
+  return L;
+}
+
+static void run_online(benchmark::State& st, std::size_t rows) {
+  const auto L = online_limits();
+  online::GeneratorOptions opt;
+  opt.max_waypoints = std::max<std::size_t>(rows, 1);
+  online::Generator g(L, opt);
+  std::mt19937_64 gen(21);
+  std::uniform_real_distribution<double> u(-1, 1);
+  struct Case {
+    online::JointState s;
+    std::vector<double> w;
+  };
+  std::vector<Case> cases(64);
+  for (auto& c : cases) {
+    c.s = g.make_state();
+    for (std::size_t j = 0; j < 6; ++j) {
+      c.s.q[j] = u(gen);
+      c.s.v[j] = 0.5 * L[j].max_velocity * u(gen);
+      c.s.a[j] = 0.5 * L[j].max_acceleration * u(gen);
+    }
+    c.w.resize(rows * 6);
+    for (auto& x : c.w) x = 2 * u(gen);
+  }
+  auto out = g.make_state();
+  std::size_t i = 0;
+  for (auto _ : st) {  // one re-plan per iteration, cycling through the cases
+    const auto& c = cases[i++ % cases.size()];
+    g.set_target(c.w);
+    benchmark::DoNotOptimize(g.update(c.s, out));
+  }
+}
+
+static void BM_OnlineStateToState(benchmark::State& st) {
+  run_online(st, 1);
+}
+BENCHMARK(BM_OnlineStateToState)->Unit(benchmark::kMicrosecond);
+
+/// A re-plan through `rows` remaining waypoints (no wind-up) from a moving start, with the default search budget.
+static void BM_OnlineReplan(benchmark::State& st) {
+  run_online(st, static_cast<std::size_t>(st.range(0)));
+}
+BENCHMARK(BM_OnlineReplan)->Arg(4)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -1,7 +1,7 @@
 # The Python module armtraj (pybind11): a package folder armtraj/ in the build tree with the extension _armtraj, the
 # pure-Python front (__init__.py) and the type stubs. Tests: pytest through ctest (python/tests).
 pybind11_add_module(_armtraj NO_EXTRAS src/module.cpp src/errors.cpp src/robot.cpp src/task.cpp src/plan.cpp
-                    src/optim.cpp)
+                    src/optim.cpp src/online.cpp)
 target_link_libraries(_armtraj PRIVATE armtraj::armtraj)
 target_compile_options(_armtraj PRIVATE ${ARMTRAJ_WARNINGS} -Wno-shadow)
 set(ARMTRAJ_PYTHON_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/armtraj)

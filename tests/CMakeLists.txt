@@ -91,3 +91,11 @@ if(NOT ARMTRAJ_SANITIZE AND ARMTRAJ_PYTHON3 AND ARMTRAJ_CHROMIUM)
 elseif(NOT ARMTRAJ_SANITIZE)
   message(WARNING "armtraj: chromium not found: no browser test of the viewer (apt-get install chromium)")
 endif()
+
+armtraj_test(test_online online/test_brake.cpp online/test_generator.cpp)
+
+# The long run of the online generator (`make soak`, not a ctest).
+add_executable(armtraj_soak_online soak/online_soak.cpp)
+target_link_libraries(armtraj_soak_online PRIVATE armtraj::armtraj fmt::fmt)
+target_include_directories(armtraj_soak_online PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(armtraj_soak_online PRIVATE ${ARMTRAJ_WARNINGS} -Wno-conversion)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 root = Path(__file__).resolve().parent.parent
 # Lowest first. "core" is include/armtraj/*.hpp (error, version; the armtraj.hpp entry header is "api").
-LAYERS = ["core", "util", "trajectory", "geometry", "robot", "cell", "optim", "scheme", "plan", "experiment", "io", "api"]
+LAYERS = ["core", "util", "trajectory", "online", "geometry", "robot", "cell", "optim", "scheme", "plan", "experiment", "io", "api"]
 RANK = {m: i for i, m in enumerate(LAYERS)}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 

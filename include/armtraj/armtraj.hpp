@@ -12,6 +12,8 @@
 ///   trajectory::Trajectory  sample(period) → t, q, q̇, q̈ per joint; exact_peaks()
 ///   io::write_plan          CSV, ROS YAML, summary.json, plots, the viewer page into a results folder
 ///   io::viewer_page         the self-contained 3-D viewer page of a scene document (io/viewer.hpp)
+///   online::Generator       re-plans from the moving arm in one control cycle: set_target(waypoints, end state),
+///                           update(current state) → next setpoint (no allocation, no exception)
 ///   scheme::schemes()       the trajectory schemes (spline353, smooth, bspline; add_scheme for your own)
 ///   optim::optimizers()     the metaheuristics (gkso, pso, ipso; add_optimizer for your own)
 ///   InputError              bad input (message names the field); OutputError: a result could not be written
@@ -26,6 +28,7 @@
 #include "armtraj/io/robot_file.hpp"
 #include "armtraj/io/task_file.hpp"
 #include "armtraj/io/viewer.hpp"
+#include "armtraj/online/generator.hpp"
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/plan/task.hpp"

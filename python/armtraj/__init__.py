@@ -14,6 +14,7 @@ import os as _os
 
 from ._armtraj import (  # noqa: F401  (the public names)
     InputError,
+    Online,
     OutputError,
     PlanOutput,
     Result,
@@ -24,7 +25,7 @@ from ._armtraj import (  # noqa: F401  (the public names)
 from ._armtraj import _plan, _plan_times_ms  # noqa: F401
 from . import optim  # noqa: F401
 
-__all__ = ["InputError", "OutputError", "Plan", "Result", "Robot", "Task", "plan", "optim", "__version__"]
+__all__ = ["InputError", "Online", "OutputError", "Plan", "Result", "Robot", "Task", "plan", "optim", "__version__"]
 
 
 class Plan:

@@ -11,6 +11,39 @@ __version__: str
 class InputError(ValueError): ...
 class OutputError(OSError): ...
 
+class Online:
+    def __init__(
+        self,
+        max_velocity: npt.ArrayLike,
+        max_acceleration: npt.ArrayLike,
+        max_jerk: npt.ArrayLike,
+        period: float = 0.001,
+        max_waypoints: int = 8,
+        max_evaluations: int = 20,
+        wind_up: bool = False,
+    ) -> None: ...
+    @property
+    def joints(self) -> int: ...
+    def set_target(
+        self,
+        waypoints: npt.ArrayLike,
+        end_velocity: npt.ArrayLike | None = None,
+        end_acceleration: npt.ArrayLike | None = None,
+    ) -> None: ...
+    def request_replan(self) -> None: ...
+    def update(
+        self, q: npt.ArrayLike, v: npt.ArrayLike, a: npt.ArrayLike
+    ) -> tuple[str, npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    def at(
+        self, t: float
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    @property
+    def time(self) -> float: ...
+    @property
+    def duration(self) -> float: ...
+    @property
+    def report(self) -> dict[str, Any]: ...
+
 class Robot:
     @staticmethod
     def paper() -> Robot: ...

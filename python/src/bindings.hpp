@@ -24,6 +24,7 @@ void bind_robot(py::module_& m);   // robot.cpp
 void bind_task(py::module_& m);    // task.cpp
 void bind_plan(py::module_& m);    // plan.cpp
 void bind_optim(py::module_ m);    // optim.cpp
+void bind_online(py::module_& m);  // online.cpp
 
 /// A C-contiguous float64 array of the given shape, filled by the caller.
 inline py::array_t<double> new_array(std::vector<py::ssize_t> shape) {

@@ -14,5 +14,6 @@ PYBIND11_MODULE(_armtraj, m) {
   armtraj::python::bind_robot(m);
   armtraj::python::bind_task(m);
   armtraj::python::bind_plan(m);
+  armtraj::python::bind_online(m);
   armtraj::python::bind_optim(m.def_submodule("optim", "GKSO, PSO and I-PSO on your own problems"));
 }

@@ -152,13 +152,8 @@ JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLi
   evaluate();
 }
 
-/// Appends the time-optimal velocity change (v0, a0) → (vt, at) in mirrored coordinates (×s for real ones): the
-/// acceleration ramps at the jerk limit to a peak b and back to at, holding at A if b would pass it (eq. 12.1:
-/// b = √(J·w + (b0² + bt²)/2), hold (w − (2A² − b0² − bt²)/(2J))/A, with w = dir·(vt − v0),
-/// b0 = dir·a0, bt = dir·at, dir = +1 when vt − v0 is at least the change of a direct ramp a0 → at).
-/// No jerk limit: one phase at ±A.
-void JerkSegment::change(Profile& p, double v0, double a0, double vt, double at) const {
-  const double s = sign_, A = A_, J = J_, dv = vt - v0;
+void append_velocity_change(Profile& p, double s, double v0, double a0, double vt, double at, double A, double J) {
+  const double dv = vt - v0;
   if (!std::isfinite(J)) {
     push(p, std::abs(dv) / A, 0, s * (dv < 0 ? -A : A));
     return;
@@ -173,6 +168,10 @@ void JerkSegment::change(Profile& p, double v0, double a0, double vt, double at)
   push(p, std::max(0.0, (b - b0) / J), s * dir * J, s * a0);
   push(p, hold, 0, s * dir * b);
   push(p, std::max(0.0, (b - bt) / J), -s * dir * J, s * dir * b);
+}
+
+void JerkSegment::change(Profile& p, double v0, double a0, double vt, double at) const {
+  append_velocity_change(p, sign_, v0, a0, vt, at, A_, J_);
 }
 
 /// Family A, the member of peak velocity vp (mirrored) with a cruise of `cruise` seconds, in real coordinates:

@@ -51,6 +51,15 @@ struct Profile {
   void append_segments(std::vector<Segment>& out) const;
 };
 
+/// Appends to `p` the time-optimal velocity change (v0, a0) → (vt, at) under |q̈| ≤ A, |jerk| ≤ J (eq. 12.1):
+/// the acceleration ramps at the jerk limit to a peak b and back to at, holding at A if b would pass it
+/// (b = √(J·w + (b0² + bt²)/2), hold (w − (2A² − b0² − bt²)/(2J))/A, with w = dir·(vt − v0),
+/// b0 = dir·a0, bt = dir·at, dir = +1 when vt − v0 is at least the change of a direct ramp a0 → at). No jerk
+/// limit (J = ∞): one phase at ±A. The values are given in mirrored coordinates; `s` = ±1 maps them to the real
+/// ones (phases × s).
+/// The velocity stays between v0's and vt's side only if the start can ramp its acceleration to 0 within ±V.
+void append_velocity_change(Profile& p, double s, double v0, double a0, double vt, double at, double A, double J);
+
 enum class ProfileStatus {
   Ok,
   InvalidLimits,   ///< a limit is NaN or not positive

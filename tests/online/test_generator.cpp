@@ -1,0 +1,236 @@
+// The online generator: closed forms for rest-to-rest, synchronization, brake and stop fallbacks, errors, no
+// allocation in update, and the random episodes (10^4 here; `make soak` runs 10^6).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include "armtraj/error.hpp"
+#include "armtraj/online/generator.hpp"
+#include "online/episode_cases.hpp"
+
+// Counts heap allocations while `counting` is set (the no-allocation property of update). GCC takes the malloc-based
+// replacement pair for a mismatch when it inlines the standard allocators' calls.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  if (counting) ++allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace armtraj::online {
+namespace {
+using trajectory::JointLimits;
+
+JointLimits lim(double V, double A, double J) {
+  JointLimits l;
+  l.max_velocity = V;
+  l.max_acceleration = A;
+  l.max_jerk = J;
+  return l;
+}
+
+/// The minimal rest-to-rest duration over distance D (the double-S closed form, independent of the solver).
+double rest_to_rest(double D, double V, double A, double J) {
+  const auto accel_time = [&](double vp) { return vp >= A * A / J ? vp / A + A / J : 2 * std::sqrt(vp / J); };
+  if (D >= V * accel_time(V)) return D / V + accel_time(V);
+  double vp = (-A * A / J + std::sqrt(A * A * A * A / (J * J) + 4 * A * D)) / 2;  // vp²/A + vp·A/J = D
+  if (vp < A * A / J) vp = std::cbrt(D * D * J / 4);                              // 2·vp·√(vp/J) = D
+  return 2 * accel_time(vp);
+}
+
+/// Runs the generator until it finishes; returns the cycles.
+int run(Generator& g, JointState& s) {
+  auto out = g.make_state();
+  int cycles = 0;
+  while (g.update(s, out) == Status::Working && cycles < 1000000) {
+    std::swap(s, out);
+    ++cycles;
+  }
+  std::swap(s, out);
+  return cycles + 1;
+}
+
+TEST(Online, RestToRestIsTheClosedFormAndJointsArriveTogether) {
+  std::mt19937_64 gen(3);
+  std::uniform_real_distribution<double> u(0.1, 1);
+  for (int i = 0; i < 300; ++i) {
+    std::vector<JointLimits> L;
+    for (int j = 0; j < 6; ++j) L.push_back(lim(3 * u(gen), 10 * u(gen), 100 * u(gen)));
+    Generator g(L);
+    auto s = g.make_state();
+    std::vector<double> target(6);
+    double slowest = 0;
+    for (int j = 0; j < 6; ++j) {
+      s.q[j] = 2 * u(gen) - 1;
+      target[j] = s.q[j] + (j % 2 ? -3 : 3) * u(gen);
+      slowest = std::max(
+          slowest, rest_to_rest(std::abs(target[j] - s.q[j]), L[j].max_velocity, L[j].max_acceleration, L[j].max_jerk));
+    }
+    g.set_target(target);
+    const auto start = s;
+    run(g, s);
+    EXPECT_NEAR(g.duration(), slowest, 1e-9 * slowest) << i;
+    for (int j = 0; j < 6; ++j) EXPECT_NEAR(s.q[j], target[j], 1e-12) << i;
+    EXPECT_EQ(test::check_plan(g, start, L, target, std::vector<double>(6), std::vector<double>(6)), "");
+  }
+}
+
+// A start far over the velocity limit brakes first (the closed form of online/brake.hpp), then keeps every limit.
+TEST(Online, BrakesFromOutsideTheLimits) {
+  const std::vector<JointLimits> L{lim(1, 2, 10), lim(1, 2, 10)};
+  Generator g(L);
+  JointState s{{0, 0}, {3, 0.5}, {0, 3}};  // joint 0 at 3V toward the target, joint 1 with |a| > A
+  const auto start = s;
+  const std::vector<double> target{10, 1};
+  g.set_target(target);
+  run(g, s);
+  EXPECT_EQ(g.report().braked, 2u);
+  EXPECT_NEAR(g.report().brake, 0.2 + 0.9, 1e-12);  // joint 0: to −A in 0.2 s, then (2 − 0.2)/2 s at −A
+  EXPECT_EQ(test::check_plan(g, start, L, target, {0, 0}, {0, 0}), "");
+}
+
+// A joint moving away from its target cannot reach it monotonically: it stops (time-optimally), then heads back;
+// it never passes the stop point, so it does not wind up.
+TEST(Online, MovingAwayStopsFirst) {
+  const std::vector<JointLimits> L{lim(1, 2, 10)};
+  Generator g(L);
+  JointState s{{0}, {-0.8}, {0}};
+  g.set_target(std::vector<double>{1.0});
+  auto out = g.make_state();
+  ASSERT_EQ(g.update(s, out), Status::Working);
+  EXPECT_EQ(g.report().stopped, 1u);
+  double lowest = 0, previous_v = -1;
+  bool turned = false;
+  for (int c = 0; c < 100000; ++c) {
+    lowest = std::min(lowest, out.q[0]);
+    if (out.v[0] > 0) turned = true;
+    if (turned) {
+      EXPECT_GE(out.v[0], -1e-12);  // after the stop it only moves toward the target
+    }
+    previous_v = out.v[0];
+    std::swap(s, out);
+    if (g.update(s, out) == Status::Finished) break;
+  }
+  (void)previous_v;
+  EXPECT_NEAR(out.q[0], 1.0, 1e-12);
+  EXPECT_LT(lowest, -0.05);  // the stop distance: 0.8 m/s cannot be stopped in place
+}
+
+// Through waypoints the joints do not stop: the plan is faster than stopping at each, and never slower.
+TEST(Online, PassesThroughWaypointsFasterThanStopping) {
+  const std::vector<JointLimits> L{lim(1.5, 3, 30), lim(1, 2, 20), lim(2, 4, 40)};
+  GeneratorOptions with, without;
+  without.max_evaluations = 0;
+  const std::vector<double> w{1, 0.5, -0.5, 2, 1, -1.2, 3, 1.8, -2};
+  double durations[2];
+  int i = 0;
+  for (const auto& opt : {without, with}) {
+    Generator g(L, opt);
+    auto s = g.make_state();
+    g.set_target(w);
+    run(g, s);
+    durations[i++] = g.duration();
+    EXPECT_EQ(test::check_plan(g, g.make_state(), L, {3, 1.8, -2}, {0, 0, 0}, {0, 0, 0}), "");
+  }
+  // stopping at each waypoint: the sum of the synchronized rest-to-rest minima
+  double stops = 0;
+  const double from[3][3] = {{0, 0, 0}, {1, 0.5, -0.5}, {2, 1, -1.2}};
+  for (int k = 0; k < 3; ++k) {
+    double slowest = 0;
+    for (int j = 0; j < 3; ++j)
+      slowest = std::max(slowest, rest_to_rest(std::abs(w[k * 3 + j] - from[k][j]), L[j].max_velocity,
+                                               L[j].max_acceleration, L[j].max_jerk));
+    stops += slowest;
+  }
+  EXPECT_LT(durations[0], stops * 0.95);  // the first guess alone
+  EXPECT_LE(durations[1], durations[0]);  // the search keeps only improvements
+}
+
+TEST(Online, BadInputIsNamed) {
+  EXPECT_THROW(Generator({}), InputError);
+  EXPECT_THROW(Generator({lim(0, 1, 1)}), InputError);
+  GeneratorOptions bad;
+  bad.period = 0;
+  EXPECT_THROW(Generator({lim(1, 1, 1)}, bad), InputError);
+  Generator g({lim(1, 1, 1), lim(1, 1, 1)});
+  try {
+    g.set_target(std::vector<double>{1, 2, 3});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "waypoints: 3 numbers, expected 1 to 8 rows of 2 joint positions");
+  }
+  try {
+    g.set_target(std::vector<double>{1, 2}, std::vector<double>{0, 1.5});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "end_velocity[1]: 1.5, expected a finite value within ±1");
+  }
+  EXPECT_THROW(g.set_target(std::vector<double>{1, NAN}), InputError);
+  auto s = g.make_state(), out = g.make_state();
+  EXPECT_EQ(g.update(s, out), Status::Error);  // no target yet
+  g.set_target(std::vector<double>{1, 2});
+  s.v[1] = NAN;
+  EXPECT_EQ(g.update(s, out), Status::Error);
+  s.v[1] = 0;
+  auto small = JointState{{0}, {0}, {0}};
+  EXPECT_EQ(g.update(small, out), Status::Error);
+  EXPECT_EQ(g.update(s, out), Status::Working);
+}
+
+// update allocates nothing: re-plans included (a new target every 50 cycles), counted by the global operator new.
+TEST(Online, UpdateDoesNotAllocate) {
+  std::vector<JointLimits> L(6, lim(1.5, 3, 30));
+  Generator g(L);
+  auto s = g.make_state(), out = g.make_state();
+  std::vector<double> w(4 * 6);
+  std::mt19937_64 gen(1);
+  std::uniform_real_distribution<double> u(-2, 2);
+  long during = 0;
+  for (int round = 0; round < 20; ++round) {
+    for (auto& x : w) x = u(gen);
+    g.set_target(w);
+    allocations = 0;
+    counting = true;
+    for (int c = 0; c < 50; ++c) {
+      (void)g.update(s, out);
+      std::swap(s, out);
+    }
+    counting = false;
+    during += allocations;
+  }
+  EXPECT_EQ(during, 0);
+}
+
+// The random episodes of online/episode_cases.hpp: 10^4 here (`make soak`: 10^6).
+TEST(Online, TenThousandRandomEpisodes) {
+  const std::uint64_t n = ARMTRAJ_SANITIZED ? 1000 : 10000;
+  std::size_t failures = 0, replans = 0, braked = 0, stopped = 0;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const auto r = test::online_episode(i);
+    replans += r.replans;
+    braked += r.braked;
+    stopped += r.stopped;
+    if (!r.ok && failures++ < 5) ADD_FAILURE() << r.failure;
+  }
+  EXPECT_EQ(failures, 0u);
+  EXPECT_GT(braked, n / 10);  // the episodes do exercise the brake and the stop
+  EXPECT_GT(stopped, n / 10);
+  RecordProperty("replans", static_cast<int>(replans));
+}
+
+}  // namespace
+}  // namespace armtraj::online
