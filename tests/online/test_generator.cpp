@@ -13,12 +13,14 @@
 #include "online/episode_cases.hpp"
 
 // Counts heap allocations while `counting` is set (the no-allocation property of update). GCC takes the malloc-based
-// replacement pair for a mismatch when it inlines the standard allocators' calls.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+// replacement pair for a mismatch when it inlines the standard allocators' calls. Not in sanitized builds: their
+// runtime owns operator new.
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
 }  // namespace
+#if !ARMTRAJ_SANITIZED
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   if (counting) ++allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -30,6 +32,7 @@ void operator delete(void* p) noexcept {
 void operator delete(void* p, std::size_t) noexcept {
   std::free(p);
 }
+#endif
 
 namespace armtraj::online {
 namespace {
@@ -193,6 +196,7 @@ TEST(Online, BadInputIsNamed) {
 
 // update allocates nothing: re-plans included (a new target every 50 cycles), counted by the global operator new.
 TEST(Online, UpdateDoesNotAllocate) {
+  if (ARMTRAJ_SANITIZED) GTEST_SKIP() << "the sanitizer's runtime owns operator new";
   std::vector<JointLimits> L(6, lim(1.5, 3, 30));
   Generator g(L);
   auto s = g.make_state(), out = g.make_state();
@@ -213,6 +217,12 @@ TEST(Online, UpdateDoesNotAllocate) {
     during += allocations;
   }
   EXPECT_EQ(during, 0);
+  allocations = 0;  // the counter does see allocations: a trajectory() copy of the plan allocates
+  counting = true;
+  const auto copy = g.trajectory();
+  counting = false;
+  EXPECT_GT(allocations, 0);
+  EXPECT_EQ(copy.joints(), 6u);
 }
 
 // The random episodes of online/episode_cases.hpp: 10^4 here (`make soak`: 10^6).
