@@ -85,13 +85,15 @@ fuzz-smoke: fuzz-build
 
 # The long run of the state-to-state solver: SOAK_CASES random cases (default 10^7) in JOBS shards, then the
 # torque study over every method (SOAK_TORQUE random torque-limited tasks, default 1,000, in JOBS shards), the
-# online generator's random episodes (SOAK_ONLINE, default 10^6, in JOBS shards), the
+# solver's optimality against a brute force (SOAK_OPTIMALITY pairs, default 10^6), the online generator's random
+# episodes (SOAK_ONLINE, default 10^6), each in JOBS shards, the
 # results-folder signal/race loops (SOAK_SIGNALS, SOAK_RACES), then the Hypothesis properties of the Python API with
 # SOAK_HYPOTHESIS examples each (7 properties: 10,500 examples). `make test` runs the first 10^5 cases, 6 torque
-# tasks, 10^4 online episodes, 40 signals, 10 race rounds and 60 examples per property.
+# tasks, 10^4 optimality pairs, 10^4 online episodes, 40 signals, 10 race rounds and 60 examples per property.
 SOAK_CASES ?= 10000000
 SOAK_TORQUE ?= 1000
 SOAK_ONLINE ?= 1000000
+SOAK_OPTIMALITY ?= 1000000
 SOAK_SIGNALS ?= 1000
 SOAK_RACES ?= 200
 SOAK_HYPOTHESIS ?= 1500
@@ -103,6 +105,10 @@ soak: build
 	@per=$$(( ($(SOAK_TORQUE) + $(JOBS) - 1) / $(JOBS) )); pids=""; \
 	for k in $$(seq 0 $$(( $(JOBS) - 1 ))); do \
 	  ./$(BUILD)/release/tests/armtraj_soak_torque $$(( k * per )) $$per & pids="$$pids $$!"; \
+	done; fail=0; for p in $$pids; do wait $$p || fail=1; done; exit $$fail
+	@per=$$(( ($(SOAK_OPTIMALITY) + $(JOBS) - 1) / $(JOBS) )); pids=""; \
+	for k in $$(seq 0 $$(( $(JOBS) - 1 ))); do \
+	  ./$(BUILD)/release/tests/armtraj_soak_optimality $$(( k * per )) $$per & pids="$$pids $$!"; \
 	done; fail=0; for p in $$pids; do wait $$p || fail=1; done; exit $$fail
 	@per=$$(( ($(SOAK_ONLINE) + $(JOBS) - 1) / $(JOBS) )); pids=""; \
 	for k in $$(seq 0 $$(( $(JOBS) - 1 ))); do \

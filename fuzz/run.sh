@@ -9,7 +9,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/armtraj-fuzz.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 status=0
-for h in task_file robot_file urdf_file cli_flags cell_file viewer_scene; do
+for h in task_file robot_file urdf_file cli_flags cell_file viewer_scene online; do
   mkdir -p "$work/$h" "$work/artifacts-$h"
   cp -r "$here/corpus/$h/." "$work/$h/"
   if (cd "$work" && "$bin/fuzz_$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \

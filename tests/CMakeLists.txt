@@ -99,3 +99,9 @@ add_executable(armtraj_soak_online soak/online_soak.cpp)
 target_link_libraries(armtraj_soak_online PRIVATE armtraj::armtraj fmt::fmt)
 target_include_directories(armtraj_soak_online PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(armtraj_soak_online PRIVATE ${ARMTRAJ_WARNINGS} -Wno-conversion)
+
+# The long run of the state-to-state solver's optimality against the brute force (`make soak`, not a ctest).
+add_executable(armtraj_soak_optimality soak/optimality_soak.cpp)
+target_link_libraries(armtraj_soak_optimality PRIVATE armtraj::armtraj fmt::fmt)
+target_include_directories(armtraj_soak_optimality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(armtraj_soak_optimality PRIVATE ${ARMTRAJ_WARNINGS} -Wno-conversion)

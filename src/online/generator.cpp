@@ -24,8 +24,9 @@ constexpr std::size_t kSegmentPieces = 7;
 constexpr double kMoves[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
 constexpr int kFirstLevel = 2, kLastLevel = 6;  // steps 1/4 … 1/64 of a coordinate's range
 
-bool finite(std::span<const double> x) {
-  return std::all_of(x.begin(), x.end(), [](double d) { return std::isfinite(d); });
+/// Every |x| ≤ bound (false for NaN).
+bool within(std::span<const double> x, double bound) {
+  return std::all_of(x.begin(), x.end(), [bound](double d) { return std::abs(d) <= bound; });
 }
 }  // namespace
 
@@ -56,10 +57,11 @@ Generator::Generator(std::vector<trajectory::JointLimits> limits, GeneratorOptio
   if (limits_.empty()) throw InputError("limits: no joints, expected at least one", "limits");
   for (std::size_t j = 0; j < limits_.size(); ++j) {
     const auto& L = limits_[j];
-    if (!(L.max_velocity > 0) || !std::isfinite(L.max_velocity) || !(L.max_acceleration > 0) ||
-        !std::isfinite(L.max_acceleration) || !(L.max_jerk > 0))
-      throw InputError(fmt::format("limits[{}]: velocity {}, acceleration {}, jerk {}, expected finite limits > 0 "
-                                   "(jerk may be infinite)",
+    const auto in = [](double x, double hi) { return x >= kMinLimit && x <= hi; };
+    if (!in(L.max_velocity, 1e6) || !in(L.max_acceleration, 1e9) ||
+        !(in(L.max_jerk, 1e12) || L.max_jerk == std::numeric_limits<double>::infinity()))
+      throw InputError(fmt::format("limits[{}]: velocity {}, acceleration {}, jerk {}, expected velocity 1e-6 to 1e6, "
+                                   "acceleration 1e-6 to 1e9, jerk 1e-6 to 1e12 or infinite",
                                    j, L.max_velocity, L.max_acceleration, L.max_jerk),
                        "limits");
   }
@@ -95,9 +97,10 @@ void Generator::set_target(std::span<const double> w, std::span<const double> ev
         fmt::format("waypoints: {} numbers, expected 1 to {} rows of {} joint positions", w.size(), cap_, nj),
         "waypoints");
   for (std::size_t i = 0; i < w.size(); ++i)
-    if (!std::isfinite(w[i]))
-      throw InputError(fmt::format("waypoints[{}][{}]: {}, expected a finite position", i / nj, i % nj, w[i]),
-                       "waypoints");
+    if (!(std::abs(w[i]) <= kMaxPosition))
+      throw InputError(
+          fmt::format("waypoints[{}][{}]: {}, expected a position within ±{:g}", i / nj, i % nj, w[i], kMaxPosition),
+          "waypoints");
   const auto check_end = [&](std::span<const double> x, const char* what, bool velocity) {
     if (!x.empty() && x.size() != nj)
       throw InputError(fmt::format("{}: {} numbers, expected {} (one per joint) or none (at rest)", what, x.size(), nj),
@@ -123,7 +126,7 @@ Status Generator::update(std::span<const double> q, std::span<const double> v, s
                          JointState& out) noexcept {
   const std::size_t nj = joints();
   if (!has_target_ || q.size() != nj || v.size() != nj || a.size() != nj || out.q.size() != nj || out.v.size() != nj ||
-      out.a.size() != nj || !finite(q) || !finite(v) || !finite(a))
+      out.a.size() != nj || !within(q, kMaxPosition) || !within(v, 1e6) || !within(a, 1e9))
     return Status::Error;
   if (pending_) {
     replan(q, v, a);

@@ -345,6 +345,17 @@ void JerkSegment::evaluate() {
   grid[n++] = 0;
   for (std::size_t k = kGeometric; k >= 1; --k) grid[n++] = unit * std::ldexp(1.0, -static_cast<int>(k));
   for (std::size_t i = 1; i <= kLinear; ++i) grid[n++] = unit * static_cast<double>(i);
+  // The kinks of d(vp): where a velocity change is a direct ramp of the acceleration (its cheapest), d has a local
+  // minimum that can dip below D between two grid members that both overshoot (a narrow valid stretch around the
+  // start's or the target's velocity): vp = v0 + a0·|a0|/(2J) and vp = v1 − a1·|a1|/(2J) (mirrored).
+  if (std::isfinite(J_)) {
+    const double v0 = sign_ * from_.v, a0 = sign_ * from_.a, v1 = sign_ * to_.v, a1 = sign_ * to_.a;
+    for (const double kink : {v0 + a0 * std::abs(a0) / (2 * J_), v1 - a1 * std::abs(a1) / (2 * J_)})
+      if (kink > (monotone_ ? 0.0 : -V_) && kink < V_) grid[n++] = kink;
+  } else {
+    for (const double kink : {sign_ * from_.v, sign_ * to_.v})
+      if (kink > (monotone_ ? 0.0 : -V_) && kink < V_) grid[n++] = kink;
+  }
   std::sort(grid.begin(), grid.begin() + static_cast<std::ptrdiff_t>(n));
 
   // Members, with the zero-cruise roots inserted between the grid members that bracket one.

@@ -9,6 +9,7 @@
 
 #include "armtraj/trajectory/scurve.hpp"
 #include "support.hpp"
+#include "trajectory/jerk_optimality_cases.hpp"
 #include "trajectory/jerk_profile_cases.hpp"
 
 using namespace armtraj;
@@ -101,4 +102,23 @@ TEST(JerkProfile, DurationIntervalsStartAtMembersBuiltByHand) {
     for (double k : {1.0 + 1e-6, 1.5, 7.0}) EXPECT_TRUE(second.admits(by_hand * k)) << c << " × " << k;
     EXPECT_FALSE(second.admits(by_hand * (1 - 1e-6))) << c;
   }
+}
+
+// Optimality against the brute force of trajectory/jerk_optimality_cases.hpp: 10^4 random monotone and free pairs
+// (`make soak`: 10^5 more).
+TEST(JerkSegmentOptimality, NoFasterMemberOnADenseGrid) {
+  const std::uint64_t n = ARMTRAJ_SANITIZED ? 500 : 10000;
+  std::size_t failures = 0, exact = 0, none = 0, refusals = 0;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const auto r = test::jerk_optimality_case(i);
+    exact += r.exact;
+    refusals += static_cast<std::size_t>(r.refusals);
+    none += r.no_motion;
+    if (!r.ok && failures++ < 5) ADD_FAILURE() << r.failure;
+  }
+  EXPECT_EQ(failures, 0u);
+  EXPECT_GT(exact, n / 10);  // the exact comparison is exercised
+  EXPECT_LT(none, n / 2);
+  EXPECT_GT(refusals, n / 100);  // refused durations are checked
+  RecordProperty("refusals", static_cast<int>(refusals));
 }

@@ -30,12 +30,18 @@
 
 namespace armtraj::online {
 
+/// The magnitudes the generator plans with (beyond them the closed forms' products overflow): limits from
+/// kMinLimit up to 1e6 (velocity), 1e9 (acceleration), 1e12 or ∞ (jerk); positions within ±kMaxPosition
+/// [rad or m]; a current state within ±kMaxPosition, ±1e6 /s and ±1e9 /s².
+inline constexpr double kMinLimit = 1e-6, kMaxPosition = 1e6;
+
 /// The result of one `update` (as Ruckig's): the plan goes on, has reached its end, or the call was invalid.
 enum class Status {
   Working,   ///< the setpoint is on the way
   Finished,  ///< the plan has ended: the setpoint continues the end state at zero jerk (at rest: holds still;
              ///< at a belt's velocity: moves with it) until the next target
-  Error      ///< the given state had the wrong size or a non-finite number, or no target is set; output unchanged
+  Error      ///< the given state had the wrong size, a non-finite or out-of-range number (see kMaxPosition), or no
+             ///< target is set; the output is unchanged
 };
 std::string_view name(Status s);
 
