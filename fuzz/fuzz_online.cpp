@@ -51,13 +51,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     state.v[j] = in.next();
     state.a[j] = in.next();
   }
-  const bool plannable_start = [&] {  // the state update must answer (online::kMaxPosition)
+  // a state update must answer (online::kMaxPosition); a brake from an extreme start may itself lead beyond
+  const auto plannable = [&](const online::JointState& x) {
     for (std::size_t j = 0; j < nj; ++j)
-      if (!(std::abs(state.q[j]) <= online::kMaxPosition) || !(std::abs(state.v[j]) <= 1e6) ||
-          !(std::abs(state.a[j]) <= 1e9))
+      if (!(std::abs(x.q[j]) <= online::kMaxPosition) || !(std::abs(x.v[j]) <= 1e6) || !(std::abs(x.a[j]) <= 1e9))
         return false;
     return true;
-  }();
+  };
   for (int target = 0; target < 3 && in.at < size; ++target) {
     const std::size_t rows = 1 + in.byte() % 4;
     std::vector<double> w(rows * nj), ev(nj), ea(nj);
@@ -79,7 +79,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int c = 0; c < cycles; ++c) {
       const auto status = gen->update(state, out);
       if (status == online::Status::Error) {
-        if (plannable_start) __builtin_trap();  // a plannable state of the right size must get an answer
+        if (plannable(state)) __builtin_trap();  // a plannable state of the right size must get an answer
         return 0;
       }
       for (std::size_t j = 0; j < nj; ++j)

@@ -101,10 +101,13 @@ void bind_online(py::module_& m) {
             d["stopped"] = r.stopped;
             d["evaluations"] = r.evaluations;
             d["end_state_relaxed"] = r.end_state_relaxed;
+            d["rebuilt"] = r.rebuilt;
+            d["cut_short"] = r.cut_short;
             return d;
           },
           "What the last re-plan did: duration [s], longest brake [s], joints braked / stopped first, search "
-          "evaluations, whether the end state was relaxed to rest.");
+          "evaluations, whether the end state was relaxed to rest or the plan rebuilt from the stop baseline, "
+          "families cut short.");
 }
 
 }  // namespace armtraj::python

@@ -78,6 +78,9 @@ Generator::Generator(std::vector<trajectory::JointLimits> limits, GeneratorOptio
   xv_.assign(nj * (cap_ + 1), 0.0);
   xa_.assign(nj * (cap_ + 1), 0.0);
   segments_.resize(nj * cap_);
+  spare_.resize(nj * cap_);
+  spare_T_.assign(cap_, 0.0);
+  profiles_.assign(nj * cap_, Profile{});
   trial_.resize(2);
   T_.assign(cap_, 0.0);
   pieces_.assign(nj * (kPrefixPieces + kSegmentPieces * cap_), Piece{});
@@ -212,14 +215,15 @@ bool Generator::solve(std::size_t j, std::size_t k, std::optional<JerkSegment>& 
 }
 
 /// The smallest duration of segment k that every joint admits (segment 0 counted from the plan's start: joint j's
-/// part lasts T − offset_j); `replaced` stands for joint `joint`'s family when given. +∞ if none.
-double Generator::sync(std::size_t k, std::size_t joint, const JerkSegment* replaced) const {
+/// part lasts T − offset_j) and is at least `from`; `replaced` stands for joint `joint`'s family when given. +∞ if
+/// none.
+double Generator::sync(std::size_t k, std::size_t joint, const JerkSegment* replaced, double from) const {
   const std::size_t nj = joints();
   const auto seg = [&](std::size_t j) -> const JerkSegment& {
     return j == joint && replaced ? *replaced : *segments_[j * cap_ + k];
   };
   const auto off = [&](std::size_t j) { return k == 0 ? offset_[j] : 0.0; };
-  double T = 0;
+  double T = from;
   for (std::size_t j = 0; j < nj; ++j) {
     if (seg(j).status() != ProfileStatus::Ok) return kInf;
     T = std::max(T, off(j) + seg(j).min_duration());
@@ -271,10 +275,15 @@ double Generator::first_guess(double baseline) {
     }
   if (!moved) return baseline;
   ++evaluations_;
+  segments_.swap(spare_);  // the baseline's families and durations stay in the spare storage (no copy)
+  std::copy(T_.begin(), T_.end(), spare_T_.begin());
   const double guess = evaluate_all();
   if (guess < baseline) return guess;
-  for (std::size_t i = 0; i < xv_.size(); ++i) xv_[i] = xa_[i] = 0;
-  return evaluate_all();
+  segments_.swap(spare_);
+  std::copy(spare_T_.begin(), spare_T_.end(), T_.begin());
+  std::fill(xv_.begin(), xv_.end(), 0.0);
+  std::fill(xa_.begin(), xa_.end(), 0.0);
+  return baseline;
 }
 
 int Generator::try_move(std::size_t j, std::size_t k, double dv, double da) {
@@ -334,9 +343,35 @@ void Generator::append(std::size_t j, const Profile& p, double t) {
   }
 }
 
-/// The plan's pieces from the pre-trajectories and every segment's profile of its synchronized duration.
+/// Joint j's profile of segment k at the synchronized duration T_k (segment 0: T_0 − o_j); false if the family
+/// cannot build it.
+bool Generator::profile(std::size_t j, std::size_t k) {
+  const JerkSegment& seg = *segments_[j * cap_ + k];
+  const double want = k == 0 ? T_[0] - offset_[j] : T_[k];
+  ProfileStatus st = ProfileStatus::Ok;
+  Profile& p = profiles_[j * cap_ + k];
+  p = want <= seg.min_duration() ? seg.fastest() : seg.with_duration(want, &st);  // the slowest joint: its fastest
+  if (st != ProfileStatus::Ok) {  // the synchronized duration minus the offset rounded out of an interval
+    st = ProfileStatus::Ok;
+    p = seg.with_duration(seg.next_admitted(want), &st);
+  }
+  return st == ProfileStatus::Ok;
+}
+
+/// The plan's pieces from the pre-trajectories and every segment's profile of its synchronized duration. A family
+/// that admits a duration but cannot build it (its intervals' ends are rounded) moves the segment's duration on to
+/// the next one every joint admits, in steps growing from 1e-9 relative.
 bool Generator::build() {
   const std::size_t nj = joints();
+  for (std::size_t k = 0; k < n_; ++k) {
+    bool built = false;
+    for (int attempt = 0; attempt < 12 && !built && std::isfinite(T_[k]); ++attempt) {
+      built = true;
+      for (std::size_t j = 0; j < nj && built; ++j) built = profile(j, k);
+      if (!built) T_[k] = sync(k, nj, nullptr, T_[k] * (1 + 1e-9 * std::ldexp(1.0, 2 * attempt)));
+    }
+    if (!built) return false;
+  }
   duration_ = 0;
   for (std::size_t k = 0; k < n_; ++k) duration_ += T_[k];
   for (std::size_t j = 0; j < nj; ++j) {
@@ -345,16 +380,7 @@ bool Generator::build() {
     append(j, stop_[j], brake_[j].duration());
     double t = offset_[j];
     for (std::size_t k = 0; k < n_; ++k) {
-      const JerkSegment& seg = *segments_[j * cap_ + k];
-      const double want = k == 0 ? T_[0] - offset_[j] : T_[k];
-      ProfileStatus st = ProfileStatus::Ok;
-      Profile p = want <= seg.min_duration() ? seg.fastest() : seg.with_duration(want, &st);  // the slowest joint
-      if (st != ProfileStatus::Ok) {  // the synchronized duration minus the offset rounded out of an interval
-        st = ProfileStatus::Ok;
-        p = seg.with_duration(seg.next_admitted(want), &st);
-        if (st != ProfileStatus::Ok) return false;
-      }
-      append(j, p, t);
+      append(j, profiles_[j * cap_ + k], t);
       t = k == 0 ? T_[0] : t + T_[k];
     }
     final_[j] = state(j, n_);
@@ -387,7 +413,13 @@ void Generator::replan(std::span<const double> q, std::span<const double> v, std
     total = first_guess(total);
     search();
   }
-  if (!std::isfinite(total) || !build()) {  // not expected (rest-to-rest families always exist): brake and stop
+  if (std::isfinite(total) && !build()) {  // the searched states could not be built: the stop baseline's
+    std::fill(xv_.begin(), xv_.end(), 0.0);
+    std::fill(xa_.begin(), xa_.end(), 0.0);
+    total = evaluate_all();
+    report_.rebuilt = true;
+  }
+  if (!std::isfinite(total) || (report_.rebuilt && !build())) {  // not expected: brake and stop
     duration_ = 0;
     for (std::size_t j = 0; j < nj; ++j) {
       count_[j] = 0;
@@ -399,6 +431,8 @@ void Generator::replan(std::span<const double> q, std::span<const double> v, std
     }
   }
   for (std::size_t j = 0; j < nj; ++j) {
+    for (std::size_t k = 0; k < n_; ++k)
+      report_.cut_short += segments_[j * cap_ + k] && segments_[j * cap_ + k]->cut_short() != 0;
     report_.braked += brake_[j].count > 0;
     report_.stopped += stop_[j].count > 0;
     report_.brake = std::max(report_.brake, brake_[j].duration());

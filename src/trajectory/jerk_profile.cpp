@@ -291,8 +291,14 @@ bool JerkSegment::straddles(const Member& a, const Member& b) const {
 /// d(vp) = D where the cruise changes sign, and, where both are valid but d(vp) may bulge past D in between
 /// (judged from the midpoint and the three points' parabola), the midpoint and the bulge's roots, recursively.
 void JerkSegment::refine(const Member& a, const Member& b, int depth) {
-  if (n_members_ + 4 > kMembers) return;
-  if (depth > 8) return;
+  if (n_members_ + 4 > kMembers) {  // the member slots are full: the rest of the cell is not looked at
+    cut_short_ |= kSlotsFull;
+    return;
+  }
+  if (depth > 8) {  // a cell of 2^-9 grid spacing: narrower features are not resolved
+    cut_short_ |= kDepthLimit;
+    return;
+  }
   if (crosses(a, b)) {  // the root, and what lies on either side of it (a bulge may touch the valid side)
     const Member r = member(root(a, b));
     refine(a, r, depth + 1);
@@ -330,7 +336,10 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
 }
 
 void JerkSegment::add_interval(double lo, double hi) {
-  if (n_intervals_ < intervals_.size()) intervals_[n_intervals_++] = {lo, hi};
+  if (n_intervals_ < intervals_.size())
+    intervals_[n_intervals_++] = {lo, hi};
+  else
+    cut_short_ |= kSlotsFull;
 }
 
 void JerkSegment::evaluate() {
@@ -361,7 +370,11 @@ void JerkSegment::evaluate() {
   // Members, with the zero-cruise roots inserted between the grid members that bracket one.
   n_members_ = 0;
   Member prev;
-  for (std::size_t i = 0; i < n && n_members_ + 4 <= kMembers; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (n_members_ + 4 > kMembers) {
+      cut_short_ |= kSlotsFull;
+      break;
+    }
     const Member m = member(grid[i]);
     if (i > 0) refine(prev, m, 0);
     if (n_members_ < kMembers) members_[n_members_++] = m;
@@ -393,6 +406,7 @@ void JerkSegment::evaluate() {
       // d(am) is continuous whatever the shape: a root may lie between members whose velocity leaves the allowed
       // band (monotone mode: dips below 0) and still be a valid member itself.
       const bool brackets = std::isfinite(prev_b.d) && std::isfinite(m.d) && straddles(prev_b, m);
+      if (i > 0 && brackets && n_one_sign_ == one_sign_.size()) cut_short_ |= kSlotsFull;
       if (i > 0 && brackets && n_one_sign_ < one_sign_.size()) {
         const Member r = member_one_sign(root(prev_b, m));
         if (r.valid) one_sign_[n_one_sign_++] = r;

@@ -2,14 +2,17 @@
 // allocation in update, and the random episodes (10^4 here; `make soak` runs 10^6).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <new>
 #include <random>
+#include <string>
 
 #include "armtraj/error.hpp"
 #include "armtraj/online/generator.hpp"
+#include "armtraj/scheme/smooth.hpp"
 #include "online/episode_cases.hpp"
 
 // Counts heap allocations while `counting` is set (the no-allocation property of update). GCC takes the malloc-based
@@ -161,6 +164,45 @@ TEST(Online, PassesThroughWaypointsFasterThanStopping) {
   }
   EXPECT_LT(durations[0], stops * 0.95);  // the first guess alone
   EXPECT_LE(durations[1], durations[0]);  // the search keeps only improvements
+}
+
+// Against the offline smooth planner (a second algorithm with a far larger search over the same families), on
+// 100 random 6-joint tasks through 4 waypoints from rest: every online plan reaches its target within the limits,
+// is never slower than stopping at every waypoint (smooth's own baseline), and is within a few per cent of smooth.
+TEST(Online, CloseToTheOfflineSmoothPlanner) {
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> ratios;
+  for (int t = 0; t < 100; ++t) {
+    const std::size_t nj = 6, rows = 4;
+    std::vector<JointLimits> L;
+    for (std::size_t j = 0; j < nj; ++j)
+      L.push_back(lim(1 + std::abs(u(gen)), 2 + 2 * std::abs(u(gen)), 20 + 20 * std::abs(u(gen))));
+    std::vector<double> w(rows * nj);
+    for (auto& x : w) x = 2 * u(gen);
+    GeneratorOptions opt;
+    opt.max_waypoints = rows;
+    Generator g(L, opt);
+    auto s = g.make_state(), out = g.make_state();
+    g.set_target(w);
+    ASSERT_EQ(g.update(s, out), Status::Working);
+    const std::vector<double> last(w.end() - nj, w.end());
+    ASSERT_EQ(test::check_plan(g, s, L, last, std::vector<double>(nj), std::vector<double>(nj)), "") << t;
+    scheme::Input in;
+    in.limits = L;
+    in.waypoints.assign(nj, {0.0});
+    for (std::size_t j = 0; j < nj; ++j)
+      for (std::size_t k = 0; k < rows; ++k) in.waypoints[j].push_back(w[k * nj + j]);
+    const auto offline = scheme::Smooth(in).solve({});
+    double total = 0;
+    for (double d : offline.durations) total += d;
+    EXPECT_LE(g.duration(), offline.reference * (1 + 1e-9)) << t;  // never slower than stopping at each waypoint
+    ratios.push_back(g.duration() / total);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  EXPECT_LT(ratios[50], 1.05);  // measured: median 1.032, worst 1.094 (default budget of 20 trial moves)
+  EXPECT_LT(ratios.back(), 1.15);
+  RecordProperty("median_ratio_to_smooth", std::to_string(ratios[50]));
 }
 
 TEST(Online, BadInputIsNamed) {

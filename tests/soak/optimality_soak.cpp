@@ -10,19 +10,22 @@
 int main(int argc, char** argv) {
   std::uint64_t begin = 0, count = 0;
   if (!armtraj::test::read_shard(argc, argv, begin, count)) return 2;
-  std::uint64_t failures = 0, exact = 0, none = 0, refusals = 0;
+  std::uint64_t failures = 0, exact = 0, none = 0, refusals = 0, slots = 0, depth = 0;
   for (std::uint64_t i = begin; i < begin + count; ++i) {
     const auto r = armtraj::test::jerk_optimality_case(i);
     exact += r.exact;
     none += r.no_motion;
     refusals += static_cast<std::uint64_t>(r.refusals);
+    slots += (r.cut_short & armtraj::trajectory::JerkSegment::kSlotsFull) != 0;
+    depth += (r.cut_short & armtraj::trajectory::JerkSegment::kDepthLimit) != 0;
     if (!r.ok && failures++ < 5) std::fprintf(stderr, "FAIL %s\n", r.failure.c_str());
   }
   std::printf(
       "optimality soak: cases %llu..%llu: %llu failures; %llu exact comparisons, %llu without a member, %llu "
-      "refused durations checked\n",
+      "refused durations checked; cut short: %llu with full slots, %llu at the refinement depth\n",
       static_cast<unsigned long long>(begin), static_cast<unsigned long long>(begin + count - 1),
       static_cast<unsigned long long>(failures), static_cast<unsigned long long>(exact),
-      static_cast<unsigned long long>(none), static_cast<unsigned long long>(refusals));
+      static_cast<unsigned long long>(none), static_cast<unsigned long long>(refusals),
+      static_cast<unsigned long long>(slots), static_cast<unsigned long long>(depth));
   return failures == 0 ? 0 : 1;
 }

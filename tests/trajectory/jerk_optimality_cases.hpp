@@ -32,6 +32,7 @@ struct OptimalityResult {
   bool no_motion = false;  ///< neither found a member
   bool exact = false;      ///< the brute force's best is exact (the cruise at ±V)
   int refusals = 0;        ///< durations the solver refused (each checked against the grid)
+  unsigned cut_short = 0;  ///< the solver's JerkSegment::cut_short() bits
   std::string failure;
 };
 
@@ -138,6 +139,7 @@ inline OptimalityResult jerk_optimality_case(std::uint64_t seed) {
   lim.max_jerk = J;
   const trajectory::JerkSegment seg(from, to, lim, monotone);
   OptimalityResult r;
+  r.cut_short = seg.cut_short();
   bool exact = false;
   std::vector<double> durations;
   const double bf = brute_force_family_a(from, to, V, A, J, monotone, exact, &durations);

@@ -70,6 +70,8 @@ struct ReplanReport {
   std::size_t stopped = 0;         ///< joints that stop before heading to the first waypoint
   std::size_t evaluations = 0;     ///< trial moves of the waypoint-state search
   bool end_state_relaxed = false;  ///< the end state could not be reached without wind-up: the plan ends at rest
+  bool rebuilt = false;            ///< the searched waypoint states could not be built: the plan stops at each waypoint
+  std::size_t cut_short = 0;       ///< families of the plan whose evaluation was cut short (JerkSegment::cut_short)
 };
 
 class Generator {
@@ -122,7 +124,9 @@ class Generator {
   [[nodiscard]] trajectory::KinState state(std::size_t j, std::size_t k) const;
   [[nodiscard]] bool free_segment(std::size_t j, std::size_t k) const;
   [[nodiscard]] bool solve(std::size_t j, std::size_t k, std::optional<trajectory::JerkSegment>& out) const;
-  [[nodiscard]] double sync(std::size_t k, std::size_t joint, const trajectory::JerkSegment* replaced) const;
+  [[nodiscard]] double sync(std::size_t k, std::size_t joint, const trajectory::JerkSegment* replaced,
+                            double from = 0) const;
+  [[nodiscard]] bool profile(std::size_t j, std::size_t k);
   [[nodiscard]] double evaluate_all(bool reuse_first = false);
   [[nodiscard]] double first_guess(double baseline);
   void search();
@@ -146,8 +150,9 @@ class Generator {
   std::vector<Pass> pass_;
   std::vector<double> dir_, xv_, xa_;
   // per joint and segment 0..n−1: the family; per segment: the synchronized duration [s]
-  std::vector<std::optional<trajectory::JerkSegment>> segments_, trial_;
-  std::vector<double> T_;
+  std::vector<std::optional<trajectory::JerkSegment>> segments_, spare_, trial_;
+  std::vector<double> T_, spare_T_;
+  std::vector<trajectory::Profile> profiles_;  // per joint and segment: the built profile
   std::size_t evaluations_ = 0;
   // the plan
   std::vector<Piece> pieces_;

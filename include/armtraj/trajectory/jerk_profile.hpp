@@ -93,6 +93,12 @@ class JerkSegment {
   /// Capacity of the family's grid (members evaluated) and of the duration intervals: no allocation per segment.
   static constexpr std::size_t kMembers = 128;
 
+  /// Why the evaluation was cut short (bits; 0: complete): the member or interval slots were full, so members
+  /// were dropped (the result may be slower than the family's fastest or refuse a duration it has), or a cell's
+  /// refinement reached its depth (features narrower than 2^-9 of a grid cell are not resolved).
+  static constexpr unsigned kSlotsFull = 1, kDepthLimit = 2;
+  [[nodiscard]] unsigned cut_short() const { return cut_short_; }
+
  private:
   struct Member {
     double vp = 0, d = 0, t = 0;  // parameter (A: peak velocity, B: turning acceleration), no-cruise distance and
@@ -131,6 +137,7 @@ class JerkSegment {
   bool best_one_sign_ = false;
   std::array<std::array<double, 2>, 3 * kMembers> intervals_{};
   std::size_t n_intervals_ = 0;
+  unsigned cut_short_ = 0;
 };
 
 }  // namespace armtraj::trajectory
