@@ -505,7 +505,9 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
   for (std::size_t i = 0; i < n_members_ && out.count == 0; ++i) {
     const Member& a = members_[i];
     if (!a.valid) continue;
-    if (a.T == T && accept(a, out)) break;
+    // a member of (nearly) this duration: its cruise made T exactly (bisecting next to it can fail where the
+    // member is a pure cruise, vp = v0 = v1, and T is an ulp off its own duration)
+    if (std::abs(a.T - T) <= 1e-12 * T && accept(a, out)) break;
     if (a.vp == 0 && std::isfinite(a.T) && T >= a.T && accept(a, out)) break;  // stop, wait, go
     if (i + 1 >= n_members_ || !members_[i + 1].valid) continue;
     const Member& b = members_[i + 1];

@@ -126,3 +126,23 @@ TEST(JerkSegmentOptimality, NoFasterMemberOnADenseGrid) {
   EXPECT_LT(cut, n / 500);
   RecordProperty("cut_short", static_cast<int>(cut));
 }
+
+// A pure cruise (v0 = v1 = vp, a = 0: what a generator's first guess produces) with a duration an ulp below its
+// own: admitted, and built (it once failed inside the bisection next to the member).
+TEST(JerkSegment, BuildsADurationAnUlpFromAPureCruise) {
+  trajectory::JointLimits L;
+  L.max_velocity = 1.4639368336904732;
+  L.max_acceleration = 2.3911759935739707;
+  L.max_jerk = 29.135599386098626;
+  const trajectory::KinState a{0.11710458405191604, -0.154887433429925, 0};
+  const trajectory::KinState b{-0.16961033076995036, -0.154887433429925, 0};
+  const trajectory::JerkSegment s(a, b, L);
+  const double cruise = (a.p - b.p) / 0.154887433429925;
+  for (const double T : {std::nextafter(std::nextafter(cruise, 0.0), 0.0), cruise, std::nextafter(cruise, 3.0)}) {
+    ASSERT_TRUE(s.admits(T));
+    auto st = trajectory::ProfileStatus::Ok;
+    const auto p = s.with_duration(T, &st);
+    ASSERT_EQ(st, trajectory::ProfileStatus::Ok) << T;
+    EXPECT_EQ(test::check_profile(p, b, L, true, T), "");
+  }
+}
