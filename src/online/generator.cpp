@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -60,8 +59,9 @@ Generator::Generator(std::vector<trajectory::JointLimits> limits, GeneratorOptio
     const auto in = [](double x, double hi) { return x >= kMinLimit && x <= hi; };
     if (!in(L.max_velocity, 1e6) || !in(L.max_acceleration, 1e9) ||
         !(in(L.max_jerk, 1e12) || L.max_jerk == std::numeric_limits<double>::infinity()))
-      throw InputError(fmt::format("limits[{}]: velocity {}, acceleration {}, jerk {}, expected velocity 1e-6 to 1e6, "
-                                   "acceleration 1e-6 to 1e9, jerk 1e-6 to 1e12 or infinite",
+      throw InputError(fmt::format("limits[{}]: velocity {}, acceleration {}, jerk {}, expected velocity 1e-6 to 1e6 "
+                                   "rad/s (m/s), acceleration 1e-6 to 1e9 rad/s², jerk 1e-6 to 1e12 rad/s³ or "
+                                   "infinite",
                                    j, L.max_velocity, L.max_acceleration, L.max_jerk),
                        "limits");
   }
@@ -223,23 +223,7 @@ double Generator::sync(std::size_t k, std::size_t joint, const JerkSegment* repl
     return j == joint && replaced ? *replaced : *segments_[j * cap_ + k];
   };
   const auto off = [&](std::size_t j) { return k == 0 ? offset_[j] : 0.0; };
-  double T = from;
-  for (std::size_t j = 0; j < nj; ++j) {
-    if (seg(j).status() != ProfileStatus::Ok) return kInf;
-    T = std::max(T, off(j) + seg(j).min_duration());
-  }
-  for (int round = 0; round < 256 && std::isfinite(T); ++round) {
-    bool moved = false;
-    for (std::size_t j = 0; j < nj; ++j) {
-      const double t = off(j) + seg(j).next_admitted(T - off(j));
-      if (t > T) {
-        T = t;
-        moved = true;
-      }
-    }
-    if (!moved) return T;
-  }
-  return kInf;
+  return trajectory::common_duration(nj, seg, off, from);
 }
 
 /// Solves every family at the current waypoint states (`reuse_first`: segment 0 as prefix() left it, when it has a
@@ -332,14 +316,10 @@ void Generator::search() {
 /// Appends profile `p`, starting at `t` [s] of the plan, to joint j's pieces.
 void Generator::append(std::size_t j, const Profile& p, double t) {
   Piece* base = &pieces_[j * (kPrefixPieces + kSegmentPieces * cap_)];
-  KinState s = p.start;
   for (std::size_t i = 0; i < p.count; ++i) {
-    const auto& ph = p.phases[i];
-    base[count_[j]++] = {t, s.p, s.v, ph.a, ph.jerk};
-    const double h = ph.duration;
-    s.p += s.v * h + ph.a * h * h / 2 + ph.jerk * h * h * h / 6;
-    s.v += ph.a * h + ph.jerk * h * h / 2;
-    t += h;
+    const KinState s = p.after(i);
+    base[count_[j]++] = {t, s.p, s.v, p.phases[i].a, p.phases[i].jerk};
+    t += p.phases[i].duration;
   }
 }
 

@@ -6,22 +6,16 @@
 #include <random>
 
 #include "armtraj/online/brake.hpp"
+#include "trajectory/jerk_profile_cases.hpp"
 
 namespace armtraj::online {
 namespace {
-using trajectory::JointLimits;
 using trajectory::KinState;
 
-JointLimits lim(double V, double A, double J) {
-  JointLimits l;
-  l.max_velocity = V;
-  l.max_acceleration = A;
-  l.max_jerk = J;
-  return l;
-}
+using test::limits;
 
 TEST(Brake, SafeStatesNeedNoBrake) {
-  const auto L = lim(1, 2, 10);
+  const auto L = limits(1, 2, 10);
   EXPECT_TRUE(safe({0, 1, 0}, L));
   EXPECT_TRUE(safe({0, 0.5, 2}, L));   // v_e = 0.5 + 4/20 = 0.7
   EXPECT_FALSE(safe({0, 0.9, 2}, L));  // v_e = 1.1: the velocity must pass V
@@ -31,7 +25,7 @@ TEST(Brake, SafeStatesNeedNoBrake) {
 
 // From (v0 > V, a = 0): jerk −J until v = V (√(2(v0 − V)/J) when −A is not reached), else to −A and a hold.
 TEST(Brake, OverSpeedMatchesTheClosedForm) {
-  const auto L = lim(1, 2, 10);
+  const auto L = limits(1, 2, 10);
   const auto short_brake = brake({0, 1.1, 0}, L);
   EXPECT_NEAR(short_brake.duration(), std::sqrt(2 * 0.1 / 10), 1e-14);
   const auto long_brake = brake({0, 3, 0}, L);  // −A after 0.2 s (Δv 0.2), then (2 − 0.2)/2 s at −A
@@ -48,8 +42,8 @@ TEST(Brake, RandomStatesEndSafe) {
   std::mt19937_64 g(5);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 20000; ++i) {
-    const auto L = lim(0.2 + std::abs(u(g)) * 3, 0.5 + std::abs(u(g)) * 10,
-                       i % 10 == 0 ? std::numeric_limits<double>::infinity() : 1 + std::abs(u(g)) * 200);
+    const auto L = limits(0.2 + std::abs(u(g)) * 3, 0.5 + std::abs(u(g)) * 10,
+                          i % 10 == 0 ? std::numeric_limits<double>::infinity() : 1 + std::abs(u(g)) * 200);
     const KinState s{u(g), 4 * L.max_velocity * u(g), 4 * L.max_acceleration * u(g)};
     const auto p = brake(s, L);
     ASSERT_LE(p.count, 7u);
@@ -76,7 +70,7 @@ TEST(Brake, RandomStatesEndSafe) {
 // No state is braked sooner than the brake does: a dense search over two-phase bang-bang alternatives (any jerk
 // sign sequence, durations on a grid) never reaches the safe set earlier.
 TEST(Brake, NoFasterEntryOnAGrid) {
-  const auto L = lim(1, 2, 10);
+  const auto L = limits(1, 2, 10);
   std::mt19937_64 g(9);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 200; ++i) {

@@ -14,6 +14,7 @@
 #include "armtraj/online/generator.hpp"
 #include "armtraj/scheme/smooth.hpp"
 #include "online/episode_cases.hpp"
+#include "trajectory/jerk_profile_cases.hpp"
 
 // Counts heap allocations while `counting` is set (the no-allocation property of update). GCC takes the malloc-based
 // replacement pair for a mismatch when it inlines the standard allocators' calls. Not in sanitized builds: their
@@ -41,13 +42,7 @@ namespace armtraj::online {
 namespace {
 using trajectory::JointLimits;
 
-JointLimits lim(double V, double A, double J) {
-  JointLimits l;
-  l.max_velocity = V;
-  l.max_acceleration = A;
-  l.max_jerk = J;
-  return l;
-}
+using test::limits;
 
 /// The minimal rest-to-rest duration over distance D (the double-S closed form, independent of the solver).
 double rest_to_rest(double D, double V, double A, double J) {
@@ -75,7 +70,7 @@ TEST(Online, RestToRestIsTheClosedFormAndJointsArriveTogether) {
   std::uniform_real_distribution<double> u(0.1, 1);
   for (int i = 0; i < 300; ++i) {
     std::vector<JointLimits> L;
-    for (int j = 0; j < 6; ++j) L.push_back(lim(3 * u(gen), 10 * u(gen), 100 * u(gen)));
+    for (int j = 0; j < 6; ++j) L.push_back(limits(3 * u(gen), 10 * u(gen), 100 * u(gen)));
     Generator g(L);
     auto s = g.make_state();
     std::vector<double> target(6);
@@ -97,7 +92,7 @@ TEST(Online, RestToRestIsTheClosedFormAndJointsArriveTogether) {
 
 // A start far over the velocity limit brakes first (the closed form of online/brake.hpp), then keeps every limit.
 TEST(Online, BrakesFromOutsideTheLimits) {
-  const std::vector<JointLimits> L{lim(1, 2, 10), lim(1, 2, 10)};
+  const std::vector<JointLimits> L{limits(1, 2, 10), limits(1, 2, 10)};
   Generator g(L);
   JointState s{{0, 0}, {3, 0.5}, {0, 3}};  // joint 0 at 3V toward the target, joint 1 with |a| > A
   const auto start = s;
@@ -112,14 +107,14 @@ TEST(Online, BrakesFromOutsideTheLimits) {
 // A joint moving away from its target cannot reach it monotonically: it stops (time-optimally), then heads back;
 // it never passes the stop point, so it does not wind up.
 TEST(Online, MovingAwayStopsFirst) {
-  const std::vector<JointLimits> L{lim(1, 2, 10)};
+  const std::vector<JointLimits> L{limits(1, 2, 10)};
   Generator g(L);
   JointState s{{0}, {-0.8}, {0}};
   g.set_target(std::vector<double>{1.0});
   auto out = g.make_state();
   ASSERT_EQ(g.update(s, out), Status::Working);
   EXPECT_EQ(g.report().stopped, 1u);
-  double lowest = 0, previous_v = -1;
+  double lowest = 0;
   bool turned = false;
   for (int c = 0; c < 100000; ++c) {
     lowest = std::min(lowest, out.q[0]);
@@ -127,18 +122,16 @@ TEST(Online, MovingAwayStopsFirst) {
     if (turned) {
       EXPECT_GE(out.v[0], -1e-12);  // after the stop it only moves toward the target
     }
-    previous_v = out.v[0];
     std::swap(s, out);
     if (g.update(s, out) == Status::Finished) break;
   }
-  (void)previous_v;
   EXPECT_NEAR(out.q[0], 1.0, 1e-12);
   EXPECT_LT(lowest, -0.05);  // the stop distance: 0.8 m/s cannot be stopped in place
 }
 
 // Through waypoints the joints do not stop: the plan is faster than stopping at each, and never slower.
 TEST(Online, PassesThroughWaypointsFasterThanStopping) {
-  const std::vector<JointLimits> L{lim(1.5, 3, 30), lim(1, 2, 20), lim(2, 4, 40)};
+  const std::vector<JointLimits> L{limits(1.5, 3, 30), limits(1, 2, 20), limits(2, 4, 40)};
   GeneratorOptions with, without;
   without.max_evaluations = 0;
   const std::vector<double> w{1, 0.5, -0.5, 2, 1, -1.2, 3, 1.8, -2};
@@ -177,7 +170,7 @@ TEST(Online, CloseToTheOfflineSmoothPlanner) {
     const std::size_t nj = 6, rows = 4;
     std::vector<JointLimits> L;
     for (std::size_t j = 0; j < nj; ++j)
-      L.push_back(lim(1 + std::abs(u(gen)), 2 + 2 * std::abs(u(gen)), 20 + 20 * std::abs(u(gen))));
+      L.push_back(limits(1 + std::abs(u(gen)), 2 + 2 * std::abs(u(gen)), 20 + 20 * std::abs(u(gen))));
     std::vector<double> w(rows * nj);
     for (auto& x : w) x = 2 * u(gen);
     GeneratorOptions opt;
@@ -203,15 +196,16 @@ TEST(Online, CloseToTheOfflineSmoothPlanner) {
   EXPECT_LT(ratios[50], 1.05);  // measured: median 1.032, worst 1.094 (default budget of 20 trial moves)
   EXPECT_LT(ratios.back(), 1.15);
   RecordProperty("median_ratio_to_smooth", std::to_string(ratios[50]));
+  RecordProperty("worst_ratio_to_smooth", std::to_string(ratios.back()));
 }
 
 TEST(Online, BadInputIsNamed) {
   EXPECT_THROW(Generator({}), InputError);
-  EXPECT_THROW(Generator({lim(0, 1, 1)}), InputError);
+  EXPECT_THROW(Generator({limits(0, 1, 1)}), InputError);
   GeneratorOptions bad;
   bad.period = 0;
-  EXPECT_THROW(Generator({lim(1, 1, 1)}, bad), InputError);
-  Generator g({lim(1, 1, 1), lim(1, 1, 1)});
+  EXPECT_THROW(Generator({limits(1, 1, 1)}, bad), InputError);
+  Generator g({limits(1, 1, 1), limits(1, 1, 1)});
   try {
     g.set_target(std::vector<double>{1, 2, 3});
     FAIL();
@@ -239,7 +233,7 @@ TEST(Online, BadInputIsNamed) {
 // update allocates nothing: re-plans included (a new target every 50 cycles), counted by the global operator new.
 TEST(Online, UpdateDoesNotAllocate) {
   if (ARMTRAJ_SANITIZED) GTEST_SKIP() << "the sanitizer's runtime owns operator new";
-  std::vector<JointLimits> L(6, lim(1.5, 3, 30));
+  std::vector<JointLimits> L(6, limits(1.5, 3, 30));
   Generator g(L);
   auto s = g.make_state(), out = g.make_state();
   std::vector<double> w(4 * 6);

@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 
 #include "armtraj/trajectory/jerk_profile.hpp"
+#include "trajectory/jerk_profile_cases.hpp"
 
 namespace armtraj::test {
 
@@ -125,19 +126,10 @@ inline OptimalityResult jerk_optimality_case(std::uint64_t seed) {
   const double D = 6 * u(g) - 3;
   const bool monotone = u(g) < 0.5;
   const double s = D < 0 ? -1 : 1;
-  const auto state = [&](double p) {
-    trajectory::KinState st{p, 0, 0};
-    if (u(g) >= 0.2) st.v = monotone ? s * V * u(g) : V * (2 * u(g) - 1);
-    if (u(g) >= 0.3 && std::isfinite(J)) st.a = A * (2 * u(g) - 1);
-    return st;
-  };
+  const auto state = [&](double p) { return random_state(g, p, V, A, J, monotone, s); };
   const double p0 = 4 * u(g) - 2;
   const auto from = state(p0), to = state(p0 + D);
-  trajectory::JointLimits lim;
-  lim.max_velocity = V;
-  lim.max_acceleration = A;
-  lim.max_jerk = J;
-  const trajectory::JerkSegment seg(from, to, lim, monotone);
+  const trajectory::JerkSegment seg(from, to, limits(V, A, J), monotone);
   OptimalityResult r;
   r.cut_short = seg.cut_short();
   bool exact = false;

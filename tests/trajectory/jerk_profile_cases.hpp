@@ -41,6 +41,17 @@ inline trajectory::JointLimits limits(double V, double A, double J,
   return lim;
 }
 
+/// A random boundary state at position p: at rest in 20 % of the draws, else a velocity in the motion's direction s
+/// (monotone) or of either sign; an acceleration in 70 % (jerk-limited only).
+inline trajectory::KinState random_state(std::mt19937_64& g, double p, double V, double A, double J, bool monotone,
+                                         double s) {
+  std::uniform_real_distribution<double> u(0, 1);
+  trajectory::KinState st{p, 0, 0};
+  if (u(g) >= 0.2) st.v = monotone ? s * V * u(g) : V * (2 * u(g) - 1);
+  if (u(g) >= 0.3 && std::isfinite(J)) st.a = A * (2 * u(g) - 1);
+  return st;
+}
+
 inline std::string check_profile(const trajectory::Profile& p, const trajectory::KinState& to,
                                  const trajectory::JointLimits& lim, bool monotone, double duration) {
   std::vector<trajectory::Segment> segs;
@@ -94,12 +105,7 @@ inline JerkCaseResult jerk_profile_case(std::uint64_t seed) {
   const double D = u(g) < 0.05 ? 0.0 : 6 * u(g) - 3;
   const bool monotone = u(g) < 0.8;
   const double s = D < 0 ? -1 : 1;
-  const auto state = [&](double p) {
-    trajectory::KinState st{p, 0, 0};
-    if (u(g) >= 0.2) st.v = monotone ? s * V * u(g) : V * (2 * u(g) - 1);
-    if (u(g) >= 0.3 && std::isfinite(J)) st.a = A * (2 * u(g) - 1);
-    return st;
-  };
+  const auto state = [&](double p) { return random_state(g, p, V, A, J, monotone, s); };
   const double p0 = 4 * u(g) - 2;
   const auto from = state(p0), to = state(p0 + D);
   // outside monotone mode, half the cases have a position range a little wider than the end positions

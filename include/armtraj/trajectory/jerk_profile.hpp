@@ -17,8 +17,10 @@
 /// In monotone mode (the default) vp and the velocity throughout keep the sign of D: the joint never moves
 /// against its direction, so it cannot wind up and stays between its end positions. Every profile returned has
 /// been checked against the limits phase by phase; its end state is the target up to rounding.
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -139,5 +141,31 @@ class JerkSegment {
   std::size_t n_intervals_ = 0;
   unsigned cut_short_ = 0;
 };
+
+/// The smallest duration T ≥ `from` [s] such that every family i < n admits T − offset(i): the slowest family's
+/// minimum, then a fixed-point iteration over next_admitted (§12.2); +∞ if a family has no motion or no common
+/// duration is found in 256 rounds. `family(i)` returns a `const JerkSegment&`; `offset(i)` [s] is the time before
+/// family i starts (0 for segments that start together).
+template <class Family, class Offset>
+double common_duration(std::size_t n, const Family& family, const Offset& offset, double from = 0) {
+  double T = from;
+  for (std::size_t i = 0; i < n; ++i) {
+    const JerkSegment& s = family(i);
+    if (s.status() != ProfileStatus::Ok) return std::numeric_limits<double>::infinity();
+    T = std::max(T, offset(i) + s.min_duration());
+  }
+  for (int round = 0; round < 256 && T < std::numeric_limits<double>::infinity(); ++round) {
+    bool moved = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = offset(i) + family(i).next_admitted(T - offset(i));
+      if (t > T) {
+        T = t;
+        moved = true;
+      }
+    }
+    if (!moved) return T;
+  }
+  return std::numeric_limits<double>::infinity();
+}
 
 }  // namespace armtraj::trajectory

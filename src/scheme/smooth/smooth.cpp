@@ -79,23 +79,9 @@ JerkSegment family(const KinState& a, const KinState& b, const trajectory::Joint
 
 /// The smallest duration ≥ max(from, the slowest joint's minimum) that every joint's family admits (+∞ if none).
 double synchronized(const std::vector<const JerkSegment*>& segs, double from = 0) {
-  double T = from;
-  for (const auto* s : segs) {
-    if (s->status() != trajectory::ProfileStatus::Ok) return kInf;
-    T = std::max(T, s->min_duration());
-  }
-  for (int round = 0; round < 256 && std::isfinite(T); ++round) {
-    bool moved = false;
-    for (const auto* s : segs) {
-      const double t = s->next_admitted(T);
-      if (t > T) {
-        T = t;
-        moved = true;
-      }
-    }
-    if (!moved) return T;
-  }
-  return kInf;
+  return trajectory::common_duration(
+      segs.size(), [&](std::size_t i) -> const JerkSegment& { return *segs[i]; }, [](std::size_t) { return 0.0; },
+      from);
 }
 
 /// `s` time-scaled by `k` ≥ 1: durations ×k, c_i ÷ k^i (velocity, acceleration, jerk peaks shrink by k, k², k³).
