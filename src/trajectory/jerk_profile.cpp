@@ -10,6 +10,13 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kLinear = 24;     // vp = V·i/24, i = 1..24
 constexpr std::size_t kGeometric = 20;  // vp = V/24 · 2^−k, k = 1..20 (durations ~10⁶× the cruise time at V)
+/// 2^−k, k = 0..kGeometric (exact).
+constexpr auto kHalves = [] {
+  std::array<double, kGeometric + 1> h{};
+  h[0] = 1;
+  for (std::size_t k = 1; k <= kGeometric; ++k) h[k] = h[k - 1] / 2;
+  return h;
+}();
 
 /// Appends a phase unless it is empty (an infinite jerk only ever comes with a zero duration).
 void push(Profile& p, double duration, double jerk, double a) {
@@ -40,6 +47,51 @@ void sweep(const Profile& p, double& T, double& q_end, double& lo, double& hi) {
     hi = std::max(hi, v);
   }
   q_end = q;
+}
+
+/// A no-cruise member's duration t [s], distance d and velocity band [lo, hi], integrated phase by phase in
+/// mirrored coordinates without storing the phases (the members' hot path; build() stores the same phases).
+struct Sweep {
+  double t = 0, d = 0, v = 0, lo = 0, hi = 0;
+};
+
+/// Integrates one constant-jerk phase of `h` seconds, jerk `j`, starting acceleration `a`; the velocity's extreme
+/// inside it lies where the acceleration crosses 0, |a|/J after its start (`inv_j` = 1/J).
+inline void advance(Sweep& s, double h, double j, double a, double inv_j) {
+  if (!(h > 0)) return;
+  if (j != 0 && (a > 0) != (j > 0) && a != 0) {
+    const double tz = std::abs(a) * inv_j;
+    if (tz < h) {
+      const double vz = s.v + a * tz + j * tz * tz / 2;
+      s.lo = std::min(s.lo, vz);
+      s.hi = std::max(s.hi, vz);
+    }
+  }
+  s.d += s.v * h + a * h * h / 2 + j * h * h * h / 6;
+  s.v += a * h + j * h * h / 2;
+  s.t += h;
+  s.lo = std::min(s.lo, s.v);
+  s.hi = std::max(s.hi, s.v);
+}
+
+/// The phases append_velocity_change() builds for (v0, a0) → (vt, at), integrated into `s` (eq. 12.1).
+inline void advance_change(Sweep& s, double v0, double a0, double vt, double at, double A, double J, double inv_a,
+                           double inv_j) {
+  const double dv = vt - v0;
+  if (!std::isfinite(J)) {
+    advance(s, std::abs(dv) * inv_a, 0, dv < 0 ? -A : A, inv_j);
+    return;
+  }
+  const double dir = dv >= (a0 + at) * std::abs(at - a0) * (0.5 * inv_j) ? 1.0 : -1.0;
+  const double b0 = dir * a0, bt = dir * at, w = dir * dv;
+  double b = std::sqrt(std::max(0.0, J * w + (b0 * b0 + bt * bt) / 2)), hold = 0;
+  if (b > A) {
+    b = A;
+    hold = std::max(0.0, (w - (2 * A * A - b0 * b0 - bt * bt) * (0.5 * inv_j)) * inv_a);
+  }
+  advance(s, std::max(0.0, (b - b0) * inv_j), dir * J, a0, inv_j);
+  advance(s, hold, 0, dir * b, inv_j);
+  advance(s, std::max(0.0, (b - bt) * inv_j), -dir * J, dir * b, inv_j);
 }
 
 /// Position extremes of phases [first, last) of `p`, integrated from state (q, v) at the start of phase `first`
@@ -149,6 +201,19 @@ JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLi
   }
   sign_ = to.p < from.p ? -1.0 : 1.0;
   D_ = sign_ * (to.p - from.p);
+  v0_ = sign_ * from.v;
+  a0_ = sign_ * from.a;
+  v1_ = sign_ * to.v;
+  a1_ = sign_ * to.a;
+  inv_a_ = 1 / A_;
+  inv_j_ = 1 / J_;
+  ranged_ = std::isfinite(lower_) || std::isfinite(upper_);
+  // Monotone mode: a boundary velocity against the direction leaves every member's velocity band (each member
+  // starts at v0 and ends at v1, up to the integration's rounding), so no member is evaluated.
+  if (monotone_ && (v0_ < -1e-12 * V_ || v1_ < -2e-12 * V_)) {
+    status_ = ProfileStatus::NoMotion;
+    return;
+  }
   evaluate();
 }
 
@@ -222,10 +287,33 @@ void JerkSegment::shape(const Profile& p, Member& m) const {
   }
 }
 
+/// The velocity band check of a member swept by the kernel; outside monotone mode with a position range, a member
+/// whose velocity changes sign is built and its positions checked (shape()).
+void JerkSegment::band(double t, double d, double lo, double hi, Member& m) const {
+  m.t = t;
+  m.d = d;
+  const double tol = 1e-12 * V_;
+  m.shape_ok = hi <= V_ + tol && lo >= -V_ - tol && (!monotone_ || lo >= -tol);
+}
+
+/// True when no member of no-cruise time `t` [s] can leave the position range: each position lies within V·t of the
+/// start (departure) or of the target (arrival), or between the two (the cruise). A sufficient test: shape() decides
+/// the rest.
+bool JerkSegment::clear_of_range(double t) const {
+  if (!ranged_) return true;
+  const double r = V_ * t;
+  return from_.p - r >= lower_ && from_.p + r <= upper_ && to_.p - r >= lower_ && to_.p + r <= upper_;
+}
+
 JerkSegment::Member JerkSegment::member(double vp) const {
   Member m;
   m.vp = vp;
-  shape(build(vp, 0), m);
+  Sweep s;
+  s.v = s.lo = s.hi = v0_;
+  advance_change(s, v0_, a0_, vp, 0, A_, J_, inv_a_, inv_j_);
+  advance_change(s, vp, 0, v1_, a1_, A_, J_, inv_a_, inv_j_);
+  band(s.t, s.d, s.lo, s.hi, m);
+  if (m.shape_ok && !monotone_ && s.lo < -1e-12 * V_ && !clear_of_range(s.t)) shape(build(vp, 0), m);
   const double scale = 1e-13 * std::max({1.0, D_, std::abs(m.d)});
   if (vp > 0) {
     m.T = m.t + std::max(0.0, D_ - m.d) / vp;
@@ -244,7 +332,12 @@ JerkSegment::Member JerkSegment::member_one_sign(double am) const {
   Member m;
   m.vp = am;
   m.one_sign = true;
-  shape(build_one_sign(am), m);
+  Sweep s;
+  s.v = s.lo = s.hi = v0_;
+  advance_change(s, v0_, a0_, v1_ - (am + a1_) * std::abs(a1_ - am) * (0.5 * inv_j_), am, A_, J_, inv_a_, inv_j_);
+  advance(s, std::abs(a1_ - am) * inv_j_, a1_ >= am ? J_ : -J_, am, inv_j_);
+  band(s.t, s.d, s.lo, s.hi, m);
+  if (m.shape_ok && !monotone_ && s.lo < -1e-12 * V_ && !clear_of_range(s.t)) shape(build_one_sign(am), m);
   m.T = m.t;
   m.valid = m.shape_ok && std::abs(m.d - D_) <= 1e-11 * std::max(1.0, D_);
   return m;
@@ -349,10 +442,10 @@ void JerkSegment::evaluate() {
   const double unit = V_ / static_cast<double>(kLinear);
   if (!monotone_) {
     for (std::size_t i = kLinear; i >= 1; --i) grid[n++] = -unit * static_cast<double>(i);
-    for (std::size_t k = 1; k <= kGeometric; ++k) grid[n++] = -unit * std::ldexp(1.0, -static_cast<int>(k));
+    for (std::size_t k = 1; k <= kGeometric; ++k) grid[n++] = -unit * kHalves[k];
   }
   grid[n++] = 0;
-  for (std::size_t k = kGeometric; k >= 1; --k) grid[n++] = unit * std::ldexp(1.0, -static_cast<int>(k));
+  for (std::size_t k = kGeometric; k >= 1; --k) grid[n++] = unit * kHalves[k];
   for (std::size_t i = 1; i <= kLinear; ++i) grid[n++] = unit * static_cast<double>(i);
   // The kinks of d(vp): where a velocity change is a direct ramp of the acceleration (its cheapest), d has a local
   // minimum that can dip below D between two grid members that both overshoot (a narrow valid stretch around the
@@ -479,21 +572,31 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     if (ok) out = p;
     return ok;
   };
-  // Bisection on g between members a and b whose durations bracket T.
+  // The root of g between members a and b whose durations bracket T (g(a) = vp_a·(T − T_a) changes sign): the
+  // Illinois method, a bisection step where it stalls, until |g| ≤ 1e-14·max(1, D) (the built profile then ends
+  // within that distance of the target; reaches() allows 1e-9) or the bracket is an ulp wide.
+  const double gtol = 1e-14 * std::max(1.0, D_);
   const auto bisect = [&](Member lo, Member hi, Profile& result) {
-    double glo = g(lo);
-    for (int it = 0; it < 200 && hi.vp - lo.vp > 1e-16 * V_; ++it) {
-      const Member m = member(0.5 * (lo.vp + hi.vp));
+    double glo = g(lo), ghi = g(hi), wlo = glo, whi = ghi;  // g at the ends, and the Illinois weights
+    int side = 0;
+    for (int it = 0; it < 200 && hi.vp - lo.vp > 1e-16 * V_ && std::abs(glo) > gtol && std::abs(ghi) > gtol; ++it) {
+      const double x = (lo.vp * whi - hi.vp * wlo) / (whi - wlo);
+      const Member m = member(x > lo.vp && x < hi.vp ? x : 0.5 * (lo.vp + hi.vp));
       if (m.vp <= lo.vp || m.vp >= hi.vp) break;
       const double gm = g(m);
       if ((gm < 0) == (glo < 0)) {
         lo = m;
-        glo = gm;
+        glo = wlo = gm;
+        if (side == -1) whi /= 2;
+        side = -1;
       } else {
         hi = m;
+        ghi = whi = gm;
+        if (side == 1) wlo /= 2;
+        side = 1;
       }
     }
-    return accept(std::abs(glo) <= std::abs(g(hi)) ? lo : hi, result) || accept(lo, result) || accept(hi, result);
+    return accept(std::abs(g(lo)) <= std::abs(g(hi)) ? lo : hi, result) || accept(lo, result) || accept(hi, result);
   };
   Profile out;
   for (std::size_t i = 0; i < n_one_sign_; ++i)  // an isolated duration of family B

@@ -52,7 +52,7 @@ TEST(ProgramCli, ZonesArePrintedAndReported) {
   const auto& p = j["results"][0]["program"];
   EXPECT_TRUE(p["within"].get<bool>());
   EXPECT_GT(p["zone_gain_s"].get<double>(), 0.3);
-  EXPECT_LE(p["waypoints"][1]["deviation"].get<double>(), 0.1);
+  EXPECT_LE(p["waypoints"][1]["deviation"].get<double>(), 0.1 + 1e-9);  // the certificate's pass tolerance
   EXPECT_EQ(j["motion_program"][1]["zone"].get<double>(), 0.1);
   EXPECT_TRUE(j["physical_lower_bound"]["kind"].get<std::string>().find("none") != std::string::npos);
 }

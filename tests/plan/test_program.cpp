@@ -40,7 +40,7 @@ TEST(Program, PaperTaskZonesBeatTotgAndTheFastestExactPass) {
   EXPECT_LT(r.total_time, r.program->exact_cycle);
   for (const auto& j : r.joints) EXPECT_LE(j.peaks.j_abs, 20.0);
   for (std::size_t k : {1u, 2u}) {
-    EXPECT_LE(r.program->waypoints[k].deviation, 0.1);
+    EXPECT_LE(r.program->waypoints[k].deviation, 0.1 + 1e-9);  // the certificate's pass tolerance [rad]
     EXPECT_LE(closest(r.trajectory, out.task.waypoints[k], 1e-4), 0.1);
   }
   for (std::size_t k : {0u, 3u}) EXPECT_LE(r.program->waypoints[k].deviation, 1e-9);

@@ -146,3 +146,38 @@ TEST(JerkSegment, BuildsADurationAnUlpFromAPureCruise) {
     EXPECT_EQ(test::check_profile(p, b, L, true, T), "");
   }
 }
+
+// A profile of a requested duration ends on the target position to rounding: the root of the cruise's distance
+// error is solved to 1e-14·max(1, |D|) (JerkSegment::with_duration), so the cubic pieces chained independently end
+// within 1e-12 of it (the solver's own acceptance is the looser 1e-9). Durations across every admitted interval,
+// seeded random states in both modes.
+TEST(JerkSegment, ProfilesOfAGivenDurationEndOnTheTarget) {
+  std::mt19937_64 g(41);
+  std::uniform_real_distribution<double> u(0, 1);
+  int built = 0;
+  double worst = 0;
+  for (int i = 0; i < test::cases(20000); ++i) {
+    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g), J = 0.5 + 99.5 * u(g), D = 6 * u(g) - 3;
+    const bool monotone = u(g) < 0.5;
+    const double s = D < 0 ? -1 : 1;
+    const auto from = test::random_state(g, 0, V, A, J, monotone, s),
+               to = test::random_state(g, D, V, A, J, monotone, s);
+    const auto L = test::limits(V, A, J);
+    const trajectory::JerkSegment seg(from, to, L, monotone);
+    if (seg.status() != trajectory::ProfileStatus::Ok) continue;
+    const auto iv = seg.interval(static_cast<std::size_t>(u(g) * static_cast<double>(seg.intervals())));
+    const double T = std::isfinite(iv[1]) ? iv[0] + (iv[1] - iv[0]) * u(g) : iv[0] * (1 + 3 * u(g));
+    auto st = trajectory::ProfileStatus::Ok;
+    const auto p = seg.with_duration(T, &st);
+    if (st != trajectory::ProfileStatus::Ok) continue;  // an interval's rounded end (the optimality test's business)
+    std::vector<trajectory::Segment> pieces;
+    p.append_segments(pieces);
+    double q = from.p;
+    for (const auto& piece : pieces) q = piece.position(piece.duration) + (q - piece.position(0));
+    worst = std::max(worst, std::abs(q - to.p) / std::max(1.0, std::abs(D)));
+    ++built;
+  }
+  EXPECT_GT(built, test::cases(20000) / 3);
+  EXPECT_LE(worst, 1e-12);
+  RecordProperty("worst_end_error", std::to_string(worst));
+}

@@ -114,6 +114,8 @@ class JerkSegment {
   [[nodiscard]] Profile build(double vp, double cruise) const;
   [[nodiscard]] Profile build_one_sign(double am) const;
   void shape(const Profile& p, Member& m) const;
+  void band(double t, double d, double lo, double hi, Member& m) const;  ///< t, d and the velocity band's check
+  [[nodiscard]] bool clear_of_range(double t) const;
   [[nodiscard]] Member member(double vp) const;
   [[nodiscard]] Member member_one_sign(double am) const;
   [[nodiscard]] double root(Member lo, Member hi) const;
@@ -128,6 +130,9 @@ class JerkSegment {
   KinState from_, to_;
   // mirrored problem: D_ = sign_·(p1 − p0) ≥ 0
   double V_, A_, J_, lower_, upper_, sign_ = 1, D_ = 0;
+  double v0_ = 0, a0_ = 0, v1_ = 0, a1_ = 0;  // mirrored boundary velocities and accelerations
+  double inv_a_ = 0, inv_j_ = 0;              // 1/A, 1/J (0 for J = ∞)
+  bool ranged_ = false;                       // a finite position range
   bool monotone_;
   ProfileStatus status_ = ProfileStatus::Ok;
   double t_min_ = 0;
