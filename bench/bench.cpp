@@ -1,5 +1,6 @@
 // armtraj_bench — Google Benchmark programs for the hot paths and the issue targets.
 // Run: make bench   (or build/release/bench/armtraj_bench --benchmark_repetitions=5)
+#include <cmath>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -504,7 +505,7 @@ static std::vector<trajectory::JointLimits> online_limits() {
   return L;
 }
 
-static void run_online(benchmark::State& st, std::size_t rows) {
+static void run_online(benchmark::State& st, std::size_t rows, bool toward = false) {
   const auto L = online_limits();
   online::GeneratorOptions opt;
   opt.max_waypoints = std::max<std::size_t>(rows, 1);
@@ -525,6 +526,8 @@ static void run_online(benchmark::State& st, std::size_t rows) {
     }
     c.w.resize(rows * 6);
     for (auto& x : c.w) x = 2 * u(gen);
+    if (toward)  // every joint already moving towards its (first) target: no stop before the motion
+      for (std::size_t j = 0; j < 6; ++j) c.s.v[j] = std::copysign(c.s.v[j], c.w[j] - c.s.q[j]);
   }
   auto out = g.make_state();
   std::size_t i = 0;
@@ -539,6 +542,12 @@ static void BM_OnlineStateToState(benchmark::State& st) {
   run_online(st, 1);
 }
 BENCHMARK(BM_OnlineStateToState)->Unit(benchmark::kMicrosecond);
+
+/// The same with every joint's start velocity towards its target (no joint stops first: six general families).
+static void BM_OnlineStateToStateToward(benchmark::State& st) {
+  run_online(st, 1, true);
+}
+BENCHMARK(BM_OnlineStateToStateToward)->Unit(benchmark::kMicrosecond);
 
 /// A re-plan through `rows` remaining waypoints (no wind-up) from a moving start, with the default search budget.
 static void BM_OnlineReplan(benchmark::State& st) {

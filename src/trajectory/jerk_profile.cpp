@@ -214,7 +214,35 @@ JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLi
     status_ = ProfileStatus::NoMotion;
     return;
   }
-  evaluate();
+  if (!rest_to_rest()) evaluate();
+}
+
+/// Rest to rest (v0 = a0 = v1 = a1 = 0, D > 0) in closed form (docs/method.md §12.1). The no-cruise distance
+/// d(vp) = vp·t_c(vp) grows with the peak velocity; t_c, the velocity change 0 → vp, is 2·√(vp/J), or
+/// vp/A + A/J with a hold at A once vp > A²/J, or vp/A for J = ∞, so d = D at vp = (D²J/4)^(1/3),
+/// A/2·(√(A²/J² + 4D/A) − A/J) or √(D·A). The fastest member has the largest valid peak,
+/// vp* = min(V, that root), and the durations are [T(vp*), ∞): T(vp) = t_c(vp) + D/vp is continuous in vp
+/// and unbounded as vp falls to 0. Family B adds only durations inside that interval. False (the grid
+/// decides) when rounding leaves the member at vp* invalid.
+bool JerkSegment::rest_to_rest() {
+  if (!(D_ > 0) || v0_ != 0 || a0_ != 0 || v1_ != 0 || a1_ != 0) return false;
+  double vp = 0;
+  if (!std::isfinite(J_)) {
+    vp = std::sqrt(D_ * A_);
+  } else {
+    vp = std::cbrt(D_ * D_ * J_ / 4);  // d = 2·vp·√(vp/J) = D without a hold (peak √(J·vp) ≤ A)
+    if (vp > A_ * A_ * inv_j_) vp = A_ / 2 * (std::sqrt(A_ * A_ * inv_j_ * inv_j_ + 4 * D_ * inv_a_) - A_ * inv_j_);
+  }
+  const Member m = member(std::min(V_, vp));
+  if (!(m.vp > 0) || !m.valid || !std::isfinite(m.T)) return false;
+  members_[0] = m;
+  n_members_ = 1;
+  best_ = 0;
+  t_min_ = m.T;
+  intervals_[0] = {m.T, kInf};
+  n_intervals_ = 1;
+  rest_ = true;
+  return true;
 }
 
 void append_velocity_change(Profile& p, double s, double v0, double a0, double vt, double at, double A, double J) {
@@ -599,6 +627,10 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     return accept(std::abs(g(lo)) <= std::abs(g(hi)) ? lo : hi, result) || accept(lo, result) || accept(hi, result);
   };
   Profile out;
+  if (rest_ && T > t_min_) {  // the peak in [D/T, vp*]: T(D/T) = t_c + T > T, T(vp*) = t_min < T
+    const Member slow = member(D_ / T);
+    if (slow.valid && slow.T >= T) (void)bisect(slow, members_[0], out);
+  }
   for (std::size_t i = 0; i < n_one_sign_; ++i)  // an isolated duration of family B
     if (one_sign_[i].T == T)
       if (const Profile p = build_one_sign(one_sign_[i].vp); reaches(p)) {

@@ -181,3 +181,34 @@ TEST(JerkSegment, ProfilesOfAGivenDurationEndOnTheTarget) {
   EXPECT_LE(worst, 1e-12);
   RecordProperty("worst_end_error", std::to_string(worst));
 }
+
+// Rest to rest is solved in closed form (JerkSegment::rest_to_rest): against the general evaluation of the family
+// (the grid, reached by a start velocity of 1e-300 rad/s, which changes no duration), the same minimal duration
+// within 1e-9 relative and the same answers for durations from the minimum up to 10^6 times it, each built profile
+// checked from its cubic pieces (target, limits, duration).
+TEST(JerkSegment, RestToRestClosedFormAgreesWithTheGrid) {
+  std::mt19937_64 g(43);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < test::cases(5000); ++i) {
+    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g);
+    const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
+    const double D = (u(g) < 0.5 ? -1 : 1) * std::pow(10.0, 4 * u(g) - 3);
+    const bool monotone = i % 3 != 0;
+    const auto L = test::limits(V, A, J, -20, 20);  // a range the motions stay in (|D| ≤ 10)
+    const trajectory::KinState from{0.3, 0, 0}, to{0.3 + D, 0, 0};
+    const trajectory::JerkSegment closed(from, to, L, monotone);
+    const trajectory::JerkSegment grid({0.3, D < 0 ? -1e-300 : 1e-300, 0}, to, L, monotone);
+    ASSERT_EQ(closed.status(), trajectory::ProfileStatus::Ok);
+    ASSERT_EQ(grid.status(), trajectory::ProfileStatus::Ok);
+    const double T = closed.min_duration();
+    ASSERT_NEAR(T, grid.min_duration(), 1e-9 * T) << "V " << V << " A " << A << " J " << J << " D " << D;
+    EXPECT_EQ(test::check_profile(closed.fastest(), to, L, true, T), "");
+    for (const double k : {1 + 1e-6, 1.01, 1.5, 4.0, 100.0, 1e6}) {
+      ASSERT_EQ(closed.admits(T * k), grid.admits(T * k)) << k;
+      auto st = trajectory::ProfileStatus::Ok;
+      const auto p = closed.with_duration(T * k, &st);
+      ASSERT_EQ(st, trajectory::ProfileStatus::Ok) << "V " << V << " A " << A << " J " << J << " D " << D << " ×" << k;
+      EXPECT_EQ(test::check_profile(p, to, L, true, T * k), "") << k;
+    }
+  }
+}

@@ -126,6 +126,7 @@ class JerkSegment {
   void refine(const Member& a, const Member& b, int depth);
   void add_interval(double lo, double hi);
   void evaluate();
+  bool rest_to_rest();
 
   KinState from_, to_;
   // mirrored problem: D_ = sign_·(p1 − p0) ≥ 0
@@ -133,6 +134,7 @@ class JerkSegment {
   double v0_ = 0, a0_ = 0, v1_ = 0, a1_ = 0;  // mirrored boundary velocities and accelerations
   double inv_a_ = 0, inv_j_ = 0;              // 1/A, 1/J (0 for J = ∞)
   bool ranged_ = false;                       // a finite position range
+  bool rest_ = false;                         // rest to rest, solved in closed form (rest_to_rest())
   bool monotone_;
   ProfileStatus status_ = ProfileStatus::Ok;
   double t_min_ = 0;
