@@ -23,7 +23,7 @@ def test_zones_on_the_paper_task_beat_the_exact_pass():
         w = prog["waypoints"][k]
         q = p.evaluate(w["time_s"])
         assert np.linalg.norm(q - t.waypoints[k]) == pytest.approx(w["deviation"], abs=1e-12)
-        assert w["deviation"] <= 0.1
+        assert w["deviation"] <= 0.1 + 1e-9  # the certificate's pass tolerance [rad]
 
 
 def test_dwell_is_a_rest_and_pickle_keeps_the_program():
