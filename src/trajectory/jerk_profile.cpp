@@ -74,13 +74,23 @@ inline void advance(Sweep& s, double h, double j, double a, double inv_j) {
   s.hi = std::max(s.hi, s.v);
 }
 
-/// The phases append_velocity_change() builds for (v0, a0) → (vt, at), integrated into `s` (eq. 12.1).
-inline void advance_change(Sweep& s, double v0, double a0, double vt, double at, double A, double J, double inv_a,
-                           double inv_j) {
+/// The ≤ 3 phases (duration h [s], jerk j, starting acceleration a) of the time-optimal velocity change
+/// (v0, a0) → (vt, at) under A, J (eq. 12.1; `inv_a` = 1/A, `inv_j` = 1/J, 0 for J = ∞). The one computation
+/// behind both the built profiles and the swept members, so that a member's (t, d) are its built profile's: near a
+/// kink (a direct ramp) two formulas could pick different branches.
+struct Change {
+  int n = 0;
+  std::array<double, 3> h{}, j{}, a{};
+};
+inline Change velocity_change(double v0, double a0, double vt, double at, double A, double J, double inv_a,
+                              double inv_j) {
+  Change c;
   const double dv = vt - v0;
   if (!std::isfinite(J)) {
-    advance(s, std::abs(dv) * inv_a, 0, dv < 0 ? -A : A, inv_j);
-    return;
+    c.n = 1;
+    c.h[0] = std::abs(dv) * inv_a;
+    c.a[0] = dv < 0 ? -A : A;
+    return c;
   }
   const double dir = dv >= (a0 + at) * std::abs(at - a0) * (0.5 * inv_j) ? 1.0 : -1.0;
   const double b0 = dir * a0, bt = dir * at, w = dir * dv;
@@ -89,9 +99,18 @@ inline void advance_change(Sweep& s, double v0, double a0, double vt, double at,
     b = A;
     hold = std::max(0.0, (w - (2 * A * A - b0 * b0 - bt * bt) * (0.5 * inv_j)) * inv_a);
   }
-  advance(s, std::max(0.0, (b - b0) * inv_j), dir * J, a0, inv_j);
-  advance(s, hold, 0, dir * b, inv_j);
-  advance(s, std::max(0.0, (b - bt) * inv_j), -dir * J, dir * b, inv_j);
+  c.n = 3;
+  c.h = {std::max(0.0, (b - b0) * inv_j), hold, std::max(0.0, (b - bt) * inv_j)};
+  c.j = {dir * J, 0, -dir * J};
+  c.a = {a0, dir * b, dir * b};
+  return c;
+}
+
+/// The phases of velocity_change() integrated into `s`.
+inline void advance_change(Sweep& s, double v0, double a0, double vt, double at, double A, double J, double inv_a,
+                           double inv_j) {
+  const Change c = velocity_change(v0, a0, vt, at, A, J, inv_a, inv_j);
+  for (int k = 0; k < c.n; ++k) advance(s, c.h[k], c.j[k], c.a[k], inv_j);
 }
 
 /// Position extremes of phases [first, last) of `p`, integrated from state (q, v) at the start of phase `first`
@@ -246,21 +265,8 @@ bool JerkSegment::rest_to_rest() {
 }
 
 void append_velocity_change(Profile& p, double s, double v0, double a0, double vt, double at, double A, double J) {
-  const double dv = vt - v0;
-  if (!std::isfinite(J)) {
-    push(p, std::abs(dv) / A, 0, s * (dv < 0 ? -A : A));
-    return;
-  }
-  const double dir = dv >= (a0 + at) * std::abs(at - a0) / (2 * J) ? 1.0 : -1.0;
-  const double b0 = dir * a0, bt = dir * at, w = dir * dv;
-  double b = std::sqrt(std::max(0.0, J * w + (b0 * b0 + bt * bt) / 2)), hold = 0;
-  if (b > A) {
-    b = A;
-    hold = std::max(0.0, (w - (2 * A * A - b0 * b0 - bt * bt) / (2 * J)) / A);
-  }
-  push(p, std::max(0.0, (b - b0) / J), s * dir * J, s * a0);
-  push(p, hold, 0, s * dir * b);
-  push(p, std::max(0.0, (b - bt) / J), -s * dir * J, s * dir * b);
+  const Change c = velocity_change(v0, a0, vt, at, A, J, 1 / A, 1 / J);
+  for (int k = 0; k < c.n; ++k) push(p, c.h[k], s * c.j[k], s * c.a[k]);
 }
 
 void JerkSegment::change(Profile& p, double v0, double a0, double vt, double at) const {
@@ -270,25 +276,24 @@ void JerkSegment::change(Profile& p, double v0, double a0, double vt, double at)
 /// Family A, the member of peak velocity vp (mirrored) with a cruise of `cruise` seconds, in real coordinates:
 /// velocity change (v0, a0) → (vp, 0), cruise, velocity change (vp, 0) → (v1, a1).
 Profile JerkSegment::build(double vp, double cruise) const {
-  const double s = sign_;
   Profile p;
   p.start = from_;
-  change(p, s * from_.v, s * from_.a, vp, 0);
+  change(p, v0_, a0_, vp, 0);
   p.departure = p.count;
   push(p, cruise, 0, 0);
-  change(p, vp, 0, s * to_.v, s * to_.a);
+  change(p, vp, 0, v1_, a1_);
   return p;
 }
 
 /// Family B, the one-sign member whose acceleration turns at am (mirrored) without passing 0 in between: velocity
 /// change (v0, a0) → (vm, am), then one ramp am → a1 at the jerk limit (vm = v1 − (am + a1)·|a1 − am|/(2J)).
 Profile JerkSegment::build_one_sign(double am) const {
-  const double s = sign_, J = J_, v1 = s * to_.v, a1 = s * to_.a;
+  const double s = sign_;
   Profile p;
   p.start = from_;
-  change(p, s * from_.v, s * from_.a, v1 - (am + a1) * std::abs(a1 - am) / (2 * J), am);
+  change(p, v0_, a0_, v1_ - (am + a1_) * std::abs(a1_ - am) * (0.5 * inv_j_), am);  // as member_one_sign()
   p.departure = p.count;
-  push(p, std::abs(a1 - am) / J, s * (a1 >= am ? J : -J), s * am);
+  push(p, std::abs(a1_ - am) * inv_j_, s * (a1_ >= am ? J_ : -J_), s * am);
   return p;
 }
 

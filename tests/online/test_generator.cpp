@@ -278,5 +278,16 @@ TEST(Online, TenThousandRandomEpisodes) {
   RecordProperty("replans", static_cast<int>(replans));
 }
 
+// Episodes of the 10^6 soak that failed while the solver's swept members and its built profiles computed a velocity
+// change by two formulas: next to a kink (a direct ramp of the acceleration) they took different branches, and a
+// fastest profile built from a swept member arrived at a waypoint 2.7e-8 rad/s off its velocity (a jump between
+// setpoints). One function computes both now.
+TEST(Online, SoakEpisodesOfABranchMismatchPass) {
+  for (const std::uint64_t seed : {53275u, 79907u, 109828u}) {
+    const auto r = test::online_episode(seed);
+    EXPECT_TRUE(r.ok) << r.failure;
+  }
+}
+
 }  // namespace
 }  // namespace armtraj::online
