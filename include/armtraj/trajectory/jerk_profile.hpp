@@ -149,22 +149,22 @@ class JerkSegment {
   unsigned cut_short_ = 0;
 };
 
-/// The smallest duration T ≥ `from` [s] such that every family i < n admits T − offset(i): the slowest family's
+/// The smallest duration T ≥ `from` [s] such that every family i < n admits T − offset_at(i): the slowest family's
 /// minimum, then a fixed-point iteration over next_admitted (§12.2); +∞ if a family has no motion or no common
-/// duration is found in 256 rounds. `family(i)` returns a `const JerkSegment&`; `offset(i)` [s] is the time before
-/// family i starts (0 for segments that start together).
+/// duration is found in 256 rounds. `segment_at(i)` returns a `const JerkSegment&`; `offset_at(i)` [s] is the time
+/// before family i starts (0 for segments that start together).
 template <class Family, class Offset>
-double common_duration(std::size_t n, const Family& family, const Offset& offset, double from = 0) {
+double common_duration(std::size_t n, const Family& segment_at, const Offset& offset_at, double from = 0) {
   double T = from;
   for (std::size_t i = 0; i < n; ++i) {
-    const JerkSegment& s = family(i);
+    const JerkSegment& s = segment_at(i);
     if (s.status() != ProfileStatus::Ok) return std::numeric_limits<double>::infinity();
-    T = std::max(T, offset(i) + s.min_duration());
+    T = std::max(T, offset_at(i) + s.min_duration());
   }
   for (int round = 0; round < 256 && T < std::numeric_limits<double>::infinity(); ++round) {
     bool moved = false;
     for (std::size_t i = 0; i < n; ++i) {
-      const double t = offset(i) + family(i).next_admitted(T - offset(i));
+      const double t = offset_at(i) + segment_at(i).next_admitted(T - offset_at(i));
       if (t > T) {
         T = t;
         moved = true;
