@@ -113,6 +113,54 @@ inline void advance_change(Sweep& s, double v0, double a0, double vt, double at,
   for (int k = 0; k < c.n; ++k) advance(s, c.h[k], c.j[k], c.a[k], inv_j);
 }
 
+/// A bracket [lo, hi] of members (parameter `vp`) around a root of f, with f at both ends; `hit` = −1 or +1 when
+/// the end on that side is a member with |f| ≤ the tolerance.
+template <class M>
+struct Bracket {
+  M lo, hi;
+  double flo = 0, fhi = 0;
+  int hit = 0;
+};
+
+/// The Illinois method (false position, halving the weight of an end that stays; the midpoint where the false
+/// position leaves the bracket) on f between members lo and hi whose f have opposite signs, `at(x)` evaluating the
+/// member of parameter x: at most `iterations` steps while the bracket is wider than `width`, ending early at a
+/// member with |f| ≤ `tol`.
+template <class M, class At, class F>
+Bracket<M> illinois(M lo, M hi, const At& at, const F& f, double tol, int iterations, double width) {
+  Bracket<M> b{lo, hi, f(lo), f(hi)};
+  if (std::abs(b.flo) <= tol || std::abs(b.fhi) <= tol) return b;
+  double wlo = b.flo, whi = b.fhi;  // the Illinois weights
+  int side = 0;
+  for (int it = 0; it < iterations && b.hi.vp - b.lo.vp > width; ++it) {
+    const double x = (b.lo.vp * whi - b.hi.vp * wlo) / (whi - wlo);
+    const M m = at(x > b.lo.vp && x < b.hi.vp ? x : 0.5 * (b.lo.vp + b.hi.vp));
+    if (m.vp <= b.lo.vp || m.vp >= b.hi.vp) break;
+    const double fm = f(m);
+    if ((fm < 0) == (b.flo < 0)) {
+      b.lo = m;
+      b.flo = wlo = fm;
+      if (side == -1) whi /= 2;
+      side = -1;
+    } else {
+      b.hi = m;
+      b.fhi = whi = fm;
+      if (side == 1) wlo /= 2;
+      side = 1;
+    }
+    if (std::abs(fm) <= tol) {
+      b.hit = side;
+      break;
+    }
+  }
+  return b;
+}
+
+/// Appends the phases of a velocity change, mapped to real coordinates by `s` = ±1.
+void append_change(Profile& p, double s, const Change& c) {
+  for (int k = 0; k < c.n; ++k) push(p, c.h[k], s * c.j[k], s * c.a[k]);
+}
+
 /// Position extremes of phases [first, last) of `p`, integrated from state (q, v) at the start of phase `first`
 /// (at phase ends and where a phase's velocity crosses 0: roots of v + a·t + j·t²/2).
 void position_range(const Profile& p, std::size_t first, std::size_t last, double q, double v, double& lo, double& hi) {
@@ -265,12 +313,11 @@ bool JerkSegment::rest_to_rest() {
 }
 
 void append_velocity_change(Profile& p, double s, double v0, double a0, double vt, double at, double A, double J) {
-  const Change c = velocity_change(v0, a0, vt, at, A, J, 1 / A, 1 / J);
-  for (int k = 0; k < c.n; ++k) push(p, c.h[k], s * c.j[k], s * c.a[k]);
+  append_change(p, s, velocity_change(v0, a0, vt, at, A, J, 1 / A, 1 / J));
 }
 
 void JerkSegment::change(Profile& p, double v0, double a0, double vt, double at) const {
-  append_velocity_change(p, sign_, v0, a0, vt, at, A_, J_);
+  append_change(p, sign_, velocity_change(v0, a0, vt, at, A_, J_, inv_a_, inv_j_));
 }
 
 /// Family A, the member of peak velocity vp (mirrored) with a cruise of `cruise` seconds, in real coordinates:
@@ -320,15 +367,6 @@ void JerkSegment::shape(const Profile& p, Member& m) const {
   }
 }
 
-/// The velocity band check of a member swept by the kernel; outside monotone mode with a position range, a member
-/// whose velocity changes sign is built and its positions checked (shape()).
-void JerkSegment::band(double t, double d, double lo, double hi, Member& m) const {
-  m.t = t;
-  m.d = d;
-  const double tol = 1e-12 * V_;
-  m.shape_ok = hi <= V_ + tol && lo >= -V_ - tol && (!monotone_ || lo >= -tol);
-}
-
 /// True when no member of no-cruise time `t` [s] can leave the position range: each position lies within V·t of the
 /// start (departure) or of the target (arrival), or between the two (the cruise). A sufficient test: shape() decides
 /// the rest.
@@ -338,6 +376,18 @@ bool JerkSegment::clear_of_range(double t) const {
   return from_.p - r >= lower_ && from_.p + r <= upper_ && to_.p - r >= lower_ && to_.p + r <= upper_;
 }
 
+/// A swept member's duration, distance and shape: its velocity band (and sign in monotone mode); outside monotone
+/// mode a member whose velocity changes sign and that could reach the position range's ends is built by `rebuild`
+/// and its positions checked (shape()).
+template <class Rebuild>
+void JerkSegment::band(double t, double d, double lo, double hi, Member& m, const Rebuild& rebuild) const {
+  m.t = t;
+  m.d = d;
+  const double tol = 1e-12 * V_;
+  m.shape_ok = hi <= V_ + tol && lo >= -V_ - tol && (!monotone_ || lo >= -tol);
+  if (m.shape_ok && !monotone_ && lo < -tol && !clear_of_range(t)) shape(rebuild(), m);
+}
+
 JerkSegment::Member JerkSegment::member(double vp) const {
   Member m;
   m.vp = vp;
@@ -345,8 +395,7 @@ JerkSegment::Member JerkSegment::member(double vp) const {
   s.v = s.lo = s.hi = v0_;
   advance_change(s, v0_, a0_, vp, 0, A_, J_, inv_a_, inv_j_);
   advance_change(s, vp, 0, v1_, a1_, A_, J_, inv_a_, inv_j_);
-  band(s.t, s.d, s.lo, s.hi, m);
-  if (m.shape_ok && !monotone_ && s.lo < -1e-12 * V_ && !clear_of_range(s.t)) shape(build(vp, 0), m);
+  band(s.t, s.d, s.lo, s.hi, m, [&] { return build(vp, 0); });
   const double scale = 1e-13 * std::max({1.0, D_, std::abs(m.d)});
   if (vp > 0) {
     m.T = m.t + std::max(0.0, D_ - m.d) / vp;
@@ -369,8 +418,7 @@ JerkSegment::Member JerkSegment::member_one_sign(double am) const {
   s.v = s.lo = s.hi = v0_;
   advance_change(s, v0_, a0_, v1_ - (am + a1_) * std::abs(a1_ - am) * (0.5 * inv_j_), am, A_, J_, inv_a_, inv_j_);
   advance(s, std::abs(a1_ - am) * inv_j_, a1_ >= am ? J_ : -J_, am, inv_j_);
-  band(s.t, s.d, s.lo, s.hi, m);
-  if (m.shape_ok && !monotone_ && s.lo < -1e-12 * V_ && !clear_of_range(s.t)) shape(build_one_sign(am), m);
+  band(s.t, s.d, s.lo, s.hi, m, [&] { return build_one_sign(am); });
   m.T = m.t;
   m.valid = m.shape_ok && std::abs(m.d - D_) <= 1e-11 * std::max(1.0, D_);
   return m;
@@ -379,28 +427,12 @@ JerkSegment::Member JerkSegment::member_one_sign(double am) const {
 /// The parameter in (lo.vp, hi.vp) where the no-cruise distance equals D (Illinois method), returned on the side
 /// whose member is valid (family A: the cruise that completes D is ≥ 0).
 double JerkSegment::root(Member lo, Member hi) const {
-  double flo = lo.d - D_, fhi = hi.d - D_;
-  int side = 0;
-  for (int it = 0; it < 100 && hi.vp - lo.vp > 1e-15 * V_; ++it) {
-    const double x = (lo.vp * fhi - hi.vp * flo) / (fhi - flo);
-    const double mid = (x > lo.vp && x < hi.vp) ? x : 0.5 * (lo.vp + hi.vp);
-    const Member m = lo.one_sign ? member_one_sign(mid) : member(mid);
-    const double f = m.d - D_;
-    if (f == 0) return mid;
-    if ((f < 0) == (flo < 0)) {
-      lo = m;
-      flo = f;
-      if (side == -1) fhi /= 2;
-      side = -1;
-    } else {
-      hi = m;
-      fhi = f;
-      if (side == 1) flo /= 2;
-      side = 1;
-    }
-  }
-  if (lo.one_sign) return std::abs(lo.d - D_) <= std::abs(hi.d - D_) ? lo.vp : hi.vp;
-  return member(lo.vp).valid ? lo.vp : hi.vp;
+  const auto at = [&](double x) { return lo.one_sign ? member_one_sign(x) : member(x); };
+  const auto b = illinois(
+      lo, hi, at, [&](const Member& m) { return m.d - D_; }, 0.0, 100, 1e-15 * V_);
+  if (b.hit != 0) return (b.hit < 0 ? b.lo : b.hi).vp;
+  if (lo.one_sign) return std::abs(b.lo.d - D_) <= std::abs(b.hi.d - D_) ? b.lo.vp : b.hi.vp;
+  return member(b.lo.vp).valid ? b.lo.vp : b.hi.vp;
 }
 
 /// True when d − D changes sign strictly between a and b (a member at a root, |d − D| ≤ 1e-13·D, does not).
@@ -606,35 +638,19 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     return ok;
   };
   // The root of g between members a and b whose durations bracket T (g(a) = vp_a·(T − T_a) changes sign): the
-  // Illinois method, a bisection step where it stalls, until |g| ≤ 1e-14·max(1, D) (the built profile then ends
-  // within that distance of the target; reaches() allows 1e-9) or the bracket is an ulp wide.
+  // Illinois method (illinois()) until |g| ≤ 1e-14·max(1, D) [rad] (the built profile then ends within that distance
+  // of the target; reaches() allows 1e-9) or the bracket is an ulp wide.
   const double gtol = 1e-14 * std::max(1.0, D_);
-  const auto bisect = [&](Member lo, Member hi, Profile& result) {
-    double glo = g(lo), ghi = g(hi), wlo = glo, whi = ghi;  // g at the ends, and the Illinois weights
-    int side = 0;
-    for (int it = 0; it < 200 && hi.vp - lo.vp > 1e-16 * V_ && std::abs(glo) > gtol && std::abs(ghi) > gtol; ++it) {
-      const double x = (lo.vp * whi - hi.vp * wlo) / (whi - wlo);
-      const Member m = member(x > lo.vp && x < hi.vp ? x : 0.5 * (lo.vp + hi.vp));
-      if (m.vp <= lo.vp || m.vp >= hi.vp) break;
-      const double gm = g(m);
-      if ((gm < 0) == (glo < 0)) {
-        lo = m;
-        glo = wlo = gm;
-        if (side == -1) whi /= 2;
-        side = -1;
-      } else {
-        hi = m;
-        ghi = whi = gm;
-        if (side == 1) wlo /= 2;
-        side = 1;
-      }
-    }
-    return accept(std::abs(g(lo)) <= std::abs(g(hi)) ? lo : hi, result) || accept(lo, result) || accept(hi, result);
+  const auto solve_in = [&](const Member& lo, const Member& hi, Profile& result) {
+    const auto at = [&](double x) { return member(x); };
+    const auto b = illinois(lo, hi, at, g, gtol, 200, 1e-16 * V_);
+    return accept(std::abs(b.flo) <= std::abs(b.fhi) ? b.lo : b.hi, result) || accept(b.lo, result) ||
+           accept(b.hi, result);
   };
   Profile out;
   if (rest_ && T > t_min_) {  // the peak in [D/T, vp*]: T(D/T) = t_c + T > T, T(vp*) = t_min < T
     const Member slow = member(D_ / T);
-    if (slow.valid && slow.T >= T) (void)bisect(slow, members_[0], out);
+    if (slow.valid && slow.T >= T) (void)solve_in(slow, members_[0], out);
   }
   for (std::size_t i = 0; i < n_one_sign_; ++i)  // an isolated duration of family B
     if (one_sign_[i].T == T)
@@ -645,20 +661,21 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
   for (std::size_t i = 0; i < n_members_ && out.count == 0; ++i) {
     const Member& a = members_[i];
     if (!a.valid) continue;
-    // a member of (nearly) this duration: its cruise made T exactly (bisecting next to it can fail where the
+    // a member of (nearly) this duration: its cruise made T exactly (solving next to it can fail where the
     // member is a pure cruise, vp = v0 = v1, and T is an ulp off its own duration)
     if (std::abs(a.T - T) <= 1e-12 * T && accept(a, out)) break;
     if (a.vp == 0 && std::isfinite(a.T) && T >= a.T && accept(a, out)) break;  // stop, wait, go
     if (i + 1 >= n_members_ || !members_[i + 1].valid) continue;
     const Member& b = members_[i + 1];
     if (T < std::min(a.T, b.T) || T > std::max(a.T, b.T)) continue;
-    if (bisect(a, b, out)) break;
+    if (solve_in(a, b, out)) break;
     // The cell's interior failed (d may touch D inside it): look at it on a finer grid of members.
     constexpr int kSplit = 16;
     Member prev = a;
     for (int q = 1; q <= kSplit && out.count == 0; ++q) {
       const Member m = q == kSplit ? b : member(a.vp + (b.vp - a.vp) * q / kSplit);
-      if (prev.valid && m.valid && T >= std::min(prev.T, m.T) && T <= std::max(prev.T, m.T)) (void)bisect(prev, m, out);
+      if (prev.valid && m.valid && T >= std::min(prev.T, m.T) && T <= std::max(prev.T, m.T))
+        (void)solve_in(prev, m, out);
       prev = m;
     }
     if (out.count != 0) break;

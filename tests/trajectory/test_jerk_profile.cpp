@@ -14,6 +14,23 @@
 
 using namespace armtraj;
 
+namespace {
+/// Case i of a rest-to-rest draw: V [rad/s], A [rad/s²], J [rad/s³] (∞ in every tenth case), D [rad] of either
+/// sign over four decades.
+struct RestCase {
+  double V, A, J, D;
+};
+RestCase rest_case(std::mt19937_64& g, int i) {
+  std::uniform_real_distribution<double> u(0, 1);
+  RestCase c{};
+  c.V = 0.1 + 4.9 * u(g);
+  c.A = 0.1 + 9.9 * u(g);
+  c.J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
+  c.D = (u(g) < 0.5 ? -1 : 1) * std::pow(10.0, 4 * u(g) - 3);
+  return c;
+}
+}  // namespace
+
 TEST(JerkProfile, RandomCasesReachTheirTargetWithinTheLimits) {
   const int n = test::cases(100000);
   int no_motion = 0, failures = 0;
@@ -29,11 +46,8 @@ TEST(JerkProfile, RandomCasesReachTheirTargetWithinTheLimits) {
 
 TEST(JerkProfile, RestToRestIsTheClosedFormOptimum) {
   std::mt19937_64 g(7);
-  std::uniform_real_distribution<double> u(0, 1);
   for (int i = 0; i < test::cases(20000); ++i) {
-    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g);
-    const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
-    const double D = (u(g) < 0.5 ? -1 : 1) * std::pow(10.0, 4 * u(g) - 3);
+    const auto [V, A, J, D] = rest_case(g, i);
     const trajectory::JerkSegment s({0.3, 0, 0}, {0.3 + D, 0, 0}, test::limits(V, A, J));
     ASSERT_EQ(s.status(), trajectory::ProfileStatus::Ok);
     const double closed = trajectory::rest_to_rest_time(D, V, A, J);
@@ -188,11 +202,8 @@ TEST(JerkSegment, ProfilesOfAGivenDurationEndOnTheTarget) {
 // checked from its cubic pieces (target, limits, duration).
 TEST(JerkSegment, RestToRestClosedFormAgreesWithTheGrid) {
   std::mt19937_64 g(43);
-  std::uniform_real_distribution<double> u(0, 1);
   for (int i = 0; i < test::cases(5000); ++i) {
-    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g);
-    const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
-    const double D = (u(g) < 0.5 ? -1 : 1) * std::pow(10.0, 4 * u(g) - 3);
+    const auto [V, A, J, D] = rest_case(g, i);
     const bool monotone = i % 3 != 0;
     const auto L = test::limits(V, A, J, -20, 20);  // a range the motions stay in (|D| ≤ 10)
     const trajectory::KinState from{0.3, 0, 0}, to{0.3 + D, 0, 0};

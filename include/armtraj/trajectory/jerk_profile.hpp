@@ -114,7 +114,8 @@ class JerkSegment {
   [[nodiscard]] Profile build(double vp, double cruise) const;
   [[nodiscard]] Profile build_one_sign(double am) const;
   void shape(const Profile& p, Member& m) const;
-  void band(double t, double d, double lo, double hi, Member& m) const;  ///< t, d and the velocity band's check
+  template <class Rebuild>
+  void band(double t, double d, double lo, double hi, Member& m, const Rebuild& rebuild) const;
   [[nodiscard]] bool clear_of_range(double t) const;
   [[nodiscard]] Member member(double vp) const;
   [[nodiscard]] Member member_one_sign(double am) const;
