@@ -106,6 +106,55 @@ inline Change velocity_change(double v0, double a0, double vt, double at, double
   return c;
 }
 
+/// A velocity change's direction (+1: the acceleration first rises) and peak acceleration |b| ≤ A, as in
+/// velocity_change() for (v0, a0) → (vt, at) (`inv_j` = 1/J, 0 for J = ∞), the direction given (`dir` = ±1)
+/// or, for `dir` = 0, the one velocity_change() takes.
+struct Peak {
+  double dir = 1, b = 0;
+};
+inline Peak peak(double v0, double a0, double vt, double at, double A, double J, double inv_j, double dir = 0) {
+  const double dv = vt - v0;
+  if (!std::isfinite(J)) return {dir != 0 ? dir : (dv < 0 ? -1.0 : 1.0), A};
+  if (dir == 0) dir = dv >= (a0 + at) * std::abs(at - a0) * (0.5 * inv_j) ? 1.0 : -1.0;
+  return {dir, std::min(A, std::sqrt(std::max(0.0, J * dir * dv + (a0 * a0 + at * at) / 2)))};
+}
+
+/// d′ on peaks between x0 and x1 from the directions and the peaks at the two ends (each peak is monotone in vp
+/// between kinks): the interval product vp·t′ plus (b1 + b2)/(2J). 0·∞ (a peak of 0 at vp = 0) counts as 0: the
+/// other end's products carry the unbounded side.
+std::array<double, 2> slope_range(double x0, double x1, double s1, double s2, const std::array<double, 4>& b,
+                                  double inv_j) {
+  const auto term = [](double s, double p, double q) {  // s/b for b between p and q
+    const double u = 1 / std::max(p, q), w = 1 / std::min(p, q);
+    return s > 0 ? std::array<double, 2>{u, w} : std::array<double, 2>{-w, -u};
+  };
+  const auto t1 = term(s1, b[0], b[1]), t2 = term(s2, b[2], b[3]);
+  const double tl = t1[0] + t2[0], th = t1[1] + t2[1];
+  double lo = kInf, hi = -kInf;
+  for (const double x : {x0, x1})
+    for (const double t : {tl, th}) {
+      const double p = x == 0 ? 0.0 : x * t;
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+    }
+  lo += (std::min(b[0], b[1]) + std::min(b[2], b[3])) * (0.5 * inv_j);
+  hi += (std::max(b[0], b[1]) + std::max(b[2], b[3])) * (0.5 * inv_j);
+  if (std::isnan(lo)) lo = -kInf;
+  if (std::isnan(hi)) hi = kInf;
+  return {lo, hi};
+}
+
+/// The largest value on [0, h] of a function with values ya, yb at the ends and slope within [lo, hi]: the top of
+/// min(ya + hi·x, yb − lo·(h − x)).
+double top(double ya, double yb, double h, double lo, double hi) {
+  if (!(hi > 0)) return ya;
+  if (!(lo < 0)) return yb;
+  if (!std::isfinite(hi) && !std::isfinite(lo)) return kInf;
+  if (!std::isfinite(hi)) return yb - lo * h;
+  if (!std::isfinite(lo)) return ya + hi * h;
+  return ya + hi * std::clamp((yb - ya - lo * h) / (hi - lo), 0.0, h);
+}
+
 /// The phases of velocity_change() integrated into `s`.
 inline void advance_change(Sweep& s, double v0, double a0, double vt, double at, double A, double J, double inv_a,
                            double inv_j) {
@@ -312,6 +361,23 @@ bool JerkSegment::rest_to_rest() {
   return true;
 }
 
+NoCruiseSlope no_cruise_slope(double v0, double a0, double vp, double v1, double a1, double A, double J) {
+  const Peak dep = peak(v0, a0, vp, 0, A, J, 1 / J), arr = peak(vp, 0, v1, a1, A, J, 1 / J);
+  NoCruiseSlope s;
+  s.dt = dep.dir / dep.b - arr.dir / arr.b;
+  s.dd = vp * s.dt + (dep.b + arr.b) * (0.5 / J);
+  return s;
+}
+
+std::array<double, 2> JerkSegment::slope_bounds(double x0, double x1) const {
+  const double xm = 0.5 * (x0 + x1);
+  const double s1 = peak(v0_, a0_, xm, 0, A_, J_, inv_j_).dir, s2 = -peak(xm, 0, v1_, a1_, A_, J_, inv_j_).dir;
+  const std::array<double, 4> b = {
+      peak(v0_, a0_, x0, 0, A_, J_, inv_j_, s1).b, peak(v0_, a0_, x1, 0, A_, J_, inv_j_, s1).b,
+      peak(x0, 0, v1_, a1_, A_, J_, inv_j_, -s2).b, peak(x1, 0, v1_, a1_, A_, J_, inv_j_, -s2).b};
+  return slope_range(x0, x1, s1, s2, b, inv_j_);
+}
+
 void append_velocity_change(Profile& p, double s, double v0, double a0, double vt, double at, double A, double J) {
   append_change(p, s, velocity_change(v0, a0, vt, at, A, J, 1 / A, 1 / J));
 }
@@ -446,8 +512,9 @@ bool JerkSegment::straddles(const Member& a, const Member& b) const {
 }
 
 /// Inserts the members strictly between grid neighbours a and b that the duration intervals need: the root of
-/// d(vp) = D where the cruise changes sign, and, where both are valid but d(vp) may bulge past D in between
-/// (judged from the midpoint and the three points' parabola), the midpoint and the bulge's roots, recursively.
+/// d(vp) = D where the cruise changes sign, and, where d(vp) may cross D in between — by the bounds of d′ on the
+/// cell (slope_bounds(), docs/method.md §19.4), a bulge past D between valid members or a dip below it between
+/// others — the midpoint, recursively.
 void JerkSegment::refine(const Member& a, const Member& b, int depth) {
   if (n_members_ + 4 > kMembers) {  // the member slots are full: the rest of the cell is not looked at
     cut_short_ |= kSlotsFull;
@@ -464,30 +531,15 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
     refine(r, b, depth + 1);
     return;
   }
+  if (a.vp >= rising_from_ || !(b.vp > a.vp)) return;  // d increases here (or no cell): no valid stretch inside
   if (!a.shape_ok || !b.shape_ok) return;
-  const double tol = 1e-13 * std::max(1.0, D_);
-  if (!a.valid && !b.valid) return;  // both past D: a valid dip in between is not looked for (only optimality)
+  // A member of vp > 0 is valid below D (the cruise covers the rest), one of vp < 0 above it (0 is a grid member).
+  const double tol = 1e-13 * std::max(1.0, D_), h = b.vp - a.vp;
+  const auto [lo, hi] = slope_bounds(a.vp, b.vp);
+  const double d_hi = top(a.d, b.d, h, lo, hi), d_lo = -top(-a.d, -b.d, h, -hi, -lo);
+  const bool forward = a.vp + b.vp > 0, both = a.valid && b.valid;
+  if (forward ? (both ? d_hi <= D_ + tol : d_lo >= D_ - tol) : (both ? d_lo >= D_ - tol : d_hi <= D_ + tol)) return;
   const Member mid = member(0.5 * (a.vp + b.vp));
-  if (a.valid != b.valid) {  // a root next to a member past D: split where a valid stretch lies in between
-    if (!(mid.valid && std::abs(mid.d - D_) > tol)) return;
-  } else {
-    const bool ra = std::abs(a.d - D_) <= tol, rb = std::abs(b.d - D_) <= tol;
-    if (ra || rb) {  // a root at an end: d may rise past D right beside it, too close for the parabola to see
-      const Member probe = member(ra ? a.vp + (b.vp - a.vp) / 64 : b.vp - (b.vp - a.vp) / 64);
-      if (!probe.valid) {
-        refine(a, probe, depth + 1);
-        if (n_members_ < kMembers) members_[n_members_++] = probe;
-        refine(probe, b, depth + 1);
-        return;
-      }
-    }
-    // both valid: the parabola through (−1, a.d), (0, mid.d), (1, b.d), concave (c < 0) with its vertex −slope/c
-    // within 1.5 half-cells, estimates a bulge's top; the cell is kept whole when there is no bulge or its top
-    // stays below D by more than the parabola's error, taken as |c|
-    const double c = a.d - 2 * mid.d + b.d, slope = (b.d - a.d) / 2;
-    const bool bulge = c < 0 && std::abs(slope) < -1.5 * c;  // else d is monotone here: its top is a valid end
-    if (mid.valid && (!bulge || mid.d - slope * slope / (2 * c) + std::abs(c) < D_)) return;
-  }
   refine(a, mid, depth + 1);
   if (n_members_ < kMembers) members_[n_members_++] = mid;
   refine(mid, b, depth + 1);
@@ -501,28 +553,35 @@ void JerkSegment::add_interval(double lo, double hi) {
 }
 
 void JerkSegment::evaluate() {
-  // The grid: 0, geometric towards 0, linear up to V; mirrored to negative vp outside monotone mode.
+  // The grid: 0, linear up to V (and a geometric tail towards 0); mirrored to negative vp outside monotone mode.
   std::array<double, kMembers> grid{};
   std::size_t n = 0;
+  // The kinks of d(vp): where a velocity change is a direct ramp of the acceleration (its cheapest), d has a local
+  // minimum that can dip below D between two grid members that both overshoot (a narrow valid stretch around the
+  // start's or the target's velocity): vp = v0 + a0·|a0|/(2J) and vp = v1 − a1·|a1|/(2J) (mirrored; J = ∞: v0,
+  // v1).
+  const double kinks[2] = {std::isfinite(J_) ? v0_ + a0_ * std::abs(a0_) / (2 * J_) : v0_,
+                           std::isfinite(J_) ? v1_ - a1_ * std::abs(a1_) / (2 * J_) : v1_};
+  // Above both kinks (and 0) both velocity changes run towards vp, and d(vp) increases (docs/method.md §19.4): its
+  // valid members there are one stretch [rising_from_, root], whose durations are [T(root), T(rising_from_)] as T
+  // falls with vp. So that stretch needs only its ends and the root: the grid stops at rising_from_, then V. Below it
+  // the cells' bounds of d′ find what lies between grid members (refine()), and a member's velocity band changes only
+  // at the kinks and ±V — except outside monotone mode with a position range: a member's positions change with vp
+  // inside a cell, so there the grid keeps every linear member and a geometric tail towards 0 (the slow members).
+  const bool positions = !monotone_ && ranged_;
+  rising_from_ = positions ? kInf : std::max({0.0, kinks[0], kinks[1]});
+  const std::size_t tail = positions ? kGeometric : 0;
   const double unit = V_ / static_cast<double>(kLinear);
   if (!monotone_) {
     for (std::size_t i = kLinear; i >= 1; --i) grid[n++] = -unit * static_cast<double>(i);
-    for (std::size_t k = 1; k <= kGeometric; ++k) grid[n++] = -unit * kHalves[k];
+    for (std::size_t k = 1; k <= tail; ++k) grid[n++] = -unit * kHalves[k];
   }
   grid[n++] = 0;
-  for (std::size_t k = kGeometric; k >= 1; --k) grid[n++] = unit * kHalves[k];
-  for (std::size_t i = 1; i <= kLinear; ++i) grid[n++] = unit * static_cast<double>(i);
-  // The kinks of d(vp): where a velocity change is a direct ramp of the acceleration (its cheapest), d has a local
-  // minimum that can dip below D between two grid members that both overshoot (a narrow valid stretch around the
-  // start's or the target's velocity): vp = v0 + a0·|a0|/(2J) and vp = v1 − a1·|a1|/(2J) (mirrored).
-  if (std::isfinite(J_)) {
-    const double v0 = sign_ * from_.v, a0 = sign_ * from_.a, v1 = sign_ * to_.v, a1 = sign_ * to_.a;
-    for (const double kink : {v0 + a0 * std::abs(a0) / (2 * J_), v1 - a1 * std::abs(a1) / (2 * J_)})
-      if (kink > (monotone_ ? 0.0 : -V_) && kink < V_) grid[n++] = kink;
-  } else {
-    for (const double kink : {sign_ * from_.v, sign_ * to_.v})
-      if (kink > (monotone_ ? 0.0 : -V_) && kink < V_) grid[n++] = kink;
-  }
+  for (std::size_t k = tail; k >= 1; --k) grid[n++] = unit * kHalves[k];
+  for (std::size_t i = 1; i <= kLinear; ++i)
+    if (unit * static_cast<double>(i) < rising_from_ || i == kLinear) grid[n++] = unit * static_cast<double>(i);
+  for (const double kink : kinks)
+    if (kink > (monotone_ ? 0.0 : -V_) && kink < V_) grid[n++] = kink;
   std::sort(grid.begin(), grid.begin() + static_cast<std::ptrdiff_t>(n));
 
   // Members, with the zero-cruise roots inserted between the grid members that bracket one.

@@ -197,9 +197,10 @@ TEST(JerkSegment, ProfilesOfAGivenDurationEndOnTheTarget) {
 }
 
 // Rest to rest is solved in closed form (JerkSegment::rest_to_rest): against the general evaluation of the family
-// (the grid, reached by a start velocity of 1e-300 rad/s, which changes no duration), the same minimal duration
-// within 1e-9 relative and the same answers for durations from the minimum up to 10^6 times it, each built profile
-// checked from its cubic pieces (target, limits, duration).
+// (reached by a start velocity of 1e-300 rad/s, which changes no duration: every peak above it lies on the rising
+// stretch, so the general path's root, intervals and fixed-duration solve over one wide cell), the same minimal
+// duration within 1e-9 relative and the same answers for durations from the minimum up to 10^6 times it, each built
+// profile checked from its cubic pieces (target, limits, duration).
 TEST(JerkSegment, RestToRestClosedFormAgreesWithTheGrid) {
   std::mt19937_64 g(43);
   for (int i = 0; i < test::cases(5000); ++i) {
@@ -222,4 +223,81 @@ TEST(JerkSegment, RestToRestClosedFormAgreesWithTheGrid) {
       EXPECT_EQ(test::check_profile(p, to, L, true, T * k), "") << k;
     }
   }
+}
+
+// The lemma behind the rising stretch of the grid (docs/method.md §19.4): for peak velocities vp above both kinks
+// (and 0) both velocity changes run towards vp, so between two such peaks vp < vp′ the no-cruise distance and time
+// grow, d(vp′) − d(vp) ≥ vp·(t(vp′) − t(vp)): d rises (one root of d = D), T = t + (D − d)/vp falls.
+// Checked on members built from their phases (append_velocity_change, no part of the grid's sweep), 64 peaks
+// each over seeded random boundary states with and without a jerk limit.
+TEST(JerkSegment, AboveBothKinksTheNoCruiseDistanceRises) {
+  std::mt19937_64 g(47);
+  std::uniform_real_distribution<double> u(0, 1);
+  int checked = 0;
+  for (int i = 0; i < test::cases(5000); ++i) {
+    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g);
+    const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
+    const double v0 = V * u(g), a0 = A * (2 * u(g) - 1), v1 = V * u(g), a1 = A * (2 * u(g) - 1);
+    const double k0 = std::isfinite(J) ? v0 + a0 * std::abs(a0) / (2 * J) : v0;
+    const double k1 = std::isfinite(J) ? v1 - a1 * std::abs(a1) / (2 * J) : v1;
+    const double from = std::max({0.0, k0, k1});
+    if (!(from < V)) continue;
+    const auto member = [&](double vp) {  // no-cruise distance [rad] and time [s] from the phases
+      trajectory::Profile p;
+      p.start = {0, v0, a0};
+      trajectory::append_velocity_change(p, 1, v0, a0, vp, 0, A, J);
+      trajectory::append_velocity_change(p, 1, vp, 0, v1, a1, A, J);
+      return std::array<double, 2>{p.end().p, p.duration()};
+    };
+    auto prev = member(from);
+    for (int k = 1; k <= 64; ++k) {
+      const double vp_prev = from + (V - from) * (k - 1) / 64, vp = from + (V - from) * k / 64;
+      const auto m = member(vp);
+      const double tol = 1e-12 * std::max(1.0, std::abs(m[0]));
+      ASSERT_GE(m[1], prev[1] - 1e-12 * m[1]) << "time falls at vp " << vp << " (V " << V << ", J " << J << ")";
+      ASSERT_GE(m[0] - prev[0], vp_prev * (m[1] - prev[1]) - tol)
+          << "distance rises slower than vp·t at vp " << vp << " (v0 " << v0 << " a0 " << a0 << " v1 " << v1 << " a1 "
+          << a1 << " A " << A << " J " << J << ")";
+      prev = m;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, test::cases(5000) / 4);
+}
+
+// The no-cruise time and distance's derivatives in the peak velocity (no_cruise_slope, docs/method.md §19.4), on
+// which the refinement's bounds rest: against central differences of members built from their phases, at seeded
+// random peaks of either sign away from the kinks (the derivatives jump there) and from the branch switch to a hold
+// at A (a kink of d″ only), with and without a jerk limit.
+TEST(JerkSegment, NoCruiseSlopeAgreesWithFiniteDifferences) {
+  std::mt19937_64 g(53);
+  std::uniform_real_distribution<double> u(0, 1);
+  int checked = 0;
+  for (int i = 0; i < test::cases(20000); ++i) {
+    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g);
+    const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
+    const double v0 = V * (2 * u(g) - 1), a0 = A * (2 * u(g) - 1), v1 = V * (2 * u(g) - 1), a1 = A * (2 * u(g) - 1);
+    const double vp = V * (2 * u(g) - 1), h = 1e-6 * V;
+    const double k0 = std::isfinite(J) ? v0 + a0 * std::abs(a0) / (2 * J) : v0;
+    const double k1 = std::isfinite(J) ? v1 - a1 * std::abs(a1) / (2 * J) : v1;
+    if (std::abs(vp - k0) < 1e3 * h || std::abs(vp - k1) < 1e3 * h) continue;
+    const auto member = [&](double x) {  // no-cruise distance [rad] and time [s] from the phases
+      trajectory::Profile p;
+      p.start = {0, v0, a0};
+      trajectory::append_velocity_change(p, 1, v0, a0, x, 0, A, J);
+      trajectory::append_velocity_change(p, 1, x, 0, v1, a1, A, J);
+      return std::array<double, 2>{p.end().p, p.duration()};
+    };
+    const auto lo = member(vp - h), hi = member(vp + h), mid = member(vp);
+    const double dd = (hi[0] - lo[0]) / (2 * h), dt = (hi[1] - lo[1]) / (2 * h);
+    // a switch to a hold inside [vp − h, vp + h] bends the difference quotient by up to the curvature's jump × h
+    const double bend = std::abs(hi[0] - 2 * mid[0] + lo[0]) / (h * h) * h + std::abs(hi[1] - 2 * mid[1] + lo[1]) / h;
+    const auto s = trajectory::no_cruise_slope(v0, a0, vp, v1, a1, A, J);
+    const double scale = 1 + std::abs(dd) + std::abs(dt);
+    if (bend > 1e-3 * scale) continue;
+    ASSERT_NEAR(s.dt, dt, 1e-5 * scale) << "v0 " << v0 << " a0 " << a0 << " vp " << vp << " v1 " << v1 << " a1 " << a1;
+    ASSERT_NEAR(s.dd, dd, 1e-5 * scale) << "v0 " << v0 << " a0 " << a0 << " vp " << vp << " v1 " << v1 << " a1 " << a1;
+    ++checked;
+  }
+  EXPECT_GT(checked, test::cases(20000) / 2);
 }

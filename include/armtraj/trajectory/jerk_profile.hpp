@@ -10,7 +10,8 @@
 ///  B. one sign: a velocity change to (vm, am), the acceleration turning at am without reaching zero, then one ramp
 ///     at the jerk limit to a1 (isolated durations).
 /// For each vp (am) the no-cruise distance d and time t are closed forms. The solver evaluates the families on
-/// fixed grids plus the roots d = D (Illinois method), which gives
+/// fixed grids plus the roots d = D (Illinois method), splitting a cell where bounds of d′ (no_cruise_slope) allow d
+/// to cross D inside it and dropping the grid above both kinks, where d rises (docs/method.md §19.4), which gives
 ///  - the minimal duration (the fastest member), and
 ///  - every duration the family can take, as a union of intervals: between two valid members of A the duration is
 ///    continuous in vp, so a duration T between theirs is met by the vp solving d(vp) + vp·(T − t(vp)) = D.
@@ -62,6 +63,16 @@ struct Profile {
 /// The velocity stays between v0's and vt's side only if the start can ramp its acceleration to 0 within ±V.
 void append_velocity_change(Profile& p, double s, double v0, double a0, double vt, double at, double A, double J);
 
+/// The derivatives with respect to the peak velocity vp of family A's no-cruise time t [s] and distance d [rad]
+/// (docs/method.md §19.4; mirrored coordinates, velocity changes (v0, a0) → (vp, 0) → (v1, a1)):
+/// t′ = σ1/b1 + σ2/b2 and d′ = vp·t′ + (b1 + b2)/(2J), where b is a velocity change's peak acceleration and
+/// σ = +1 where it runs towards vp (vp above its kink), −1 below. One-sided at a kink (the side of the branch
+/// velocity_change() takes); J = ∞: b = A.
+struct NoCruiseSlope {
+  double dt = 0, dd = 0;
+};
+NoCruiseSlope no_cruise_slope(double v0, double a0, double vp, double v1, double a1, double A, double J);
+
 enum class ProfileStatus {
   Ok,
   InvalidLimits,   ///< a limit is NaN or not positive
@@ -102,6 +113,7 @@ class JerkSegment {
   [[nodiscard]] unsigned cut_short() const { return cut_short_; }
 
  private:
+  static constexpr double kNever = std::numeric_limits<double>::infinity();
   struct Member {
     double vp = 0, d = 0, t = 0;  // parameter (A: peak velocity, B: turning acceleration), no-cruise distance and
                                   // time (mirrored: D ≥ 0)
@@ -124,6 +136,8 @@ class JerkSegment {
   /// d − D changes sign strictly between a and b, whatever their shapes (family B: a valid root may lie between
   /// members whose velocity leaves the band).
   [[nodiscard]] bool straddles(const Member& a, const Member& b) const;
+  /// Bounds [lo, hi] of d′ over the members strictly between a and b (no kink inside: kinks are grid members).
+  [[nodiscard]] std::array<double, 2> slope_bounds(double x0, double x1) const;
   void refine(const Member& a, const Member& b, int depth);
   void add_interval(double lo, double hi);
   void evaluate();
@@ -134,6 +148,7 @@ class JerkSegment {
   double V_, A_, J_, lower_, upper_, sign_ = 1, D_ = 0;
   double v0_ = 0, a0_ = 0, v1_ = 0, a1_ = 0;  // mirrored boundary velocities and accelerations
   double inv_a_ = 0, inv_j_ = 0;              // 1/A, 1/J (0 for J = ∞)
+  double rising_from_ = kNever;               // d(vp) increases for vp ≥ this (both velocity changes towards vp)
   bool ranged_ = false;                       // a finite position range
   bool rest_ = false;                         // rest to rest, solved in closed form (rest_to_rest())
   bool monotone_;
