@@ -85,7 +85,7 @@ std::string_view name(ProfileStatus s);
 /// The minimal-duration profile and the durations the family can take, for one pair of states.
 class JerkSegment {
  public:
-  /// Evaluates the family (about 50 closed-form members) under `limits` (velocity, acceleration, jerk; outside
+  /// Evaluates the family (about 15–90 closed-form members) under `limits` (velocity, acceleration, jerk; outside
   /// monotone mode also the position range [lower, upper]). `monotone`: vp and q̇ keep the sign of p1 − p0.
   JerkSegment(const KinState& from, const KinState& to, const JointLimits& limits, bool monotone = true);
   [[nodiscard]] ProfileStatus status() const { return status_; }
