@@ -21,6 +21,7 @@ class Online:
         max_waypoints: int = 8,
         max_evaluations: int = 20,
         wind_up: bool = False,
+        warm_start: bool = True,
     ) -> None: ...
     @property
     def joints(self) -> int: ...

@@ -28,7 +28,7 @@ py::array_t<double> to_array(const std::vector<double>& x) {
 }
 
 online::Generator make(const Array& V, const Array& A, const Array& J, double period, std::size_t max_waypoints,
-                       std::size_t max_evaluations, bool wind_up) {
+                       std::size_t max_evaluations, bool wind_up, bool warm_start) {
   const auto v = per_joint(V, "max_velocity", 0);
   const auto a = per_joint(A, "max_acceleration", v.size()), j = per_joint(J, "max_jerk", v.size());
   std::vector<trajectory::JointLimits> limits(v.size());
@@ -42,6 +42,7 @@ online::Generator make(const Array& V, const Array& A, const Array& J, double pe
   opt.max_waypoints = max_waypoints;
   opt.max_evaluations = max_evaluations;
   opt.wind_up = wind_up;
+  opt.warm_start = warm_start;
   return online::Generator(std::move(limits), opt);
 }
 }  // namespace
@@ -53,7 +54,7 @@ void bind_online(py::module_& m) {
                                 "and the next setpoint. Units: rad (m), /s, /s², /s³, s.")
       .def(py::init(&make), py::arg("max_velocity"), py::arg("max_acceleration"), py::arg("max_jerk"),
            py::arg("period") = 1e-3, py::arg("max_waypoints") = 8, py::arg("max_evaluations") = 20,
-           py::arg("wind_up") = false)
+           py::arg("wind_up") = false, py::arg("warm_start") = true)
       .def_property_readonly("joints", &online::Generator::joints)
       .def(
           "set_target",
@@ -103,11 +104,12 @@ void bind_online(py::module_& m) {
             d["end_state_relaxed"] = r.end_state_relaxed;
             d["rebuilt"] = r.rebuilt;
             d["cut_short"] = r.cut_short;
+            d["warm_started"] = r.warm_started;
             return d;
           },
           "What the last re-plan did: duration [s], longest brake [s], joints braked / stopped first, search "
           "evaluations, whether the end state was relaxed to rest or the plan rebuilt from the stop baseline, "
-          "families cut short.");
+          "families cut short, whether the search started from the previous plan's waypoint states.");
 }
 
 }  // namespace armtraj::python

@@ -67,3 +67,22 @@ def test_bad_input_is_named():
     assert gen.update([0.0, math.nan, 0.0], [0.0] * 3, [0.0] * 3)[0] == "error"
     with pytest.raises(armtraj.InputError, match="q: shape"):
         gen.update([0.0] * 2, [0.0] * 3, [0.0] * 3)
+
+
+def test_replans_towards_one_target_warm_start_and_never_get_slower():
+    rows = [[0.5, -0.4, 0.3], [-0.2, 0.6, 0.9], [0.8, 0.1, -0.5], [0.0, 0.0, 0.0]]
+    durations = {}
+    for warm in (False, True):
+        gen = armtraj.Online([1.5, 1.0, 2.0], [3.0, 2.0, 4.0], [30.0, 20.0, 40.0], max_evaluations=3, warm_start=warm)
+        gen.set_target(rows)
+        seen = []
+        for _ in range(8):
+            assert gen.update(np.zeros(3), np.zeros(3), np.zeros(3))[0] == "working"
+            seen.append(gen.duration)
+            assert gen.report["warm_started"] in (False, True)
+            gen.request_replan()
+        durations[warm] = seen
+        assert all(b <= a * (1 + 1e-12) for a, b in zip(seen, seen[1:]))
+    assert len(set(durations[False])) == 1  # a cold re-plan repeats the first
+    assert durations[True][0] == durations[False][0]
+    assert durations[True][-1] <= durations[True][0]

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include <fmt/format.h>
@@ -77,6 +78,9 @@ Generator::Generator(std::vector<trajectory::JointLimits> limits, GeneratorOptio
   dir_.assign(nj * (cap_ + 1), 0.0);
   xv_.assign(nj * (cap_ + 1), 0.0);
   xa_.assign(nj * (cap_ + 1), 0.0);
+  saved_xv_ = saved_xa_ = warm_dir_ = warm_xv_ = warm_xa_ = xv_;
+  warm_pass_ = pass_;
+  warm_w_ = waypoints_;
   segments_.resize(nj * cap_);
   spare_.resize(nj * cap_);
   spare_T_.assign(cap_, 0.0);
@@ -247,6 +251,8 @@ double Generator::evaluate_all(bool reuse_first) {
 /// the two segments around it (from the stop baseline's durations), its acceleration 0. Kept if it is faster.
 double Generator::first_guess(double baseline) {
   const std::size_t nj = joints();
+  saved_xv_ = xv_;
+  saved_xa_ = xa_;
   bool moved = false;
   for (std::size_t j = 0; j < nj; ++j)
     for (std::size_t k = 1; k < n_; ++k) {
@@ -257,17 +263,64 @@ double Generator::first_guess(double baseline) {
       xv_[i] = std::clamp(speed / limits_[j].max_velocity, 0.0, 1.0);
       moved = moved || xv_[i] > 0;
     }
-  if (!moved) return baseline;
+  return moved ? keep_if_faster(baseline) : baseline;
+}
+
+/// The previous plan's waypoint states (options().warm_start): where the target's interior rows are the last
+/// plan's rows s … s + n − 2 for some s (the same target, or its tail after s waypoints were passed), each joint
+/// whose pass there is the same takes its coordinates; kept if faster than `current`, within the evaluation budget.
+double Generator::warm_guess(double current) {
+  const std::size_t nj = joints();
+  if (!options_.warm_start || n_ < 2 || warm_n_ < n_ || evaluations_ >= options_.max_evaluations) return current;
+  const auto rows_match = [&](std::size_t s) {
+    return std::equal(waypoints_.begin(), waypoints_.begin() + static_cast<std::ptrdiff_t>((n_ - 1) * nj),
+                      warm_w_.begin() + static_cast<std::ptrdiff_t>(s * nj));
+  };
+  std::size_t s = 0;
+  while (s + n_ <= warm_n_ && !rows_match(s)) ++s;
+  if (s + n_ > warm_n_) return current;
+  warm_shift_ = s;
+  saved_xv_ = xv_;
+  saved_xa_ = xa_;
+  bool moved = false;
+  for (std::size_t j = 0; j < nj; ++j)
+    for (std::size_t k = 1; k < n_; ++k) {
+      const std::size_t i = at_index(j, k), w = at_index(j, k + s);
+      if (pass_[i] != warm_pass_[w] || dir_[i] != warm_dir_[w]) continue;
+      moved = moved || xv_[i] != warm_xv_[w] || xa_[i] != warm_xa_[w];
+      xv_[i] = warm_xv_[w];
+      xa_[i] = warm_xa_[w];
+    }
+  if (!moved) return current;
+  const double total = keep_if_faster(current);
+  report_.warm_started = total < current;
+  return total;
+}
+
+/// Evaluates every family at the waypoint states just set (one evaluation of the budget) and keeps them if the total
+/// is below `current`; else restores the states saved in saved_xv_, saved_xa_ with their families and durations.
+double Generator::keep_if_faster(double current) {
   ++evaluations_;
-  segments_.swap(spare_);  // the baseline's families and durations stay in the spare storage (no copy)
+  segments_.swap(spare_);  // the current families and durations stay in the spare storage (no copy)
   std::copy(T_.begin(), T_.end(), spare_T_.begin());
-  const double guess = evaluate_all();
-  if (guess < baseline) return guess;
+  const double total = evaluate_all();
+  if (total < current) return total;
   segments_.swap(spare_);
   std::copy(spare_T_.begin(), spare_T_.end(), T_.begin());
-  std::fill(xv_.begin(), xv_.end(), 0.0);
-  std::fill(xa_.begin(), xa_.end(), 0.0);
-  return baseline;
+  xv_ = saved_xv_;
+  xa_ = saved_xa_;
+  return current;
+}
+
+/// Keeps the plan's target rows, passes and coordinates for the next re-plan's warm start (no allocation: the
+/// storage is reserved at construction).
+void Generator::remember() {
+  warm_n_ = n_;
+  std::copy(waypoints_.begin(), waypoints_.end(), warm_w_.begin());
+  std::copy(pass_.begin(), pass_.end(), warm_pass_.begin());
+  std::copy(dir_.begin(), dir_.end(), warm_dir_.begin());
+  std::copy(xv_.begin(), xv_.end(), warm_xv_.begin());
+  std::copy(xa_.begin(), xa_.end(), warm_xa_.begin());
 }
 
 int Generator::try_move(std::size_t j, std::size_t k, double dv, double da) {
@@ -296,20 +349,32 @@ int Generator::try_move(std::size_t j, std::size_t k, double dv, double da) {
   return 1;
 }
 
-/// Pattern search over the interior waypoints' coordinates, steps 1/4 … 1/64, within the evaluation budget.
-void Generator::search() {
-  const std::size_t nj = joints();
-  for (int level = kFirstLevel; level <= kLastLevel; ++level) {
+/// Pattern search over the interior waypoints' coordinates, steps 1/4 … 1/64, within the evaluation budget: sweeps
+/// over (waypoint, joint, move) while one improves, then the next step. A warm start on the same target resumes
+/// where the last search ran out of budget (level and sweep position, search_level_ and search_at_), so repeated
+/// re-plans go on through the search instead of repeating its first moves.
+void Generator::search(bool resume) {
+  const std::size_t nj = joints(), moves = std::size(kMoves), sweep = (n_ - 1) * nj * moves;
+  int level = resume ? std::max(search_level_, kFirstLevel) : kFirstLevel;
+  std::size_t at = resume ? search_at_ : 0;
+  search_level_ = kFirstLevel;  // a search that runs to its end starts over next time
+  search_at_ = 0;
+  if (sweep == 0) return;
+  for (; level <= kLastLevel; ++level) {
     const double h = std::ldexp(1.0, -level);
     for (bool improved = true; improved;) {
       improved = false;
-      for (std::size_t k = 1; k < n_; ++k)
-        for (std::size_t j = 0; j < nj; ++j)
-          for (const auto& m : kMoves) {
-            if (evaluations_ >= options_.max_evaluations) return;
-            improved = try_move(j, k, m[0] * h, m[1] * h) == 1 || improved;
-          }
+      for (std::size_t c = 0; c < sweep; ++c) {
+        const std::size_t i = (at + c) % sweep, k = 1 + i / (nj * moves), j = i / moves % nj, m = i % moves;
+        if (evaluations_ >= options_.max_evaluations) {
+          search_level_ = level;
+          search_at_ = i;
+          return;
+        }
+        improved = try_move(j, k, kMoves[m][0] * h, kMoves[m][1] * h) == 1 || improved;
+      }
     }
+    at = 0;
   }
 }
 
@@ -390,8 +455,8 @@ void Generator::replan(std::span<const double> q, std::span<const double> v, std
     total = evaluate_all(attempt == 0);
   }
   if (std::isfinite(total)) {
-    total = first_guess(total);
-    search();
+    total = warm_guess(first_guess(total));
+    search(report_.warm_started && warm_shift_ == 0);
   }
   if (std::isfinite(total) && !build()) {  // the searched states could not be built: the stop baseline's
     std::fill(xv_.begin(), xv_.end(), 0.0);
@@ -399,7 +464,10 @@ void Generator::replan(std::span<const double> q, std::span<const double> v, std
     total = evaluate_all();
     report_.rebuilt = true;
   }
-  if (!std::isfinite(total) || (report_.rebuilt && !build())) {  // not expected: brake and stop
+  const bool planned = std::isfinite(total) && !(report_.rebuilt && !build());
+  if (planned) remember();
+  warm_n_ = planned ? n_ : 0;
+  if (!planned) {  // not expected: brake and stop
     duration_ = 0;
     for (std::size_t j = 0; j < nj; ++j) {
       count_[j] = 0;

@@ -4,7 +4,8 @@
 // every fourth): 1–6 joints with
 // random limits (J = ∞ in 10 % of the joints), a random start state (outside the limits in 30 % of the joints:
 // |v| up to 2V, |a| up to 2A), then 1–3 targets of 1–4 waypoints with a random end state (at rest in half of them),
-// each set at a random cycle while the arm moves, the output passed back as the next input (as a controller does).
+// each set at a random cycle while the arm moves, the output passed back as the next input (as a controller does);
+// after the first, half the targets are the previous one again (a re-plan request: the generator's warm start).
 // An episode passes when, at 1 ms:
 //  - no update errs, every number is finite;
 //  - every re-plan starts from the state it was given (position, velocity, acceleration within 1e-9);
@@ -31,7 +32,7 @@ namespace armtraj::test {
 struct EpisodeResult {
   bool ok = true;
   std::string failure;
-  std::size_t replans = 0, braked = 0, stopped = 0, relaxed = 0;
+  std::size_t replans = 0, braked = 0, stopped = 0, relaxed = 0, warm = 0;
 };
 
 /// The exact checks of one freshly made plan started from `from`: start state, limits after the brake, end state.
@@ -104,16 +105,20 @@ inline EpisodeResult online_episode(std::uint64_t seed) {
     return r;
   };
   for (int target = 0; target < targets; ++target) {
-    const std::size_t rows = 1 + g() % 4;
-    w.assign(rows * nj, 0);
-    for (auto& x : w) x = pm(2);
-    const bool rest = u(g) < 0.5;
-    for (std::size_t j = 0; j < nj; ++j) {
-      ev[j] = rest ? 0 : pm(L[j].max_velocity);
-      ea[j] = rest ? 0 : pm(0.5 * L[j].max_acceleration);
-      last[j] = w[(rows - 1) * nj + j];
+    if (target > 0 && u(g) < 0.5) {
+      gen.request_replan();  // the same target from where the arm is now
+    } else {
+      const std::size_t rows = 1 + g() % 4;
+      w.assign(rows * nj, 0);
+      for (auto& x : w) x = pm(2);
+      const bool rest = u(g) < 0.5;
+      for (std::size_t j = 0; j < nj; ++j) {
+        ev[j] = rest ? 0 : pm(L[j].max_velocity);
+        ea[j] = rest ? 0 : pm(0.5 * L[j].max_acceleration);
+        last[j] = w[(rows - 1) * nj + j];
+      }
+      gen.set_target(w, ev, ea);
     }
-    gen.set_target(w, ev, ea);
     const int cycles = target + 1 == targets ? 3000 : 1 + static_cast<int>(g() % 400);
     for (int c = 0; c < cycles; ++c) {
       const auto status = gen.update(in, out);
@@ -123,6 +128,7 @@ inline EpisodeResult online_episode(std::uint64_t seed) {
         r.braked += gen.report().braked;
         r.stopped += gen.report().stopped;
         r.relaxed += gen.report().end_state_relaxed;
+        r.warm += gen.report().warm_started;
         if (!std::isfinite(gen.duration())) return fail("a plan of infinite duration");
         if (const auto e = check_plan(gen, in, L, last, ev, ea); !e.empty())
           return fail(fmt::format("target {}: {}", target, e));

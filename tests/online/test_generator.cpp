@@ -53,6 +53,22 @@ double rest_to_rest(double D, double V, double A, double J) {
   return 2 * accel_time(vp);
 }
 
+/// A random task of `nj` joints through `rows` waypoints: limits V in [1, 2], A in [2, 4], J in [20, 40] and
+/// waypoints in [−2, 2] (row-major), drawn from `gen`.
+struct Task {
+  std::vector<JointLimits> L;
+  std::vector<double> w;
+};
+Task random_task(std::mt19937_64& gen, std::size_t nj, std::size_t rows) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Task task;
+  for (std::size_t j = 0; j < nj; ++j)
+    task.L.push_back(limits(1 + std::abs(u(gen)), 2 + 2 * std::abs(u(gen)), 20 + 20 * std::abs(u(gen))));
+  task.w.resize(rows * nj);
+  for (auto& x : task.w) x = 2 * u(gen);
+  return task;
+}
+
 /// Runs the generator until it finishes; returns the cycles.
 int run(Generator& g, JointState& s) {
   auto out = g.make_state();
@@ -164,15 +180,10 @@ TEST(Online, PassesThroughWaypointsFasterThanStopping) {
 // is never slower than stopping at every waypoint (smooth's own baseline), and is within a few per cent of smooth.
 TEST(Online, CloseToTheOfflineSmoothPlanner) {
   std::mt19937_64 gen(7);
-  std::uniform_real_distribution<double> u(-1, 1);
   std::vector<double> ratios;
   for (int t = 0; t < 100; ++t) {
     const std::size_t nj = 6, rows = 4;
-    std::vector<JointLimits> L;
-    for (std::size_t j = 0; j < nj; ++j)
-      L.push_back(limits(1 + std::abs(u(gen)), 2 + 2 * std::abs(u(gen)), 20 + 20 * std::abs(u(gen))));
-    std::vector<double> w(rows * nj);
-    for (auto& x : w) x = 2 * u(gen);
+    const auto [L, w] = random_task(gen, nj, rows);
     GeneratorOptions opt;
     opt.max_waypoints = rows;
     Generator g(L, opt);
@@ -193,7 +204,7 @@ TEST(Online, CloseToTheOfflineSmoothPlanner) {
     ratios.push_back(g.duration() / total);
   }
   std::sort(ratios.begin(), ratios.end());
-  EXPECT_LT(ratios[50], 1.05);  // measured: median 1.032, worst 1.094 (default budget of 20 trial moves)
+  EXPECT_LT(ratios[50], 1.05);  // measured: median 1.032, worst 1.087 (default budget of 20 trial moves)
   EXPECT_LT(ratios.back(), 1.15);
   RecordProperty("median_ratio_to_smooth", std::to_string(ratios[50]));
   RecordProperty("worst_ratio_to_smooth", std::to_string(ratios.back()));
@@ -231,6 +242,79 @@ TEST(Online, BadInputIsNamed) {
 }
 
 // update allocates nothing: re-plans included (a new target every 50 cycles), counted by the global operator new.
+// Warm starts (GeneratorOptions::warm_start): re-planning towards one target from the same state with a small budget
+// (4 trial moves) starts from the previous plan's waypoint states, so the durations never grow and improve on the
+// first plan; without warm starts every re-plan repeats the first. A target's tail after the arm has passed its
+// first waypoint warm-starts too, and its plan reaches the target within the limits. 30 random 6-joint tasks
+// through 4 waypoints.
+TEST(Online, WarmStartsKeepImprovingTowardsOneTarget) {
+  std::mt19937_64 gen(11);
+  int improved = 0, tails = 0;
+  std::vector<double> to_cold;
+  for (int t = 0; t < 30; ++t) {
+    const std::size_t nj = 6, rows = 4;
+    const auto [L, w] = random_task(gen, nj, rows);
+    double first[2] = {0, 0}, last[2] = {0, 0};
+    for (const bool warm : {false, true}) {
+      GeneratorOptions opt;
+      opt.max_waypoints = rows;
+      opt.max_evaluations = 4;
+      opt.warm_start = warm;
+      Generator g(L, opt);
+      const auto s = g.make_state();
+      auto out = g.make_state();
+      g.set_target(w);
+      double previous = std::numeric_limits<double>::infinity();
+      for (int r = 0; r < 10; ++r) {
+        if (r > 0) g.request_replan();
+        ASSERT_EQ(g.update(s, out), Status::Working);
+        ASSERT_LE(g.duration(), previous * (1 + 1e-12)) << "task " << t << " re-plan " << r;
+        if (!warm && r > 0) {
+          EXPECT_EQ(g.duration(), first[0]) << "a cold re-plan repeats the first";
+        }
+        if (r == 0) first[warm] = g.duration();
+        previous = last[warm] = g.duration();
+      }
+      EXPECT_EQ(test::check_plan(g, s, L, {w.end() - nj, w.end()}, std::vector<double>(nj), std::vector<double>(nj)),
+                "");
+      if (!warm) continue;
+      // the tail: from the plan's state where it passes the first waypoint, the remaining three rows
+      JointState at = g.make_state();
+      double t1 = 0;
+      for (; t1 < g.duration(); t1 += 1e-3) {
+        g.at(t1, at);
+        bool reached = true;
+        for (std::size_t j = 0; j < nj; ++j) reached = reached && std::abs(at.q[j] - w[j]) < 0.02;
+        if (reached) break;
+      }
+      if (!(t1 < g.duration())) continue;
+      const std::vector<double> tail(w.begin() + static_cast<std::ptrdiff_t>(nj), w.end());
+      g.set_target(tail);
+      ASSERT_NE(g.update(at, out), Status::Error);
+      tails += g.report().warm_started;
+      EXPECT_EQ(test::check_plan(g, at, L, {w.end() - nj, w.end()}, std::vector<double>(nj), std::vector<double>(nj)),
+                "");
+    }
+    EXPECT_EQ(first[0], first[1]) << "the first plan has nothing to start from";
+    improved += last[1] < first[1] * (1 - 1e-9);
+    GeneratorOptions big;  // one cold plan with the ten re-plans' whole budget, for the record
+    big.max_waypoints = rows;
+    big.max_evaluations = 40;
+    Generator cold(L, big);
+    auto out = cold.make_state();
+    cold.set_target(w);
+    (void)cold.update(cold.make_state(), out);
+    to_cold.push_back(last[1] / cold.duration());
+  }
+  std::sort(to_cold.begin(), to_cold.end());
+  RecordProperty("median_ratio_to_one_cold_plan_of_40", std::to_string(to_cold[to_cold.size() / 2]));
+  RecordProperty("worst_ratio_to_one_cold_plan_of_40", std::to_string(to_cold.back()));
+  EXPECT_GT(improved, 10);
+  EXPECT_GT(tails, 0);
+  RecordProperty("warm_improved_tasks", std::to_string(improved));
+  RecordProperty("warm_started_tails", std::to_string(tails));
+}
+
 TEST(Online, UpdateDoesNotAllocate) {
   if (ARMTRAJ_SANITIZED) GTEST_SKIP() << "the sanitizer's runtime owns operator new";
   std::vector<JointLimits> L(6, limits(1.5, 3, 30));
@@ -246,6 +330,7 @@ TEST(Online, UpdateDoesNotAllocate) {
     allocations = 0;
     counting = true;
     for (int c = 0; c < 50; ++c) {
+      if (c == 25) g.request_replan();  // the same target again: a warm start
       (void)g.update(s, out);
       std::swap(s, out);
     }

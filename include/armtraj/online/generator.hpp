@@ -14,8 +14,9 @@
 ///  3. the waypoints are joined by the smooth scheme's synchronized, monotone, jerk-limited state-to-state
 ///     families (trajectory/jerk_profile.hpp): every segment k lasts the smallest duration every joint admits
 ///     (segment 0 counted from the plan's start, brake and stop included), and the waypoint velocities and
-///     accelerations are found by a short deterministic pattern search from the stop baseline and an analytic
-///     first guess, with a fixed budget of trial moves (so its time is bounded, never the clock's).
+///     accelerations are found by a short deterministic pattern search from the stop baseline, an analytic first
+///     guess and (warm start, the same target or its tail) the last plan's states, with a fixed budget of trial
+///     moves (so its time is bounded, never the clock's).
 /// Between re-plans the state given to `update` is not read: the generator follows its plan, as Ruckig does when
 /// the output is passed back as the input. `update` allocates nothing, takes no lock and throws nothing; its answer
 /// is always a setpoint within the limits after the brake, with jerk ≤ J, continuous across re-plans.
@@ -53,6 +54,10 @@ struct GeneratorOptions {
   /// no stop first, no monotone passes. Off by default: the motion stays between the start and its waypoints,
   /// except into a moving end state (a velocity to match), where one reversal may be needed.
   bool wind_up = false;
+  /// Also start the search from the previous plan's waypoint states where the remaining interior waypoints are the
+  /// previous target's (or its tail: the arm has passed some), kept when faster than the first guess: repeated
+  /// re-plans towards one target go on improving it instead of restarting within the budget.
+  bool warm_start = true;
   /// Throws InputError naming the option.
   void validate() const;
 };
@@ -72,6 +77,7 @@ struct ReplanReport {
   bool end_state_relaxed = false;  ///< the end state could not be reached without wind-up: the plan ends at rest
   bool rebuilt = false;            ///< the searched waypoint states could not be built: the plan stops at each waypoint
   std::size_t cut_short = 0;       ///< families of the plan whose evaluation was cut short (JerkSegment::cut_short)
+  bool warm_started = false;       ///< the search started from the previous plan's waypoint states
 };
 
 class Generator {
@@ -129,7 +135,10 @@ class Generator {
   [[nodiscard]] bool profile(std::size_t j, std::size_t k);
   [[nodiscard]] double evaluate_all(bool reuse_first = false);
   [[nodiscard]] double first_guess(double baseline);
-  void search();
+  [[nodiscard]] double warm_guess(double current);
+  [[nodiscard]] double keep_if_faster(double current);
+  void remember();
+  void search(bool resume);
   int try_move(std::size_t j, std::size_t k, double dv, double da);
   [[nodiscard]] bool build();
   void append(std::size_t j, const trajectory::Profile& p, double t);
@@ -148,7 +157,13 @@ class Generator {
   std::vector<trajectory::KinState> start_;
   // per joint and point 0..n (0: the pre-trajectory's end): pass kind, direction, search coordinates
   std::vector<Pass> pass_;
-  std::vector<double> dir_, xv_, xa_;
+  std::vector<double> dir_, xv_, xa_, saved_xv_, saved_xa_;
+  // the last plan's target rows, passes and search coordinates (warm start)
+  std::vector<double> warm_w_, warm_dir_, warm_xv_, warm_xa_;
+  std::vector<Pass> warm_pass_;
+  std::size_t warm_n_ = 0, warm_shift_ = 0;  // rows, and the rows passed since (the last warm start)
+  int search_level_ = 0;                     // where the last search ran out of budget: step level, sweep position
+  std::size_t search_at_ = 0;
   // per joint and segment 0..n−1: the family; per segment: the synchronized duration [s]
   std::vector<std::optional<trajectory::JerkSegment>> segments_, spare_, trial_;
   std::vector<double> T_, spare_T_;
