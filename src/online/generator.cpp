@@ -279,7 +279,10 @@ double Generator::warm_guess(double current) {
   std::size_t s = 0;
   while (s + n_ <= warm_n_ && !rows_match(s)) ++s;
   if (s + n_ > warm_n_) return current;
-  warm_shift_ = s;
+  if (s != 0) {  // the last search's position counts the passed rows: a search of the tail starts over
+    search_level_ = kFirstLevel;
+    search_at_ = 0;
+  }
   saved_xv_ = xv_;
   saved_xa_ = xa_;
   bool moved = false;
@@ -351,7 +354,8 @@ int Generator::try_move(std::size_t j, std::size_t k, double dv, double da) {
 
 /// Pattern search over the interior waypoints' coordinates, steps 1/4 … 1/64, within the evaluation budget: sweeps
 /// over (waypoint, joint, move) while one improves, then the next step. A warm start on the same target resumes
-/// where the last search ran out of budget (level and sweep position, search_level_ and search_at_), so repeated
+/// where the last search ran out of budget (level and sweep position, search_level_ and search_at_; warm_guess()
+/// resets them for a tail), so repeated
 /// re-plans go on through the search instead of repeating its first moves.
 void Generator::search(bool resume) {
   const std::size_t nj = joints(), moves = std::size(kMoves), sweep = (n_ - 1) * nj * moves;
@@ -456,7 +460,7 @@ void Generator::replan(std::span<const double> q, std::span<const double> v, std
   }
   if (std::isfinite(total)) {
     total = warm_guess(first_guess(total));
-    search(report_.warm_started && warm_shift_ == 0);
+    search(report_.warm_started);
   }
   if (std::isfinite(total) && !build()) {  // the searched states could not be built: the stop baseline's
     std::fill(xv_.begin(), xv_.end(), 0.0);
@@ -465,9 +469,10 @@ void Generator::replan(std::span<const double> q, std::span<const double> v, std
     report_.rebuilt = true;
   }
   const bool planned = std::isfinite(total) && !(report_.rebuilt && !build());
-  if (planned) remember();
-  warm_n_ = planned ? n_ : 0;
-  if (!planned) {  // not expected: brake and stop
+  if (planned) {
+    remember();
+  } else {  // not expected: brake and stop
+    warm_n_ = 0;
     duration_ = 0;
     for (std::size_t j = 0; j < nj; ++j) {
       count_[j] = 0;

@@ -82,6 +82,23 @@ struct Change {
   int n = 0;
   std::array<double, 3> h{}, j{}, a{};
 };
+
+/// A velocity change's direction (+1: the acceleration first rises), its peak acceleration b ≤ A [rad/s²] and
+/// whether the ramps alone would pass A (then it holds at A), for (v0, a0) → (vt, at) under A, J (`inv_j` = 1/J;
+/// J = ∞: b = A). `dir` = ±1 imposes the direction (the slope bounds of a cell, on one side of a kink); 0 takes the
+/// time-optimal one. velocity_change() and the slope bounds share it.
+struct Peak {
+  double dir = 1, b = 0;
+  bool over = false;
+};
+inline Peak peak(double v0, double a0, double vt, double at, double A, double J, double inv_j, double dir = 0) {
+  const double dv = vt - v0;
+  if (!std::isfinite(J)) return {dir != 0 ? dir : (dv < 0 ? -1.0 : 1.0), A, false};
+  if (dir == 0) dir = dv >= (a0 + at) * std::abs(at - a0) * (0.5 * inv_j) ? 1.0 : -1.0;
+  const double b = std::sqrt(std::max(0.0, J * dir * dv + (a0 * a0 + at * at) / 2));
+  return {dir, std::min(A, b), b > A};
+}
+
 inline Change velocity_change(double v0, double a0, double vt, double at, double A, double J, double inv_a,
                               double inv_j) {
   Change c;
@@ -92,31 +109,14 @@ inline Change velocity_change(double v0, double a0, double vt, double at, double
     c.a[0] = dv < 0 ? -A : A;
     return c;
   }
-  const double dir = dv >= (a0 + at) * std::abs(at - a0) * (0.5 * inv_j) ? 1.0 : -1.0;
-  const double b0 = dir * a0, bt = dir * at, w = dir * dv;
-  double b = std::sqrt(std::max(0.0, J * w + (b0 * b0 + bt * bt) / 2)), hold = 0;
-  if (b > A) {
-    b = A;
-    hold = std::max(0.0, (w - (2 * A * A - b0 * b0 - bt * bt) * (0.5 * inv_j)) * inv_a);
-  }
+  const Peak pk = peak(v0, a0, vt, at, A, J, inv_j);
+  const double dir = pk.dir, b = pk.b, b0 = dir * a0, bt = dir * at, w = dir * dv;
+  const double hold = pk.over ? std::max(0.0, (w - (2 * A * A - b0 * b0 - bt * bt) * (0.5 * inv_j)) * inv_a) : 0.0;
   c.n = 3;
   c.h = {std::max(0.0, (b - b0) * inv_j), hold, std::max(0.0, (b - bt) * inv_j)};
   c.j = {dir * J, 0, -dir * J};
   c.a = {a0, dir * b, dir * b};
   return c;
-}
-
-/// A velocity change's direction (+1: the acceleration first rises) and peak acceleration |b| ≤ A, as in
-/// velocity_change() for (v0, a0) → (vt, at) (`inv_j` = 1/J, 0 for J = ∞), the direction given (`dir` = ±1)
-/// or, for `dir` = 0, the one velocity_change() takes.
-struct Peak {
-  double dir = 1, b = 0;
-};
-inline Peak peak(double v0, double a0, double vt, double at, double A, double J, double inv_j, double dir = 0) {
-  const double dv = vt - v0;
-  if (!std::isfinite(J)) return {dir != 0 ? dir : (dv < 0 ? -1.0 : 1.0), A};
-  if (dir == 0) dir = dv >= (a0 + at) * std::abs(at - a0) * (0.5 * inv_j) ? 1.0 : -1.0;
-  return {dir, std::min(A, std::sqrt(std::max(0.0, J * dir * dv + (a0 * a0 + at * at) / 2)))};
 }
 
 /// d′ on peaks between x0 and x1 from the directions and the peaks at the two ends (each peak is monotone in vp
@@ -361,11 +361,12 @@ bool JerkSegment::rest_to_rest() {
   return true;
 }
 
+/// The slope at one peak: the cell bounds' arithmetic (slope_range()) on the degenerate cell [vp, vp].
 NoCruiseSlope no_cruise_slope(double v0, double a0, double vp, double v1, double a1, double A, double J) {
   const Peak dep = peak(v0, a0, vp, 0, A, J, 1 / J), arr = peak(vp, 0, v1, a1, A, J, 1 / J);
   NoCruiseSlope s;
   s.dt = dep.dir / dep.b - arr.dir / arr.b;
-  s.dd = vp * s.dt + (dep.b + arr.b) * (0.5 / J);
+  s.dd = slope_range(vp, vp, dep.dir, -arr.dir, {dep.b, dep.b, arr.b, arr.b}, 1 / J)[0];
   return s;
 }
 
@@ -534,11 +535,12 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
   if (a.vp >= rising_from_ || !(b.vp > a.vp)) return;  // d increases here (or no cell): no valid stretch inside
   if (!a.shape_ok || !b.shape_ok) return;
   // A member of vp > 0 is valid below D (the cruise covers the rest), one of vp < 0 above it (0 is a grid member).
+  // Nothing to find inside when d provably stays on the side of D its ends are on: below D between two valid
+  // members of vp > 0 or two others of vp < 0, above it otherwise.
   const double tol = 1e-13 * std::max(1.0, D_), h = b.vp - a.vp;
   const auto [lo, hi] = slope_bounds(a.vp, b.vp);
-  const double d_hi = top(a.d, b.d, h, lo, hi), d_lo = -top(-a.d, -b.d, h, -hi, -lo);
-  const bool forward = a.vp + b.vp > 0, both = a.valid && b.valid;
-  if (forward ? (both ? d_hi <= D_ + tol : d_lo >= D_ - tol) : (both ? d_lo >= D_ - tol : d_hi <= D_ + tol)) return;
+  const bool below = (a.vp + b.vp > 0) == (a.valid && b.valid);
+  if (below ? top(a.d, b.d, h, lo, hi) <= D_ + tol : -top(-a.d, -b.d, h, -hi, -lo) >= D_ - tol) return;
   const Member mid = member(0.5 * (a.vp + b.vp));
   refine(a, mid, depth + 1);
   if (n_members_ < kMembers) members_[n_members_++] = mid;

@@ -29,6 +29,22 @@ RestCase rest_case(std::mt19937_64& g, int i) {
   c.D = (u(g) < 0.5 ? -1 : 1) * std::pow(10.0, 4 * u(g) - 3);
   return c;
 }
+
+/// Family A's member of peak velocity vp [rad/s] from (v0, a0) to (v1, a1), built from its phases
+/// (append_velocity_change, no part of the solver's sweep): its no-cruise distance [rad] and time [s].
+std::array<double, 2> built_no_cruise(double v0, double a0, double vp, double v1, double a1, double A, double J) {
+  trajectory::Profile p;
+  p.start = {0, v0, a0};
+  trajectory::append_velocity_change(p, 1, v0, a0, vp, 0, A, J);
+  trajectory::append_velocity_change(p, 1, vp, 0, v1, a1, A, J);
+  return {p.end().p, p.duration()};
+}
+
+/// The kinks of d(vp) [rad/s]: v0 + a0·|a0|/(2J) and v1 − a1·|a1|/(2J) (J = ∞: v0, v1).
+std::array<double, 2> kinks(double v0, double a0, double v1, double a1, double J) {
+  if (!std::isfinite(J)) return {v0, v1};
+  return {v0 + a0 * std::abs(a0) / (2 * J), v1 - a1 * std::abs(a1) / (2 * J)};
+}
 }  // namespace
 
 TEST(JerkProfile, RandomCasesReachTheirTargetWithinTheLimits) {
@@ -238,17 +254,10 @@ TEST(JerkSegment, AboveBothKinksTheNoCruiseDistanceRises) {
     const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g);
     const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
     const double v0 = V * u(g), a0 = A * (2 * u(g) - 1), v1 = V * u(g), a1 = A * (2 * u(g) - 1);
-    const double k0 = std::isfinite(J) ? v0 + a0 * std::abs(a0) / (2 * J) : v0;
-    const double k1 = std::isfinite(J) ? v1 - a1 * std::abs(a1) / (2 * J) : v1;
+    const auto [k0, k1] = kinks(v0, a0, v1, a1, J);
     const double from = std::max({0.0, k0, k1});
     if (!(from < V)) continue;
-    const auto member = [&](double vp) {  // no-cruise distance [rad] and time [s] from the phases
-      trajectory::Profile p;
-      p.start = {0, v0, a0};
-      trajectory::append_velocity_change(p, 1, v0, a0, vp, 0, A, J);
-      trajectory::append_velocity_change(p, 1, vp, 0, v1, a1, A, J);
-      return std::array<double, 2>{p.end().p, p.duration()};
-    };
+    const auto member = [&](double vp) { return built_no_cruise(v0, a0, vp, v1, a1, A, J); };
     auto prev = member(from);
     for (int k = 1; k <= 64; ++k) {
       const double vp_prev = from + (V - from) * (k - 1) / 64, vp = from + (V - from) * k / 64;
@@ -278,16 +287,9 @@ TEST(JerkSegment, NoCruiseSlopeAgreesWithFiniteDifferences) {
     const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
     const double v0 = V * (2 * u(g) - 1), a0 = A * (2 * u(g) - 1), v1 = V * (2 * u(g) - 1), a1 = A * (2 * u(g) - 1);
     const double vp = V * (2 * u(g) - 1), h = 1e-6 * V;
-    const double k0 = std::isfinite(J) ? v0 + a0 * std::abs(a0) / (2 * J) : v0;
-    const double k1 = std::isfinite(J) ? v1 - a1 * std::abs(a1) / (2 * J) : v1;
+    const auto [k0, k1] = kinks(v0, a0, v1, a1, J);
     if (std::abs(vp - k0) < 1e3 * h || std::abs(vp - k1) < 1e3 * h) continue;
-    const auto member = [&](double x) {  // no-cruise distance [rad] and time [s] from the phases
-      trajectory::Profile p;
-      p.start = {0, v0, a0};
-      trajectory::append_velocity_change(p, 1, v0, a0, x, 0, A, J);
-      trajectory::append_velocity_change(p, 1, x, 0, v1, a1, A, J);
-      return std::array<double, 2>{p.end().p, p.duration()};
-    };
+    const auto member = [&](double x) { return built_no_cruise(v0, a0, x, v1, a1, A, J); };
     const auto lo = member(vp - h), hi = member(vp + h), mid = member(vp);
     const double dd = (hi[0] - lo[0]) / (2 * h), dt = (hi[1] - lo[1]) / (2 * h);
     // a switch to a hold inside [vp − h, vp + h] bends the difference quotient by up to the curvature's jump × h

@@ -161,8 +161,8 @@ class Generator {
   // the last plan's target rows, passes and search coordinates (warm start)
   std::vector<double> warm_w_, warm_dir_, warm_xv_, warm_xa_;
   std::vector<Pass> warm_pass_;
-  std::size_t warm_n_ = 0, warm_shift_ = 0;  // rows, and the rows passed since (the last warm start)
-  int search_level_ = 0;                     // where the last search ran out of budget: step level, sweep position
+  std::size_t warm_n_ = 0;
+  int search_level_ = 0;  // where the last search ran out of budget: step level, sweep position
   std::size_t search_at_ = 0;
   // per joint and segment 0..n−1: the family; per segment: the synchronized duration [s]
   std::vector<std::optional<trajectory::JerkSegment>> segments_, spare_, trial_;

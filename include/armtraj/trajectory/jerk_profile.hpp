@@ -63,11 +63,11 @@ struct Profile {
 /// The velocity stays between v0's and vt's side only if the start can ramp its acceleration to 0 within ±V.
 void append_velocity_change(Profile& p, double s, double v0, double a0, double vt, double at, double A, double J);
 
-/// The derivatives with respect to the peak velocity vp of family A's no-cruise time t [s] and distance d [rad]
-/// (docs/method.md §19.4; mirrored coordinates, velocity changes (v0, a0) → (vp, 0) → (v1, a1)):
-/// t′ = σ1/b1 + σ2/b2 and d′ = vp·t′ + (b1 + b2)/(2J), where b is a velocity change's peak acceleration and
-/// σ = +1 where it runs towards vp (vp above its kink), −1 below. One-sided at a kink (the side of the branch
-/// velocity_change() takes); J = ∞: b = A.
+/// The derivatives with respect to the peak velocity vp [rad/s] of family A's no-cruise time t [s] and distance
+/// d [rad] — dt in s per rad/s, dd in s (docs/method.md §19.4; mirrored coordinates, velocity changes
+/// (v0, a0) → (vp, 0) → (v1, a1)): t′ = σ1/b1 + σ2/b2, d′ = vp·t′ + (b1 + b2)/(2J), where b is a velocity
+/// change's peak acceleration and σ = +1 where it runs towards vp (vp above its kink), −1 below. One-sided at a
+/// kink (the side of the branch velocity_change() takes); J = ∞: b = A.
 struct NoCruiseSlope {
   double dt = 0, dd = 0;
 };
@@ -113,7 +113,6 @@ class JerkSegment {
   [[nodiscard]] unsigned cut_short() const { return cut_short_; }
 
  private:
-  static constexpr double kNever = std::numeric_limits<double>::infinity();
   struct Member {
     double vp = 0, d = 0, t = 0;  // parameter (A: peak velocity, B: turning acceleration), no-cruise distance and
                                   // time (mirrored: D ≥ 0)
@@ -146,11 +145,11 @@ class JerkSegment {
   KinState from_, to_;
   // mirrored problem: D_ = sign_·(p1 − p0) ≥ 0
   double V_, A_, J_, lower_, upper_, sign_ = 1, D_ = 0;
-  double v0_ = 0, a0_ = 0, v1_ = 0, a1_ = 0;  // mirrored boundary velocities and accelerations
-  double inv_a_ = 0, inv_j_ = 0;              // 1/A, 1/J (0 for J = ∞)
-  double rising_from_ = kNever;               // d(vp) increases for vp ≥ this (both velocity changes towards vp)
-  bool ranged_ = false;                       // a finite position range
-  bool rest_ = false;                         // rest to rest, solved in closed form (rest_to_rest())
+  double v0_ = 0, a0_ = 0, v1_ = 0, a1_ = 0;                      // mirrored boundary velocities and accelerations
+  double inv_a_ = 0, inv_j_ = 0;                                  // 1/A, 1/J (0 for J = ∞)
+  double rising_from_ = std::numeric_limits<double>::infinity();  // d(vp) rises for vp ≥ this (evaluate())
+  bool ranged_ = false;                                           // a finite position range
+  bool rest_ = false;  // rest to rest, solved in closed form (rest_to_rest())
   bool monotone_;
   ProfileStatus status_ = ProfileStatus::Ok;
   double t_min_ = 0;
