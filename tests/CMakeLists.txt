@@ -29,7 +29,7 @@ armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp apps/test_golden.cp
              apps/test_urdf_cli.cpp apps/test_robustness.cpp apps/test_cell_cli.cpp apps/test_program_cli.cpp)
 add_dependencies(test_cli armtraj_cli)
 armtraj_test(test_plan plan/test_planner.cpp plan/test_cell_task.cpp plan/test_lin_move.cpp plan/test_program.cpp
-             plan/test_torque.cpp)
+             plan/test_torque.cpp plan/test_velocity_bound.cpp)
 armtraj_test(test_geometry geometry/test_distance.cpp)
 armtraj_test(test_cell cell/test_clearance.cpp)
 armtraj_test(test_experiment experiment/test_experiment.cpp)

@@ -1,5 +1,7 @@
 #include "armtraj/plan/bound.hpp"
 
+#include "armtraj/plan/velocity_bound.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,23 +23,12 @@ LowerBound runs_bound(const Task& task, const std::vector<trajectory::JointLimit
   LowerBound lb;
   for (std::size_t j = 0; j < task.joints(); ++j) {
     const double v = limits[j].max_velocity, a = limits[j].max_acceleration;
-    double total = 0, run = 0;
-    int runs = 1;
-    int dir = 0;  // sign of the current monotone run
-    for (std::size_t k = 0; k + 1 < task.waypoints.size(); ++k) {
-      const double d = task.waypoints[k + 1][j] - task.waypoints[k][j];
-      const int s = d > 0 ? 1 : (d < 0 ? -1 : 0);
-      if (s == 0) continue;
-      if (dir != 0 && s != dir) {  // reversal: the joint must stop here
-        total += rest_to_rest_time(run, v, a);
-        run = 0;
-        ++runs;
-      }
-      dir = s;
-      run += std::abs(d);
+    const auto runs = monotone_runs(task.waypoints, j, 0, task.waypoints.size() - 1).length;
+    double total = 0;
+    for (const double run : runs) {
+      total += runs.size() == 1 && jerk ? trajectory::rest_to_rest_time(run, v, a, limits[j].max_jerk)
+                                        : rest_to_rest_time(run, v, a);
     }
-    total +=
-        runs == 1 && jerk ? trajectory::rest_to_rest_time(run, v, a, limits[j].max_jerk) : rest_to_rest_time(run, v, a);
     lb.joint.push_back(total);
     lb.cycle = std::max(lb.cycle, total);
   }
@@ -129,10 +120,19 @@ LowerBound path_bound(const Task& task, const std::vector<trajectory::JointLimit
   return lb;
 }
 
+/// The bang-bang time over D with `rests` ends (0, 1 or 2) at zero velocity and any acceleration: 2√(D/a) or
+/// D/v + v/a between two, √(2D/a) or D/v + v/(2a) from or to one, D/v otherwise.
+double bang_bang_floor(double D, int rests, double v, double a) {
+  if (rests == 2) return rest_to_rest_time(D, v, a);
+  if (rests == 1) return D <= v * v / (2 * a) ? std::sqrt(2 * D / a) : D / v + v / (2 * a);
+  return D / v;
+}
+
 /// Without wind-up (docs/method.md §12.5) a joint is at rest in velocity at the ends, where it reverses and next to
 /// a segment it does not move in. Segment k lasts at least, for every joint, the bang-bang time over its distance D
-/// with those ends (any acceleration, so no jerk limit is assumed): 2√(D/a) or D/v + v/a between two such points,
-/// √(2D/a) or D/v + v/(2a) from or to one, D/v otherwise; the cycle is at least the sum over segments.
+/// with those ends (bang_bang_floor); an end of the task is at rest with zero acceleration too, so with a jerk limit
+/// each such end adds the lag A/(2J) over D shortened by A³/(24J²) (eq. 11.4) once the segment lasts a ramp A/J per
+/// end. The cycle is at least the sum over segments.
 double segment_floors(const Task& task, const std::vector<trajectory::JointLimits>& limits) {
   const auto& W = task.waypoints;
   const std::size_t n = W.size();
@@ -144,12 +144,14 @@ double segment_floors(const Task& task, const std::vector<trajectory::JointLimit
   double cycle = 0;
   for (std::size_t k = 0; k + 1 < n; ++k) {
     double T = 0;
+    const int ends = static_cast<int>(k == 0) + static_cast<int>(k + 2 == n);  // ends of the task in this segment
     for (std::size_t j = 0; j < task.joints(); ++j) {
       const double D = std::abs(W[k + 1][j] - W[k][j]), v = limits[j].max_velocity, a = limits[j].max_acceleration;
       const int rests = static_cast<int>(at_rest(j, k)) + static_cast<int>(at_rest(j, k + 1));
-      double t = D / v;
-      if (rests == 2) t = rest_to_rest_time(D, v, a);
-      if (rests == 1) t = D <= v * v / (2 * a) ? std::sqrt(2 * D / a) : D / v + v / (2 * a);
+      double t = bang_bang_floor(D, rests, v, a);
+      const auto R = run_limits(limits[j]);
+      if (R.lag > 0 && t >= ends * R.ramp && D > ends * R.shift)
+        t = std::max(t, ends * R.lag + bang_bang_floor(D - ends * R.shift, rests, v, a));
       T = std::max(T, t);
     }
     cycle += T;
@@ -175,8 +177,8 @@ LowerBound jerk_aware_lower_bound(const Task& task) {
   const bool jerk = std::any_of(limits.begin(), limits.end(), [](const auto& l) { return std::isfinite(l.max_jerk); });
   lb.kind = jerk ? "bang-bang per joint with its jerk limit" : "bang-bang per joint (no jerk limit)";
   if (task.mode == Mode::Synchronized) {
-    lb.cycle = std::max(lb.cycle, synchronized_bound(task, limits));
-    lb.kind += ", shared arrival times";
+    lb.cycle = std::max({lb.cycle, synchronized_bound(task, limits), waypoint_velocity_bound(task, limits)});
+    lb.kind += ", shared arrival times and waypoint velocities";
   }
   const auto* s = scheme::find_scheme(task.method);
   if (task.mode == Mode::Synchronized && s && s->no_wind_up && !task.allow_wind_up) {

@@ -68,8 +68,10 @@ TEST(Stop, PaperTaskStopsAtEveryWaypointInTheSlowestJointsMinimalTime) {
   // rest from B takes joint 1 (2.19 rad to rest) 0.85 + (2.19 − 0.6375)/1.5 s
   const double shared = 0.85 + 0.4125 / 1.5 + 0.85 + 1.5525 / 1.5;
   // stop never winds up, so the segment floors apply too: joint 6 from rest at A to rest at B (1.05 rad, bang-bang
-  // triangle 2√(D/a)), joint 1 from B to C at its velocity limit, joint 4 from rest at C to rest at D
-  const double floors = 2 * std::sqrt(1.05 / 2) + 1.40 / 1.5 + 2 * std::sqrt(0.61 / 2);
+  // triangle 2√(D/a)), joint 1 from B to C at its velocity limit, joint 4 from rest at C to rest at D; A and D are at
+  // rest with zero acceleration, so those two segments add the jerk lag a/(2J) = 0.05 s over D − a³/(24J²)
+  const double lag = 2.0 / 40, shift = 8.0 / (24 * 400);
+  const double floors = lag + 2 * std::sqrt((1.05 - shift) / 2) + 1.40 / 1.5 + lag + 2 * std::sqrt((0.61 - shift) / 2);
   EXPECT_NEAR(out.jerk_bound.cycle, std::max(shared, floors), 1e-9);
   EXPECT_GT(out.jerk_bound.cycle, shared + 0.4) << "stop never winds up: the floors raise the bound";
   EXPECT_GE(r.total_time, out.jerk_bound.cycle);
