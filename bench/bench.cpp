@@ -13,6 +13,7 @@
 #include "armtraj/online/generator.hpp"
 #include "armtraj/optim/certify.hpp"
 #include "armtraj/optim/optimizer.hpp"
+#include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/planner.hpp"
 #include "armtraj/robot/dynamics.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
@@ -125,6 +126,20 @@ static void BM_CertifySynchronized(benchmark::State& st) {
 BENCHMARK(BM_CertifySynchronized)->Unit(benchmark::kMillisecond);
 
 /// Plans task t with the smooth scheme in every iteration; the cycle as a counter.
+/// The paper task with n waypoints × 6 joints drawn uniformly in 80 % of the ranges (seed 5), its limits kept.
+static plan::Task paper_with_waypoints(std::int64_t n) {
+  auto t = paper();
+  std::mt19937_64 g(5);
+  t.waypoints.clear();
+  for (std::int64_t k = 0; k < n; ++k) {
+    std::vector<double> w;
+    for (const auto& j : t.robot.joints)
+      w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
+    t.waypoints.push_back(w);
+  }
+  return t;
+}
+
 static void run_smooth(benchmark::State& st, const plan::Task& t) {
   const auto s = scheme::find_scheme("smooth")->make(plan::scheme_input(t, {}, plan::effective_limits(t)));
   double cycle = 0;
@@ -149,19 +164,26 @@ BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 /// The smooth scheme on N waypoints × 6 joints of the paper arm (waypoints uniform in 80 % of the ranges, seed 5,
 /// the paper task's limits): cost growth in N.
 static void BM_SmoothWaypoints(benchmark::State& st) {
-  auto t = paper();
+  auto t = paper_with_waypoints(st.range(0));
   t.method = "smooth";
-  std::mt19937_64 g(5);
-  t.waypoints.clear();
-  for (std::int64_t k = 0; k < st.range(0); ++k) {
-    std::vector<double> w;
-    for (const auto& j : t.robot.joints)
-      w.push_back(std::uniform_real_distribution<double>(0.8 * j.lower, 0.8 * j.upper)(g));
-    t.waypoints.push_back(w);
-  }
   run_smooth(st, t);
 }
 BENCHMARK(BM_SmoothWaypoints)->Arg(4)->Arg(12)->Arg(50)->Unit(benchmark::kMillisecond);
+
+/// The jerk-aware lower bound with wind-up allowed (per joint, shared arrival times, shared waypoint velocities on
+/// 512 cells per joint, docs/method.md §11.1) on N waypoints × 6 joints of the paper arm (N = 4: the paper task).
+static void BM_JerkAwareBound(benchmark::State& st) {
+  auto t = st.range(0) == 4 ? paper() : paper_with_waypoints(st.range(0));
+  t.method = "smooth";
+  t.allow_wind_up = true;
+  double cycle = 0;
+  for (auto _ : st) {
+    cycle = plan::jerk_aware_lower_bound(t).cycle;
+    benchmark::DoNotOptimize(cycle);
+  }
+  st.counters["bound_s"] = cycle;
+}
+BENCHMARK(BM_JerkAwareBound)->Arg(4)->Arg(12)->Unit(benchmark::kMillisecond);
 
 /// The core solver: one segment's family (minimal duration and duration intervals) for 256 random state pairs of
 /// the paper task's limits; argument 1 = monotone mode, 0 = free (with the position range).

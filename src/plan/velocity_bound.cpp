@@ -19,8 +19,8 @@ double peak_time(double d, double v, const RunLimits& L) {
   return (L.V - v) / L.A + L.V / L.A + (d - (2 * L.V * L.V - v * v) / (2 * L.A)) / L.V;
 }
 
-/// The overshoot time from v ≥ 0 to rest over d (decelerate past the end, come back) without the cruise at −V, where
-/// v² ≥ 2Ad; v/A (the least time to stop at all) elsewhere. Rises with v, falls with d.
+/// The overshoot time from v ≥ 0 to rest over d (decelerate past the end, come back) without the cruise at −V,
+/// where v² ≥ 2Ad; v/A (the least time to stop at all) elsewhere. Rises with v, falls with d.
 double overshoot_time(double d, double v, const RunLimits& L) {
   return (v + 2 * std::sqrt(std::max(0.0, v * v / 2 - L.A * d))) / L.A;
 }
@@ -65,7 +65,7 @@ RunLimits run_limits(const trajectory::JointLimits& l) {
 
 double to_rest_time_over(double d1, double d2, double va, double vb, const RunLimits& L) {
   const double s1 = std::sqrt(2 * L.A * d1), s2 = std::sqrt(2 * L.A * d2);
-  // Where v ≤ √(2Ad) ≤ √(2A·d2) the time is peak_time, which rises with d and over v is least at √(2Ad) (or V).
+  // Where v ≤ √(2Ad) ≤ √(2A·d2) the time is peak_time: it rises with d, over v it is least at √(2Ad) (or V).
   const double below = va <= s2 ? peak_time(d1, std::clamp(std::min(L.V, s1), va, std::min(vb, s2)), L) : kInf;
   if (vb <= s1) return below;
   // Where v > √(2Ad) ≥ √(2A·d1): at least v/A > √(2A·d1)/A, and the overshoot time at (d2, max(va, 0)).
@@ -94,68 +94,76 @@ MonotoneRuns monotone_runs(const std::vector<std::vector<double>>& waypoints, st
 }
 
 namespace {
-/// A lower bound on the time from rest through the monotone runs `L` (the rest end's first) to the waypoint, arriving
-/// with a velocity in [lo, hi] along the last run (docs/method.md §11.1). Between runs the joint is at zero velocity
-/// somewhere beyond the reversal waypoint; the first run starts at rest. With a jerk limit and a motion at least
-/// `ramp` long, the double integrator reaches the same states `lag` earlier, positions within `shift` (eq. 11.4).
-double approach_time(const std::vector<double>& L, double lo, double hi, const RunLimits& R) {
-  const std::size_t m = L.size();
-  if (m == 0) return (lo > 0 ? lo : (hi < 0 ? -hi : 0.0)) / R.A;
-  const auto runs_before_last = [&](double first) {  // bang-bang from stop to stop, the first run `first` long
-    double t = 0;
-    for (std::size_t i = 0; i + 1 < m; ++i) t += rest_to_rest_time(i == 0 ? first : L[i], R.V, R.A);
-    return t;
-  };
-  const double last = m == 1 ? to_rest_time_over(L[0], L[0], lo, hi, R) : to_stop_time_over(L[m - 1], lo, hi, R);
-  const double plain = runs_before_last(L[0]) + last;
-  if (!(R.lag > 0) || plain < R.ramp) return plain;
-  double lagged = 0;
-  if (m == 1) {
-    if (L[0] <= R.shift) return plain;
-    lagged = to_rest_time_over(L[0] - R.shift, L[0] + R.shift, lo, hi, R);
-  } else {
-    if (L[0] <= R.ramp_reach) return plain;  // the first stop could fall inside the ramp
-    lagged = runs_before_last(L[0] - R.shift) + last;
+/// A lower bound on the time from rest through the monotone runs L_1 … L_m (the rest end's first) to the waypoint,
+/// arriving with a velocity in a cell [lo, hi] along the last run (docs/method.md §11.1). Between runs the joint is
+/// at zero velocity somewhere beyond the reversal waypoint; the first run starts at rest. With a jerk limit and a
+/// motion at least `ramp` long, the double integrator reaches the same states `lag` earlier, positions within
+/// `shift` (eq. 11.4). The runs before the last are summed once; a cell costs one or two bounds of eq. 11.3.
+class Approach {
+ public:
+  Approach(const std::vector<double>& runs, const RunLimits& R) : L_(runs), R_(R) {
+    const std::size_t m = L_.size();
+    for (std::size_t i = 0; i + 1 < m; ++i) {  // bang-bang from stop to stop, the first run from rest
+      before_ += rest_to_rest_time(L_[i], R.V, R.A);
+      before_lagged_ += rest_to_rest_time(i == 0 ? std::max(0.0, L_[0] - R.shift) : L_[i], R.V, R.A);
+    }
+    // the lag needs the first run longer than its offset, and with a stop after it, longer than the ramp's reach
+    lag_ = R.lag > 0 && m > 0 && L_[0] > (m == 1 ? R.shift : R.ramp_reach);
   }
-  return std::max(plain, R.lag + lagged);
-}
+
+  [[nodiscard]] double at(double lo, double hi) const {
+    const std::size_t m = L_.size();
+    if (m == 0) return (lo > 0 ? lo : (hi < 0 ? -hi : 0.0)) / R_.A;
+    const double d = L_[m - 1];
+    const double last = m == 1 ? to_rest_time_over(d, d, lo, hi, R_) : to_stop_time_over(d, lo, hi, R_);
+    const double plain = before_ + last;
+    if (!lag_ || plain < R_.ramp) return plain;
+    const double lagged = m == 1 ? to_rest_time_over(d - R_.shift, d + R_.shift, lo, hi, R_) : before_lagged_ + last;
+    return std::max(plain, R_.lag + lagged);
+  }
+
+ private:
+  std::vector<double> L_;
+  RunLimits R_;
+  double before_ = 0, before_lagged_ = 0;
+  bool lag_ = false;
+};
+
+/// One velocity cell of one joint at the waypoint: E and R bounded below on it.
+struct Cell {
+  double e, r;
+  std::size_t joint;
+};
 
 /// The bound at interior waypoint k: min over the joints' velocities of max_j E_j + max_j R_j, each joint's
-/// velocities in `cells` equal cells of [−V, V] with E and R bounded below on each cell.
+/// velocities in `cells` equal cells of [−V, V]. For the true velocities, with e* the largest E of their cells,
+/// T ≥ e* + max_j (least R of joint j's cells with E ≤ e*); a sweep over all cells by rising E keeps each joint's
+/// least R so far and takes the minimum of E + max_j of them once every joint has a cell.
 double bound_at(const Task& task, const std::vector<RunLimits>& R, std::size_t k, int cells) {
   const auto& W = task.waypoints;
   const std::size_t nj = task.joints(), nc = static_cast<std::size_t>(cells);
-  std::vector<std::vector<std::pair<double, double>>> er(nj);  // per joint: (E, R) per cell, sorted by E
-  double e_low = 0;
+  std::vector<Cell> all;
+  all.reserve(nj * nc);
   for (std::size_t j = 0; j < nj; ++j) {
     const auto before = monotone_runs(W, j, 0, k), after = monotone_runs(W, j, k, W.size() - 1);
-    auto rest_first = after.length;
+    auto rest_first = after.length;  // R by time reversal: from rest at the end backwards to k
     std::reverse(rest_first.begin(), rest_first.end());
-    const int s_in = before.last != 0 ? before.last : 1, s_out = after.first != 0 ? after.first : 1;
+    const Approach E(before.length, R[j]), Rest(rest_first, R[j]);
+    const bool flip_in = before.last < 0, flip_out = after.first < 0;  // velocities along the adjacent run
     for (std::size_t c = 0; c < nc; ++c) {
       const double va = R[j].V * (-1 + 2.0 * static_cast<double>(c) / static_cast<double>(nc));
       const double vb = R[j].V * (-1 + 2.0 * static_cast<double>(c + 1) / static_cast<double>(nc));
-      const double e =
-          s_in > 0 ? approach_time(before.length, va, vb, R[j]) : approach_time(before.length, -vb, -va, R[j]);
-      const double r = s_out > 0 ? approach_time(rest_first, va, vb, R[j]) : approach_time(rest_first, -vb, -va, R[j]);
-      er[j].emplace_back(e, r);
+      all.push_back({flip_in ? E.at(-vb, -va) : E.at(va, vb), flip_out ? Rest.at(-vb, -va) : Rest.at(va, vb), j});
     }
-    std::sort(er[j].begin(), er[j].end());
-    for (std::size_t c = 1; c < nc; ++c) er[j][c].second = std::min(er[j][c].second, er[j][c - 1].second);
-    e_low = std::max(e_low, er[j].front().first);
   }
+  std::sort(all.begin(), all.end(), [](const Cell& a, const Cell& b) { return a.e < b.e; });
+  std::vector<double> least(nj, kInf);
+  std::size_t present = 0;
   double best = kInf;
-  for (const auto& cells_j : er) {
-    for (const auto& cell : cells_j) {
-      const double e = cell.first;
-      if (e < e_low) continue;
-      double g = 0;  // max over the joints of the least R among cells with E ≤ e
-      for (const auto& other : er) {
-        const auto it = std::upper_bound(other.begin(), other.end(), std::make_pair(e, kInf));
-        g = std::max(g, std::prev(it)->second);
-      }
-      best = std::min(best, e + g);
-    }
+  for (const auto& c : all) {
+    if (least[c.joint] == kInf) ++present;
+    least[c.joint] = std::min(least[c.joint], c.r);
+    if (present == nj) best = std::min(best, c.e + *std::max_element(least.begin(), least.end()));
   }
   return best;
 }

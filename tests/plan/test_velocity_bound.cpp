@@ -222,5 +222,5 @@ TEST(VelocityBound, PaperTaskWithinTwoPercentOfTheWindUpCycle) {
   EXPECT_GE(cycle, out.jerk_bound.cycle);
   // fewer velocity cells only weaken it
   const auto limits = plan::effective_limits(t);
-  EXPECT_LE(plan::waypoint_velocity_bound(t, limits, 64), plan::waypoint_velocity_bound(t, limits, 1024) + 1e-12);
+  EXPECT_LE(plan::waypoint_velocity_bound(t, limits, 64), plan::waypoint_velocity_bound(t, limits, 512) + 1e-12);
 }

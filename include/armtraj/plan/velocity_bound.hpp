@@ -52,6 +52,6 @@ double to_stop_time_over(double d, double va, double vb, const RunLimits& L);
 /// The bound of the header over every interior waypoint, for a task at rest at both ends under `limits` (one per
 /// joint) [s]. `cells` velocity cells per joint resolve the minimum over the velocities (each cell bounded below
 /// exactly, so fewer cells only weaken the bound).
-double waypoint_velocity_bound(const Task& task, const std::vector<trajectory::JointLimits>& limits, int cells = 8192);
+double waypoint_velocity_bound(const Task& task, const std::vector<trajectory::JointLimits>& limits, int cells = 512);
 
 }  // namespace armtraj::plan
