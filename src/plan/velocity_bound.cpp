@@ -141,7 +141,7 @@ struct Cell {
 /// least R so far and takes the minimum of E + max_j of them once every joint has a cell.
 double bound_at(const Task& task, const std::vector<RunLimits>& R, std::size_t k, int cells) {
   const auto& W = task.waypoints;
-  const std::size_t nj = task.joints(), nc = static_cast<std::size_t>(cells);
+  const std::size_t nj = task.joints(), nc = static_cast<std::size_t>(std::max(cells, 1));
   std::vector<Cell> all;
   all.reserve(nj * nc);
   for (std::size_t j = 0; j < nj; ++j) {
