@@ -34,10 +34,12 @@ double rest_to_reach_time(double distance, const trajectory::JointLimits& L);
 /// waypoints form one monotone run starts and ends at rest with zero acceleration, so its time is at least the
 /// third-order rest-to-rest time (trajectory/scurve.hpp); other joints keep the bang-bang bound of their runs
 /// (`joint`). In synchronized mode the cycle also accounts for the shared arrival times: at least the earliest
-/// arrival at some waypoint plus the shortest remainder from it, each over the worst joint (docs/method.md §11).
+/// arrival at some waypoint plus the shortest remainder from it, each over the worst joint (docs/method.md §11), and
+/// for the velocities the joints share there (plan/velocity_bound.hpp, §11.1).
 /// For schemes that never wind up (smooth unless wind_up: allow, stop) also the sum over segments of the slowest
-/// joint's bang-bang time with the ends where it must be at rest (segment_floors, docs/method.md §12.5). With a
-/// moving start or end both bounds fall back to each joint's path length over its velocity limit.
+/// joint's bang-bang time with the ends where it must be at rest, plus the jerk lag at the task's ends (segment_floors,
+/// docs/method.md §12.5, §11.1). With a moving start or end both bounds fall back to each joint's path length over
+/// its velocity limit.
 /// No trajectory within those limits (and of that kind) is faster.
 LowerBound jerk_aware_lower_bound(const Task& task);
 
