@@ -15,6 +15,7 @@
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/bound.hpp"
 #include "armtraj/plan/planner.hpp"
+#include "armtraj/plan/velocity_bound.hpp"
 #include "armtraj/robot/dynamics.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/scheme/scheme.hpp"
@@ -125,7 +126,6 @@ static void BM_CertifySynchronized(benchmark::State& st) {
 }
 BENCHMARK(BM_CertifySynchronized)->Unit(benchmark::kMillisecond);
 
-/// Plans task t with the smooth scheme in every iteration; the cycle as a counter.
 /// The paper task with n waypoints × 6 joints drawn uniformly in 80 % of the ranges (seed 5), its limits kept.
 static plan::Task paper_with_waypoints(std::int64_t n) {
   auto t = paper();
@@ -140,6 +140,7 @@ static plan::Task paper_with_waypoints(std::int64_t n) {
   return t;
 }
 
+/// Plans task t with the smooth scheme in every iteration; the cycle as a counter.
 static void run_smooth(benchmark::State& st, const plan::Task& t) {
   const auto s = scheme::find_scheme("smooth")->make(plan::scheme_input(t, {}, plan::effective_limits(t)));
   double cycle = 0;
@@ -184,6 +185,22 @@ static void BM_JerkAwareBound(benchmark::State& st) {
   st.counters["bound_s"] = cycle;
 }
 BENCHMARK(BM_JerkAwareBound)->Arg(4)->Arg(12)->Unit(benchmark::kMillisecond);
+
+/// The waypoint-velocity bound alone on the paper task (wind-up allowed) with N velocity cells per joint: its cost
+/// and, as a counter, its value — fewer cells only weaken it (docs/method.md §11.1).
+static void BM_WaypointVelocityBound(benchmark::State& st) {
+  auto t = paper();
+  t.method = "smooth";
+  t.allow_wind_up = true;
+  const auto limits = plan::effective_limits(t);
+  double bound = 0;
+  for (auto _ : st) {
+    bound = plan::waypoint_velocity_bound(t, limits, static_cast<int>(st.range(0)));
+    benchmark::DoNotOptimize(bound);
+  }
+  st.counters["bound_s"] = bound;
+}
+BENCHMARK(BM_WaypointVelocityBound)->Arg(64)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 /// The core solver: one segment's family (minimal duration and duration intervals) for 256 random state pairs of
 /// the paper task's limits; argument 1 = monotone mode, 0 = free (with the position range).

@@ -120,8 +120,8 @@ LowerBound path_bound(const Task& task, const std::vector<trajectory::JointLimit
   return lb;
 }
 
-/// The bang-bang time over D with `rests` ends (0, 1 or 2) at zero velocity and any acceleration: 2√(D/a) or
-/// D/v + v/a between two, √(2D/a) or D/v + v/(2a) from or to one, D/v otherwise.
+/// The bang-bang time [s] over D [rad or m] with `rests` ends (0, 1 or 2) at zero velocity and any acceleration:
+/// 2√(D/a) or D/v + v/a between two, √(2D/a) or D/v + v/(2a) from or to one, D/v otherwise.
 double bang_bang_floor(double D, int rests, double v, double a) {
   if (rests == 2) return rest_to_rest_time(D, v, a);
   if (rests == 1) return D <= v * v / (2 * a) ? std::sqrt(2 * D / a) : D / v + v / (2 * a);
@@ -141,6 +141,8 @@ double segment_floors(const Task& task, const std::vector<trajectory::JointLimit
     const double si = W[k][j] - W[k - 1][j], so = W[k + 1][j] - W[k][j];
     return si == 0 || so == 0 || (si > 0) != (so > 0);
   };
+  std::vector<RunLimits> R;
+  for (const auto& l : limits) R.push_back(run_limits(l));
   double cycle = 0;
   for (std::size_t k = 0; k + 1 < n; ++k) {
     double T = 0;
@@ -149,9 +151,8 @@ double segment_floors(const Task& task, const std::vector<trajectory::JointLimit
       const double D = std::abs(W[k + 1][j] - W[k][j]), v = limits[j].max_velocity, a = limits[j].max_acceleration;
       const int rests = static_cast<int>(at_rest(j, k)) + static_cast<int>(at_rest(j, k + 1));
       double t = bang_bang_floor(D, rests, v, a);
-      const auto R = run_limits(limits[j]);
-      if (R.lag > 0 && t >= ends * R.ramp && D > ends * R.shift)
-        t = std::max(t, ends * R.lag + bang_bang_floor(D - ends * R.shift, rests, v, a));
+      if (R[j].lag > 0 && t >= ends * R[j].ramp && D > ends * R[j].shift)
+        t = std::max(t, ends * R[j].lag + bang_bang_floor(D - ends * R[j].shift, rests, v, a));
       T = std::max(T, t);
     }
     cycle += T;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "armtraj/plan/bound.hpp"
 
@@ -11,15 +12,21 @@ namespace armtraj::plan {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// The accelerate–(cruise)–decelerate time from velocity v to rest over d, as a formula in (d, v) (eq. 11.3): the
-/// least time where v ≤ √(2Ad); elsewhere a value below it. Rises with d; falls with v below √(2Ad), rises above.
-double peak_time(double d, double v, const RunLimits& L) {
-  const double vp = std::sqrt(std::max(0.0, L.A * d + v * v / 2));
-  if (vp <= L.V) return (2 * vp - v) / L.A;
-  return (L.V - v) / L.A + L.V / L.A + (d - (2 * L.V * L.V - v * v) / (2 * L.A)) / L.V;
+/// The time [s] from v0 over d to v1 that accelerates at A to the peak vp, decelerates at A, and cruises at V in
+/// between where vp > V (eq. 11.2).
+double peak_family_time(double vp, double d, double v0, double v1, double V, double A) {
+  if (vp <= V) return (2 * vp - v0 - v1) / A;
+  return (V - v0) / A + (V - v1) / A + (d - (2 * V * V - v0 * v0 - v1 * v1) / (2 * A)) / V;
 }
 
-/// The overshoot time from v ≥ 0 to rest over d (decelerate past the end, come back) without the cruise at −V,
+/// The accelerate–(cruise)–decelerate time [s] from velocity v to rest over d, as a formula in (d, v) (eq. 11.3):
+/// the least time where v ≤ √(2Ad); elsewhere a value below it. Rises with d; falls with v below √(2Ad), rises
+/// above.
+double peak_time(double d, double v, const RunLimits& L) {
+  return peak_family_time(std::sqrt(std::max(0.0, L.A * d + v * v / 2)), d, v, 0, L.V, L.A);
+}
+
+/// The overshoot time [s] from v ≥ 0 to rest over d (decelerate past the end, come back) without the cruise at −V,
 /// where v² ≥ 2Ad; v/A (the least time to stop at all) elsewhere. Rises with v, falls with d.
 double overshoot_time(double d, double v, const RunLimits& L) {
   return (v + 2 * std::sqrt(std::max(0.0, v * v / 2 - L.A * d))) / L.A;
@@ -42,9 +49,7 @@ double double_integrator_time(double d, double v0, double v1, double V, double A
     } else {
       continue;
     }
-    const double t = vp <= V ? (2 * vp - a0 - a1) / A
-                             : (V - a0) / A + (V - a1) / A + (dd - (2 * V * V - a0 * a0 - a1 * a1) / (2 * A)) / V;
-    best = std::min(best, t);
+    best = std::min(best, peak_family_time(vp, dd, a0, a1, V, A));
   }
   return best;
 }
@@ -101,7 +106,7 @@ namespace {
 /// `shift` (eq. 11.4). The runs before the last are summed once; a cell costs one or two bounds of eq. 11.3.
 class Approach {
  public:
-  Approach(const std::vector<double>& runs, const RunLimits& R) : L_(runs), R_(R) {
+  Approach(std::vector<double> runs, const RunLimits& R) : L_(std::move(runs)), R_(R) {
     const std::size_t m = L_.size();
     for (std::size_t i = 0; i + 1 < m; ++i) {  // bang-bang from stop to stop, the first run from rest
       before_ += rest_to_rest_time(L_[i], R.V, R.A);
@@ -148,7 +153,7 @@ double bound_at(const Task& task, const std::vector<RunLimits>& R, std::size_t k
     const auto before = monotone_runs(W, j, 0, k), after = monotone_runs(W, j, k, W.size() - 1);
     auto rest_first = after.length;  // R by time reversal: from rest at the end backwards to k
     std::reverse(rest_first.begin(), rest_first.end());
-    const Approach E(before.length, R[j]), Rest(rest_first, R[j]);
+    const Approach E(before.length, R[j]), Rest(std::move(rest_first), R[j]);
     const bool flip_in = before.last < 0, flip_out = after.first < 0;  // velocities along the adjacent run
     for (std::size_t c = 0; c < nc; ++c) {
       const double va = R[j].V * (-1 + 2.0 * static_cast<double>(c) / static_cast<double>(nc));

@@ -70,23 +70,9 @@ Motion random_jerk_motion(std::mt19937_64& g, double V, double A, double J, doub
   return m;
 }
 
+/// The paper arm with n random waypoints and limits (test::random_paper_arm_task), planned by the smooth method.
 plan::Task random_task(std::mt19937_64& g, std::size_t n, bool wind_up) {
-  std::uniform_real_distribution<double> u(0, 1);
-  auto t = plan::paper_task();
-  t.baseline_durations.clear();
-  t.certify = false;
-  t.max_duration = 30;
-  t.waypoints.clear();
-  for (std::size_t k = 0; k < n; ++k) {
-    std::vector<double> w;
-    for (const auto& j : t.robot.joints) w.push_back(j.lower + (0.1 + 0.8 * u(g)) * (j.upper - j.lower));
-    t.waypoints.push_back(w);
-  }
-  for (auto& l : t.limits) {
-    l.max_velocity = 0.5 + 1.5 * u(g);
-    l.max_acceleration = 0.5 + 2.5 * u(g);
-  }
-  t.smooth_jerk = 5 + 35 * u(g);
+  auto t = test::random_paper_arm_task(g, n);
   t.method = "smooth";
   t.allow_wind_up = wind_up;
   return t;

@@ -15,29 +15,7 @@
 
 using namespace armtraj;
 
-namespace {
-/// The paper arm with n random waypoints (10–90 % of each range) and random limits, drawn as in the 40-task study
-/// (docs/method.md §9): velocity 0.5–2 rad/s, acceleration 0.5–3 rad/s², jerk 5–40 rad/s³.
-plan::Task random_paper_arm_task(std::mt19937_64& g, std::size_t n) {
-  std::uniform_real_distribution<double> u(0, 1);
-  auto t = plan::paper_task();
-  t.baseline_durations.clear();
-  t.certify = false;
-  t.max_duration = 30;
-  t.waypoints.clear();
-  for (std::size_t k = 0; k < n; ++k) {
-    std::vector<double> w;
-    for (const auto& j : t.robot.joints) w.push_back(j.lower + (0.1 + 0.8 * u(g)) * (j.upper - j.lower));
-    t.waypoints.push_back(w);
-  }
-  for (auto& l : t.limits) {
-    l.max_velocity = 0.5 + 1.5 * u(g);
-    l.max_acceleration = 0.5 + 2.5 * u(g);
-  }
-  t.smooth_jerk = 5 + 35 * u(g);
-  return t;
-}
-}  // namespace
+using test::random_paper_arm_task;
 
 TEST(Stop, PaperTaskStopsAtEveryWaypointInTheSlowestJointsMinimalTime) {
   auto t = plan::paper_task();

@@ -40,13 +40,13 @@ struct MonotoneRuns {
 MonotoneRuns monotone_runs(const std::vector<std::vector<double>>& waypoints, std::size_t j, std::size_t a,
                            std::size_t b);
 
-/// Over every end velocity in [va, vb] and every distance in [d1, d2] (0 < d1 ≤ d2): a lower bound on the least
-/// time from velocity v to rest over exactly that distance (eq. 11.3; by time reversal also from rest to velocity
+/// Over every end velocity in [va, vb] and every distance in [d1, d2] (0 < d1 ≤ d2): a lower bound [s] on the
+/// least time from velocity v to rest over exactly that distance (eq. 11.3; by time reversal also from rest to velocity
 /// v). Uses that the time falls with v and rises with the distance below v = √(2Ad) and the reverse above.
 double to_rest_time_over(double d1, double d2, double va, double vb, const RunLimits& L);
 
-/// Over every velocity in [va, vb]: the least time from v to zero velocity at least d ≥ 0 further on (or from zero
-/// velocity to v over at least d), which is unimodal in v with its minimum at min(V, √(2Ad)).
+/// Over every velocity in [va, vb]: the least time [s] from v to zero velocity at least d ≥ 0 further on (or from
+/// zero velocity to v over at least d), which is unimodal in v with its minimum at min(V, √(2Ad)).
 double to_stop_time_over(double d, double va, double vb, const RunLimits& L);
 
 /// The bound of the header over every interior waypoint, for a task at rest at both ends under `limits` (one per
