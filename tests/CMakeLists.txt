@@ -35,7 +35,8 @@ armtraj_test(test_cell cell/test_clearance.cpp)
 armtraj_test(test_experiment experiment/test_experiment.cpp)
 armtraj_test(test_scheme scheme/test_bspline.cpp scheme/test_registry.cpp scheme/test_stop.cpp scheme/test_smooth.cpp
              scheme/test_topp.cpp)
-armtraj_test(test_io io/test_parsers.cpp io/test_urdf_file.cpp io/test_writers.cpp io/test_viewer.cpp)
+armtraj_test(test_io io/test_parsers.cpp io/test_urdf_file.cpp io/test_writers.cpp io/test_viewer.cpp
+             io/test_output_folder.cpp)
 target_link_libraries(test_io PRIVATE urdfdom::urdfdom_model)  # the KDL oracle reads the URDF itself
 
 # The C++ example plans the paper task with every scheme (the cycles it prints are checked by their form).

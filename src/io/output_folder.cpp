@@ -155,6 +155,8 @@ void remove_stale_staging(const fs::path& dir) {
   }
 }
 
+/// The files a marker says armtraj owns: its `files` (the last run's, all present) and, after a run that died while
+/// moving its files into place, its `pending` ones (each present or not).
 std::vector<std::string> read_marker(const fs::path& marker, const std::string& origin) {
   std::ifstream f(marker);
   std::stringstream ss;
@@ -162,11 +164,15 @@ std::vector<std::string> read_marker(const fs::path& marker, const std::string& 
   try {
     const auto j = nlohmann::json::parse(ss.str());
     std::vector<std::string> files;
-    for (const auto& x : j.at("files")) {
-      const auto s = x.get<std::string>();
-      if (s.empty() || s.find('/') != std::string::npos || s == "." || s == "..") throw std::invalid_argument(s);
-      files.push_back(s);
-    }
+    const auto take = [&files](const nlohmann::json& list) {
+      for (const auto& x : list) {
+        const auto s = x.get<std::string>();
+        if (s.empty() || s.find('/') != std::string::npos || s == "." || s == "..") throw std::invalid_argument(s);
+        if (std::find(files.begin(), files.end(), s) == files.end()) files.push_back(s);
+      }
+    };
+    take(j.at("files"));
+    if (j.contains("pending")) take(j.at("pending"));
     return files;
   } catch (const std::exception&) {
     throw InputError(fmt::format("{}: its marker {} is not armtraj's (unreadable file list); choose another folder",
@@ -378,9 +384,10 @@ void OutputFolder::discard(const std::string& name) {
   files_.erase(std::remove(files_.begin(), files_.end(), name), files_.end());
 }
 
-void OutputFolder::write_marker(const std::vector<std::string>& files) {
+void OutputFolder::write_marker(const std::vector<std::string>& files, const std::vector<std::string>& pending) {
   nlohmann::json j = {
       {"program", "armtraj"}, {"note", "files written by armtraj's last run into this folder"}, {"files", files}};
+  if (!pending.empty()) j["pending"] = pending;  // a run is moving these in or out: each may be present or not
   const fs::path tmp = staging_ / (std::string(kMarker) + ".new");
   std::error_code ec;
   fs::remove(tmp, ec);
@@ -390,36 +397,56 @@ void OutputFolder::write_marker(const std::vector<std::string>& files) {
   fsync_dir(dest_);
 }
 
+namespace {
+bool contains(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+}  // namespace
+
 void OutputFolder::commit() {
   (void)staging();
   const FolderLock folder_lock(dest_);  // one run at a time reads the marker and moves its files in
   std::error_code ec;
   previous_ = fs::exists(dest_ / kMarker, ec) ? read_marker(dest_ / kMarker, origin_) : std::vector<std::string>{};
   for (const auto& f : files_)  // a file that appeared meanwhile and is not armtraj's (previous_ is current here)
-    if (fs::exists(fs::symlink_status(dest_ / f, ec)) &&
-        std::find(previous_.begin(), previous_.end(), f) == previous_.end())
+    if (fs::exists(fs::symlink_status(dest_ / f, ec)) && !contains(previous_, f))
       throw InputError(
           fmt::format("{}: {} exists and was not written by armtraj; move it away or choose another folder", origin_,
                       (dest_ / f).string()));
   std::lock_guard<std::mutex> lock(registry_mutex());  // the signal cleanup waits until the files are in place
   fsync_dir(staging_);
-  std::vector<std::string> all = previous_;  // while moving, the marker covers both runs' files
-  for (const auto& f : files_)
-    if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(f);
-  write_marker(all);
-  for (const auto& f : files_)
-    if (::rename((staging_ / f).c_str(), (dest_ / f).c_str()) != 0)
-      throw OutputError(fmt::format("cannot move {} into place: {}", (dest_ / f).string(), errno_text(errno)));
-  if (!keep_others_)
-    for (const auto& f : previous_) {
-      if (std::find(files_.begin(), files_.end(), f) != files_.end()) continue;
-      if (fs::is_regular_file(fs::symlink_status(dest_ / f, ec))) fs::remove(dest_ / f, ec);
-    }
-  if (!keep_others_) write_marker(files_);
+  move_in();
   remove_staging(staging_);
   fsync_dir(dest_);
   committed_ = true;
   live_folders().erase(this);
+}
+
+/// Whatever instant the run dies at (SIGKILL, power loss), the marker's `files` are present and every entry of
+/// armtraj's is in its `files` or `pending`: files present before and after (replaced by an atomic rename) stay in
+/// `files`; those that appear or go are `pending` while they move.
+void OutputFolder::move_in() {
+  std::error_code ec;
+  std::vector<std::string> stable, pending, last;  // last: the marker's files once all have moved
+  for (const auto& f : previous_) {
+    const bool present = fs::is_regular_file(fs::symlink_status(dest_ / f, ec));
+    if (present && (keep_others_ || contains(files_, f))) stable.push_back(f);
+    if (keep_others_ && (present || contains(files_, f))) last.push_back(f);  // in the previous run's order
+  }
+  for (const auto& f : files_)
+    if (!contains(last, f)) last.push_back(f);
+  for (const auto& f : previous_)
+    if (!contains(stable, f)) pending.push_back(f);
+  for (const auto& f : files_)
+    if (!contains(stable, f) && !contains(pending, f)) pending.push_back(f);
+  if (!pending.empty()) write_marker(stable, pending);
+  for (const auto& f : files_)
+    if (::rename((staging_ / f).c_str(), (dest_ / f).c_str()) != 0)
+      throw OutputError(fmt::format("cannot move {} into place: {}", (dest_ / f).string(), errno_text(errno)));
+  if (!keep_others_)
+    for (const auto& f : previous_)
+      if (!contains(files_, f) && fs::is_regular_file(fs::symlink_status(dest_ / f, ec))) fs::remove(dest_ / f, ec);
+  write_marker(last, {});
 }
 
 void install_signal_cleanup() {

@@ -3,7 +3,7 @@
 #  - SIGNALS times: start `armtraj plan` (random --outputs, into the existing folder res or the new folder
 #    new/a/b), send SIGTERM, SIGINT, SIGHUP or (one in eight) SIGKILL after a random delay. Every run must exit
 #    within 5 s of the signal (else: a hang). Then res must hold the user's file, a marker whose every file exists,
-#    no file outside the marker, no staging folder of the stopped run (after TERM/INT/HUP), and only tagged staging
+#    no file outside the marker (its files or, after a kill while files moved, its pending ones), no staging folder of the stopped run (after TERM/INT/HUP), and only tagged staging
 #    folders of SIGKILLed runs, which the next complete run removes; new/ must not exist unless the run completed.
 #  - RACES rounds: three runs with different --outputs (ros, csv, json) into res at once; each exits 0 or 2, the
 #    folder stays consistent, and a run after the round succeeds.
@@ -21,11 +21,12 @@ check() {  # $1: the pid whose staging folder must be gone ("" when none)
   [ "$(cat res/mine.txt)" = "the user's own file" ] || { echo "user file lost"; return 1; }
   /usr/bin/python3 - "$1" <<'PY' || return 1
 import json, os, sys
-files = json.load(open("res/.armtraj-results"))["files"]
+marker = json.load(open("res/.armtraj-results"))
+files, pending = marker["files"], marker.get("pending", [])
 for f in files:
     assert os.path.isfile(os.path.join("res", f)), f"listed but missing: {f}"
 for f in os.listdir("res"):
-    if f in ("mine.txt", ".armtraj-results") or f in files: continue
+    if f in ("mine.txt", ".armtraj-results") or f in files or f in pending: continue
     if f.startswith(".armtraj-staging-"):
         pid = f.split("-")[2]
         if pid == sys.argv[1]: raise SystemExit(f"the stopped run left its staging folder: {f}")

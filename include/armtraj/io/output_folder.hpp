@@ -12,7 +12,9 @@
 ///  - staging folders of runs that died (their process is gone) are removed; SIGINT/SIGTERM/SIGHUP
 ///    remove the staging folder of a live run and the folders it created (install_signal_cleanup());
 ///  - concurrent runs (processes) into one folder commit one after the other under an flock(2) on the
-///    folder: each re-reads the marker, so the folder holds the last run's files and its marker lists them.
+///    folder: each re-reads the marker, so the folder holds the last run's files and its marker lists them;
+///  - a run that dies while moving its files in leaves the marker's `files` present and its other files listed as
+///    `pending` (present or not), which the next run replaces or removes.
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -58,7 +60,9 @@ class OutputFolder {
   /// Whether the marker lists `name` (re-read when a concurrent run may have committed since).
   bool listed(const std::string& name);
   void check_name(const std::string& name);
-  void write_marker(const std::vector<std::string>& files);
+  /// Replaces the marker (atomically): `files` present, `pending` being moved in or out.
+  void write_marker(const std::vector<std::string>& files, const std::vector<std::string>& pending);
+  void move_in();
   std::filesystem::path dest_, staging_;
   std::string origin_;
   std::vector<std::string> previous_, files_;
