@@ -1,6 +1,7 @@
 // armtraj_bench — Google Benchmark programs for the hot paths and the issue targets.
 // Run: make bench   (or build/release/bench/armtraj_bench --benchmark_repetitions=5)
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -153,14 +154,20 @@ static void run_smooth(benchmark::State& st, const plan::Task& t) {
 }
 
 /// The smooth scheme on the paper task (jerk ≤ 20 rad/s³): the issue target for planning time. Argument 1: wind-up
-/// allowed (task key wind_up: allow).
+/// allowed (task key wind_up: allow); 2: wind-up allowed with every joint's range ±2π rad (as a UR arm's), out of
+/// every free family's reach (docs/method.md §19.4).
 static void BM_SmoothPaperTask(benchmark::State& st) {
   auto t = paper();
   t.method = "smooth";
-  t.allow_wind_up = st.range(0) == 1;
+  t.allow_wind_up = st.range(0) >= 1;
+  if (st.range(0) == 2)
+    for (std::size_t j = 0; j < t.limits.size(); ++j) {
+      t.limits[j].lower = t.robot.joints[j].lower = -2 * std::numbers::pi;
+      t.limits[j].upper = t.robot.joints[j].upper = 2 * std::numbers::pi;
+    }
   run_smooth(st, t);
 }
-BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 /// The smooth scheme on N waypoints × 6 joints of the paper arm (waypoints uniform in 80 % of the ranges, seed 5,
 /// the paper task's limits): cost growth in N.
@@ -203,7 +210,8 @@ static void BM_WaypointVelocityBound(benchmark::State& st) {
 BENCHMARK(BM_WaypointVelocityBound)->Arg(64)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 /// The core solver: one segment's family (minimal duration and duration intervals) for 256 random state pairs of
-/// the paper task's limits; argument 1 = monotone mode, 0 = free (with the position range).
+/// the paper task's limits; argument 1 = monotone mode, 0 = free with the position range ±3 rad (within the members'
+/// reach, 3.15 rad), 2 = free with ±10 rad (out of reach: evaluated as without a range, docs/method.md §19.4).
 static void BM_JerkSegment(benchmark::State& st) {
   std::mt19937_64 g(11);
   std::uniform_real_distribution<double> u(0, 1);
@@ -212,8 +220,8 @@ static void BM_JerkSegment(benchmark::State& st) {
   L.max_velocity = 1.5;
   L.max_acceleration = 2;
   L.max_jerk = 20;
-  L.lower = -3;
-  L.upper = 3;
+  L.lower = st.range(0) == 2 ? -10 : -3;
+  L.upper = st.range(0) == 2 ? 10 : 3;
   std::vector<std::array<trajectory::KinState, 2>> cases;
   for (int i = 0; i < 256; ++i) {
     const double D = 2 * u(g) - 1, s = D < 0 ? -1 : 1;
@@ -225,7 +233,7 @@ static void BM_JerkSegment(benchmark::State& st) {
       benchmark::DoNotOptimize(trajectory::JerkSegment(c[0], c[1], L, monotone).min_duration());
   st.SetItemsProcessed(st.iterations() * 256);
 }
-BENCHMARK(BM_JerkSegment)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_JerkSegment)->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 /// Every registered scheme: the planner end to end on the paper task (synchronized; no baseline, no
 /// certificate, GKSO 50 × 50 where the scheme is searched by optimizers). Registered from the scheme registry.

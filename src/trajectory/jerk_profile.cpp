@@ -324,6 +324,11 @@ JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLi
   inv_a_ = 1 / A_;
   inv_j_ = 1 / J_;
   ranged_ = std::isfinite(lower_) || std::isfinite(upper_);
+  // A range out of every valid member's reach (member_reach()) cannot bind: the family is the range-free one (its
+  // sparser grid and refinement, docs/method.md §19.4).
+  const double reach = member_reach(lim);
+  if (ranged_ && !monotone_ && std::min(from.p, to.p) - reach >= lower_ && std::max(from.p, to.p) + reach <= upper_)
+    ranged_ = false;
   // Monotone mode: a boundary velocity against the direction leaves every member's velocity band (each member
   // starts at v0 and ends at v1, up to the integration's rounding), so no member is evaluated.
   if (monotone_ && (v0_ < -1e-12 * V_ || v1_ < -2e-12 * V_)) {
@@ -432,6 +437,11 @@ void JerkSegment::shape(const Profile& p, Member& m) const {
     const double ptol = 1e-12 * std::max(1.0, std::abs(lower_) + std::abs(upper_));
     m.shape_ok = qlo >= lower_ - ptol && qhi <= upper_ + ptol;
   }
+}
+
+double member_reach(const JointLimits& limits) {
+  const double V = limits.max_velocity, A = limits.max_acceleration, J = limits.max_jerk;
+  return V * (2 * V / A + (std::isfinite(J) ? 6 * A / J : 0.0)) * (1 + 1e-9);
 }
 
 /// True when no member of no-cruise time `t` [s] can leave the position range: each position lies within V·t of the

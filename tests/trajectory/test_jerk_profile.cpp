@@ -2,6 +2,7 @@
 // against the closed form of trajectory/scurve.hpp (an independent derivation), and the duration intervals against
 // members built by hand (a cruise at the velocity limit, the second-order trapezoid and triangle).
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <random>
 
@@ -302,4 +303,61 @@ TEST(JerkSegment, NoCruiseSlopeAgreesWithFiniteDifferences) {
     ++checked;
   }
   EXPECT_GT(checked, test::cases(20000) / 2);
+}
+
+namespace {
+/// The farthest [rad] the profile's positions, sampled densely from its cubic pieces, get below min(p0, p1) or above
+/// max(p0, p1).
+double excursion(const trajectory::Profile& p, double p0, double p1) {
+  std::vector<trajectory::Segment> pieces;
+  p.append_segments(pieces);
+  double q = p0, lo = std::min(p0, p1), hi = std::max(p0, p1), far = 0;
+  for (const auto& piece : pieces) {
+    for (int k = 0; k <= 64; ++k) {
+      const double x = q + piece.position(piece.duration * k / 64) - piece.position(0);
+      far = std::max({far, lo - x, x - hi});
+    }
+    q += piece.position(piece.duration) - piece.position(0);
+  }
+  return far;
+}
+}  // namespace
+
+// member_reach: every member of a free family, built and sampled densely, stays within V·(2V/A + 6A/J) of its ends
+// (the fastest and random durations of every interval, up to 10 times the minimum); and a family whose range leaves
+// exactly that room is the range-free family (same minimal duration and intervals), its members inside the range.
+TEST(JerkSegment, MembersStayWithinTheirReachOfTheEnds) {
+  std::mt19937_64 g(53);
+  std::uniform_real_distribution<double> u(0, 1);
+  int built = 0;
+  double worst = 0;  // the largest excursion as a fraction of the reach
+  for (int i = 0; i < test::cases(4000); ++i) {
+    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g), D = 6 * u(g) - 3;
+    const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
+    const auto from = test::random_state(g, 0, V, A, J, false, 1), to = test::random_state(g, D, V, A, J, false, 1);
+    const double reach = trajectory::member_reach(test::limits(V, A, J));
+    const trajectory::JerkSegment unranged(from, to, test::limits(V, A, J), false);
+    const trajectory::JerkSegment room(
+        from, to, test::limits(V, A, J, std::min(0.0, D) - reach, std::max(0.0, D) + reach), false);
+    ASSERT_EQ(unranged.status(), room.status()) << i;
+    if (unranged.status() != trajectory::ProfileStatus::Ok) continue;
+    ASSERT_EQ(unranged.min_duration(), room.min_duration()) << i;
+    ASSERT_EQ(unranged.intervals(), room.intervals()) << i;
+    for (std::size_t k = 0; k < unranged.intervals(); ++k) ASSERT_EQ(unranged.interval(k), room.interval(k)) << i;
+    for (int trial = 0; trial < 6; ++trial) {
+      const auto iv = unranged.interval(static_cast<std::size_t>(u(g) * static_cast<double>(unranged.intervals())));
+      const double hi = std::min(iv[1], 10 * unranged.min_duration());
+      const double T = trial == 0 ? unranged.min_duration() : iv[0] + (std::max(iv[0], hi) - iv[0]) * u(g);
+      auto st = trajectory::ProfileStatus::Ok;
+      const auto p = room.with_duration(T, &st);
+      if (st != trajectory::ProfileStatus::Ok) continue;
+      const double far = excursion(p, from.p, to.p);
+      EXPECT_LE(far, reach) << "case " << i << " T " << T;
+      worst = std::max(worst, far / reach);
+      ++built;
+    }
+  }
+  EXPECT_GT(built, test::cases(4000));
+  RecordProperty("worst_excursion_over_reach", std::to_string(worst));
+  std::cout << "members built " << built << ", largest excursion " << worst << " of the reach\n";
 }
