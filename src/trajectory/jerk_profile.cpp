@@ -326,9 +326,10 @@ JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLi
   ranged_ = std::isfinite(lower_) || std::isfinite(upper_);
   // A range out of every valid member's reach (member_reach()) cannot bind: the family is the range-free one (its
   // sparser grid and refinement, docs/method.md §19.4).
-  const double reach = member_reach(lim);
-  if (ranged_ && !monotone_ && std::min(from.p, to.p) - reach >= lower_ && std::max(from.p, to.p) + reach <= upper_)
-    ranged_ = false;
+  if (ranged_ && !monotone_) {
+    const double reach = member_reach(lim);
+    ranged_ = std::min(from.p, to.p) - reach < lower_ || std::max(from.p, to.p) + reach > upper_;
+  }
   // Monotone mode: a boundary velocity against the direction leaves every member's velocity band (each member
   // starts at v0 and ends at v1, up to the integration's rounding), so no member is evaluated.
   if (monotone_ && (v0_ < -1e-12 * V_ || v1_ < -2e-12 * V_)) {
@@ -427,7 +428,7 @@ void JerkSegment::shape(const Profile& p, Member& m) const {
   const double tol = 1e-12 * V_;
   m.shape_ok = hi <= V_ + tol && lo >= -V_ - tol && (!monotone_ || lo >= -tol);
   // A profile whose velocity keeps the sign of D moves monotonically between the two (in-range) end positions.
-  if (m.shape_ok && !monotone_ && lo < -tol && (std::isfinite(lower_) || std::isfinite(upper_))) {
+  if (m.shape_ok && !monotone_ && lo < -tol && ranged_) {
     // The departure runs from the start; the arrival ends at the target whatever the cruise, so its positions are
     // those of the no-cruise profile shifted by the distance the cruise covers, (D − d) in mirrored coordinates.
     double qlo = kInf, qhi = -kInf;
