@@ -20,6 +20,7 @@
 #include "armtraj/robot/dynamics.hpp"
 #include "armtraj/robot/inverse_kinematics.hpp"
 #include "armtraj/scheme/scheme.hpp"
+#include "armtraj/scheme/smooth.hpp"
 #include "armtraj/scheme/topp.hpp"
 #include "armtraj/trajectory/jerk_profile.hpp"
 #include "armtraj/trajectory/polynomial.hpp"
@@ -168,6 +169,25 @@ static void BM_SmoothPaperTask(benchmark::State& st) {
   run_smooth(st, t);
 }
 BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+/// The smooth scheme on the paper task with wind-up allowed and N slots of the search's segment cache (0: every family
+/// built anew; the default is 1024, docs/method.md §12.4): the same cycle at every N, the time the reuse saves.
+static void BM_SmoothSegmentCache(benchmark::State& st) {
+  auto t = paper();
+  t.method = "smooth";
+  t.allow_wind_up = true;
+  scheme::SmoothOptions options;
+  options.segment_cache = static_cast<std::size_t>(st.range(0));
+  const scheme::Smooth s(plan::scheme_input(t, {}, plan::effective_limits(t)), options);
+  double cycle = 0;
+  for (auto _ : st) {
+    const auto r = s.solve({t.settings, t.certify_tolerance});
+    cycle = r.trajectory.duration();
+    benchmark::DoNotOptimize(r);
+  }
+  st.counters["cycle_s"] = cycle;
+}
+BENCHMARK(BM_SmoothSegmentCache)->Arg(0)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
 
 /// The smooth scheme on N waypoints × 6 joints of the paper arm (waypoints uniform in 80 % of the ranges, seed 5,
 /// the paper task's limits): cost growth in N.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -129,19 +130,23 @@ TEST(Smooth, RandomTasksOfBothDistributionsAreSound) {
     }
 }
 
+namespace {
+/// Bit for bit the same result: durations, evaluations and every cubic piece's coefficients.
+bool same(const scheme::Solved& a, const scheme::Solved& b) {
+  if (a.durations != b.durations || a.evaluations != b.evaluations) return false;
+  for (std::size_t j = 0; j < a.trajectory.joints(); ++j) {
+    const auto &sa = a.trajectory.joint(j).segments, &sb = b.trajectory.joint(j).segments;
+    if (sa.size() != sb.size()) return false;
+    for (std::size_t i = 0; i < sa.size(); ++i)
+      if (sa[i].c != sb[i].c || sa[i].duration != sb[i].duration) return false;
+  }
+  return true;
+}
+}  // namespace
+
 // Same input, same bytes: without wind-up the method draws nothing (the seed changes nothing); with wind-up allowed
 // it scatters seeded starting states, so the same seed gives the same bytes and the seed is what decides.
 TEST(Smooth, SameInputSameBytes) {
-  const auto same = [](const scheme::Solved& a, const scheme::Solved& b) {
-    if (a.durations != b.durations || a.evaluations != b.evaluations) return false;
-    for (std::size_t j = 0; j < a.trajectory.joints(); ++j) {
-      const auto &sa = a.trajectory.joint(j).segments, &sb = b.trajectory.joint(j).segments;
-      if (sa.size() != sb.size()) return false;
-      for (std::size_t i = 0; i < sa.size(); ++i)
-        if (sa[i].c != sb[i].c || sa[i].duration != sb[i].duration) return false;
-    }
-    return true;
-  };
   auto t = plan::random_smooth_task(77, plan::StudyDistribution::Paper);
   const auto a = solve(t);
   t.settings.seed = 12345;
@@ -156,6 +161,39 @@ TEST(Smooth, SameInputSameBytes) {
     differs += !same(w, solve(t));
   }
   EXPECT_GT(differs, 0) << "the wind-up search never depends on its seed: the seeded path did not run";
+}
+
+// The search's segment cache reuses families (docs/method.md §12.4): with none, the default 1024 slots and 5 slots
+// (a family evicted at almost every step) every result is the same bytes — on random tasks of both distributions,
+// with and without wind-up, with fly-by zones (the same states in three modes: exact, zone, free) and moving ends.
+TEST(Smooth, TheSegmentCacheChangesNoResult) {
+  std::mt19937_64 g(2026);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int c = 0; c < test::cases(16); ++c) {
+    auto t = plan::random_smooth_task(900 + static_cast<std::uint64_t>(c),
+                                      c % 2 ? plan::StudyDistribution::Paper : plan::StudyDistribution::Wide);
+    t.allow_wind_up = c % 4 < 2;  // case 0 (the one case under the sanitizer) with wind-up and zones
+    const auto L = plan::effective_limits(t);
+    if (c % 8 == 5)  // moving ends: joints leave the start at a fifth of their velocity limit
+      for (std::size_t j = 0; j < t.joints(); ++j) {
+        const double s = t.waypoints[1][j] > t.waypoints[0][j] ? 1.0 : -1.0;
+        t.start_state.push_back({0.2 * s * L[j].max_velocity, 0.0});
+        t.end_state.push_back({0.0, 0.0});
+      }
+    scheme::Input in = plan::scheme_input(t, {}, L);
+    if (c % 3 != 1) {
+      in.zones.assign(in.points(), 0.0);
+      for (std::size_t k = 1; k + 1 < in.points(); ++k) in.zones[k] = 0.02 + 0.1 * u(g);
+    }
+    std::vector<scheme::Solved> r;
+    for (const std::size_t slots : {std::size_t{0}, std::size_t{1024}, std::size_t{5}}) {
+      scheme::SmoothOptions o;
+      o.segment_cache = slots;
+      r.push_back(scheme::Smooth(in, o).solve({t.settings, t.certify_tolerance}));
+    }
+    EXPECT_TRUE(same(r[0], r[1])) << "case " << c << ": 1024 slots change the result";
+    EXPECT_TRUE(same(r[0], r[2])) << "case " << c << ": 5 slots change the result";
+  }
 }
 
 TEST(Smooth, MovingStartAndEndStatesAreKept) {

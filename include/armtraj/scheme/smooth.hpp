@@ -25,6 +25,11 @@ struct SmoothOptions {
   int starts = 16;                       ///< wind-up allowed: further searches from random states (seeded)
   int coarse_levels = 8;                 ///< step sizes of those searches before the best is refined
   std::size_t max_evaluations = 400000;  ///< trial moves per search run (each re-solves ≤ 2 segments of one joint)
+  /// Wind-up allowed: segment families kept for reuse by the search (0: none). A family is a pure function of its
+  /// joint, segment, two states and mode (docs/method.md §12.4), so reuse changes no result, only the time: the
+  /// search tries most states again within a few hundred families (sweeps repeat the moves of joints whose
+  /// neighbours did not move). Without wind-up none are kept (they repeat too rarely to pay for the slots).
+  std::size_t segment_cache = 1024;
 };
 
 class Smooth final : public Scheme {

@@ -1,9 +1,13 @@
 #include "armtraj/scheme/smooth.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -77,6 +81,48 @@ JerkSegment family(const KinState& a, const KinState& b, const trajectory::Joint
   return s;
 }
 
+/// The segment families the search built last, for reuse (SmoothOptions::segment_cache, docs/method.md §12.4): a
+/// family is a pure function of its joint, its segment, its two states and the mode (free, a zone's reversal), so
+/// a hit returns bit for bit what building it again would. Direct-mapped: a family replaces the one in its slot.
+/// Shared by every search of one solve (the scattered starts revisit each other's states); allocated once.
+class SegmentCache {
+ public:
+  explicit SegmentCache(std::size_t slots) : slots_(slots) {}
+
+  /// The family of `key`, built by `build` unless kept.
+  template <class Build>
+  const JerkSegment& get(const std::array<double, 8>& key, const Build& build) {
+    if (slots_.empty()) {
+      scratch_.emplace(build());
+      return *scratch_;
+    }
+    Slot& s = slots_[slot_of(key)];
+    if (!s.family || s.key != key) {
+      s.family.emplace(build());
+      s.key = key;
+    }
+    return *s.family;
+  }
+
+ private:
+  struct Slot {
+    std::array<double, 8> key{};
+    std::optional<JerkSegment> family;
+  };
+  [[nodiscard]] std::size_t slot_of(const std::array<double, 8>& key) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (const double x : key) {
+      std::uint64_t b = 0;
+      std::memcpy(&b, &x, sizeof b);
+      h = (h ^ b) * 0x100000001b3ULL;
+      h ^= h >> 29;
+    }
+    return static_cast<std::size_t>(h % slots_.size());
+  }
+  std::vector<Slot> slots_;
+  std::optional<JerkSegment> scratch_;
+};
+
 /// The smallest duration ≥ max(from, the slowest joint's minimum) that every joint's family admits (+∞ if none).
 double synchronized(const std::vector<const JerkSegment*>& segs, double from = 0) {
   return trajectory::common_duration(
@@ -127,7 +173,8 @@ Solved strictly_within(const Solved& s, const std::vector<trajectory::JointLimit
 
 class Search {
  public:
-  Search(const Input& in, const SmoothOptions& opt) : in_(&in), opt_(&opt), n_(in.points()), nj_(in.joints()) {
+  Search(const Input& in, const SmoothOptions& opt, SegmentCache& cache)
+      : in_(&in), opt_(&opt), cache_(&cache), n_(in.points()), nj_(in.joints()) {
     plans_.resize(nj_);
     coords_.assign(nj_ * n_ * 3, 0.0);
     for (std::size_t j = 0; j < nj_; ++j) setup(j);
@@ -288,7 +335,16 @@ class Search {
     for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments.push_back(segment(j, k, jp.states[k], jp.states[k + 1]));
   }
 
-  [[nodiscard]] JerkSegment segment(std::size_t j, std::size_t k, const KinState& a, const KinState& b) const {
+  /// The family of joint j's segment k from state a to b (from the cache when built before in the same mode). The
+  /// reference holds until the next call: a family kept beyond it is copied.
+  [[nodiscard]] const JerkSegment& segment(std::size_t j, std::size_t k, const KinState& a, const KinState& b) const {
+    const auto& jp = plans_[j];
+    const double mode = free_ ? 1.0 : (jp.zone_turn[k] ? 2.0 : 0.0) + (jp.zone_turn[k + 1] ? 4.0 : 0.0);
+    const std::array<double, 8> key{static_cast<double>(j * n_ + k), mode, a.p, a.v, a.a, b.p, b.v, b.a};
+    return cache_->get(key, [&] { return build_segment(j, k, a, b); });
+  }
+
+  [[nodiscard]] JerkSegment build_segment(std::size_t j, std::size_t k, const KinState& a, const KinState& b) const {
     const bool free_ends = (k == 0 && !in_->start.empty()) || (k + 2 == n_ && !in_->end.empty());
     const auto& jp = plans_[j];
     if (free_ || !(jp.zone_turn[k] || jp.zone_turn[k + 1])) return family(a, b, jp.lim, free_ends, !free_);
@@ -337,15 +393,22 @@ class Search {
     const double p = jp.q[k] + np * in_->zone(k);
     const KinState s = state_of(jp, k, p, nv, na);
     const double now = T_[k - 1] + T_[k];
-    const JerkSegment before = segment(j, k - 1, jp.states[k - 1], s);
-    if (before.status() != trajectory::ProfileStatus::Ok) return 0;
-    const double t0 = duration_of(k - 1, j, &before);
-    // segment k lasts at least the other joints' minimal durations: no gain possible → no need to solve it
-    double others = 0;
+    // Each segment lasts at least the other joints' minimal durations (a synchronized duration is at least every
+    // joint's): when those leave no gain, no state of joint j can — rejected before a family is built. Where another
+    // joint holds both segments (most joints, most trials) this saves both families; the rejection is the one the
+    // checks below would reach (t0 ≥ others0, t1 ≥ others1, and the subtractions round monotonically).
+    double others0 = 0, others1 = 0;
     for (std::size_t i = 0; i < nj_; ++i)
-      if (i != j) others = std::max(others, plans_[i].segments[k].min_duration());
-    if (!(now - t0 - others > 1e-13 * now)) return 0;
-    const JerkSegment after = segment(j, k, s, jp.states[k + 1]);
+      if (i != j) {
+        others0 = std::max(others0, plans_[i].segments[k - 1].min_duration());
+        others1 = std::max(others1, plans_[i].segments[k].min_duration());
+      }
+    if (!(now - others0 - others1 > 1e-13 * now)) return 0;
+    const JerkSegment& before = segment(j, k - 1, jp.states[k - 1], s);
+    if (before.status() != trajectory::ProfileStatus::Ok) return 0;
+    const double t0 = duration_of(k - 1, j, &before);   // `before` is not used after the next segment()
+    if (!(now - t0 - others1 > 1e-13 * now)) return 0;  // segment k cannot make up for it: not solved
+    const JerkSegment& after = segment(j, k, s, jp.states[k + 1]);
     if (after.status() != trajectory::ProfileStatus::Ok) return 0;
     const double t1 = duration_of(k, j, &after);
     if (!std::isfinite(t0 + t1)) return 0;
@@ -353,9 +416,9 @@ class Search {
     x[0] = nv;
     x[1] = na;
     x[2] = np;
-    jp.states[k] = s;
-    jp.segments[k - 1] = before;
     jp.segments[k] = after;
+    jp.segments[k - 1] = segment(j, k - 1, jp.states[k - 1], s);  // the same family again (kept or rebuilt)
+    jp.states[k] = s;
     T_[k - 1] = t0;
     T_[k] = t1;
     return 1;
@@ -377,7 +440,8 @@ class Search {
         na = std::clamp(x[1] + da, jp.pass[k] == Pass::Turn ? 0.0 : -1.0, 1.0);
       if (nv == x[0] && na == x[1]) continue;
       const KinState st = state_of(jp, k, jp.states[k].p, nv, na);
-      GroupMove g{j, nv, na, st, segment(j, k - 1, jp.states[k - 1], st), segment(j, k, st, jp.states[k + 1])};
+      GroupMove g{j, nv, na, st, segment(j, k - 1, jp.states[k - 1], st), jp.segments[k]};
+      g.after = segment(j, k, st, jp.states[k + 1]);
       if (g.before.status() != trajectory::ProfileStatus::Ok || g.after.status() != trajectory::ProfileStatus::Ok)
         return 0;
       group_.push_back(g);
@@ -424,6 +488,7 @@ class Search {
 
   const Input* in_;
   const SmoothOptions* opt_;
+  SegmentCache* cache_;
   std::vector<GroupMove> group_;
   std::size_t n_, nj_;
   std::vector<JointPlan> plans_;
@@ -453,7 +518,10 @@ Smooth::Smooth(Input input, SmoothOptions options) : input_(std::move(input)), o
 }
 
 Solved Smooth::solve(const SolveContext& context) const {
-  Search search(input_, options_);
+  // The cache pays where families repeat: the wind-up search's scattered starts and free states. Without wind-up the
+  // search rejects most trials before building a family, and the slots would cost more than they save.
+  SegmentCache cache(input_.allow_wind_up ? options_.segment_cache : 0);
+  Search search(input_, options_, cache);
   if (!std::isfinite(search.cycle()))
     throw InputError(
         fmt::format("{}: a joint cannot join its given {} state to the neighbouring waypoint", search.unjoinable(),
