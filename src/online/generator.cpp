@@ -326,6 +326,21 @@ void Generator::remember() {
   std::copy(xa_.begin(), xa_.end(), warm_xa_.begin());
 }
 
+/// False when no state of joint j at waypoint k can shorten segments k − 1 and k: each lasts at least every other
+/// joint's minimal duration (segment 0: plus its offset), and those already leave no gain. A trial it rejects is
+/// rejected without building a family, as the full trial would reject it (its durations are at least these, and the
+/// sums round monotonically): the same search path at less cost (docs/method.md §12.4).
+bool Generator::can_gain(std::size_t j, std::size_t k) const {
+  double m0 = 0, m1 = 0;
+  for (std::size_t i = 0; i < joints(); ++i) {
+    const auto &a = segments_[i * cap_ + k - 1], &b = segments_[i * cap_ + k];
+    if (i == j || !a || !b) continue;
+    m0 = std::max(m0, (k == 1 ? offset_[i] : 0.0) + a->min_duration());
+    m1 = std::max(m1, b->min_duration());
+  }
+  return m0 + m1 < T_[k - 1] + T_[k] - 1e-12 * (T_[k - 1] + T_[k]);
+}
+
 int Generator::try_move(std::size_t j, std::size_t k, double dv, double da) {
   const std::size_t i = at_index(j, k);
   const Pass pass = pass_[i];
@@ -335,9 +350,10 @@ int Generator::try_move(std::size_t j, std::size_t k, double dv, double da) {
   const double nv = pass == Pass::Through ? std::clamp(ov + dv, 0.0, 1.0) : 0.0;
   const double na = jerk_limited ? std::clamp(oa + da, pass == Pass::Turn ? 0.0 : -1.0, 1.0) : 0.0;
   if (nv == ov && na == oa) return -1;
+  ++evaluations_;
+  if (!can_gain(j, k)) return 0;
   xv_[i] = nv;
   xa_[i] = na;
-  ++evaluations_;
   const bool ok = solve(j, k - 1, trial_[0]) && solve(j, k, trial_[1]);
   const double Ta = ok ? sync(k - 1, j, &*trial_[0]) : kInf, Tb = ok ? sync(k, j, &*trial_[1]) : kInf;
   if (!(Ta + Tb < T_[k - 1] + T_[k] - 1e-12 * (T_[k - 1] + T_[k]))) {

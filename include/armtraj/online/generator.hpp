@@ -139,6 +139,7 @@ class Generator {
   [[nodiscard]] double keep_if_faster(double current);
   void remember();
   void search(bool resume);
+  [[nodiscard]] bool can_gain(std::size_t j, std::size_t k) const;
   int try_move(std::size_t j, std::size_t k, double dv, double da);
   [[nodiscard]] bool build();
   void append(std::size_t j, const trajectory::Profile& p, double t);

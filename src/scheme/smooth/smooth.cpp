@@ -73,12 +73,12 @@ KinState state_of(const JointPlan& jp, std::size_t k, double p, double xv, doubl
   return {p, 0, 0};
 }
 
-JerkSegment family(const KinState& a, const KinState& b, const trajectory::JointLimits& L, bool free_ends,
-                   bool monotone) {
-  JerkSegment s(a, b, L, monotone);
-  if (free_ends && s.status() == trajectory::ProfileStatus::NoMotion)  // a given end state that must reverse
-    return JerkSegment(a, b, L, false);
-  return s;
+/// Builds the family from a to b into `out` (in place: a family is about 12 KB).
+void family(std::optional<JerkSegment>& out, const KinState& a, const KinState& b, const trajectory::JointLimits& L,
+            bool free_ends, bool monotone) {
+  out.emplace(a, b, L, monotone);
+  if (free_ends && out->status() == trajectory::ProfileStatus::NoMotion)  // a given end state that must reverse
+    out.emplace(a, b, L, false);
 }
 
 /// The segment families the search built last, for reuse (SmoothOptions::segment_cache, docs/method.md §12.4): a
@@ -89,16 +89,16 @@ class SegmentCache {
  public:
   explicit SegmentCache(std::size_t slots) : slots_(slots) {}
 
-  /// The family of `key`, built by `build` unless kept.
+  /// The family of `key`, built into its slot by `build(std::optional<JerkSegment>&)` unless kept.
   template <class Build>
   const JerkSegment& get(const std::array<double, 8>& key, const Build& build) {
     if (slots_.empty()) {
-      scratch_.emplace(build());
+      build(scratch_);
       return *scratch_;
     }
     Slot& s = slots_[slot_of(key)];
     if (!s.family || s.key != key) {
-      s.family.emplace(build());
+      build(s.family);
       s.key = key;
     }
     return *s.family;
@@ -341,13 +341,14 @@ class Search {
     const auto& jp = plans_[j];
     const double mode = free_ ? 1.0 : (jp.zone_turn[k] ? 2.0 : 0.0) + (jp.zone_turn[k + 1] ? 4.0 : 0.0);
     const std::array<double, 8> key{static_cast<double>(j * n_ + k), mode, a.p, a.v, a.a, b.p, b.v, b.a};
-    return cache_->get(key, [&] { return build_segment(j, k, a, b); });
+    return cache_->get(key, [&](std::optional<JerkSegment>& out) { build_segment(out, j, k, a, b); });
   }
 
-  [[nodiscard]] JerkSegment build_segment(std::size_t j, std::size_t k, const KinState& a, const KinState& b) const {
+  void build_segment(std::optional<JerkSegment>& out, std::size_t j, std::size_t k, const KinState& a,
+                     const KinState& b) const {
     const bool free_ends = (k == 0 && !in_->start.empty()) || (k + 2 == n_ && !in_->end.empty());
     const auto& jp = plans_[j];
-    if (free_ || !(jp.zone_turn[k] || jp.zone_turn[k + 1])) return family(a, b, jp.lim, free_ends, !free_);
+    if (free_ || !(jp.zone_turn[k] || jp.zone_turn[k + 1])) return family(out, a, b, jp.lim, free_ends, !free_);
     // A joint reversing in a zone: free mode, kept between the segment's ends and within the zone's radius of the
     // waypoint where it reverses (its wind-up is bounded by the zone).
     trajectory::JointLimits L = jp.lim;
@@ -359,7 +360,7 @@ class Search {
       }
     L.lower = std::max(L.lower, lo);
     L.upper = std::min(L.upper, hi);
-    return family(a, b, L, free_ends, false);
+    family(out, a, b, L, free_ends, false);
   }
 
   /// Duration of segment k with joint `jx`'s family replaced by `alt` (jx = nj_: none replaced).
