@@ -230,8 +230,10 @@ static void BM_WaypointVelocityBound(benchmark::State& st) {
 BENCHMARK(BM_WaypointVelocityBound)->Arg(64)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 /// The core solver: one segment's family (minimal duration and duration intervals) for 256 random state pairs of
-/// the paper task's limits; argument 1 = monotone mode, 0 = free with the position range ±3 rad (within the members'
-/// reach, 3.15 rad), 2 = free with ±10 rad (out of reach: evaluated as without a range, docs/method.md §19.4).
+/// the paper task's limits (ends within ±1 rad); argument 1 = monotone mode, 0 = free with the position range ±3 rad,
+/// 2 = free with ±10 rad, 3 = free with ±1.5 rad. The members' reach (docs/method.md §19.4) is 1.16 rad: ranges 0 and
+/// 2 are out of it (evaluated as without a range; 0 was within the first, looser reach of 3.15 rad), range 3 is
+/// within it (the full grid with the members' positions checked).
 static void BM_JerkSegment(benchmark::State& st) {
   std::mt19937_64 g(11);
   std::uniform_real_distribution<double> u(0, 1);
@@ -240,8 +242,9 @@ static void BM_JerkSegment(benchmark::State& st) {
   L.max_velocity = 1.5;
   L.max_acceleration = 2;
   L.max_jerk = 20;
-  L.lower = st.range(0) == 2 ? -10 : -3;
-  L.upper = st.range(0) == 2 ? 10 : 3;
+  const double range = st.range(0) == 2 ? 10.0 : (st.range(0) == 3 ? 1.5 : 3.0);
+  L.lower = -range;
+  L.upper = range;
   std::vector<std::array<trajectory::KinState, 2>> cases;
   for (int i = 0; i < 256; ++i) {
     const double D = 2 * u(g) - 1, s = D < 0 ? -1 : 1;
@@ -253,7 +256,7 @@ static void BM_JerkSegment(benchmark::State& st) {
       benchmark::DoNotOptimize(trajectory::JerkSegment(c[0], c[1], L, monotone).min_duration());
   st.SetItemsProcessed(st.iterations() * 256);
 }
-BENCHMARK(BM_JerkSegment)->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_JerkSegment)->Arg(1)->Arg(0)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 /// Every registered scheme: the planner end to end on the paper task (synchronized; no baseline, no
 /// certificate, GKSO 50 × 50 where the scheme is searched by optimizers). Registered from the scheme registry.

@@ -442,7 +442,7 @@ void JerkSegment::shape(const Profile& p, Member& m) const {
 
 double member_reach(const JointLimits& limits) {
   const double V = limits.max_velocity, A = limits.max_acceleration, J = limits.max_jerk;
-  return V * (2 * V / A + (std::isfinite(J) ? 6 * A / J : 0.0)) * (1 + 1e-9);
+  return V * (V / (2 * A) + (std::isfinite(J) ? 4 * A / J : 0.0)) * (1 + 1e-9);
 }
 
 /// True when no member of no-cruise time `t` [s] can leave the position range: each position lies within V·t of the

@@ -323,9 +323,10 @@ double excursion(const trajectory::Profile& p, double p0, double p1) {
 }
 }  // namespace
 
-// member_reach: every member of a free family, built and sampled densely, stays within V·(2V/A + 6A/J) of its ends
-// (the fastest and random durations of every interval, up to 10 times the minimum); and a family whose range leaves
-// exactly that room is the range-free family (same minimal duration and intervals), its members inside the range.
+// member_reach: every member of a free family, built and sampled densely, gets at most V·(V/(2A) + 4A/J) beyond the
+// interval between its ends (the fastest and random durations of every interval, up to 10 times the minimum; a
+// quarter of the cases at the far corners: full speed at both ends, the start moving away); and a family whose range
+// leaves exactly that room is the range-free family (same minimal duration and intervals), its members inside it.
 TEST(JerkSegment, MembersStayWithinTheirReachOfTheEnds) {
   std::mt19937_64 g(53);
   std::uniform_real_distribution<double> u(0, 1);
@@ -334,7 +335,13 @@ TEST(JerkSegment, MembersStayWithinTheirReachOfTheEnds) {
   for (int i = 0; i < test::cases(4000); ++i) {
     const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g), D = 6 * u(g) - 3;
     const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
-    const auto from = test::random_state(g, 0, V, A, J, false, 1), to = test::random_state(g, D, V, A, J, false, 1);
+    auto from = test::random_state(g, 0, V, A, J, false, 1), to = test::random_state(g, D, V, A, J, false, 1);
+    if (i % 4 == 1) {  // the far corners: both ends at full speed, the start moving away (it must stop and return)
+      const double s = D < 0 ? 1.0 : -1.0;
+      from.v = s * V;
+      to.v = u(g) < 0.5 ? -s * V : s * V;
+      if (std::isfinite(J)) from.a = -s * A * u(g), to.a = A * (2 * u(g) - 1);
+    }
     const double reach = trajectory::member_reach(test::limits(V, A, J));
     const trajectory::JerkSegment unranged(from, to, test::limits(V, A, J), false);
     const trajectory::JerkSegment room(

@@ -83,9 +83,9 @@ enum class ProfileStatus {
 std::string_view name(ProfileStatus s);
 
 /// How far [rad or m] a valid member of a free-mode JerkSegment under `limits` (velocity, acceleration, jerk) can get
-/// from its ends: its departure stays within this of the start, its arrival within this of the target, its cruise
-/// between the two (docs/method.md §19.4, "A range out of reach"): V·(2V/A + 6A/J), raised by 1e-9 relative. A
-/// position range that holds both ends with this much room on each side cannot bind.
+/// beyond the interval between its two end positions (docs/method.md §19.4, "A range out of reach", proved there):
+/// V·(V/(2A) + 4A/J), raised by 1e-9 relative. A position range that holds both ends with this much room on each
+/// side cannot bind.
 double member_reach(const JointLimits& limits);
 
 /// The minimal-duration profile and the durations the family can take, for one pair of states.
