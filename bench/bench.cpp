@@ -230,10 +230,10 @@ static void BM_WaypointVelocityBound(benchmark::State& st) {
 BENCHMARK(BM_WaypointVelocityBound)->Arg(64)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 /// The core solver: one segment's family (minimal duration and duration intervals) for 256 random state pairs of
-/// the paper task's limits (ends within ±1 rad); argument 1 = monotone mode, 0 = free with the position range ±3 rad,
-/// 2 = free with ±10 rad, 3 = free with ±1.5 rad. The members' reach (docs/method.md §19.4) is 1.16 rad: ranges 0 and
-/// 2 are out of it (evaluated as without a range; 0 was within the first, looser reach of 3.15 rad), range 3 is
-/// within it (the full grid with the members' positions checked).
+/// the paper task's limits (ends within ±1 rad); argument 1 = monotone mode, 0 = free with the position range
+/// ±3 rad, 2 = free with ±10 rad, 3 = free with ±1.5 rad. The members' reach (docs/method.md §19.4) is 1.16 rad:
+/// ranges 0 and 2 are out of it (evaluated as without a range; 0 was within the first, looser reach of 3.15 rad),
+/// range 3 is within it (the full grid with the members' positions checked).
 static void BM_JerkSegment(benchmark::State& st) {
   std::mt19937_64 g(11);
   std::uniform_real_distribution<double> u(0, 1);
