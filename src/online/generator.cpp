@@ -329,7 +329,8 @@ void Generator::remember() {
 /// False when no state of joint j at waypoint k can shorten segments k − 1 and k: each lasts at least every other
 /// joint's minimal duration (segment 0: plus its offset), and those already leave no gain. A trial it rejects is
 /// rejected without building a family, as the full trial would reject it (its durations are at least these, and the
-/// sums round monotonically): the same search path at less cost (docs/method.md §12.4).
+/// sums round monotonically), and is not counted in the budget: the search follows the same path and goes further
+/// along it for the same cost (docs/method.md §12.4).
 bool Generator::can_gain(std::size_t j, std::size_t k) const {
   double m0 = 0, m1 = 0;
   for (std::size_t i = 0; i < joints(); ++i) {
@@ -350,8 +351,8 @@ int Generator::try_move(std::size_t j, std::size_t k, double dv, double da) {
   const double nv = pass == Pass::Through ? std::clamp(ov + dv, 0.0, 1.0) : 0.0;
   const double na = jerk_limited ? std::clamp(oa + da, pass == Pass::Turn ? 0.0 : -1.0, 1.0) : 0.0;
   if (nv == ov && na == oa) return -1;
-  ++evaluations_;
   if (!can_gain(j, k)) return 0;
+  ++evaluations_;
   xv_[i] = nv;
   xa_[i] = na;
   const bool ok = solve(j, k - 1, trial_[0]) && solve(j, k, trial_[1]);

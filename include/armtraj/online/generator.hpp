@@ -47,9 +47,11 @@ enum class Status {
 std::string_view name(Status s);
 
 struct GeneratorOptions {
-  double period = 1e-3;              ///< control period [s]: `update` advances the plan by this much
-  std::size_t max_waypoints = 8;     ///< capacity of `set_target` (storage is reserved for it at construction)
-  std::size_t max_evaluations = 20;  ///< trial moves of the waypoint-state search per re-plan (0: first guess)
+  double period = 1e-3;           ///< control period [s]: `update` advances the plan by this much
+  std::size_t max_waypoints = 8;  ///< capacity of `set_target` (storage is reserved for it at construction)
+  /// Trial moves of the waypoint-state search per re-plan that build families (0: first guess); a move that cannot
+  /// gain (the other joints' minimal durations leave no room) is rejected unbuilt and not counted.
+  std::size_t max_evaluations = 20;
   /// Allow joints to move against their segment's direction (overshoot and come back, as Ruckig's profiles do):
   /// no stop first, no monotone passes. Off by default: the motion stays between the start and its waypoints,
   /// except into a moving end state (a velocity to match), where one reversal may be needed.
