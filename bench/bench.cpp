@@ -606,6 +606,13 @@ static void run_online(benchmark::State& st, std::size_t rows, bool toward = fal
     g.set_target(c.w);
     benchmark::DoNotOptimize(g.update(c.s, out));
   }
+  double planned = 0;  // the cases' mean planned duration [s]: what the search's budget buys
+  for (const auto& c : cases) {
+    g.set_target(c.w);
+    (void)g.update(c.s, out);
+    planned += g.duration() / static_cast<double>(cases.size());
+  }
+  st.counters["plan_s"] = planned;
 }
 
 static void BM_OnlineStateToState(benchmark::State& st) {

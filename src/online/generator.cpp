@@ -222,12 +222,11 @@ bool Generator::solve(std::size_t j, std::size_t k, std::optional<JerkSegment>& 
 /// part lasts T − offset_j) and is at least `from`; `replaced` stands for joint `joint`'s family when given. +∞ if
 /// none.
 double Generator::sync(std::size_t k, std::size_t joint, const JerkSegment* replaced, double from) const {
-  const std::size_t nj = joints();
   const auto seg = [&](std::size_t j) -> const JerkSegment& {
-    return j == joint && replaced ? *replaced : *segments_[j * cap_ + k];
+    return j == joint && replaced ? *replaced : family(j, k);
   };
-  const auto off = [&](std::size_t j) { return k == 0 ? offset_[j] : 0.0; };
-  return trajectory::common_duration(nj, seg, off, from);
+  return trajectory::common_duration(
+      joints(), seg, [&](std::size_t j) { return offset(j, k); }, from);
 }
 
 /// Solves every family at the current waypoint states (`reuse_first`: segment 0 as prefix() left it, when it has a
@@ -332,14 +331,12 @@ void Generator::remember() {
 /// sums round monotonically), and is not counted in the budget: the search follows the same path and goes further
 /// along it for the same cost (docs/method.md §12.4).
 bool Generator::can_gain(std::size_t j, std::size_t k) const {
-  double m0 = 0, m1 = 0;
-  for (std::size_t i = 0; i < joints(); ++i) {
-    const auto &a = segments_[i * cap_ + k - 1], &b = segments_[i * cap_ + k];
-    if (i == j || !a || !b) continue;
-    m0 = std::max(m0, (k == 1 ? offset_[i] : 0.0) + a->min_duration());
-    m1 = std::max(m1, b->min_duration());
-  }
-  return m0 + m1 < T_[k - 1] + T_[k] - 1e-12 * (T_[k - 1] + T_[k]);
+  const auto others = [&](std::size_t s) {
+    return trajectory::slowest_minimum(
+        joints(), [&](std::size_t i) -> const JerkSegment& { return family(i, s); },
+        [&](std::size_t i) { return offset(i, s); }, j);
+  };
+  return others(k - 1) + others(k) < T_[k - 1] + T_[k] - 1e-12 * (T_[k - 1] + T_[k]);
 }
 
 int Generator::try_move(std::size_t j, std::size_t k, double dv, double da) {
@@ -412,7 +409,7 @@ void Generator::append(std::size_t j, const Profile& p, double t) {
 /// Joint j's profile of segment k at the synchronized duration T_k (segment 0: T_0 − o_j); false if the family
 /// cannot build it.
 bool Generator::profile(std::size_t j, std::size_t k) {
-  const JerkSegment& seg = *segments_[j * cap_ + k];
+  const JerkSegment& seg = family(j, k);
   const double want = k == 0 ? T_[0] - offset_[j] : T_[k];
   ProfileStatus st = ProfileStatus::Ok;
   Profile& p = profiles_[j * cap_ + k];

@@ -146,6 +146,11 @@ class Generator {
   [[nodiscard]] bool build();
   void append(std::size_t j, const trajectory::Profile& p, double t);
   [[nodiscard]] std::size_t at_index(std::size_t j, std::size_t k) const { return j * (cap_ + 1) + k; }
+  /// Joint j's family of segment k (solved), and the time [s] before it starts (segment 0: the pre-trajectory's).
+  [[nodiscard]] const trajectory::JerkSegment& family(std::size_t j, std::size_t k) const {
+    return *segments_[j * cap_ + k];
+  }
+  [[nodiscard]] double offset(std::size_t j, std::size_t k) const { return k == 0 ? offset_[j] : 0.0; }
 
   std::vector<trajectory::JointLimits> limits_;
   GeneratorOptions options_;

@@ -170,18 +170,27 @@ class JerkSegment {
   unsigned cut_short_ = 0;
 };
 
+/// The largest offset_at(i) + minimal duration [s] over the families i < n other than `except` (+∞ if one of them has
+/// no motion; 0 if there are none): a lower bound of common_duration() whatever family `except` is (§12.4).
+template <class Family, class Offset>
+double slowest_minimum(std::size_t n, const Family& segment_at, const Offset& offset_at, std::size_t except) {
+  double T = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == except) continue;
+    const JerkSegment& s = segment_at(i);
+    if (s.status() != ProfileStatus::Ok) return std::numeric_limits<double>::infinity();
+    T = std::max(T, offset_at(i) + s.min_duration());
+  }
+  return T;
+}
+
 /// The smallest duration T ≥ `from` [s] such that every family i < n admits T − offset_at(i): the slowest family's
 /// minimum, then a fixed-point iteration over next_admitted (§12.2); +∞ if a family has no motion or no common
 /// duration is found in 256 rounds. `segment_at(i)` returns a `const JerkSegment&`; `offset_at(i)` [s] is the time
 /// before family i starts (0 for segments that start together).
 template <class Family, class Offset>
 double common_duration(std::size_t n, const Family& segment_at, const Offset& offset_at, double from = 0) {
-  double T = from;
-  for (std::size_t i = 0; i < n; ++i) {
-    const JerkSegment& s = segment_at(i);
-    if (s.status() != ProfileStatus::Ok) return std::numeric_limits<double>::infinity();
-    T = std::max(T, offset_at(i) + s.min_duration());
-  }
+  double T = std::max(from, slowest_minimum(n, segment_at, offset_at, n));
   for (int round = 0; round < 256 && T < std::numeric_limits<double>::infinity(); ++round) {
     bool moved = false;
     for (std::size_t i = 0; i < n; ++i) {

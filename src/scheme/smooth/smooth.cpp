@@ -363,6 +363,14 @@ class Search {
     family(out, a, b, L, free_ends, false);
   }
 
+  /// The largest minimal duration [s] of segment k over the joints other than `jx`: a floor of its synchronized
+  /// duration whatever joint jx's state.
+  [[nodiscard]] double others_minimum(std::size_t k, std::size_t jx) const {
+    return trajectory::slowest_minimum(
+        nj_, [&](std::size_t j) -> const JerkSegment& { return plans_[j].segments[k]; },
+        [](std::size_t) { return 0.0; }, jx);
+  }
+
   /// Duration of segment k with joint `jx`'s family replaced by `alt` (jx = nj_: none replaced).
   [[nodiscard]] double duration_of(std::size_t k, std::size_t jx, const JerkSegment* alt) const {
     std::vector<const JerkSegment*>& segs = scratch_;
@@ -398,12 +406,7 @@ class Search {
     // joint's): when those leave no gain, no state of joint j can — rejected before a family is built. Where another
     // joint holds both segments (most joints, most trials) this saves both families; the rejection is the one the
     // checks below would reach (t0 ≥ others0, t1 ≥ others1, and the subtractions round monotonically).
-    double others0 = 0, others1 = 0;
-    for (std::size_t i = 0; i < nj_; ++i)
-      if (i != j) {
-        others0 = std::max(others0, plans_[i].segments[k - 1].min_duration());
-        others1 = std::max(others1, plans_[i].segments[k].min_duration());
-      }
+    const double others0 = others_minimum(k - 1, j), others1 = others_minimum(k, j);
     if (!(now - others0 - others1 > 1e-13 * now)) return 0;
     const JerkSegment& before = segment(j, k - 1, jp.states[k - 1], s);
     if (before.status() != trajectory::ProfileStatus::Ok) return 0;
