@@ -407,10 +407,18 @@ Profile JerkSegment::build(double vp, double cruise) const {
 
 /// Family B, the one-sign member whose acceleration turns at am (mirrored) without passing 0 in between: velocity
 /// change (v0, a0) → (vm, am), then one ramp am → a1 at the jerk limit (vm = v1 − (am + a1)·|a1 − am|/(2J)).
-Profile JerkSegment::build_one_sign(double am) const {
+/// Family B′ (`ramp_first`), its time reverse: one ramp a0 → am, then the velocity change (vm, am) → (v1, a1)
+/// (vm = v0 + (a0 + am)·|am − a0|/(2J)); its hold at ±A comes at the second extreme of the acceleration.
+Profile JerkSegment::build_one_sign(double am, bool ramp_first) const {
   const double s = sign_;
   Profile p;
   p.start = from_;
+  if (ramp_first) {  // as member_one_sign()
+    push(p, std::abs(am - a0_) * inv_j_, s * (am >= a0_ ? J_ : -J_), s * a0_);
+    p.departure = p.count;
+    change(p, v0_ + (a0_ + am) * std::abs(am - a0_) * (0.5 * inv_j_), am, v1_, a1_);
+    return p;
+  }
   change(p, v0_, a0_, v1_ - (am + a1_) * std::abs(a1_ - am) * (0.5 * inv_j_), am);  // as member_one_sign()
   p.departure = p.count;
   push(p, std::abs(a1_ - am) * inv_j_, s * (a1_ >= am ? J_ : -J_), s * am);
@@ -488,15 +496,21 @@ JerkSegment::Member JerkSegment::member(double vp) const {
   return m;
 }
 
-JerkSegment::Member JerkSegment::member_one_sign(double am) const {
+JerkSegment::Member JerkSegment::member_one_sign(double am, bool ramp_first) const {
   Member m;
   m.vp = am;
   m.one_sign = true;
+  m.ramp_first = ramp_first;
   Sweep s;
   s.v = s.lo = s.hi = v0_;
-  advance_change(s, v0_, a0_, v1_ - (am + a1_) * std::abs(a1_ - am) * (0.5 * inv_j_), am, A_, J_, inv_a_, inv_j_);
-  advance(s, std::abs(a1_ - am) * inv_j_, a1_ >= am ? J_ : -J_, am, inv_j_);
-  band(s.t, s.d, s.lo, s.hi, m, [&] { return build_one_sign(am); });
+  if (ramp_first) {
+    advance(s, std::abs(am - a0_) * inv_j_, am >= a0_ ? J_ : -J_, a0_, inv_j_);
+    advance_change(s, v0_ + (a0_ + am) * std::abs(am - a0_) * (0.5 * inv_j_), am, v1_, a1_, A_, J_, inv_a_, inv_j_);
+  } else {
+    advance_change(s, v0_, a0_, v1_ - (am + a1_) * std::abs(a1_ - am) * (0.5 * inv_j_), am, A_, J_, inv_a_, inv_j_);
+    advance(s, std::abs(a1_ - am) * inv_j_, a1_ >= am ? J_ : -J_, am, inv_j_);
+  }
+  band(s.t, s.d, s.lo, s.hi, m, [&] { return build_one_sign(am, ramp_first); });
   m.T = m.t;
   m.valid = m.shape_ok && std::abs(m.d - D_) <= 1e-11 * std::max(1.0, D_);
   return m;
@@ -505,7 +519,7 @@ JerkSegment::Member JerkSegment::member_one_sign(double am) const {
 /// The parameter in (lo.vp, hi.vp) where the no-cruise distance equals D (Illinois method), returned on the side
 /// whose member is valid (family A: the cruise that completes D is ≥ 0).
 double JerkSegment::root(Member lo, Member hi) const {
-  const auto at = [&](double x) { return lo.one_sign ? member_one_sign(x) : member(x); };
+  const auto at = [&](double x) { return lo.one_sign ? member_one_sign(x, lo.ramp_first) : member(x); };
   const auto b = illinois(
       lo, hi, at, [&](const Member& m) { return m.d - D_; }, 0.0, 100, 1e-15 * V_);
   if (b.hit != 0) return (b.hit < 0 ? b.lo : b.hi).vp;
@@ -556,6 +570,34 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
   refine(a, mid, depth + 1);
   if (n_members_ < kMembers) members_[n_members_++] = mid;
   refine(mid, b, depth + 1);
+}
+
+/// Family B (B′ when `ramp_first`): the turning acceleration am on a grid over [−A, A], the roots of d(am) = D
+/// between neighbours found by the Illinois method; each valid one is kept with its duration as an interval of its own.
+void JerkSegment::add_one_sign(bool ramp_first) {
+  constexpr std::size_t kTurns = 16;
+  const std::size_t first = n_one_sign_;
+  Member prev;
+  for (std::size_t i = 0; i <= kTurns; ++i) {
+    const Member m = member_one_sign(A_ * (2.0 * static_cast<double>(i) / kTurns - 1), ramp_first);
+    // d(am) is continuous whatever the shape: a root may lie between members whose velocity leaves the allowed
+    // band (monotone mode: dips below 0) and still be a valid member itself.
+    const bool brackets = i > 0 && std::isfinite(prev.d) && std::isfinite(m.d) && straddles(prev, m);
+    if (brackets && n_one_sign_ == one_sign_.size()) cut_short_ |= kSlotsFull;
+    if (brackets && n_one_sign_ < one_sign_.size()) {
+      const Member r = member_one_sign(root(prev, m), ramp_first);
+      if (r.valid) one_sign_[n_one_sign_++] = r;
+    }
+    prev = m;
+  }
+  for (std::size_t i = first; i < n_one_sign_; ++i) {
+    add_interval(one_sign_[i].T, one_sign_[i].T);
+    if (one_sign_[i].T < t_min_) {
+      t_min_ = one_sign_[i].T;
+      best_ = i;
+      best_one_sign_ = true;
+    }
+  }
 }
 
 void JerkSegment::add_interval(double lo, double hi) {
@@ -625,32 +667,12 @@ void JerkSegment::evaluate() {
     if (i + 1 < n_members_ && members_[i + 1].valid)
       add_interval(std::min(m.T, members_[i + 1].T), std::max(m.T, members_[i + 1].T));
   }
-  // Family B (jerk-limited only): the turning acceleration am on a grid over [−A, A]; each root of d(am) = D is a
-  // member reaching the target, with its own duration (an isolated point among the durations).
+  // Families B and B′ (jerk-limited only): each root of d(am) = D is a member reaching the target, with its own
+  // duration (an isolated point among the durations).
   n_one_sign_ = 0;
   if (std::isfinite(J_)) {
-    constexpr std::size_t kTurns = 16;
-    Member prev_b;
-    for (std::size_t i = 0; i <= kTurns; ++i) {
-      const Member m = member_one_sign(A_ * (2.0 * static_cast<double>(i) / kTurns - 1));
-      // d(am) is continuous whatever the shape: a root may lie between members whose velocity leaves the allowed
-      // band (monotone mode: dips below 0) and still be a valid member itself.
-      const bool brackets = std::isfinite(prev_b.d) && std::isfinite(m.d) && straddles(prev_b, m);
-      if (i > 0 && brackets && n_one_sign_ == one_sign_.size()) cut_short_ |= kSlotsFull;
-      if (i > 0 && brackets && n_one_sign_ < one_sign_.size()) {
-        const Member r = member_one_sign(root(prev_b, m));
-        if (r.valid) one_sign_[n_one_sign_++] = r;
-      }
-      prev_b = m;
-    }
-    for (std::size_t i = 0; i < n_one_sign_; ++i) {
-      add_interval(one_sign_[i].T, one_sign_[i].T);
-      if (one_sign_[i].T < t_min_) {
-        t_min_ = one_sign_[i].T;
-        best_ = i;
-        best_one_sign_ = true;
-      }
-    }
+    add_one_sign(false);
+    add_one_sign(true);
   }
   if (!std::isfinite(t_min_)) {
     status_ = ProfileStatus::NoMotion;
@@ -682,7 +704,7 @@ double JerkSegment::next_admitted(double duration) const {
 }
 
 Profile JerkSegment::fastest() const {
-  if (best_one_sign_) return build_one_sign(one_sign_[best_].vp);
+  if (best_one_sign_) return build_one_sign(one_sign_[best_].vp, one_sign_[best_].ramp_first);
   const Member& m = members_[best_];
   return build(m.vp, m.T - m.t);
 }
@@ -724,9 +746,9 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     const Member slow = member(D_ / T);
     if (slow.valid && slow.T >= T) (void)solve_in(slow, members_[0], out);
   }
-  for (std::size_t i = 0; i < n_one_sign_; ++i)  // an isolated duration of family B
+  for (std::size_t i = 0; i < n_one_sign_; ++i)  // an isolated duration of family B or B′
     if (one_sign_[i].T == T)
-      if (const Profile p = build_one_sign(one_sign_[i].vp); reaches(p)) {
+      if (const Profile p = build_one_sign(one_sign_[i].vp, one_sign_[i].ramp_first); reaches(p)) {
         out = p;
         break;
       }

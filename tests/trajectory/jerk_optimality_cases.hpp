@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -30,10 +31,11 @@ namespace armtraj::test {
 
 struct OptimalityResult {
   bool ok = true;
-  bool no_motion = false;  ///< neither found a member
-  bool exact = false;      ///< the brute force's best is exact (the cruise at ±V)
-  int refusals = 0;        ///< durations the solver refused (each checked against the grid)
-  unsigned cut_short = 0;  ///< the solver's JerkSegment::cut_short() bits
+  bool no_motion = false;    ///< neither found a member
+  bool exact = false;        ///< the brute force's best is exact (the cruise at ±V)
+  int refusals = 0;          ///< durations the solver refused (each checked against the grid)
+  unsigned cut_short = 0;    ///< the solver's JerkSegment::cut_short() bits
+  int bang_bang_faster = 0;  ///< the bang-bang brute force found a profile faster than every member of family A
   std::string failure;
 };
 
@@ -82,6 +84,19 @@ struct Integrator {
 };
 }  // namespace detail
 
+/// True when the profile's acceleration keeps one sign between its ends (a member of family B or B′).
+inline bool keeps_one_sign(const trajectory::Profile& p) {
+  bool pos = false, neg = false;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    const auto& ph = p.phases[i];
+    for (const double a : {ph.a, ph.a + ph.jerk * ph.duration}) {
+      pos = pos || a > 1e-12;
+      neg = neg || a < -1e-12;
+    }
+  }
+  return !(pos && neg);
+}
+
 /// The brute force's best duration of family A (+∞ if no grid member is valid); `exact` when it is the ±V cruise.
 /// `durations` (if given) receives every grid member's duration in vp order (NaN where the member is not valid).
 inline double brute_force_family_a(const trajectory::KinState& from, const trajectory::KinState& to, double V, double A,
@@ -118,6 +133,96 @@ inline double brute_force_family_a(const trajectory::KinState& from, const traje
   return best;
 }
 
+namespace detail {
+/// The no-cruise bang-bang profile (mirrored): the acceleration ramps at ±J from a0 to e1, holds there for h1, ramps
+/// to e2, holds for h2, ramps to a1.
+inline Integrator bang_bang(double v0, double a0, double e1, double h1, double e2, double h2, double a1, double J) {
+  Integrator m;
+  m.v = m.lo = m.hi = v0;
+  m.a = a0;
+  const auto ramp = [&](double to) { m.phase(std::abs(to - m.a) / J, to >= m.a ? J : -J); };
+  ramp(e1);
+  m.a = e1;  // the ramp's end, exact
+  m.phase(h1, 0);
+  ramp(e2);
+  m.a = e2;
+  m.phase(h2, 0);
+  ramp(a1);
+  return m;
+}
+}  // namespace detail
+
+/// The fastest no-cruise profile of the time-optimal structure (+∞ if none is found), found without the solver's
+/// families: by Pontryagin's principle a time-optimal jerk-limited motion without a velocity arc has its jerk at ±J
+/// with at most two switches, holding the acceleration where it reaches ±A, so the acceleration ramps
+/// a0 → e1 → e2 → a1 with a hold h1 at e1 only if |e1| = A and h2 at e2 only if |e2| = A. Four cases, each
+/// scanned over one parameter on a grid of 1,001 values: no hold (e1 scanned; e2 from the velocity equation,
+/// quadratic for an e2 beyond both e1 and a1), a hold at e1 = ±A (e2 scanned; h1 from the velocity equation), at
+/// e2 = ±A (e1 scanned) and at both (h1 scanned); where the distance error changes sign between grid values,
+/// bisection (80 steps). A root counts when its profile ends within 1e-9 of the target's velocity and distance and
+/// its velocity keeps within ±V (and the motion's sign in monotone mode). Jerk-limited only.
+inline double brute_force_bang_bang(const trajectory::KinState& from, const trajectory::KinState& to, double V,
+                                    double A, double J, bool monotone) {
+  const double sg = to.p < from.p ? -1.0 : 1.0, D = sg * (to.p - from.p);
+  const double v0 = sg * from.v, a0 = sg * from.a, v1 = sg * to.v, a1 = sg * to.a;
+  double best = std::numeric_limits<double>::infinity();
+  // A case: x ↦ the profile of parameter x, or none where the other unknown has no admissible value.
+  const auto scan = [&](double x0, double x1, const auto& at) {
+    constexpr int kGrid = 1000;
+    std::optional<detail::Integrator> prev;
+    double xp = x0;
+    for (int i = 0; i <= kGrid; ++i) {
+      const double x = x0 + (x1 - x0) * i / kGrid;
+      const auto m = at(x);
+      if (prev && m && (prev->d - D) * (m->d - D) <= 0) {
+        double lo = xp, hi = x, flo = prev->d - D;
+        for (int k = 0; k < 80; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          const auto mm = at(mid);
+          if (!mm) break;
+          if ((mm->d - D) * flo <= 0) {
+            hi = mid;
+          } else {
+            lo = mid;
+            flo = mm->d - D;
+          }
+        }
+        for (const double r : {lo, hi})
+          if (const auto f = at(r)) {
+            const double tol = 1e-12 * V;
+            const bool ok = std::abs(f->v - v1) <= 1e-9 * V && std::abs(f->d - D) <= 1e-9 * std::max(1.0, D) &&
+                            f->hi <= V + tol && f->lo >= -V - tol && (!monotone || f->lo >= -tol);
+            if (ok) best = std::min(best, f->t);
+          }
+      }
+      prev = m;
+      xp = x;
+    }
+  };
+  using Opt = std::optional<detail::Integrator>;
+  const auto holds = [&](double e1, double h1, double e2, double h2) -> Opt {
+    if (!(h1 >= 0) || !(h2 >= 0) || std::abs(e1) > A || std::abs(e2) > A) return std::nullopt;
+    return detail::bang_bang(v0, a0, e1, h1, e2, h2, a1, J);
+  };
+  const auto v_end = [&](double e1, double h1, double e2) { return detail::bang_bang(v0, a0, e1, h1, e2, 0, a1, J).v; };
+  for (const double s : {1.0, -1.0}) {
+    // no hold: e2 a maximum beyond e1 and a1 (s = 1) or a minimum (s = −1), from the velocity equation
+    scan(-A, A, [&](double e1) -> Opt {
+      const double C = v0 - v1 + std::abs(e1 - a0) * (a0 + e1) / (2 * J);
+      const double e2sq = (-s * 2 * J * C + e1 * e1 + a1 * a1) / 2;
+      if (!(e2sq >= 0)) return std::nullopt;
+      const double e2 = s * std::sqrt(e2sq);
+      if (s * (e2 - e1) < 0 || s * (e2 - a1) < 0) return std::nullopt;
+      return holds(e1, 0, e2, 0);
+    });
+    const double E = s * A;
+    scan(-A, A, [&](double e2) { return holds(E, (v1 - v_end(E, 0, e2)) / E, e2, 0); });  // a hold at e1 = ±A
+    scan(-A, A, [&](double e1) { return holds(e1, 0, E, (v1 - v_end(e1, 0, E)) / E); });  // a hold at e2 = ±A
+    scan(0, 4 * V / A, [&](double h1) { return holds(E, h1, -E, (v1 - v_end(E, h1, -E)) / -E); });  // at both
+  }
+  return best;
+}
+
 inline OptimalityResult jerk_optimality_case(std::uint64_t seed) {
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0, 1);
@@ -149,6 +254,12 @@ inline OptimalityResult jerk_optimality_case(std::uint64_t seed) {
   if (seg.status() != trajectory::ProfileStatus::Ok) return fail(std::string(trajectory::name(seg.status())));
   const double T = seg.min_duration();
   if (T > bf * (1 + 1e-9)) return fail(fmt::format("minimal duration {} s, the brute force finds {} s", T, bf));
+  if (std::isfinite(J)) {
+    const double bb = brute_force_bang_bang(from, to, V, A, J, monotone);
+    if (T > bb * (1 + 1e-9))
+      return fail(fmt::format("minimal duration {} s, a bang-bang profile of {} s exists", T, bb));
+    r.bang_bang_faster += bb < bf * (1 - 1e-9);
+  }
   r.exact = exact;
   // Refused durations: between two neighbouring valid grid members the duration is continuous in vp, so every
   // duration between theirs is a member's; the solver must admit it (up to 1e-9 relative at the ends).
@@ -165,8 +276,7 @@ inline OptimalityResult jerk_optimality_case(std::uint64_t seed) {
   }
   if (exact && T < bf * (1 - 1e-9)) {
     // faster than the family's fastest cruise member: only a one-sign member (family B) may be; check it is one
-    const auto p = seg.fastest();
-    if (p.departure + 1 != p.count && std::isfinite(J))
+    if (!keeps_one_sign(seg.fastest()) && std::isfinite(J))
       return fail(fmt::format("minimal duration {} s below the exact {} s of the cruise at V", T, bf));
   }
   return r;

@@ -139,13 +139,14 @@ TEST(JerkProfile, DurationIntervalsStartAtMembersBuiltByHand) {
 // (`make soak`: 10^5 more).
 TEST(JerkSegmentOptimality, NoFasterMemberOnADenseGrid) {
   const std::uint64_t n = ARMTRAJ_SANITIZED ? 500 : 10000;
-  std::size_t failures = 0, exact = 0, none = 0, refusals = 0, cut = 0;
+  std::size_t failures = 0, exact = 0, none = 0, refusals = 0, cut = 0, bang_bang = 0;
   for (std::uint64_t i = 0; i < n; ++i) {
     const auto r = test::jerk_optimality_case(i);
     exact += r.exact;
     refusals += static_cast<std::size_t>(r.refusals);
     cut += r.cut_short != 0;
     none += r.no_motion;
+    bang_bang += static_cast<std::size_t>(r.bang_bang_faster);
     if (!r.ok && failures++ < 5) ADD_FAILURE() << r.failure;
   }
   EXPECT_EQ(failures, 0u);
@@ -153,6 +154,9 @@ TEST(JerkSegmentOptimality, NoFasterMemberOnADenseGrid) {
   EXPECT_LT(none, n / 2);
   EXPECT_GT(refusals, n / 100);  // refused durations are checked
   RecordProperty("refusals", static_cast<int>(refusals));
+  // the second brute force matters: in some cases it finds a profile faster than every member of family A
+  EXPECT_GT(bang_bang, n / 100);
+  RecordProperty("bang_bang_faster", static_cast<int>(bang_bang));
   // evaluations cut short (slots full, refinement depth) are flagged, and rare: 15 of the first 20,000 cases
   EXPECT_LT(cut, n / 500);
   RecordProperty("cut_short", static_cast<int>(cut));

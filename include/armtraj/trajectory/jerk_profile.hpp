@@ -8,7 +8,10 @@
 ///  A. the acceleration passes through zero: a time-optimal velocity change from (v0, a0) to (vp, 0) (eq. 12.1), a
 ///     cruise at the peak velocity vp, and a time-optimal velocity change from (vp, 0) to (v1, a1);
 ///  B. one sign: a velocity change to (vm, am), the acceleration turning at am without reaching zero, then one ramp
-///     at the jerk limit to a1 (isolated durations).
+///     at the jerk limit to a1 (isolated durations);
+///  B′. B in reversed time: one ramp a0 → am, then a velocity change from (vm, am) to (v1, a1) (isolated
+///     durations).
+///     B holds the acceleration only at its first extreme, B′ only at its second (docs/method.md §12.1).
 /// For each vp (am) the no-cruise distance d and time t are closed forms. The solver evaluates the families on
 /// fixed grids plus the roots d = D (Illinois method), splitting a cell where bounds of d′ (no_cruise_slope) allow d
 /// to cross D inside it and dropping the grid above both kinks, where d rises (docs/method.md §19.4), which gives
@@ -126,16 +129,18 @@ class JerkSegment {
     bool shape_ok = false;        // velocity within the limits (and of one sign in monotone mode)
     bool valid = false;           // shape_ok and cruise ≥ 0 (B: and d = D)
     bool one_sign = false;        // a member of family B
+    bool ramp_first = false;      // family B′: the ramp a0 → am first, then the velocity change (B reversed)
   };
   void change(Profile& p, double v0, double a0, double vt, double at) const;
   [[nodiscard]] Profile build(double vp, double cruise) const;
-  [[nodiscard]] Profile build_one_sign(double am) const;
+  [[nodiscard]] Profile build_one_sign(double am, bool ramp_first) const;
   void shape(const Profile& p, Member& m) const;
   template <class Rebuild>
   void band(double t, double d, double lo, double hi, Member& m, const Rebuild& rebuild) const;
   [[nodiscard]] bool clear_of_range(double t) const;
   [[nodiscard]] Member member(double vp) const;
-  [[nodiscard]] Member member_one_sign(double am) const;
+  [[nodiscard]] Member member_one_sign(double am, bool ramp_first) const;
+  void add_one_sign(bool ramp_first);
   [[nodiscard]] double root(Member lo, Member hi) const;
   [[nodiscard]] bool crosses(const Member& a, const Member& b) const;  ///< straddles, both shapes valid
   /// d − D changes sign strictly between a and b, whatever their shapes (family B: a valid root may lie between
@@ -162,7 +167,7 @@ class JerkSegment {
   std::size_t best_ = 0;
   std::array<Member, kMembers> members_{};  // sorted by vp
   std::size_t n_members_ = 0;
-  std::array<Member, 16> one_sign_{};  // family B members that reach the target (isolated durations)
+  std::array<Member, 16> one_sign_{};  // family B and B′ members that reach the target (isolated durations)
   std::size_t n_one_sign_ = 0;
   bool best_one_sign_ = false;
   std::array<std::array<double, 2>, 3 * kMembers> intervals_{};
