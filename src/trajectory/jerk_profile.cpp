@@ -409,19 +409,23 @@ Profile JerkSegment::build(double vp, double cruise) const {
 /// change (v0, a0) → (vm, am), then one ramp am → a1 at the jerk limit (vm = v1 − (am + a1)·|a1 − am|/(2J)).
 /// Family B′ (`ramp_first`), its time reverse: one ramp a0 → am, then the velocity change (vm, am) → (v1, a1)
 /// (vm = v0 + (a0 + am)·|am − a0|/(2J)); its hold at ±A comes at the second extreme of the acceleration.
-Profile JerkSegment::build_one_sign(double am, bool ramp_first) const {
+Profile JerkSegment::build_one_sign(double am, bool ramp_first, double hold) const {
   const double s = sign_;
   Profile p;
   p.start = from_;
   if (ramp_first) {  // as member_one_sign()
-    push(p, std::abs(am - a0_) * inv_j_, s * (am >= a0_ ? J_ : -J_), s * a0_);
+    const double r = std::abs(am - a0_) * inv_j_;
+    push(p, r, s * (am >= a0_ ? J_ : -J_), s * a0_);
+    push(p, hold, 0, s * am);
     p.departure = p.count;
-    change(p, v0_ + (a0_ + am) * std::abs(am - a0_) * (0.5 * inv_j_), am, v1_, a1_);
+    change(p, v0_ + (a0_ + am) * r * 0.5 + am * hold, am, v1_, a1_);
     return p;
   }
-  change(p, v0_, a0_, v1_ - (am + a1_) * std::abs(a1_ - am) * (0.5 * inv_j_), am);  // as member_one_sign()
+  const double r = std::abs(a1_ - am) * inv_j_;
+  change(p, v0_, a0_, v1_ - (am + a1_) * r * 0.5 - am * hold, am);  // as member_one_sign()
   p.departure = p.count;
-  push(p, std::abs(a1_ - am) * inv_j_, s * (a1_ >= am ? J_ : -J_), s * am);
+  push(p, hold, 0, s * am);
+  push(p, r, s * (a1_ >= am ? J_ : -J_), s * am);
   return p;
 }
 
@@ -496,30 +500,54 @@ JerkSegment::Member JerkSegment::member(double vp) const {
   return m;
 }
 
-JerkSegment::Member JerkSegment::member_one_sign(double am, bool ramp_first) const {
+JerkSegment::Member JerkSegment::member_one_sign(double am, bool ramp_first, double hold) const {
   Member m;
   m.vp = am;
   m.one_sign = true;
   m.ramp_first = ramp_first;
+  m.hold = hold;
   Sweep s;
   s.v = s.lo = s.hi = v0_;
   if (ramp_first) {
-    advance(s, std::abs(am - a0_) * inv_j_, am >= a0_ ? J_ : -J_, a0_, inv_j_);
-    advance_change(s, v0_ + (a0_ + am) * std::abs(am - a0_) * (0.5 * inv_j_), am, v1_, a1_, A_, J_, inv_a_, inv_j_);
+    const double r = std::abs(am - a0_) * inv_j_;
+    advance(s, r, am >= a0_ ? J_ : -J_, a0_, inv_j_);
+    advance(s, hold, 0, am, inv_j_);
+    advance_change(s, v0_ + (a0_ + am) * r * 0.5 + am * hold, am, v1_, a1_, A_, J_, inv_a_, inv_j_);
   } else {
-    advance_change(s, v0_, a0_, v1_ - (am + a1_) * std::abs(a1_ - am) * (0.5 * inv_j_), am, A_, J_, inv_a_, inv_j_);
-    advance(s, std::abs(a1_ - am) * inv_j_, a1_ >= am ? J_ : -J_, am, inv_j_);
+    const double r = std::abs(a1_ - am) * inv_j_;
+    advance_change(s, v0_, a0_, v1_ - (am + a1_) * r * 0.5 - am * hold, am, A_, J_, inv_a_, inv_j_);
+    advance(s, hold, 0, am, inv_j_);
+    advance(s, r, a1_ >= am ? J_ : -J_, am, inv_j_);
   }
-  band(s.t, s.d, s.lo, s.hi, m, [&] { return build_one_sign(am, ramp_first); });
+  band(s.t, s.d, s.lo, s.hi, m, [&] { return build_one_sign(am, ramp_first, hold); });
   m.T = m.t;
   m.valid = m.shape_ok && std::abs(m.d - D_) <= 1e-11 * std::max(1.0, D_);
   return m;
 }
 
+/// The member of the one-sign family (B′ when `ramp_first`) with `hold` seconds at am whose am solves d(am) = D
+/// nearest `near`: a bracket grown from A/512 by doubling on both sides, then the Illinois method (not valid when
+/// none is found).
+JerkSegment::Member JerkSegment::hold_root(double near, double hold, bool ramp_first) const {
+  const Member c = member_one_sign(near, ramp_first, hold);
+  if (std::abs(c.d - D_) <= 1e-13 * std::max(1.0, D_)) return c;
+  for (double step = A_ / 512; step < 4 * A_; step *= 2)
+    for (const double sg : {-1.0, 1.0}) {
+      const double x = std::clamp(near + sg * step, -A_, A_);
+      if (x == near) continue;
+      const Member m = member_one_sign(x, ramp_first, hold);
+      if (!straddles(c, m)) continue;
+      return member_one_sign(sg < 0 ? root(m, c) : root(c, m), ramp_first, hold);
+    }
+  Member none;
+  none.valid = false;
+  return none;
+}
+
 /// The parameter in (lo.vp, hi.vp) where the no-cruise distance equals D (Illinois method), returned on the side
 /// whose member is valid (family A: the cruise that completes D is ≥ 0).
 double JerkSegment::root(Member lo, Member hi) const {
-  const auto at = [&](double x) { return lo.one_sign ? member_one_sign(x, lo.ramp_first) : member(x); };
+  const auto at = [&](double x) { return lo.one_sign ? member_one_sign(x, lo.ramp_first, lo.hold) : member(x); };
   const auto b = illinois(
       lo, hi, at, [&](const Member& m) { return m.d - D_; }, 0.0, 100, 1e-15 * V_);
   if (b.hit != 0) return (b.hit < 0 ? b.lo : b.hi).vp;
@@ -600,6 +628,69 @@ void JerkSegment::add_one_sign(bool ramp_first) {
   }
 }
 
+/// Extends one-sign member i (B or B′, isolated) by a hold of h seconds at its free extreme am, h = 4^-k·T for
+/// k = 9 … 0 (T the member's duration): am re-solved from d = D near the previous one (hold_root()). Along such a
+/// branch the duration is continuous in h, so every duration between two consecutive members is some hold's; the
+/// track stops at the first hold without a valid member or with a duration below the minimal one
+/// (docs/method.md §12.1).
+void JerkSegment::extend_one_sign(std::size_t i, std::size_t a_intervals) {
+  constexpr double kHoldStep = 0.01;
+  Track& tr = tracks_[i];
+  tr.n = 0;
+  // Durations family A takes already need no track: a member inside one of A's intervals is skipped, and a track
+  // ends where it enters one.
+  const auto covered = [&](double T) {
+    for (std::size_t k = 0; k < a_intervals; ++k)
+      if (intervals_[k][0] < intervals_[k][1] && T >= intervals_[k][0] && T <= intervals_[k][1]) return true;
+    return false;
+  };
+  Member prev = one_sign_[i];
+  if (covered(prev.T)) return;
+  tr.m[tr.n++] = prev;
+  for (std::size_t k = kHolds - 1; k < kHolds; --k) {
+    const Member m = hold_root(prev.vp, one_sign_[i].T * std::ldexp(1.0, -2 * static_cast<int>(k)), prev.ramp_first);
+    if (!m.valid || !(m.T >= t_min_) || std::abs(m.T - prev.T) > kHoldStep * one_sign_[i].T) break;
+    // One branch between the two: the member of the middle hold lies between them in am and in duration (a root
+    // that jumps to another branch where two roots merge — a fold — fails this and ends the track; so does a step
+    // in duration of more than kHoldStep of the member's, where the branch bends too fast to follow).
+    const Member mid = hold_root(0.5 * (prev.vp + m.vp), 0.5 * (prev.hold + m.hold), prev.ramp_first);
+    const auto between = [](double x, double a, double b) { return x >= std::min(a, b) && x <= std::max(a, b); };
+    if (!mid.valid || !between(mid.vp, prev.vp, m.vp) || !between(mid.T, prev.T, m.T)) break;
+    add_interval(std::min(prev.T, m.T), std::max(prev.T, m.T));
+    tr.m[tr.n++] = m;
+    prev = m;
+    if (covered(m.T)) break;
+  }
+}
+
+/// A profile of duration T from a one-sign track: the hold between two consecutive members whose durations bracket T,
+/// by bisection on the hold (am re-solved at each), then built with the hold that makes the duration exactly T.
+bool JerkSegment::with_hold(double T, Profile& out) const {
+  const double tol = 1e-9 * std::max(1.0, D_);
+  for (std::size_t t = 0; t < kTracks && t < n_one_sign_; ++t) {
+    const Track& tr = tracks_[t];
+    for (std::size_t i = 0; i + 1 < tr.n; ++i) {
+      Member lo = tr.m[i], hi = tr.m[i + 1];
+      if (T < std::min(lo.T, hi.T) || T > std::max(lo.T, hi.T)) continue;
+      const double s = lo.T <= hi.T ? 1.0 : -1.0;  // T rises with the hold (s = 1) or falls
+      for (int it = 0; it < 100 && std::abs(hi.T - lo.T) > 1e-15 * T; ++it) {
+        const Member m = hold_root(0.5 * (lo.vp + hi.vp), 0.5 * (lo.hold + hi.hold), lo.ramp_first);
+        if (!m.valid) break;
+        (s * (m.T - T) < 0 ? lo : hi) = m;
+      }
+      const Member& m = std::abs(lo.T - T) <= std::abs(hi.T - T) ? lo : hi;
+      const Profile p = build_one_sign(m.vp, m.ramp_first, std::max(0.0, m.hold + (T - m.T)));
+      const KinState e = p.end();
+      if (std::abs(e.p - to_.p) <= tol && std::abs(e.v - to_.v) <= 1e-9 * V_ && std::abs(e.a - to_.a) <= 1e-9 * A_ &&
+          std::abs(p.duration() - T) <= 1e-12 * T) {
+        out = p;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 void JerkSegment::add_interval(double lo, double hi) {
   if (n_intervals_ < intervals_.size())
     intervals_[n_intervals_++] = {lo, hi};
@@ -670,9 +761,12 @@ void JerkSegment::evaluate() {
   // Families B and B′ (jerk-limited only): each root of d(am) = D is a member reaching the target, with its own
   // duration (an isolated point among the durations).
   n_one_sign_ = 0;
+  const std::size_t a_intervals = n_intervals_;
   if (std::isfinite(J_)) {
     add_one_sign(false);
     add_one_sign(true);
+    if (std::isfinite(t_min_))
+      for (std::size_t i = 0; i < n_one_sign_ && i < kTracks; ++i) extend_one_sign(i, a_intervals);
   }
   if (!std::isfinite(t_min_)) {
     status_ = ProfileStatus::NoMotion;
@@ -752,6 +846,7 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
         out = p;
         break;
       }
+  if (out.count == 0 && T > t_min_) (void)with_hold(T, out);
   for (std::size_t i = 0; i < n_members_ && out.count == 0; ++i) {
     const Member& a = members_[i];
     if (!a.valid) continue;

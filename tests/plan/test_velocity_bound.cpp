@@ -196,16 +196,15 @@ TEST(VelocityBound, NoPlanIsFasterOnRandomTasks) {
   EXPECT_GE(compared, 2 * test::cases(40)) << "most draws must plan, or the bound is not compared with anything";
 }
 
-// On the paper task with wind-up allowed the bound is within 2.1 % of the smooth planner's cycle (3.1743 against
-// 3.2386 s), where the per-joint and arrival-time bounds stopped at 3.0100 s. The cycle is the seeded search's
-// result: 3.2377 s before family B′ (docs/method.md §12.1) changed its path, 3.2338–3.2517 s over seeds 1–6.
-TEST(VelocityBound, PaperTaskWithinTwoPointOnePercentOfTheWindUpCycle) {
+// On the paper task with wind-up allowed the bound is within 2 % of the smooth planner's cycle (3.1743 against
+// 3.2372 s), where the per-joint and arrival-time bounds stopped at 3.0100 s.
+TEST(VelocityBound, PaperTaskWithinTwoPercentOfTheWindUpCycle) {
   auto t = plan::paper_task();
   t.method = "smooth";
   t.allow_wind_up = true;
   const auto out = plan::run_plan(t);
   const double cycle = out.results.front().total_time;
-  EXPECT_LE(cycle / out.jerk_bound.cycle, 1.021);
+  EXPECT_LE(cycle / out.jerk_bound.cycle, 1.02);
   EXPECT_GE(cycle, out.jerk_bound.cycle);
   // fewer velocity cells only weaken it
   const auto limits = plan::effective_limits(t);

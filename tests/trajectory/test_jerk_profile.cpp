@@ -162,6 +162,63 @@ TEST(JerkSegmentOptimality, NoFasterMemberOnADenseGrid) {
   RecordProperty("cut_short", static_cast<int>(cut));
 }
 
+// Joint 4 of the paper task on B → C at the Ruckig search's waypoint states (../shared/notes/time-optimal.md): its
+// fastest profile is one-sign (family B′, ramping into a hold at −A after a first extreme of the same sign), and
+// the Ruckig chain synchronized the segment at 0.933408 s, a hair above it. Family A's members start at 1.032709 s,
+// so before B′ the segment took 1.033405 s; the isolated B′ member alone does not take 0.933408 s either — the
+// hold extension does, and builds it within every limit.
+TEST(JerkSegment, RuckigsDurationJustAboveAOneSignMinimumIsTaken) {
+  const auto lim = test::limits(1.5, 2, 20, -3.14, 3.14);
+  const trajectory::KinState from{0, -1.252006, 0.494279}, to{-0.35, 0.556590, 1.924752};
+  const trajectory::JerkSegment seg(from, to, lim, false);
+  ASSERT_EQ(seg.status(), trajectory::ProfileStatus::Ok);
+  EXPECT_LT(seg.min_duration(), 0.9334);
+  EXPECT_TRUE(test::keeps_one_sign(seg.fastest()));
+  EXPECT_EQ(test::check_profile(seg.fastest(), to, lim, false, seg.min_duration()), "");
+  ASSERT_TRUE(seg.admits(0.933408));
+  trajectory::ProfileStatus st{};
+  const auto p = seg.with_duration(0.933408, &st);
+  ASSERT_EQ(st, trajectory::ProfileStatus::Ok);
+  EXPECT_EQ(test::check_profile(p, to, lim, false, 0.933408), "");
+  EXPECT_FALSE(seg.admits(1.0));  // the gap up to family A stays refused
+}
+
+// Durations just above a one-sign fastest profile (T_min·(1 + 10^-x), x ∈ [3, 9]) on random pairs whose fastest
+// profile keeps its acceleration's sign: most are taken (the hold extension), and every one taken is built within
+// the limits, reaching the target and lasting exactly that long (checked on the cubic pieces).
+TEST(JerkSegment, DurationsJustAboveAOneSignMinimumAreBuilt) {
+  const int n = test::cases(100000);
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int one_sign = 0, taken = 0, failures = 0;
+  std::string first;
+  for (int i = 0; i < n; ++i) {
+    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g), J = 0.5 + 99.5 * u(g), D = 6 * u(g) - 3;
+    const bool monotone = u(g) < 0.5;
+    const auto state = [&](double p) { return test::random_state(g, p, V, A, J, monotone, D < 0 ? -1 : 1); };
+    const auto from = state(0), to = state(D);
+    const auto lim = test::limits(V, A, J);
+    const trajectory::JerkSegment seg(from, to, lim, monotone);
+    if (seg.status() != trajectory::ProfileStatus::Ok || !test::keeps_one_sign(seg.fastest())) continue;
+    ++one_sign;
+    const double T = seg.min_duration() * (1 + std::pow(10.0, -3 - 6 * u(g)));
+    if (!seg.admits(T)) continue;
+    ++taken;
+    trajectory::ProfileStatus st{};
+    const auto p = seg.with_duration(T, &st);
+    const std::string why = st == trajectory::ProfileStatus::Ok ? test::check_profile(p, to, lim, monotone, T)
+                                                                : std::string("admitted but refused");
+    if (!why.empty() && failures++ == 0)
+      first = fmt::format("pair {}: V {} A {} J {} from ({}, {}, {}) to ({}, {}, {}), T {}: {}", i, V, A, J, from.p,
+                          from.v, from.a, to.p, to.v, to.a, T, why);
+  }
+  EXPECT_EQ(failures, 0) << first;
+  EXPECT_GT(one_sign, n / 400);  // about 0.6 % of the pairs
+  EXPECT_GT(taken, one_sign / 2) << "one-sign minima start intervals of durations";
+  RecordProperty("one_sign", one_sign);
+  RecordProperty("taken", taken);
+}
+
 // A pure cruise (v0 = v1 = vp, a = 0: what a generator's first guess produces) with a duration an ulp below its
 // own: admitted, and built (it once failed inside the bisection next to the member).
 TEST(JerkSegment, BuildsADurationAnUlpFromAPureCruise) {

@@ -130,17 +130,21 @@ class JerkSegment {
     bool valid = false;           // shape_ok and cruise ≥ 0 (B: and d = D)
     bool one_sign = false;        // a member of family B
     bool ramp_first = false;      // family B′: the ramp a0 → am first, then the velocity change (B reversed)
+    double hold = 0;              // B, B′: seconds held at am (0: the isolated member; > 0: its extension)
   };
   void change(Profile& p, double v0, double a0, double vt, double at) const;
   [[nodiscard]] Profile build(double vp, double cruise) const;
-  [[nodiscard]] Profile build_one_sign(double am, bool ramp_first) const;
+  [[nodiscard]] Profile build_one_sign(double am, bool ramp_first, double hold = 0) const;
   void shape(const Profile& p, Member& m) const;
   template <class Rebuild>
   void band(double t, double d, double lo, double hi, Member& m, const Rebuild& rebuild) const;
   [[nodiscard]] bool clear_of_range(double t) const;
   [[nodiscard]] Member member(double vp) const;
-  [[nodiscard]] Member member_one_sign(double am, bool ramp_first) const;
+  [[nodiscard]] Member member_one_sign(double am, bool ramp_first, double hold = 0) const;
   void add_one_sign(bool ramp_first);
+  [[nodiscard]] Member hold_root(double near, double hold, bool ramp_first) const;
+  void extend_one_sign(std::size_t i, std::size_t a_intervals);
+  [[nodiscard]] bool with_hold(double T, Profile& out) const;
   [[nodiscard]] double root(Member lo, Member hi) const;
   [[nodiscard]] bool crosses(const Member& a, const Member& b) const;  ///< straddles, both shapes valid
   /// d − D changes sign strictly between a and b, whatever their shapes (family B: a valid root may lie between
@@ -169,6 +173,14 @@ class JerkSegment {
   std::size_t n_members_ = 0;
   std::array<Member, 16> one_sign_{};  // family B and B′ members that reach the target (isolated durations)
   std::size_t n_one_sign_ = 0;
+  /// The first kTracks one-sign members extended by a hold at am (extend_one_sign()): members of growing hold, each
+  /// with its duration; the durations between two consecutive ones are taken by the holds between (with_hold()).
+  static constexpr std::size_t kTracks = 4, kHolds = 10;
+  struct Track {
+    std::size_t n = 0;
+    std::array<Member, kHolds + 1> m{};
+  };
+  std::array<Track, kTracks> tracks_{};
   bool best_one_sign_ = false;
   std::array<std::array<double, 2>, 3 * kMembers> intervals_{};
   std::size_t n_intervals_ = 0;
