@@ -633,14 +633,14 @@ void JerkSegment::add_one_sign(bool ramp_first) {
 /// branch the duration is continuous in h, so every duration between two consecutive members is some hold's; the
 /// track stops at the first hold without a valid member or with a duration below the minimal one
 /// (docs/method.md §12.1).
-void JerkSegment::extend_one_sign(std::size_t i, std::size_t a_intervals) {
-  constexpr double kHoldStep = 0.01;
+void JerkSegment::extend_one_sign(std::size_t i, std::size_t merged) const {
   Track& tr = tracks_[i];
   tr.n = 0;
   // Durations family A takes already need no track: a member inside one of A's intervals is skipped, and a track
-  // ends where it enters one.
+  // ends where it enters one (the first `merged` intervals, merged before any track: the one-sign points alone have
+  // lower = upper).
   const auto covered = [&](double T) {
-    for (std::size_t k = 0; k < a_intervals; ++k)
+    for (std::size_t k = 0; k < merged; ++k)
       if (intervals_[k][0] < intervals_[k][1] && T >= intervals_[k][0] && T <= intervals_[k][1]) return true;
     return false;
   };
@@ -661,6 +661,26 @@ void JerkSegment::extend_one_sign(std::size_t i, std::size_t a_intervals) {
     prev = m;
     if (covered(m.T)) break;
   }
+}
+
+/// Traces the one-sign members' tracks if that is still pending, and merges their durations into the intervals.
+void JerkSegment::traced() const {
+  if (!tracks_pending_) return;
+  tracks_pending_ = false;
+  const std::size_t before = n_intervals_;
+  for (std::size_t i = 0; i < n_one_sign_ && i < kTracks; ++i) extend_one_sign(i, before);
+  if (n_intervals_ != before) merge_intervals();
+}
+
+/// True when a pending track may hold a duration in [lo, hi]: one of its durations lies within kHolds·kHoldStep of
+/// its member's, above it.
+bool JerkSegment::may_trace(double lo, double hi) const {
+  if (!tracks_pending_) return false;
+  for (std::size_t i = 0; i < n_one_sign_ && i < kTracks; ++i) {
+    const double T = one_sign_[i].T;
+    if (T <= hi && T * (1 + kHolds * kHoldStep) + 1e-12 >= lo) return true;
+  }
+  return false;
 }
 
 /// A profile of duration T from a one-sign track: the hold between two consecutive members whose durations bracket T,
@@ -691,7 +711,7 @@ bool JerkSegment::with_hold(double T, Profile& out) const {
   return false;
 }
 
-void JerkSegment::add_interval(double lo, double hi) {
+void JerkSegment::add_interval(double lo, double hi) const {
   if (n_intervals_ < intervals_.size())
     intervals_[n_intervals_++] = {lo, hi};
   else
@@ -761,19 +781,25 @@ void JerkSegment::evaluate() {
   // Families B and B′ (jerk-limited only): each root of d(am) = D is a member reaching the target, with its own
   // duration (an isolated point among the durations).
   n_one_sign_ = 0;
-  const std::size_t a_intervals = n_intervals_;
   if (std::isfinite(J_)) {
     add_one_sign(false);
     add_one_sign(true);
-    if (std::isfinite(t_min_))
-      for (std::size_t i = 0; i < n_one_sign_ && i < kTracks; ++i) extend_one_sign(i, a_intervals);
+    tracks_pending_ = n_one_sign_ > 0;  // traced when first needed (traced())
   }
   if (!std::isfinite(t_min_)) {
     status_ = ProfileStatus::NoMotion;
     n_intervals_ = 0;
+    tracks_pending_ = false;
     return;
   }
-  // sort and merge
+  merge_intervals();
+  // Tracks add at most kTracks·kHolds intervals: where they might not fit, trace now, so that cut_short() is final
+  // without tracing.
+  if (tracks_pending_ && n_intervals_ + kTracks * kHolds > intervals_.size()) traced();
+}
+
+/// Sorts the intervals and merges those that overlap.
+void JerkSegment::merge_intervals() const {
   std::sort(intervals_.begin(), intervals_.begin() + static_cast<std::ptrdiff_t>(n_intervals_));
   std::size_t w = 0;
   for (std::size_t i = 0; i < n_intervals_; ++i) {
@@ -786,15 +812,27 @@ void JerkSegment::evaluate() {
 }
 
 bool JerkSegment::admits(double duration) const {
-  for (std::size_t i = 0; i < n_intervals_; ++i)
-    if (duration >= intervals_[i][0] && duration <= intervals_[i][1]) return true;
-  return false;
+  const auto scan = [&] {
+    for (std::size_t i = 0; i < n_intervals_; ++i)
+      if (duration >= intervals_[i][0] && duration <= intervals_[i][1]) return true;
+    return false;
+  };
+  if (scan()) return true;
+  if (!may_trace(duration, duration)) return false;
+  traced();
+  return scan();
 }
 
 double JerkSegment::next_admitted(double duration) const {
-  for (std::size_t i = 0; i < n_intervals_; ++i)
-    if (duration <= intervals_[i][1]) return std::max(duration, intervals_[i][0]);
-  return kInf;
+  const auto scan = [&] {
+    for (std::size_t i = 0; i < n_intervals_; ++i)
+      if (duration <= intervals_[i][1]) return std::max(duration, intervals_[i][0]);
+    return kInf;
+  };
+  const double next = scan();
+  if (!(next > duration) || !may_trace(duration, next)) return next;  // a track could only add durations below next
+  traced();
+  return scan();
 }
 
 Profile JerkSegment::fastest() const {
@@ -846,7 +884,6 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
         out = p;
         break;
       }
-  if (out.count == 0 && T > t_min_) (void)with_hold(T, out);
   for (std::size_t i = 0; i < n_members_ && out.count == 0; ++i) {
     const Member& a = members_[i];
     if (!a.valid) continue;
@@ -869,6 +906,8 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     }
     if (out.count != 0) break;
   }
+  if (out.count == 0 && T > t_min_ && may_trace(T, T)) traced();
+  if (out.count == 0 && T > t_min_) (void)with_hold(T, out);  // a one-sign member's hold (tracks traced by now)
   if (out.count == 0 && !(D_ == 0 && from_.v == 0 && from_.a == 0 && to_.v == 0 && to_.a == 0))
     return fail(ProfileStatus::DurationBlocked);
   if (out.count == 0) {  // no motion at all: hold for T

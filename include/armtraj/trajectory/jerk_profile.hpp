@@ -105,8 +105,14 @@ class JerkSegment {
   /// The smallest duration ≥ `duration` the family can take (+∞ if none).
   [[nodiscard]] double next_admitted(double duration) const;
   /// The intervals of durations [s] the family can take, sorted and disjoint: [lower, upper] for i < intervals().
-  [[nodiscard]] std::size_t intervals() const { return n_intervals_; }
-  [[nodiscard]] std::array<double, 2> interval(std::size_t i) const { return intervals_[i]; }
+  [[nodiscard]] std::size_t intervals() const {
+    traced();
+    return n_intervals_;
+  }
+  [[nodiscard]] std::array<double, 2> interval(std::size_t i) const {
+    traced();
+    return intervals_[i];
+  }
   /// The minimal-duration profile (status must be Ok).
   [[nodiscard]] Profile fastest() const;
   /// A profile lasting exactly `duration`; `status` (if given) says why none was found (then the profile is empty).
@@ -143,7 +149,9 @@ class JerkSegment {
   [[nodiscard]] Member member_one_sign(double am, bool ramp_first, double hold = 0) const;
   void add_one_sign(bool ramp_first);
   [[nodiscard]] Member hold_root(double near, double hold, bool ramp_first) const;
-  void extend_one_sign(std::size_t i, std::size_t a_intervals);
+  void extend_one_sign(std::size_t i, std::size_t merged) const;
+  void traced() const;
+  [[nodiscard]] bool may_trace(double lo, double hi) const;
   [[nodiscard]] bool with_hold(double T, Profile& out) const;
   [[nodiscard]] double root(Member lo, Member hi) const;
   [[nodiscard]] bool crosses(const Member& a, const Member& b) const;  ///< straddles, both shapes valid
@@ -153,7 +161,8 @@ class JerkSegment {
   /// Bounds [lo, hi] of d′ over the members strictly between a and b (no kink inside: kinks are grid members).
   [[nodiscard]] std::array<double, 2> slope_bounds(double x0, double x1) const;
   void refine(const Member& a, const Member& b, int depth);
-  void add_interval(double lo, double hi);
+  void add_interval(double lo, double hi) const;
+  void merge_intervals() const;
   void evaluate();
   bool rest_to_rest();
 
@@ -175,16 +184,22 @@ class JerkSegment {
   std::size_t n_one_sign_ = 0;
   /// The first kTracks one-sign members extended by a hold at am (extend_one_sign()): members of growing hold, each
   /// with its duration; the durations between two consecutive ones are taken by the holds between (with_hold()).
+  /// They are traced when first needed (traced()): by a query for a duration a track may hold, by interval(), by
+  /// with_duration() for a duration no other member has; a track's durations lie within kHolds·kHoldStep of its
+  /// member's. Where their intervals might not fit the slots they are traced at once (cut_short() is final). The
+  /// results are the same as tracing at once, but a JerkSegment is not to be queried from two threads at a time.
   static constexpr std::size_t kTracks = 4, kHolds = 10;
+  static constexpr double kHoldStep = 0.01;
   struct Track {
     std::size_t n = 0;
     std::array<Member, kHolds + 1> m{};
   };
-  std::array<Track, kTracks> tracks_{};
+  mutable std::array<Track, kTracks> tracks_{};
+  mutable bool tracks_pending_ = false;
   bool best_one_sign_ = false;
-  std::array<std::array<double, 2>, 3 * kMembers> intervals_{};
-  std::size_t n_intervals_ = 0;
-  unsigned cut_short_ = 0;
+  mutable std::array<std::array<double, 2>, 3 * kMembers> intervals_{};
+  mutable std::size_t n_intervals_ = 0;
+  mutable unsigned cut_short_ = 0;
 };
 
 /// The largest offset_at(i) + minimal duration [s] over the families i < n other than `except` (+∞ if one of them has
