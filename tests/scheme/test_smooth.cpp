@@ -3,6 +3,7 @@
 // lies between the jerk-aware lower bound and the stop baseline; against closed forms where the optimum is known
 // (two waypoints; one joint cruising through monotone waypoints); deterministic; moving start and end states.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -16,6 +17,7 @@
 #include "armtraj/scheme/smooth.hpp"
 #include "armtraj/scheme/spline353.hpp"
 #include "armtraj/scheme/stop.hpp"
+#include "armtraj/trajectory/jerk_profile.hpp"
 #include "armtraj/trajectory/scurve.hpp"
 #include "support.hpp"
 #include "trajectory_checks.hpp"
@@ -194,6 +196,60 @@ TEST(Smooth, TheSegmentCacheChangesNoResult) {
     EXPECT_TRUE(same(r[0], r[1])) << "case " << c << ": 1024 slots change the result";
     EXPECT_TRUE(same(r[0], r[2])) << "case " << c << ": 5 slots change the result";
   }
+}
+
+// The best known wind-up motion of the paper task, a chain of Ruckig segments through the B and C states found by a
+// 1.4-s search (../shared/notes/time-optimal.md: 1.345397 + 0.933408 + 0.951707 = 3.230513 s, states to 6 digits):
+// the smooth scheme's families at those states synchronize to the same three durations (before the one-sign holds
+// the middle segment took 1.033405 s: joint 4's fastest profile is one-sign, 0.933313 s, and the durations just
+// above it were refused), and each joint builds a profile of exactly those durations within its limits.
+TEST(Smooth, TheRuckigChainsStatesSynchronizeToItsCycle) {
+  auto t = plan::paper_task();
+  t.method = "smooth";
+  const auto L = plan::effective_limits(t);
+  const std::array<std::array<double, 2>, 6> B = {{{1.499992, 0.008973},
+                                                   {0.410936, -1.379632},
+                                                   {-0.146442, 1.895209},
+                                                   {-1.252006, 0.494279},
+                                                   {0.109070, 0.857923},
+                                                   {-0.359704, 1.998107}}};
+  const std::array<std::array<double, 2>, 6> C = {{{1.494921, 0.098029},
+                                                   {1.231298, 1.846063},
+                                                   {-0.483573, 1.728238},
+                                                   {0.556590, 1.924752},
+                                                   {0.618046, 0.504819},
+                                                   {1.228516, -1.338201}}};
+  const double ruckig[3] = {1.345397, 0.933408, 0.951707};
+  double cycle = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<trajectory::JerkSegment> segs;
+    for (std::size_t j = 0; j < 6; ++j) {
+      const auto state = [&](std::size_t w) -> trajectory::KinState {
+        const double q = t.waypoints[w][j];
+        if (w == 1) return {q, B[j][0], B[j][1]};
+        if (w == 2) return {q, C[j][0], C[j][1]};
+        return {q, 0, 0};
+      };
+      segs.emplace_back(state(k), state(k + 1), L[j], false);
+      ASSERT_EQ(segs.back().status(), trajectory::ProfileStatus::Ok) << "segment " << k << " joint " << j + 1;
+    }
+    const double T = trajectory::common_duration(
+        segs.size(), [&](std::size_t j) -> const trajectory::JerkSegment& { return segs[j]; },
+        [](std::size_t) { return 0.0; });
+    EXPECT_NEAR(T, ruckig[k], 2e-6) << "segment " << k;  // the states are given to 6 digits
+    for (std::size_t j = 0; j < 6; ++j) {
+      trajectory::ProfileStatus st{};
+      const auto p = segs[j].with_duration(T, &st);
+      ASSERT_EQ(st, trajectory::ProfileStatus::Ok) << "segment " << k << " joint " << j + 1;
+      std::vector<trajectory::Segment> pieces;
+      p.append_segments(pieces);
+      for (const auto& piece : pieces) EXPECT_TRUE(trajectory::within_limits(piece, L[j], 1e-9));
+      EXPECT_NEAR(p.duration(), T, 1e-12 * T);
+    }
+    cycle += T;
+  }
+  EXPECT_NEAR(cycle, 3.230513, 3e-6);
+  RecordProperty("cycle_ns", static_cast<int>(std::lround(cycle * 1e9)));
 }
 
 TEST(Smooth, MovingStartAndEndStatesAreKept) {
