@@ -508,7 +508,7 @@ JerkSegment::Member JerkSegment::member_one_sign(double am, bool ramp_first, dou
   m.hold = hold;
   Sweep s;
   s.v = s.lo = s.hi = v0_;
-  if (ramp_first) {
+  if (ramp_first) {  // the phases of build_one_sign()
     const double r = std::abs(am - a0_) * inv_j_;
     advance(s, r, am >= a0_ ? J_ : -J_, a0_, inv_j_);
     advance(s, hold, 0, am, inv_j_);
@@ -539,9 +539,7 @@ JerkSegment::Member JerkSegment::hold_root(double near, double hold, bool ramp_f
       if (!straddles(c, m)) continue;
       return member_one_sign(sg < 0 ? root(m, c) : root(c, m), ramp_first, hold);
     }
-  Member none;
-  none.valid = false;
-  return none;
+  return {};  // not valid
 }
 
 /// The parameter in (lo.vp, hi.vp) where the no-cruise distance equals D (Illinois method), returned on the side
@@ -686,7 +684,6 @@ bool JerkSegment::may_trace(double lo, double hi) const {
 /// A profile of duration T from a one-sign track: the hold between two consecutive members whose durations bracket T,
 /// by bisection on the hold (am re-solved at each), then built with the hold that makes the duration exactly T.
 bool JerkSegment::with_hold(double T, Profile& out) const {
-  const double tol = 1e-9 * std::max(1.0, D_);
   for (std::size_t t = 0; t < kTracks && t < n_one_sign_; ++t) {
     const Track& tr = tracks_[t];
     for (std::size_t i = 0; i + 1 < tr.n; ++i) {
@@ -700,15 +697,20 @@ bool JerkSegment::with_hold(double T, Profile& out) const {
       }
       const Member& m = std::abs(lo.T - T) <= std::abs(hi.T - T) ? lo : hi;
       const Profile p = build_one_sign(m.vp, m.ramp_first, std::max(0.0, m.hold + (T - m.T)));
-      const KinState e = p.end();
-      if (std::abs(e.p - to_.p) <= tol && std::abs(e.v - to_.v) <= 1e-9 * V_ && std::abs(e.a - to_.a) <= 1e-9 * A_ &&
-          std::abs(p.duration() - T) <= 1e-12 * T) {
+      if (reaches(p) && std::abs(p.duration() - T) <= 1e-12 * T) {
         out = p;
         return true;
       }
     }
   }
   return false;
+}
+
+/// True when `p` ends on the target state up to the solves' rounding: 1e-9·max(1, D) [rad], 1e-9·V, 1e-9·A.
+bool JerkSegment::reaches(const Profile& p) const {
+  const KinState e = p.end();
+  return std::abs(e.p - to_.p) <= 1e-9 * std::max(1.0, D_) && std::abs(e.v - to_.v) <= 1e-9 * V_ &&
+         (!std::isfinite(J_) || std::abs(e.a - to_.a) <= 1e-9 * A_);
 }
 
 void JerkSegment::add_interval(double lo, double hi) const {
@@ -848,12 +850,6 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
   };
   if (status_ != ProfileStatus::Ok) return fail(status_);
   if (!(T >= t_min_) || !std::isfinite(T)) return fail(ProfileStatus::DurationBlocked);
-  const double tol = 1e-9 * std::max(1.0, D_);
-  const auto reaches = [&](const Profile& p) {  // the target state, up to the solves' rounding
-    const KinState e = p.end();
-    return std::abs(e.p - to_.p) <= tol && std::abs(e.v - to_.v) <= 1e-9 * V_ &&
-           (!std::isfinite(J_) || std::abs(e.a - to_.a) <= 1e-9 * A_);
-  };
   // d(vp) + vp·(T − t(vp)) − D: the distance error of the member of vp whose cruise makes the duration T.
   const auto g = [&](const Member& m) { return m.d + m.vp * (T - m.t) - D_; };
   const auto accept = [&](const Member& m, Profile& out) {
@@ -906,8 +902,10 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     }
     if (out.count != 0) break;
   }
-  if (out.count == 0 && T > t_min_ && may_trace(T, T)) traced();
-  if (out.count == 0 && T > t_min_) (void)with_hold(T, out);  // a one-sign member's hold (tracks traced by now)
+  if (out.count == 0 && T > t_min_) {  // a one-sign member's hold
+    if (may_trace(T, T)) traced();
+    (void)with_hold(T, out);
+  }
   if (out.count == 0 && !(D_ == 0 && from_.v == 0 && from_.a == 0 && to_.v == 0 && to_.a == 0))
     return fail(ProfileStatus::DurationBlocked);
   if (out.count == 0) {  // no motion at all: hold for T

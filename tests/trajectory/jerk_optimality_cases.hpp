@@ -1,6 +1,7 @@
 #pragma once
 // Optimality of the state-to-state solver (trajectory/jerk_profile.hpp) against a brute force over its family's
-// parameter, shared by the test (10^4 pairs in `make test`) and the long run (`make soak`, 10^5).
+// parameter and a second one over the bang-bang profiles that shares none of its families
+// (brute_force_bang_bang), shared by the test (10^4 pairs in `make test`) and the long run (`make soak`, 10^5).
 //
 // The brute force scans the peak velocity vp of family A (velocity change to (vp, 0), cruise, velocity change to
 // the target state) on a dense grid of 4,001 values over [0, V] (monotone) or [−V, V] (free), each member built and

@@ -11,7 +11,8 @@
 ///     at the jerk limit to a1 (isolated durations);
 ///  B′. B in reversed time: one ramp a0 → am, then a velocity change from (vm, am) to (v1, a1) (isolated
 ///     durations).
-///     B holds the acceleration only at its first extreme, B′ only at its second (docs/method.md §12.1).
+///     B holds the acceleration only at its first extreme, B′ only at its second (docs/method.md §12.1); a hold at
+///     the other one, am, extends either member to the durations just above its own (traced when needed).
 /// For each vp (am) the no-cruise distance d and time t are closed forms. The solver evaluates the families on
 /// fixed grids plus the roots d = D (Illinois method), splitting a cell where bounds of d′ (no_cruise_slope) allow d
 /// to cross D inside it and dropping the grid above both kinks, where d rises (docs/method.md §19.4), which gives
@@ -141,6 +142,7 @@ class JerkSegment {
   void change(Profile& p, double v0, double a0, double vt, double at) const;
   [[nodiscard]] Profile build(double vp, double cruise) const;
   [[nodiscard]] Profile build_one_sign(double am, bool ramp_first, double hold = 0) const;
+  [[nodiscard]] bool reaches(const Profile& p) const;
   void shape(const Profile& p, Member& m) const;
   template <class Rebuild>
   void band(double t, double d, double lo, double hi, Member& m, const Rebuild& rebuild) const;
