@@ -34,6 +34,7 @@ find_package(fcl 0.7 REQUIRED)  # distances between the robot's links and the ce
 find_package(assimp REQUIRED)   # meshes: STL, OBJ, DAE (io/mesh_file)
 find_package(Boost 1.74 REQUIRED)  # header-only Boost.Interval: certified torque bounds (robot/dynamics)
 find_package(ompl 1.5 REQUIRED)  # via points around obstacles (cell/via_points)
+pkg_check_modules(ARMTRAJ_CLP REQUIRED IMPORTED_TARGET clp)  # linear programs (optim/minimax)
 # Linked as -lompl (Debian's libompl.so, on the default library path; it links its Boost libraries itself): the
 # exported link interface keeps no absolute path, and OMPL_LIBRARIES would name Boost's development files too.
 
@@ -71,7 +72,7 @@ set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON  # also li
 target_link_libraries(armtraj PUBLIC Eigen3::Eigen
                       PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model
                               ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML fcl assimp::assimp
-                              ompl Boost::headers)
+                              ompl Boost::headers PkgConfig::ARMTRAJ_CLP)
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 # The viewer page's files (io/viewer): our page, three.js r111 with its orbit controls (Debian libjs-three) and
 # Chart.js 3 (libjs-chart.js), embedded as byte arrays so the program writes a self-contained page without them.

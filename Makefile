@@ -5,7 +5,7 @@ JOBS ?= 2
 DEBS := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
         libfmt-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev gnuplot-nox clang libfuzzer-14-dev \
         clang-format python3 git liburdfdom-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy python3-matplotlib python3-pip python3-hypothesis \
-        libfcl-dev libassimp-dev libompl-dev libboost-dev libjs-three libjs-chart.js chromium python3-pil
+        libfcl-dev libassimp-dev libompl-dev libboost-dev coinor-libclp-dev libjs-three libjs-chart.js chromium python3-pil
 WERROR ?= $(if $(CI),ON,OFF)
 
 FUZZ_SECONDS ?= 60

@@ -24,7 +24,8 @@ target_link_libraries(test_robot PRIVATE urdfdom::urdfdom_model)  # the KDL dyna
 armtraj_test(test_trajectory trajectory/test_polynomial.cpp trajectory/test_spline353.cpp trajectory/test_multipoint.cpp
              trajectory/test_objective.cpp trajectory/test_trajectory.cpp trajectory/test_scurve.cpp
              trajectory/test_jerk_profile.cpp)
-armtraj_test(test_optim optim/test_optimizers.cpp optim/test_certify.cpp optim/test_paper_task.cpp)
+armtraj_test(test_optim optim/test_optimizers.cpp optim/test_certify.cpp optim/test_paper_task.cpp
+             optim/test_minimax.cpp)
 armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp apps/test_golden.cpp apps/test_any_size.cpp
              apps/test_urdf_cli.cpp apps/test_robustness.cpp apps/test_cell_cli.cpp apps/test_program_cli.cpp)
 add_dependencies(test_cli armtraj_cli)

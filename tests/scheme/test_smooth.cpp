@@ -132,6 +132,38 @@ TEST(Smooth, RandomTasksOfBothDistributionsAreSound) {
     }
 }
 
+// With wind-up allowed the paper task's cycle is at or below the best known jerk-limited motion, a chain of Ruckig
+// segments found by a 1.4-s search over the B and C states (3.230513 s, ../shared/notes/time-optimal.md; its states
+// synchronize to that cycle in our families, test above) — with the default scattered starts and without any.
+TEST(Smooth, WindUpReachesTheRuckigChainsCycleOnThePaperTask) {
+  auto t = plan::paper_task();
+  t.method = "smooth";
+  t.allow_wind_up = true;
+  for (const int starts : {4, 0}) {
+    scheme::SmoothOptions o;
+    o.starts = starts;
+    const auto r = scheme::Smooth(plan::scheme_input(t, {}, plan::effective_limits(t)), o)
+                       .solve({t.settings, t.certify_tolerance});
+    expect_sound(t, r);
+    EXPECT_LE(r.trajectory.duration(), 3.230513) << starts << " starts";
+  }
+}
+
+// A wind-up that reaches a joint's range (random paper-arm task 30: joint 3 down to its lower limit) is planned a
+// hair inside it: the exact position peaks of the cubic pieces stay within the range (before, rounding put one
+// 5e-12 rad below it and the plan ended in an internal error).
+TEST(Smooth, AWindUpThatReachesTheRangeStaysInside) {
+  auto t = plan::random_smooth_task(30, plan::StudyDistribution::Paper);
+  t.allow_wind_up = true;
+  const auto r = solve(t);
+  expect_sound(t, r);
+  const auto peaks = trajectory::exact_peaks(r.trajectory);
+  double closest = kInf;
+  for (std::size_t j = 0; j < t.joints(); ++j)
+    closest = std::min({closest, peaks[j].q_min - t.limits[j].lower, t.limits[j].upper - peaks[j].q_max});
+  EXPECT_LT(closest, 1e-6) << "no joint reaches its range: the case no longer tests it";
+}
+
 namespace {
 /// Bit for bit the same result: durations, evaluations and every cubic piece's coefficients.
 bool same(const scheme::Solved& a, const scheme::Solved& b) {

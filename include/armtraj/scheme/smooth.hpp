@@ -13,6 +13,12 @@
 /// down to 2^-levels of it, keeping every step that shortens the two segments around the waypoint. Results depend
 /// on the input and the evaluation budget only, never on the clock. With no jerk limit the accelerations are free
 /// to jump and only the velocities are searched (the acceleration-limited problem).
+///
+/// With wind-up allowed the cycle Σ_k max_j t_jk is a sum of maxima: from the best motion without wind-up and from
+/// `starts` scattered states, a coarse pattern search is followed by a descent by linear programs over every joint's
+/// states at once (optim/minimax: where two joints hold a segment neither can shorten it alone), and the best is
+/// polished by the pattern search's fine steps. Its velocity coordinate is relative to the room V − a²/(2J) the
+/// acceleration leaves, so every point of the search box is a state a jerk-limited motion can pass.
 #include <cstddef>
 
 #include "armtraj/scheme/scheme.hpp"
@@ -22,8 +28,10 @@ namespace armtraj::scheme {
 struct SmoothOptions {
   int levels = 12;                       ///< step sizes 2^-1 … 2^-levels of each state's range
   int sweeps = 6;                        ///< at most this many sweeps over the waypoints per step size
-  int starts = 16;                       ///< wind-up allowed: further searches from random states (seeded)
-  int coarse_levels = 8;                 ///< step sizes of those searches before the best is refined
+  int starts = 4;                        ///< wind-up allowed: further searches from random states (seeded)
+  int coarse_levels = 3;                 ///< wind-up allowed: pattern-search step sizes before each descent
+  int descent_iterations = 80;           ///< wind-up allowed: linear programs per descent (optim/minimax)
+  int polish_level = 6;                  ///< wind-up allowed: the best is polished by steps 2^-polish_level …
   std::size_t max_evaluations = 400000;  ///< trial moves per search run (each re-solves ≤ 2 segments of one joint)
   /// Wind-up allowed: segment families kept for reuse by the search (0: none). A family is a pure function of its
   /// joint, segment, two states and mode (docs/method.md §12.4), so reuse changes no result, only the time: the

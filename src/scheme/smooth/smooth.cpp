@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "armtraj/error.hpp"
+#include "armtraj/optim/minimax.hpp"
 #include "armtraj/scheme/stop.hpp"
 #include "armtraj/trajectory/jerk_profile.hpp"
 #include "armtraj/trajectory/objective.hpp"
@@ -54,7 +55,16 @@ struct JointPlan {
   std::vector<char> zone_turn;   // per waypoint: reverses in a fly-by zone (passes Free, within the zone's radius)
   std::vector<JerkSegment> segments;
   trajectory::JointLimits lim;
+  /// Wind-up allowed (free passes, jerk limited): x_v is relative to the velocity room V − a²/(2J) of the state's
+  /// acceleration, so the box [−1, 1]² holds exactly the states a jerk-limited motion can pass (§12.4).
+  bool velocity_room = false;
 };
+
+/// The largest |v| [rad/s] a jerk-limited motion can pass with acceleration a: from a state with |v| + a²/(2J) > V the
+/// velocity overshoots V before the acceleration can reach 0 (forward if v·a > 0, backward in time if v·a < 0).
+double velocity_room(const trajectory::JointLimits& L, double a) {
+  return std::max(0.0, L.max_velocity - a * a / (2 * L.max_jerk));
+}
 
 /// The state of waypoint k from its coordinates x = (x_v, x_a) ∈ [0, 1] × [−1, 1] (Turn: x_a ∈ [0, 1]).
 KinState state_of(const JointPlan& jp, std::size_t k, double p, double xv, double xa) {
@@ -66,7 +76,7 @@ KinState state_of(const JointPlan& jp, std::size_t k, double p, double xv, doubl
     case Pass::Turn:
       return {p, 0, -jp.dir[k] * xa * A};
     case Pass::Free:
-      return {p, xv * L.max_velocity, xa * A};
+      return {p, xv * (jp.velocity_room ? velocity_room(L, xa * A) : L.max_velocity), xa * A};
     case Pass::Rest:
       break;
   }
@@ -241,10 +251,15 @@ class Search {
     free_ = true;
     for (std::size_t j = 0; j < nj_; ++j) {
       auto& jp = plans_[j];
+      jp.velocity_room = std::isfinite(jp.lim.max_jerk);
       for (std::size_t k = 1; k + 1 < n_; ++k) {
         double* x = &coords_[(j * n_ + k) * 3];
         if (jp.pass[k] == Pass::Through) x[0] *= jp.dir[k];
         if (jp.pass[k] == Pass::Turn) x[1] *= -jp.dir[k];
+        if (jp.velocity_room && jp.pass[k] != Pass::Rest) {  // the same state, its velocity relative to its room
+          const double room = velocity_room(jp.lim, jp.states[k].a);
+          x[0] = room > 0 ? std::clamp(jp.states[k].v / room, -1.0, 1.0) : 0.0;
+        }
         jp.pass[k] = Pass::Free;
         jp.zone_turn[k] = 0;  // every segment free within the joint's range
       }
@@ -272,6 +287,14 @@ class Search {
   }
 
   [[nodiscard]] double cycle() const { return std::accumulate(T_.begin(), T_.end(), 0.0); }
+
+  /// Wind-up allowed: the cycle's descent by sequential linear programs over every joint's (v, a) coordinates at once
+  /// (optim::minimize_sum_of_maxima, docs/method.md §12.4); returns the families built. Never lengthens the cycle.
+  std::size_t descend(const optim::TrustRegionOptions& opt) {
+    CycleModel model(*this);
+    (void)optim::minimize_sum_of_maxima(model, opt);
+    return model.evaluations;
+  }
   /// The given state that cannot be joined to its neighbouring waypoint when cycle() is infinite: the start's when
   /// the first segment has no duration, else the end's.
   [[nodiscard]] const char* unjoinable() const {
@@ -317,6 +340,14 @@ class Search {
     jp.lim.max_velocity *= 1 - kInside;
     jp.lim.max_acceleration *= 1 - kInside;
     jp.lim.max_jerk *= 1 - kInside;
+    // The range by 1e-9 of its span (never past a waypoint): a wind-up that touches it is planned just inside (the
+    // position peaks of the cubic pieces round by ~1e-12 rad).
+    const double span = jp.lim.upper - jp.lim.lower;
+    if (std::isfinite(span)) {
+      const auto [lowest, highest] = std::minmax_element(q.begin(), q.end());
+      jp.lim.lower = std::min(jp.lim.lower + 1e-9 * span, *lowest);
+      jp.lim.upper = std::max(jp.lim.upper - 1e-9 * span, *highest);
+    }
     jp.q = q;
     jp.states.resize(n_);
     jp.pass.assign(n_, Pass::Rest);
@@ -483,6 +514,121 @@ class Search {
     return 1;
   }
 
+  /// The cycle as a sum of maxima for optim::minimize_sum_of_maxima: variables (joint, interior waypoint, v or a)
+  /// in coordinates, groups the segments, T_k the synchronized duration (exact), rows the minimal durations of the
+  /// joints within kNear of their segment's slowest, gradients by forward differences of kStep.
+  class CycleModel {
+   public:
+    explicit CycleModel(Search& s) : s_(&s), inner_(s.n_ - 2) {}
+    [[nodiscard]] std::size_t variables() const { return s_->nj_ * inner_ * 2; }
+    [[nodiscard]] std::size_t groups() const { return s_->n_ - 1; }
+    [[nodiscard]] double value() const { return s_->cycle(); }
+
+    void linearize(std::vector<optim::MinimaxRow>& rows) {
+      rows.clear();
+      used_.assign(variables(), 0);
+      for (std::size_t k = 0; k + 1 < s_->n_; ++k) {
+        double slowest = 0;
+        for (const auto& jp : s_->plans_) slowest = std::max(slowest, jp.segments[k].min_duration());
+        for (std::size_t j = 0; j < s_->nj_; ++j) {
+          const double t = s_->plans_[j].segments[k].min_duration();
+          if (t >= slowest * (1 - kNear)) rows.push_back(row(j, k, t));
+        }
+      }
+    }
+    void room(std::vector<double>& lower, std::vector<double>& upper) const {
+      for (std::size_t j = 0; j < s_->nj_; ++j)
+        for (std::size_t k = 1; k + 1 < s_->n_; ++k)
+          for (int c = 0; c < 2; ++c) {
+            const std::size_t i = index(j, k, c);
+            const double x = s_->coords_[(j * s_->n_ + k) * 3 + c];
+            lower[i] = used_[i] ? -1 - x : 0.0;
+            upper[i] = used_[i] ? 1 - x : 0.0;
+          }
+    }
+    void move(std::span<const double> d) {
+      saved_.clear();
+      saved_T_ = s_->T_;
+      for (std::size_t j = 0; j < s_->nj_; ++j) {
+        bool moved = false;
+        for (std::size_t i = index(j, 1, 0); i < index(j + 1, 1, 0); ++i) moved = moved || d[i] != 0;
+        if (!moved) continue;
+        auto& jp = s_->plans_[j];
+        saved_.push_back({j,
+                          jp.states,
+                          jp.segments,
+                          {s_->coords_.begin() + static_cast<std::ptrdiff_t>(j * s_->n_ * 3),
+                           s_->coords_.begin() + static_cast<std::ptrdiff_t>((j + 1) * s_->n_ * 3)}});
+        for (std::size_t k = 1; k + 1 < s_->n_; ++k) {
+          double* x = &s_->coords_[(j * s_->n_ + k) * 3];
+          x[0] = std::clamp(x[0] + d[index(j, k, 0)], -1.0, 1.0);
+          x[1] = std::clamp(x[1] + d[index(j, k, 1)], -1.0, 1.0);
+          jp.states[k] = state_of(jp, k, jp.states[k].p, x[0], x[1]);
+        }
+        for (std::size_t k = 0; k + 1 < s_->n_; ++k) {
+          if (same(jp.states[k], saved_.back().states[k]) && same(jp.states[k + 1], saved_.back().states[k + 1]))
+            continue;
+          jp.segments[k] = s_->segment(j, k, jp.states[k], jp.states[k + 1]);
+          ++evaluations;
+        }
+      }
+      for (std::size_t k = 0; k + 1 < s_->n_; ++k) s_->T_[k] = s_->duration_of(k, s_->nj_, nullptr);
+    }
+    void undo() {
+      for (auto& m : saved_) {
+        auto& jp = s_->plans_[m.joint];
+        jp.states = std::move(m.states);
+        jp.segments = std::move(m.segments);
+        std::copy(m.coords.begin(), m.coords.end(),
+                  s_->coords_.begin() + static_cast<std::ptrdiff_t>(m.joint * s_->n_ * 3));
+      }
+      saved_.clear();
+      s_->T_ = saved_T_;
+    }
+    std::size_t evaluations = 0;
+
+   private:
+    static constexpr double kNear = 0.05;  // rows: within 5 % of the segment's slowest minimal duration
+    static constexpr double kStep = 1e-6;  // forward-difference step [coordinate units]
+    static bool same(const KinState& a, const KinState& b) { return a.p == b.p && a.v == b.v && a.a == b.a; }
+    [[nodiscard]] std::size_t index(std::size_t j, std::size_t k, int c) const {
+      return (j * inner_ + (k - 1)) * 2 + static_cast<std::size_t>(c);
+    }
+    /// Joint j's minimal duration t of segment k and its slopes in the coordinates of the segment's inner ends.
+    optim::MinimaxRow row(std::size_t j, std::size_t k, double t) {
+      optim::MinimaxRow r{k, t, {}};
+      const auto& jp = s_->plans_[j];
+      for (const std::size_t w : {k, k + 1}) {
+        if (w == 0 || w + 1 == s_->n_) continue;
+        for (int c = 0; c < (std::isfinite(jp.lim.max_jerk) ? 2 : 1); ++c) {
+          const double* x = &s_->coords_[(j * s_->n_ + w) * 3];
+          const double h = x[c] + kStep > 1 ? -kStep : kStep;
+          const KinState st = state_of(jp, w, jp.states[w].p, c == 0 ? x[0] + h : x[0], c == 1 ? x[1] + h : x[1]);
+          s_->build_segment(probe_, j, k, w == k ? st : jp.states[k], w == k ? jp.states[k + 1] : st);
+          ++evaluations;
+          if (probe_->status() != trajectory::ProfileStatus::Ok) continue;  // a slope into the infeasible: none
+          const double slope = (probe_->min_duration() - t) / h;
+          if (slope == 0) continue;  // a coordinate the model cannot see stays (no arbitrary moves)
+          r.gradient.emplace_back(index(j, w, c), slope);
+          used_[index(j, w, c)] = 1;
+        }
+      }
+      return r;
+    }
+    struct Saved {
+      std::size_t joint;
+      std::vector<KinState> states;
+      std::vector<JerkSegment> segments;
+      std::vector<double> coords;
+    };
+    Search* s_;
+    std::size_t inner_;
+    std::vector<char> used_;
+    std::vector<Saved> saved_;
+    std::vector<double> saved_T_;
+    std::optional<JerkSegment> probe_;
+  };
+
   struct GroupMove {
     std::size_t joint;
     double v, a;
@@ -540,20 +686,23 @@ Solved Smooth::solve(const SolveContext& context) const {
     out.evaluations += search.run(1, levels);
   }
   if (input_.allow_wind_up) {
-    // Continue from the best motion without wind-up; then search coarsely from scattered states (seeded) and
-    // refine whichever start is best.
+    // From the best motion without wind-up and from scattered states (seeded): a coarse pattern search, then the
+    // descent by linear programs; the best is polished by the pattern search's fine steps (docs/method.md §12.4).
     search.allow_wind_up();
-    out.evaluations += search.run(1, levels);
     const int coarse = std::min(levels, options_.coarse_levels);
-    std::mt19937_64 g(context.settings.seed);
+    optim::TrustRegionOptions descent;
+    descent.max_iterations = options_.descent_iterations;
+    const auto refine = [&](Search& s) { out.evaluations += s.run(1, coarse) + s.descend(descent); };
     Search best = search;
+    refine(best);
+    std::mt19937_64 g(context.settings.seed);
     for (int start = 0; start < options_.starts; ++start) {
       Search other = search;
       if (!other.scatter(g)) continue;
-      out.evaluations += other.run(1, coarse);
+      refine(other);
       if (other.cycle() < best.cycle()) best = std::move(other);
     }
-    out.evaluations += best.run(coarse + 1, levels);
+    out.evaluations += best.run(std::min(levels, options_.polish_level), levels);
     if (best.cycle() < search.cycle()) search = std::move(best);
   }
   const bool built = search.build(out);
