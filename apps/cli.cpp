@@ -199,6 +199,9 @@ Commands define(CLI::App& app, Args& a) {
   c.plan
       ->add_option("--wind-up", a.plan.wind_up, "smooth: forbid (default) or allow passing reversal waypoints at speed")
       ->check(CLI::IsMember({"allow", "forbid"}));
+  c.plan->add_option(
+      "--wind-up-starts", a.plan.wind_up_starts,
+      "smooth, wind-up allowed: searches from scattered states, 0 (fastest) ... 64 (default: the task's, 4)");
   c.plan->add_option("--outputs", a.plan.outputs,
                      "comma-separated outputs to write: csv, ros, json, plots, html (default: all; plots adds csv)");
   c.plan->add_option("--seed", a.plan.seed, "seed of every optimizer (overrides the task's)");
@@ -245,6 +248,7 @@ Commands define(CLI::App& app, Args& a) {
       ->check(CLI::IsMember({"wide", "paper"}));
   c.study->add_option("--wind-up", a.study_wind_up, "forbid (default) or allow, as plan's --wind-up")
       ->check(CLI::IsMember({"allow", "forbid"}));
+  c.study->add_option("--wind-up-starts", a.study_wind_up_starts, "as plan's --wind-up-starts (default 4)");
   c.study->add_flag("--no-reference", a.study_no_reference, "skip the 3-5-3 / N-waypoint optimum of every task");
 
   auto& r = a.reliability;
@@ -279,6 +283,7 @@ void check_values(const Args& a, const Commands& c) {
   }
   if (*c.plan && !a.plan.seed.empty()) (void)parse_count("--seed", a.plan.seed, 0, optim::kMaxSeed);
   if (*c.plan && !a.plan.ros_period.empty()) (void)ros_period("--ros-period", a.plan.ros_period);
+  if (*c.plan && !a.plan.wind_up_starts.empty()) (void)parse_count("--wind-up-starts", a.plan.wind_up_starts, 0, 64);
   if (*c.experiment && !*c.merge) {
     (void)parse_count("--seeds", a.experiment.seeds, 1, kMaxSeeds,
                       " (each seed runs every optimizer in every configuration)");

@@ -47,8 +47,8 @@ unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet)
 std::string default_out(const std::string& name);
 
 struct PlanArgs {
-  std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file, wind_up, ros_period, cell,
-                    clearance;
+  std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file, wind_up, wind_up_starts,
+                    ros_period, cell, clearance;
   io::ChainEnds robot_ends;
   bool json = false, quiet = false, no_plots = false, avoid = false;
 };
@@ -72,7 +72,7 @@ struct Args {
   PlanArgs plan;
   ExperimentArgs experiment;
   std::string study_tasks = "1000", study_seed = "1", study_jobs = "0", study_out, study_distribution = "wide",
-              study_wind_up = "forbid";
+              study_wind_up = "forbid", study_wind_up_starts = "4";
   bool study_quiet = false, study_no_reference = false;
   StudyArgs reliability;
   std::string view_dir;  ///< armtraj view DIR

@@ -156,11 +156,13 @@ static void run_smooth(benchmark::State& st, const plan::Task& t) {
 
 /// The smooth scheme on the paper task (jerk ≤ 20 rad/s³): the issue target for planning time. Argument 1: wind-up
 /// allowed (task key wind_up: allow); 2: wind-up allowed with every joint's range ±2π rad (as a UR arm's), out of
-/// every free family's reach (docs/method.md §19.4).
+/// every free family's reach (docs/method.md §19.4); 3: wind-up allowed without scattered starts (wind_up_starts: 0,
+/// the fastest setting).
 static void BM_SmoothPaperTask(benchmark::State& st) {
   auto t = paper();
   t.method = "smooth";
   t.allow_wind_up = st.range(0) >= 1;
+  if (st.range(0) == 3) t.wind_up_starts = 0;
   if (st.range(0) == 2)
     for (std::size_t j = 0; j < t.limits.size(); ++j) {
       t.limits[j].lower = t.robot.joints[j].lower = -2 * std::numbers::pi;
@@ -168,7 +170,7 @@ static void BM_SmoothPaperTask(benchmark::State& st) {
     }
   run_smooth(st, t);
 }
-BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 /// The smooth scheme on the paper task with wind-up allowed and N slots of the search's segment cache (0: every family
 /// built anew; the default is 1024, docs/method.md §12.4): the same cycle at every N, the time the reuse saves.

@@ -125,6 +125,7 @@ class Task:
     smooth_jerk: float | None
     allow_wind_up: bool  # smooth: pass reversal waypoints at speed
     wind_up: str  # "forbid" | "allow"
+    wind_up_starts: int  # smooth with wind-up allowed: searches from scattered states, 0 … 64
     start_state: list[list[float]]  # smooth: per joint [velocity, acceleration] at the first waypoint; [] = rest
     end_state: list[list[float]]  # the same at the last waypoint
     waypoints: npt.NDArray[np.float64]  # (N, dof) [rad or m]; a Cartesian task's solved by IK
@@ -204,4 +205,5 @@ def plan(
     method: str | None = None,
     seed: int | None = None,
     wind_up: str | None = None,
+    wind_up_starts: int | None = None,
 ) -> Plan: ...

@@ -77,12 +77,14 @@ py::array_t<double> evaluate(const plan::MethodResult& r, const Array& ts, int o
 
 plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimizer,
                      const std::optional<std::string>& mode, const std::optional<std::string>& method,
-                     const std::optional<Int>& seed, const std::optional<std::string>& wind_up) {
+                     const std::optional<Int>& seed, const std::optional<std::string>& wind_up,
+                     const std::optional<Int>& wind_up_starts) {
   if (optimizer && *optimizer != "all") task.optimizers = {*optimizer};
   if (mode) task.mode = util::parse_name<plan::Mode>(*mode, "mode");
   if (method) task.method = *method;
   if (seed) task.settings.seed = int_arg(*seed, "seed", 0, optim::kMaxSeed);
   if (wind_up) task.allow_wind_up = wind_up_allowed(*wind_up);
+  if (wind_up_starts) task.wind_up_starts = static_cast<int>(int_arg(*wind_up_starts, "wind_up_starts", 0, 64));
   return interruptible([&] { return plan::run_plan(std::move(task)); });
 }
 
@@ -261,7 +263,8 @@ void bind_plan(py::module_& m) {
           py::arg("folder"), py::arg("outputs") = std::vector<std::string>{});
 
   m.def("_plan", &run, py::arg("task"), py::arg("optimizer") = py::none(), py::arg("mode") = py::none(),
-        py::arg("method") = py::none(), py::arg("seed") = py::none(), py::arg("wind_up") = py::none());
+        py::arg("method") = py::none(), py::arg("seed") = py::none(), py::arg("wind_up") = py::none(),
+        py::arg("wind_up_starts") = py::none());
   m.def(
       "_plan_times_ms",
       [](const plan::Task& task, int repeats) {

@@ -243,6 +243,7 @@ py::dict task_state(const plan::Task& t) {
   d["max_samples"] = t.max_samples;
   d["smooth_jerk"] = t.smooth_jerk;
   d["allow_wind_up"] = t.allow_wind_up;
+  d["wind_up_starts"] = t.wind_up_starts;
   d["start_state"] = t.start_state;
   d["end_state"] = t.end_state;
   d["ranges"] = py::make_tuple(t.velocity_range, t.acceleration_range);
@@ -290,6 +291,7 @@ plan::Task task_from_state(const py::dict& d) {
   t.max_samples = d["max_samples"].cast<std::size_t>();
   t.smooth_jerk = d["smooth_jerk"].cast<std::optional<double>>();
   t.allow_wind_up = d["allow_wind_up"].cast<bool>();
+  t.wind_up_starts = d["wind_up_starts"].cast<int>();
   t.start_state = d["start_state"].cast<std::vector<std::array<double, 2>>>();
   t.end_state = d["end_state"].cast<std::vector<std::array<double, 2>>>();
   const auto ranges = d["ranges"].cast<py::tuple>();
@@ -351,6 +353,10 @@ void bind_task(py::module_& m) {
           "wind_up", [](const plan::Task& t) { return std::string(t.allow_wind_up ? "allow" : "forbid"); },
           [](plan::Task& t, const std::string& w) { t.allow_wind_up = wind_up_allowed(w); },
           "'forbid' (default) or 'allow'")
+      .def_property(
+          "wind_up_starts", [](const plan::Task& t) { return t.wind_up_starts; },
+          [](plan::Task& t, const Int& n) { t.wind_up_starts = static_cast<int>(int_arg(n, "wind_up_starts", 0, 64)); },
+          "smooth with wind-up allowed: searches from scattered states, 0 (fastest) … 64 (default 4)")
       .def_readwrite("start_state", &plan::Task::start_state,
                      "smooth: per joint [velocity, acceleration] at the first waypoint ([] = rest)")
       .def_readwrite("end_state", &plan::Task::end_state, "smooth: the same at the last waypoint ([] = rest)")

@@ -33,6 +33,16 @@ def test_wind_up_start_and_end_are_keywords_of_task_and_plan():
     assert t.wind_up == "allow" and armtraj.plan(t).total_time == allow.total_time
     with pytest.raises(ValueError, match="wind_up"):
         paper_smooth(wind_up="sometimes")
+    # the wind-up search without scattered starts: as fast a plan as the default's on the paper task, never below
+    # the motion without wind-up's speed; out-of-range counts named
+    quick = armtraj.plan(paper_smooth(wind_up="allow"), wind_up_starts=0)
+    assert quick.total_time < forbid.total_time and quick.total_time <= 3.230513
+    t.wind_up_starts = 0
+    assert t.wind_up_starts == 0 and armtraj.plan(t).total_time == quick.total_time
+    with pytest.raises((ValueError, OverflowError), match="wind_up_starts"):
+        t.wind_up_starts = 65
+    with pytest.raises((ValueError, OverflowError), match="wind_up_starts"):
+        armtraj.plan(t, wind_up_starts=-1)
     start = np.zeros((6, 2))
     start[0] = [0.5, 0.0]  # joint 1 moving at 0.5 rad/s at the first waypoint
     moving = armtraj.plan(paper_smooth(start=start))

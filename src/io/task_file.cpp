@@ -86,20 +86,35 @@ void program_entry(const YamlReader& r, const YAML::Node& n, const std::string& 
 
 plan::Task parse_task(const YamlReader& r, const std::string& path) {
   const YAML::Node& root = r.root();
-  r.check_keys(root, "", {"name",         "robot",
-                          "waypoints",    "limits",
-                          "optimizers",   "settings",
-                          "seed",         "mode",
-                          "method",       "control_period",
-                          "ros_period",   "baseline_durations",
-                          "search",       "certify_tolerance",
-                          "certify",      "max_samples",
-                          "outputs",      "wind_up",
-                          "start",        "end",
-                          "cell",         "clearance",
-                          "avoid",        "tcp_limits",
-                          "payload",      "gravity",
-                          "torque_policy"});
+  r.check_keys(root, "",
+               {"name",
+                "robot",
+                "waypoints",
+                "limits",
+                "optimizers",
+                "settings",
+                "seed",
+                "mode",
+                "method",
+                "control_period",
+                "ros_period",
+                "baseline_durations",
+                "search",
+                "certify_tolerance",
+                "certify",
+                "max_samples",
+                "outputs",
+                "wind_up",
+                "wind_up_starts",
+                "start",
+                "end",
+                "cell",
+                "clearance",
+                "avoid",
+                "tcp_limits",
+                "payload",
+                "gravity",
+                "torque_policy"});
   plan::Task t;
   t.name = root["name"] ? r.name(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (!root["name"])
@@ -338,6 +353,8 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
       r.fail(root["wind_up"], "wind_up", fmt::format("value '{}', expected allow or forbid", w));
     t.allow_wind_up = w == "allow";
   }
+  if (root["wind_up_starts"])
+    t.wind_up_starts = static_cast<int>(r.integer(root["wind_up_starts"], "wind_up_starts", 0, 64));
   for (const char* key : {"start", "end"}) {
     if (!root[key]) continue;
     const YAML::Node st = root[key];

@@ -10,7 +10,6 @@
 namespace armtraj::plan {
 
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPassTolerance = 1e-9;  // [rad or m] a waypoint passed "exactly" (rounding of the pieces' ends)
 constexpr double kRest = 1e-12;          // [rad/s, rad/s²] at rest
 

@@ -91,6 +91,7 @@ std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt,
       [&](std::size_t i) {
         Task t = random_smooth_task(opt.seed + i, opt.distribution);
         t.allow_wind_up = opt.allow_wind_up;
+        t.wind_up_starts = opt.wind_up_starts;
         const auto limits = effective_limits(t);
         optim::detail::Stopwatch clock;
         const scheme::Smooth s(scheme_input(t, {}, limits), opt.smooth);

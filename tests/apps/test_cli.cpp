@@ -341,6 +341,10 @@ TEST(CliBadInput, SmoothWindUpAndMovingEnds) {
       write("windup.yaml", replace(paper_task_text(), "method: spline353", "method: smooth\nwind_up: sometimes"));
   expect_input_error("plan --task " + bad.string(), "wind_up: value 'sometimes', expected allow or forbid");
   expect_input_error("plan --method smooth --wind-up maybe", "--wind-up");
+  bad = write("starts.yaml",
+              replace(paper_task_text(), "method: spline353", "method: smooth\nwind_up: allow\nwind_up_starts: 65"));
+  expect_input_error("plan --task " + bad.string(), "wind_up_starts");
+  expect_input_error("plan --method smooth --wind-up allow --wind-up-starts -1", "--wind-up-starts");
   const std::string moving = "start:\n  velocity: [0.1, 0, 0, 0, 0, 0]\n";
   bad = write("start_count.yaml",
               replace(paper_task_text(), "method: spline353", "method: smooth\nstart:\n  velocity: [0.1, 0]"));

@@ -36,7 +36,7 @@ TEST(Program, PaperTaskZonesBeatTotgAndTheFastestExactPass) {
   ASSERT_TRUE(r.program);
   EXPECT_TRUE(r.program->within) << r.program->violation;
   EXPECT_LT(r.total_time, 3.403) << "TOTG at the same 0.1-rad deviation";
-  EXPECT_LT(r.total_time, 3.2376) << "the fastest exact pass (smooth, wind-up allowed)";
+  EXPECT_LT(r.total_time, 3.2304) << "the fastest exact pass (smooth, wind-up allowed: 3.230442 s)";
   EXPECT_LT(r.total_time, r.program->exact_cycle);
   for (const auto& j : r.joints) EXPECT_LE(j.peaks.j_abs, 20.0);
   for (std::size_t k : {1u, 2u}) {

@@ -140,10 +140,8 @@ TEST(Smooth, WindUpReachesTheRuckigChainsCycleOnThePaperTask) {
   t.method = "smooth";
   t.allow_wind_up = true;
   for (const int starts : {4, 0}) {
-    scheme::SmoothOptions o;
-    o.starts = starts;
-    const auto r = scheme::Smooth(plan::scheme_input(t, {}, plan::effective_limits(t)), o)
-                       .solve({t.settings, t.certify_tolerance});
+    t.wind_up_starts = starts;
+    const auto r = solve(t);
     expect_sound(t, r);
     EXPECT_LE(r.trajectory.duration(), 3.230513) << starts << " starts";
   }

@@ -5,7 +5,7 @@
 /// cycle with wind-up allowed is such a sum: segment k lasts as long as its slowest joint, so T_k = max_j t_jk.
 ///
 /// Each iteration linearises the functions near their group's maximum and solves the linear program
-///   min Σ_k T_k  s.t.  f_i + ∇f_i·d ≤ T_{k(i)},  lower ≤ d ≤ upper  (the model's box: the trust region ∩ the box)
+///   min Σ_k T_k  s.t.  f_i + ∇f_i·d ≤ T_{k(i)},  lower ≤ d ≤ upper  (the trust region within the box)
 /// with COIN-OR Clp; the step is kept when F falls by at least `accept` of what the model predicts, and the trust
 /// region grows (by 2, a step that kept ≥ `expand` of the prediction) or shrinks (by 4, a step refused). Unlike a
 /// pattern search that moves one coordinate at a time, a step moves every function that holds a maximum at once —
@@ -30,8 +30,9 @@ struct MinimaxStep {
   double model = 0;       ///< Σ_k T_k of the linear model at the step
 };
 
-/// The linear program's solution for rows over `groups` groups and `lower` ≤ d ≤ upper (sizes equal, lower ≤ 0 ≤
-/// upper); a group without rows has T_k = 0. Empty when Clp reports no optimum.
+/// The linear program's solution for rows over `groups` groups and lower ≤ d ≤ upper (equal sizes, lower ≤ 0 ≤
+/// upper). Every group needs a row (its maximum): a group without rows lasts 0 in the model. Empty when Clp reports
+/// no optimum.
 std::optional<MinimaxStep> minimax_step(std::span<const MinimaxRow> rows, std::size_t groups,
                                         std::span<const double> lower, std::span<const double> upper);
 

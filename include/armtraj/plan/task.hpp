@@ -106,6 +106,10 @@ struct Task {
   /// (task key wind_up: allow); the default forbids it (within a monotone run of its waypoints a joint never
   /// moves against the run's direction).
   bool allow_wind_up = false;
+  /// Smooth method with wind-up allowed: searches from scattered states besides the one from the best motion without
+  /// wind-up (task key wind_up_starts, 0 … 64). 0 is the fastest; each start adds about as much time again and makes
+  /// a better local optimum likelier (docs/method.md §12.4).
+  int wind_up_starts = 4;
   /// Per joint (velocity [rad/s], acceleration [rad/s²]) at the first / last waypoint (task keys start, end);
   /// empty = at rest. Only the smooth method plans from or to a moving state.
   std::vector<std::array<double, 2>> start_state, end_state;

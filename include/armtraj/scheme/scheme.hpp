@@ -66,6 +66,9 @@ struct Input {
   std::vector<std::array<double, 2>> start, end;
   /// Smooth: let joints pass a waypoint where they reverse at speed and overshoot it (wind-up), within their ranges.
   bool allow_wind_up = false;
+  /// Smooth with wind-up allowed: searches from scattered states (seeded) besides the one from the best motion without
+  /// wind-up.
+  int wind_up_starts = 4;
   /// Per waypoint (empty: none): a fly-by zone, pass within this Euclidean joint-space distance of the waypoint [rad]
   /// instead of through it (0: exactly; the ends are always passed exactly). Schemes that do not use zones pass
   /// exactly, which keeps them.

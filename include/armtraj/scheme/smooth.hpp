@@ -28,7 +28,6 @@ namespace armtraj::scheme {
 struct SmoothOptions {
   int levels = 12;                       ///< step sizes 2^-1 … 2^-levels of each state's range
   int sweeps = 6;                        ///< at most this many sweeps over the waypoints per step size
-  int starts = 4;                        ///< wind-up allowed: further searches from random states (seeded)
   int coarse_levels = 3;                 ///< wind-up allowed: pattern-search step sizes before each descent
   int descent_iterations = 80;           ///< wind-up allowed: linear programs per descent (optim/minimax)
   int polish_level = 6;                  ///< wind-up allowed: the best is polished by steps 2^-polish_level …

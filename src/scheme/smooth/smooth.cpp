@@ -696,7 +696,7 @@ Solved Smooth::solve(const SolveContext& context) const {
     Search best = search;
     refine(best);
     std::mt19937_64 g(context.settings.seed);
-    for (int start = 0; start < options_.starts; ++start) {
+    for (int start = 0; start < input_.wind_up_starts; ++start) {
       Search other = search;
       if (!other.scatter(g)) continue;
       refine(other);
