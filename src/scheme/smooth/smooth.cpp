@@ -23,7 +23,6 @@
 namespace armtraj::scheme {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Moves of one waypoint state per trial, in units of the step: along v, along a, and the diagonals (the minimal
 /// durations have kinks where a profile changes its kind; a diagonal step passes where axis steps stall).
 /// In a fly-by zone also the pass point's position (third entry, in units of the zone radius), alone and with v.
