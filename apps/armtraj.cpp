@@ -296,7 +296,8 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.method.empty()) t.method = a.method;
   if (!a.wind_up.empty()) t.allow_wind_up = a.wind_up == "allow";
   if (!a.wind_up_starts.empty())
-    t.wind_up_starts = static_cast<int>(cli::parse_count("--wind-up-starts", a.wind_up_starts, 0, 64));
+    t.wind_up_starts =
+        static_cast<int>(cli::parse_count("--wind-up-starts", a.wind_up_starts, 0, plan::kMaxWindUpStarts));
   if (!a.ros_period.empty()) t.ros_period = cli::ros_period("--ros-period", a.ros_period);
   if (!a.cell.empty()) t.cell = io::load_cell(a.cell, t.robot);
   if (!a.clearance.empty()) {
@@ -413,7 +414,9 @@ int cmd_study(const cli::Args& a) {
   o.jobs = cli::effective_jobs("--jobs", parse_count("--jobs", a.study_jobs, 0, 1'000'000), a.study_quiet);
   o.distribution = a.study_distribution == "paper" ? plan::StudyDistribution::Paper : plan::StudyDistribution::Wide;
   o.allow_wind_up = a.study_wind_up == "allow";
-  o.wind_up_starts = static_cast<int>(parse_count("--wind-up-starts", a.study_wind_up_starts, 0, 64));
+  if (!a.study_wind_up_starts.empty())
+    o.wind_up_starts =
+        static_cast<int>(parse_count("--wind-up-starts", a.study_wind_up_starts, 0, plan::kMaxWindUpStarts));
   o.reference = !a.study_no_reference;
   const bool quiet = a.study_quiet;
   io::OutputFolder folder = results_folder(a.study_out, "results/smooth_study");

@@ -283,7 +283,8 @@ void check_values(const Args& a, const Commands& c) {
   }
   if (*c.plan && !a.plan.seed.empty()) (void)parse_count("--seed", a.plan.seed, 0, optim::kMaxSeed);
   if (*c.plan && !a.plan.ros_period.empty()) (void)ros_period("--ros-period", a.plan.ros_period);
-  if (*c.plan && !a.plan.wind_up_starts.empty()) (void)parse_count("--wind-up-starts", a.plan.wind_up_starts, 0, 64);
+  if (*c.plan && !a.plan.wind_up_starts.empty())
+    (void)parse_count("--wind-up-starts", a.plan.wind_up_starts, 0, plan::kMaxWindUpStarts);
   if (*c.experiment && !*c.merge) {
     (void)parse_count("--seeds", a.experiment.seeds, 1, kMaxSeeds,
                       " (each seed runs every optimizer in every configuration)");

@@ -72,7 +72,7 @@ struct Args {
   PlanArgs plan;
   ExperimentArgs experiment;
   std::string study_tasks = "1000", study_seed = "1", study_jobs = "0", study_out, study_distribution = "wide",
-              study_wind_up = "forbid", study_wind_up_starts = "4";
+              study_wind_up = "forbid", study_wind_up_starts;
   bool study_quiet = false, study_no_reference = false;
   StudyArgs reliability;
   std::string view_dir;  ///< armtraj view DIR

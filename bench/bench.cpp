@@ -142,12 +142,12 @@ static plan::Task paper_with_waypoints(std::int64_t n) {
   return t;
 }
 
-/// Plans task t with the smooth scheme in every iteration; the cycle as a counter.
-static void run_smooth(benchmark::State& st, const plan::Task& t) {
-  const auto s = scheme::find_scheme("smooth")->make(plan::scheme_input(t, {}, plan::effective_limits(t)));
+/// Plans task t with the smooth scheme (search options o) in every iteration; the cycle as a counter.
+static void run_smooth(benchmark::State& st, const plan::Task& t, const scheme::SmoothOptions& o = {}) {
+  const scheme::Smooth s(plan::scheme_input(t, {}, plan::effective_limits(t)), o);
   double cycle = 0;
   for (auto _ : st) {
-    const auto r = s->solve({t.settings, t.certify_tolerance});
+    const auto r = s.solve({t.settings, t.certify_tolerance});
     cycle = r.trajectory.duration();
     benchmark::DoNotOptimize(r);
   }
@@ -157,20 +157,22 @@ static void run_smooth(benchmark::State& st, const plan::Task& t) {
 /// The smooth scheme on the paper task (jerk ≤ 20 rad/s³): the issue target for planning time. Argument 1: wind-up
 /// allowed (task key wind_up: allow); 2: wind-up allowed with every joint's range ±2π rad (as a UR arm's), out of
 /// every free family's reach (docs/method.md §19.4); 3: wind-up allowed without scattered starts (wind_up_starts: 0,
-/// the fastest setting).
+/// the fastest setting); 4: as 3 without the final polish (SmoothOptions::polish_level past `levels`, C++ only).
 static void BM_SmoothPaperTask(benchmark::State& st) {
   auto t = paper();
   t.method = "smooth";
   t.allow_wind_up = st.range(0) >= 1;
-  if (st.range(0) == 3) t.wind_up_starts = 0;
+  if (st.range(0) >= 3) t.wind_up_starts = 0;
   if (st.range(0) == 2)
     for (std::size_t j = 0; j < t.limits.size(); ++j) {
       t.limits[j].lower = t.robot.joints[j].lower = -2 * std::numbers::pi;
       t.limits[j].upper = t.robot.joints[j].upper = 2 * std::numbers::pi;
     }
-  run_smooth(st, t);
+  scheme::SmoothOptions o;
+  if (st.range(0) == 4) o.polish_level = o.levels + 1;
+  run_smooth(st, t, o);
 }
-BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond);
 
 /// The smooth scheme on the paper task with wind-up allowed and N slots of the search's segment cache (0: every family
 /// built anew; the default is 1024, docs/method.md §12.4): the same cycle at every N, the time the reuse saves.
@@ -180,14 +182,7 @@ static void BM_SmoothSegmentCache(benchmark::State& st) {
   t.allow_wind_up = true;
   scheme::SmoothOptions options;
   options.segment_cache = static_cast<std::size_t>(st.range(0));
-  const scheme::Smooth s(plan::scheme_input(t, {}, plan::effective_limits(t)), options);
-  double cycle = 0;
-  for (auto _ : st) {
-    const auto r = s.solve({t.settings, t.certify_tolerance});
-    cycle = r.trajectory.duration();
-    benchmark::DoNotOptimize(r);
-  }
-  st.counters["cycle_s"] = cycle;
+  run_smooth(st, t, options);
 }
 BENCHMARK(BM_SmoothSegmentCache)->Arg(0)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
 

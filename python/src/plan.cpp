@@ -84,7 +84,8 @@ plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimize
   if (method) task.method = *method;
   if (seed) task.settings.seed = int_arg(*seed, "seed", 0, optim::kMaxSeed);
   if (wind_up) task.allow_wind_up = wind_up_allowed(*wind_up);
-  if (wind_up_starts) task.wind_up_starts = static_cast<int>(int_arg(*wind_up_starts, "wind_up_starts", 0, 64));
+  if (wind_up_starts)
+    task.wind_up_starts = static_cast<int>(int_arg(*wind_up_starts, "wind_up_starts", 0, plan::kMaxWindUpStarts));
   return interruptible([&] { return plan::run_plan(std::move(task)); });
 }
 

@@ -355,7 +355,9 @@ void bind_task(py::module_& m) {
           "'forbid' (default) or 'allow'")
       .def_property(
           "wind_up_starts", [](const plan::Task& t) { return t.wind_up_starts; },
-          [](plan::Task& t, const Int& n) { t.wind_up_starts = static_cast<int>(int_arg(n, "wind_up_starts", 0, 64)); },
+          [](plan::Task& t, const Int& n) {
+            t.wind_up_starts = static_cast<int>(int_arg(n, "wind_up_starts", 0, plan::kMaxWindUpStarts));
+          },
           "smooth with wind-up allowed: searches from scattered states, 0 (fastest) … 64 (default 4)")
       .def_readwrite("start_state", &plan::Task::start_state,
                      "smooth: per joint [velocity, acceleration] at the first waypoint ([] = rest)")

@@ -354,7 +354,7 @@ plan::Task parse_task(const YamlReader& r, const std::string& path) {
     t.allow_wind_up = w == "allow";
   }
   if (root["wind_up_starts"])
-    t.wind_up_starts = static_cast<int>(r.integer(root["wind_up_starts"], "wind_up_starts", 0, 64));
+    t.wind_up_starts = static_cast<int>(r.integer(root["wind_up_starts"], "wind_up_starts", 0, plan::kMaxWindUpStarts));
   for (const char* key : {"start", "end"}) {
     if (!root[key]) continue;
     const YAML::Node st = root[key];

@@ -26,8 +26,8 @@ struct SmoothStudyOptions {
   unsigned jobs = 1;
   StudyDistribution distribution = StudyDistribution::Wide;
   bool allow_wind_up = false;
-  int wind_up_starts = 4;  ///< Task::wind_up_starts of every task
-  bool reference = true;   ///< also compute the 3-5-3 / N-waypoint optimum of every task
+  int wind_up_starts = kDefaultWindUpStarts;  ///< Task::wind_up_starts of every task
+  bool reference = true;                      ///< also compute the 3-5-3 / N-waypoint optimum of every task
   scheme::SmoothOptions smooth;
 };
 struct SmoothStudyRow {

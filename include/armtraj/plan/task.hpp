@@ -23,6 +23,9 @@ struct Entry;
 
 namespace armtraj::plan {
 
+/// Task::wind_up_starts: the default and the most a task, flag or Python call may ask for.
+inline constexpr int kDefaultWindUpStarts = 4, kMaxWindUpStarts = 64;
+
 enum class Mode {
   Synchronized,  ///< one duration vector for all joints: every joint passes waypoint k at the same instant (default)
   PerJoint,      ///< the paper's mode: each joint its own durations; joints that arrive early hold
@@ -109,7 +112,7 @@ struct Task {
   /// Smooth method with wind-up allowed: searches from scattered states besides the one from the best motion without
   /// wind-up (task key wind_up_starts, 0 … 64). 0 is the fastest; each start adds about as much time again and makes
   /// a better local optimum likelier (docs/method.md §12.4).
-  int wind_up_starts = 4;
+  int wind_up_starts = kDefaultWindUpStarts;
   /// Per joint (velocity [rad/s], acceleration [rad/s²]) at the first / last waypoint (task keys start, end);
   /// empty = at rest. Only the smooth method plans from or to a moving state.
   std::vector<std::array<double, 2>> start_state, end_state;

@@ -67,7 +67,7 @@ struct Input {
   /// Smooth: let joints pass a waypoint where they reverse at speed and overshoot it (wind-up), within their ranges.
   bool allow_wind_up = false;
   /// Smooth with wind-up allowed: searches from scattered states (seeded) besides the one from the best motion without
-  /// wind-up.
+  /// wind-up (plan::scheme_input copies the task's; 4 as plan::kDefaultWindUpStarts).
   int wind_up_starts = 4;
   /// Per waypoint (empty: none): a fly-by zone, pass within this Euclidean joint-space distance of the waypoint [rad]
   /// instead of through it (0: exactly; the ends are always passed exactly). Schemes that do not use zones pass

@@ -188,7 +188,7 @@ class Search {
     coords_.assign(nj_ * n_ * 3, 0.0);
     for (std::size_t j = 0; j < nj_; ++j) setup(j);
     T_.resize(n_ - 1);
-    for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
+    resynchronize();
   }
 
   /// Pattern search over the waypoint coordinates with steps 2^-first_level … 2^-last_level; returns the
@@ -241,7 +241,7 @@ class Search {
       }
       for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
     }
-    for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
+    resynchronize();
   }
 
   /// Lets every joint pass its interior waypoints in any state (wind-up allowed): the same states in the free
@@ -255,7 +255,7 @@ class Search {
         double* x = &coords_[(j * n_ + k) * 3];
         if (jp.pass[k] == Pass::Through) x[0] *= jp.dir[k];
         if (jp.pass[k] == Pass::Turn) x[1] *= -jp.dir[k];
-        if (jp.velocity_room && jp.pass[k] != Pass::Rest) {  // the same state, its velocity relative to its room
+        if (jp.velocity_room) {  // the same state, its velocity relative to its room
           const double room = velocity_room(jp.lim, jp.states[k].a);
           x[0] = room > 0 ? std::clamp(jp.states[k].v / room, -1.0, 1.0) : 0.0;
         }
@@ -264,7 +264,7 @@ class Search {
       }
       for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
     }
-    for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
+    resynchronize();
   }
 
   /// Free mode: moves every interior state to a random point of its range (drawn from g); false when the new
@@ -281,7 +281,7 @@ class Search {
       }
       for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
     }
-    for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
+    resynchronize();
     return std::isfinite(cycle());
   }
 
@@ -391,6 +391,11 @@ class Search {
     L.lower = std::max(L.lower, lo);
     L.upper = std::min(L.upper, hi);
     family(out, a, b, L, free_ends, false);
+  }
+
+  /// Every segment's synchronized duration T_k [s] from the current families.
+  void resynchronize() {
+    for (std::size_t k = 0; k + 1 < n_; ++k) T_[k] = duration_of(k, nj_, nullptr);
   }
 
   /// The largest minimal duration [s] of segment k over the joints other than `jx`: a floor of its synchronized
@@ -571,7 +576,7 @@ class Search {
           ++evaluations;
         }
       }
-      for (std::size_t k = 0; k + 1 < s_->n_; ++k) s_->T_[k] = s_->duration_of(k, s_->nj_, nullptr);
+      s_->resynchronize();
     }
     void undo() {
       for (auto& m : saved_) {
