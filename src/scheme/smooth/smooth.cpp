@@ -209,7 +209,7 @@ class Search {
               evals += r >= 0;
               improved = improved || r == 1;
             }
-        // Every joint's coordinate at once: joints with equal motions block each other's single steps.
+        // The holding joints' coordinates at once: joints with equal motions block each other's single steps.
         for (std::size_t k = 1; k + 1 < n_ && !improved; ++k)
           for (const auto& m : kMoves) {
             if (m[2] != 0) break;
@@ -463,12 +463,25 @@ class Search {
     return 1;
   }
 
-  /// Moves the velocity and acceleration coordinates of every joint at waypoint k by (dv, da) together (each joint
-  /// clamped to its bounds; joints that cannot move keep theirs). Returns as try_move.
+  /// True when joint j's minimal duration holds segment k − 1 or k at its synchronized duration.
+  [[nodiscard]] bool holds(std::size_t j, std::size_t k) const {
+    const auto& jp = plans_[j];
+    return jp.segments[k - 1].min_duration() >= T_[k - 1] * (1 - 1e-9) ||
+           jp.segments[k].min_duration() >= T_[k] * (1 - 1e-9);
+  }
+
+  /// Moves the velocity and acceleration coordinates at waypoint k by (dv, da) together for every joint that holds
+  /// one of its segments (each clamped to its bounds; joints that cannot move keep theirs): where two joints hold a
+  /// segment, neither can shorten it alone. The other joints keep their states (moving them gains nothing and may
+  /// make one of them the new holder). Returns as try_move.
   int try_group(std::size_t k, double dv, double da) {
+    std::size_t holding = 0;  // only where two joints or more hold: otherwise the single steps see every gain
+    for (std::size_t j = 0; j < nj_; ++j) holding += holds(j, k);
+    if (holding < 2) return -1;
     group_.clear();
     for (std::size_t j = 0; j < nj_; ++j) {
       auto& jp = plans_[j];
+      if (!holds(j, k)) continue;
       const double* x = &coords_[(j * n_ + k) * 3];
       double nv = x[0], na = x[1];
       if (jp.pass[k] != Pass::Rest && jp.pass[k] != Pass::Turn) {
@@ -479,20 +492,11 @@ class Search {
         na = std::clamp(x[1] + da, jp.pass[k] == Pass::Turn ? 0.0 : -1.0, 1.0);
       if (nv == x[0] && na == x[1]) continue;
       const KinState st = state_of(jp, k, jp.states[k].p, nv, na);
-      GroupMove g{j, nv, na, st, segment(j, k - 1, jp.states[k - 1], st), jp.segments[k]};
-      g.after = segment(j, k, st, jp.states[k + 1]);
-      if (g.before.status() != trajectory::ProfileStatus::Ok || g.after.status() != trajectory::ProfileStatus::Ok)
-        return 0;
-      group_.push_back(g);
+      group_.push_back({j, nv, na, st, segment(j, k - 1, jp.states[k - 1], st), jp.segments[k]});
+      if (group_.back().before.status() != trajectory::ProfileStatus::Ok) return 0;
     }
     if (group_.size() < 2) return -1;  // one joint: a single step, tried already
     const double now = T_[k - 1] + T_[k];
-    // Only where two joints or more hold a segment at its duration: otherwise the single steps see every gain.
-    std::size_t holding = 0;
-    for (std::size_t j = 0; j < nj_; ++j)
-      holding += plans_[j].segments[k - 1].min_duration() >= T_[k - 1] * (1 - 1e-9) ||
-                 plans_[j].segments[k].min_duration() >= T_[k] * (1 - 1e-9);
-    if (holding < 2) return -1;
     const auto durations = [&](std::size_t seg, bool after) {
       scratch_.clear();
       std::size_t g = 0;
@@ -503,7 +507,23 @@ class Search {
       }
       return synchronized(scratch_);
     };
-    const double t0 = durations(k - 1, false), t1 = durations(k, true);
+    const double t0 = durations(k - 1, false);
+    // Segment k lasts at least the joints' that keep their state: when that leaves no gain, its families are not
+    // built (the rejection the check below would reach).
+    double kept = 0;
+    for (std::size_t j = 0, g = 0; j < nj_; ++j) {
+      if (g < group_.size() && group_[g].joint == j) {
+        ++g;
+        continue;
+      }
+      kept = std::max(kept, plans_[j].segments[k].min_duration());
+    }
+    if (!std::isfinite(t0) || !(now - t0 - kept > 1e-13 * now)) return 0;
+    for (auto& g : group_) {
+      g.after = segment(g.joint, k, g.state, plans_[g.joint].states[k + 1]);
+      if (g.after.status() != trajectory::ProfileStatus::Ok) return 0;
+    }
+    const double t1 = durations(k, true);
     if (!std::isfinite(t0 + t1) || !(now - t0 - t1 > 1e-13 * now)) return 0;
     for (const auto& g : group_) {
       double* x = &coords_[(g.joint * n_ + k) * 3];
