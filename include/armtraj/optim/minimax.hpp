@@ -40,6 +40,9 @@ struct TrustRegionOptions {
   int max_iterations = 40;   ///< linear programs solved at most
   double radius = 0.05;      ///< first trust-region half-width (units of the variables)
   double min_radius = 1e-9;  ///< stop below this half-width
+  /// Stop when the model predicts a gain below this share of F: a smaller region cannot predict more (the rows are
+  /// linearised again only after a kept step), so shrinking would only solve programs that end the same way.
+  double min_gain = 1e-9;
   double max_radius = 0.5;
   double accept = 0.1;   ///< keep a step that gains ≥ this share of the predicted gain
   double expand = 0.75;  ///< and grow the region after one that gains ≥ this share
@@ -78,10 +81,7 @@ TrustRegionResult minimize_sum_of_maxima(Model& model, const TrustRegionOptions&
     ++r.iterations;
     const auto step = minimax_step(rows, model.groups(), lower, upper);
     const double predicted = step ? r.value - step->model : 0;
-    if (!(predicted > 1e-13 * r.value)) {  // no gain the model can see within this radius
-      radius *= 0.25;
-      continue;
-    }
+    if (!(predicted > opt.min_gain * r.value)) break;  // converged: no gain the model can see
     model.move(step->d);
     const double now = model.value(), gained = r.value - now;
     if (gained >= opt.accept * predicted) {
