@@ -157,7 +157,8 @@ static void run_smooth(benchmark::State& st, const plan::Task& t, const scheme::
 /// The smooth scheme on the paper task (jerk ≤ 20 rad/s³): the issue target for planning time. Argument 1: wind-up
 /// allowed (task key wind_up: allow); 2: wind-up allowed with every joint's range ±2π rad (as a UR arm's), out of
 /// every free family's reach (docs/method.md §19.4); 3: wind-up allowed without scattered starts (wind_up_starts: 0,
-/// the fastest setting); 4: as 3 without the final polish (SmoothOptions::polish_level past `levels`, C++ only).
+/// the fastest setting); 4: as 3 without the final polish (SmoothOptions::polish_level past `levels`, C++ only); 5: as
+/// 1 with every scattered start descended in full (SmoothOptions::start_checkpoint 0, C++ only).
 static void BM_SmoothPaperTask(benchmark::State& st) {
   auto t = paper();
   t.method = "smooth";
@@ -170,9 +171,13 @@ static void BM_SmoothPaperTask(benchmark::State& st) {
     }
   scheme::SmoothOptions o;
   if (st.range(0) == 4) o.polish_level = o.levels + 1;
+  if (st.range(0) == 5) {
+    t.wind_up_starts = plan::kDefaultWindUpStarts;
+    o.start_checkpoint = 0;
+  }
   run_smooth(st, t, o);
 }
-BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(5)->Unit(benchmark::kMillisecond);
 
 /// The smooth scheme on the paper task with wind-up allowed and N slots of the search's segment cache (0: every family
 /// built anew; the default is 1024, docs/method.md §12.4): the same cycle at every N, the time the reuse saves.

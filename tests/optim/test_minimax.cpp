@@ -178,3 +178,32 @@ TEST(Minimax, TheDescentStopsWhenTheModelPredictsLessThanItsMinimalGain) {
     }
   }
 }
+
+// A checkpoint gives a start up only when, after `checkpoint` programs, F is still above `checkpoint_value`: random
+// sums of maxima of quadratics, descended with a value each start cannot have reached (it stops after exactly that
+// many programs, at or below its start) and with one it has already passed (the same descent as without).
+TEST(Minimax, ACheckpointGivesUpOnlyAStartStillAboveItsValue) {
+  std::mt19937_64 g(31);
+  int stopped = 0;
+  for (int c = 0; c < armtraj::test::cases(50); ++c) {
+    const QuadModel start = random_model(g);
+    TrustRegionOptions opt;
+    opt.max_iterations = 60;
+    QuadModel free = start;
+    const auto full = minimize_sum_of_maxima(free, opt);
+    if (full.iterations <= 3) continue;
+    opt.checkpoint = 3;
+    opt.checkpoint_value = -kInf;  // never reached: given up after 3 programs
+    QuadModel given_up = start;
+    const auto r = minimize_sum_of_maxima(given_up, opt);
+    EXPECT_EQ(r.iterations, 3) << "case " << c;
+    EXPECT_LE(r.value, start.value()) << "case " << c;
+    opt.checkpoint_value = kInf;  // always passed: the checkpoint changes nothing
+    QuadModel kept = start;
+    const auto k = minimize_sum_of_maxima(kept, opt);
+    EXPECT_EQ(k.iterations, full.iterations) << "case " << c;
+    EXPECT_EQ(k.value, full.value) << "case " << c;
+    ++stopped;
+  }
+  EXPECT_GT(stopped, armtraj::test::cases(50) / 2) << "the descents were too short to test a checkpoint";
+}

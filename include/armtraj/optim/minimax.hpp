@@ -11,6 +11,7 @@
 /// pattern search that moves one coordinate at a time, a step moves every function that holds a maximum at once —
 /// where two joints hold a segment, neither can shorten it alone.
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <span>
 #include <utility>
@@ -44,6 +45,10 @@ struct TrustRegionOptions {
   /// linearised again only after a kept step), so shrinking would only solve programs that end the same way.
   double min_gain = 1e-9;
   double max_radius = 0.5;
+  /// After `checkpoint` programs (0: never), stop when F is still above `checkpoint_value`: a start that has not caught
+  /// up with a better point found elsewhere by then is given up (the smooth scheme's scattered starts).
+  int checkpoint = 0;
+  double checkpoint_value = std::numeric_limits<double>::infinity();
   double accept = 0.1;   ///< keep a step that gains ≥ this share of the predicted gain
   double expand = 0.75;  ///< and grow the region after one that gains ≥ this share
 };
@@ -71,6 +76,7 @@ TrustRegionResult minimize_sum_of_maxima(Model& model, const TrustRegionOptions&
   std::vector<double> lower(model.variables()), upper(model.variables());
   bool moved = true;  // the rows are linearised again only where the point has moved
   while (r.iterations < opt.max_iterations && radius >= opt.min_radius) {
+    if (r.iterations == opt.checkpoint && opt.checkpoint > 0 && r.value > opt.checkpoint_value) break;
     if (moved) model.linearize(rows);
     moved = false;
     model.room(lower, upper);

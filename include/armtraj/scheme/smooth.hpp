@@ -26,11 +26,14 @@
 namespace armtraj::scheme {
 
 struct SmoothOptions {
-  int levels = 12;                       ///< step sizes 2^-1 … 2^-levels of each state's range
-  int sweeps = 6;                        ///< at most this many sweeps over the waypoints per step size
-  int coarse_levels = 3;                 ///< wind-up allowed: pattern-search step sizes before each descent
-  int descent_iterations = 80;           ///< wind-up allowed: linear programs per descent (optim/minimax)
-  int polish_level = 6;                  ///< wind-up allowed: the best is polished by steps 2^-polish_level …
+  int levels = 12;              ///< step sizes 2^-1 … 2^-levels of each state's range
+  int sweeps = 6;               ///< at most this many sweeps over the waypoints per step size
+  int coarse_levels = 3;        ///< wind-up allowed: pattern-search step sizes before each descent
+  int descent_iterations = 80;  ///< wind-up allowed: linear programs per descent (optim/minimax)
+  int polish_level = 6;         ///< wind-up allowed: the best is polished by steps 2^-polish_level …
+  /// Wind-up allowed: a scattered start whose descent is still longer than the best cycle found before it after this
+  /// many linear programs is given up (0: every start descends in full; docs/method.md §12.4).
+  int start_checkpoint = 5;
   std::size_t max_evaluations = 400000;  ///< trial moves per search run (each re-solves ≤ 2 segments of one joint)
   /// Wind-up allowed: segment families kept for reuse by the search (0: none). A family is a pure function of its
   /// joint, segment, two states and mode (docs/method.md §12.4), so reuse changes no result, only the time: the

@@ -719,10 +719,13 @@ Solved Smooth::solve(const SolveContext& context) const {
     const auto refine = [&](Search& s) { out.evaluations += s.run(1, coarse) + s.descend(descent); };
     Search best = search;
     refine(best);
+    // A scattered start still longer than the best after its first programs is given up (SmoothOptions).
+    descent.checkpoint = options_.start_checkpoint;
     std::mt19937_64 g(context.settings.seed);
     for (int start = 0; start < input_.wind_up_starts; ++start) {
       Search other = search;
       if (!other.scatter(g)) continue;
+      descent.checkpoint_value = best.cycle();
       refine(other);
       if (other.cycle() < best.cycle()) best = std::move(other);
     }
