@@ -189,7 +189,7 @@ static void BM_SmoothSegmentCache(benchmark::State& st) {
   options.segment_cache = static_cast<std::size_t>(st.range(0));
   run_smooth(st, t, options);
 }
-BENCHMARK(BM_SmoothSegmentCache)->Arg(0)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothSegmentCache)->Arg(0)->Arg(128)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 /// The smooth scheme on N waypoints × 6 joints of the paper arm (waypoints uniform in 80 % of the ranges, seed 5,
 /// the paper task's limits): cost growth in N.

@@ -195,7 +195,7 @@ TEST(Smooth, SameInputSameBytes) {
   EXPECT_GT(differs, 0) << "the wind-up search never depends on its seed: the seeded path did not run";
 }
 
-// The search's segment cache reuses families (docs/method.md §12.4): with none, the default 1024 slots and 5 slots
+// The search's segment cache reuses families (docs/method.md §12.4): with none, the default 512 slots and 5 slots
 // (a family evicted at almost every step) every result is the same bytes — on random tasks of both distributions,
 // with and without wind-up, with fly-by zones (the same states in three modes: exact, zone, free) and moving ends.
 TEST(Smooth, TheSegmentCacheChangesNoResult) {
@@ -218,12 +218,12 @@ TEST(Smooth, TheSegmentCacheChangesNoResult) {
       for (std::size_t k = 1; k + 1 < in.points(); ++k) in.zones[k] = 0.02 + 0.1 * u(g);
     }
     std::vector<scheme::Solved> r;
-    for (const std::size_t slots : {std::size_t{0}, std::size_t{1024}, std::size_t{5}}) {
+    for (const std::size_t slots : {std::size_t{0}, scheme::SmoothOptions{}.segment_cache, std::size_t{5}}) {
       scheme::SmoothOptions o;
       o.segment_cache = slots;
       r.push_back(scheme::Smooth(in, o).solve({t.settings, t.certify_tolerance}));
     }
-    EXPECT_TRUE(same(r[0], r[1])) << "case " << c << ": 1024 slots change the result";
+    EXPECT_TRUE(same(r[0], r[1])) << "case " << c << ": the default slots change the result";
     EXPECT_TRUE(same(r[0], r[2])) << "case " << c << ": 5 slots change the result";
   }
 }
