@@ -158,25 +158,27 @@ TEST(Minimax, TheDescentReachesTheMinimumOfADenseGrid) {
 // Converged is when the model predicts less than min_gain of F: a smaller region cannot predict more, so the descent
 // stops there after one program instead of shrinking its region to min_radius; a prediction above it is followed.
 TEST(Minimax, TheDescentStopsWhenTheModelPredictsLessThanItsMinimalGain) {
-  for (const double offset : {0.0, 0.01}) {  // the minimum at x = (offset, 0): the model predicts 2·offset·radius
-    for (const double min_gain : {1e-9, 1e-2}) {
-      QuadModel m;
-      m.groups_ = {{Quad{1.0, 1.0, {offset, 0.0}}}};
-      TrustRegionOptions opt;
-      opt.min_gain = min_gain;
-      const auto r = minimize_sum_of_maxima(m, opt);
-      const bool follows = 2 * offset * opt.radius > min_gain * m.value();
-      if (follows) {
-        EXPECT_GT(r.accepted, 0) << "offset " << offset << ", min_gain " << min_gain;
-        EXPECT_LT(r.value, 1.0 + offset * offset);
-      } else {
-        EXPECT_EQ(r.iterations, 1) << "offset " << offset << ", min_gain " << min_gain
-                                   << ": shrank instead of stopping";
-        EXPECT_EQ(r.accepted, 0);
-        EXPECT_TRUE(m.visited.empty());
+  for (const double offset : {0.0, 0.01})  // the minimum at x = (offset, 0): the model predicts 2·offset·radius
+    for (const double min_gain : {1e-9, 1e-2})
+      for (const double level : {1.0, -1.0}) {  // the share is of |F|: at a negative F no gain is no gain either
+        QuadModel m;
+        m.groups_ = {{Quad{level, 1.0, {offset, 0.0}}}};
+        TrustRegionOptions opt;
+        opt.min_gain = min_gain;
+        const bool follows = 2 * offset * opt.radius > min_gain * std::abs(m.value());
+        const auto r = minimize_sum_of_maxima(m, opt);
+        const auto what = [&] {
+          return testing::Message() << "offset " << offset << ", min_gain " << min_gain << ", level " << level;
+        };
+        if (follows) {
+          EXPECT_GT(r.accepted, 0) << what();
+          EXPECT_LT(r.value, level + offset * offset) << what();
+        } else {
+          EXPECT_EQ(r.iterations, 1) << what() << ": went on instead of stopping";
+          EXPECT_EQ(r.accepted, 0) << what();
+          EXPECT_TRUE(m.visited.empty()) << what();
+        }
       }
-    }
-  }
 }
 
 // A checkpoint gives a start up only when, after `checkpoint` programs, F is still above `checkpoint_value`: random

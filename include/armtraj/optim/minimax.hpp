@@ -10,6 +10,7 @@
 /// region grows (by 2, a step that kept ≥ `expand` of the prediction) or shrinks (by 4, a step refused). Unlike a
 /// pattern search that moves one coordinate at a time, a step moves every function that holds a maximum at once —
 /// where two joints hold a segment, neither can shorten it alone.
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -41,7 +42,7 @@ struct TrustRegionOptions {
   int max_iterations = 40;   ///< linear programs solved at most
   double radius = 0.05;      ///< first trust-region half-width (units of the variables)
   double min_radius = 1e-9;  ///< stop below this half-width
-  /// Stop when the model predicts a gain below this share of F: a smaller region cannot predict more (the rows are
+  /// Stop when the model predicts a gain below this share of |F|: a smaller region cannot predict more (the rows are
   /// linearised again only after a kept step), so shrinking would only solve programs that end the same way.
   double min_gain = 1e-9;
   double max_radius = 0.5;
@@ -87,7 +88,7 @@ TrustRegionResult minimize_sum_of_maxima(Model& model, const TrustRegionOptions&
     ++r.iterations;
     const auto step = minimax_step(rows, model.groups(), lower, upper);
     const double predicted = step ? r.value - step->model : 0;
-    if (!(predicted > opt.min_gain * r.value)) break;  // converged: no gain the model can see
+    if (!(predicted > opt.min_gain * std::abs(r.value))) break;  // converged: no gain the model can see
     model.move(step->d);
     const double now = model.value(), gained = r.value - now;
     if (gained >= opt.accept * predicted) {
