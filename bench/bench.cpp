@@ -180,7 +180,7 @@ static void BM_SmoothPaperTask(benchmark::State& st) {
 BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(5)->Unit(benchmark::kMillisecond);
 
 /// The smooth scheme on the paper task with wind-up allowed and N slots of the search's segment cache (0: every family
-/// built anew; the default is 1024, docs/method.md §12.4): the same cycle at every N, the time the reuse saves.
+/// built anew; the default is 512, docs/method.md §12.4): the same cycle at every N, the time the reuse saves.
 static void BM_SmoothSegmentCache(benchmark::State& st) {
   auto t = paper();
   t.method = "smooth";

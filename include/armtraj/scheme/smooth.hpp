@@ -39,8 +39,8 @@ struct SmoothOptions {
   /// joint, segment, two states and mode (docs/method.md §12.4), so reuse changes no result, only the time: the
   /// search tries most states again within a few hundred families (sweeps repeat the moves of joints whose
   /// neighbours did not move). Without wind-up none are kept (they repeat too rarely to pay for the slots). A slot
-  /// holds 15 KB: a planner run once per process (the CLI) pays for first touching them (paper task, wind-up allowed:
-  /// 77 ms with 1,024 slots, 59 ms with 512), a loop of plans does not (the same time with 512 and 1,024).
+  /// holds 15 KB: a plan run once per process (the CLI) pays for first touching them, a loop of plans does not
+  /// (docs/method.md §12.4).
   std::size_t segment_cache = 512;
 };
 

@@ -492,18 +492,21 @@ class Search {
         na = std::clamp(x[1] + da, jp.pass[k] == Pass::Turn ? 0.0 : -1.0, 1.0);
       if (nv == x[0] && na == x[1]) continue;
       const KinState st = state_of(jp, k, jp.states[k].p, nv, na);
-      group_.push_back({j, nv, na, st, segment(j, k - 1, jp.states[k - 1], st), jp.segments[k]});
+      group_.push_back({j, nv, na, st, segment(j, k - 1, jp.states[k - 1], st), std::nullopt});
       if (group_.back().before.status() != trajectory::ProfileStatus::Ok) return 0;
     }
     if (group_.size() < 2) return -1;  // one joint: a single step, tried already
     const double now = T_[k - 1] + T_[k];
+    const auto moved = [&](std::size_t j) -> const GroupMove* {
+      for (const auto& g : group_)
+        if (g.joint == j) return &g;
+      return nullptr;
+    };
     const auto durations = [&](std::size_t seg, bool after) {
       scratch_.clear();
-      std::size_t g = 0;
       for (std::size_t j = 0; j < nj_; ++j) {
-        const bool moved = g < group_.size() && group_[g].joint == j;
-        scratch_.push_back(moved ? (after ? &group_[g].after : &group_[g].before) : &plans_[j].segments[seg]);
-        g += moved;
+        const GroupMove* g = moved(j);
+        scratch_.push_back(g ? (after ? &*g->after : &g->before) : &plans_[j].segments[seg]);
       }
       return synchronized(scratch_);
     };
@@ -511,17 +514,12 @@ class Search {
     // Segment k lasts at least the joints' that keep their state: when that leaves no gain, its families are not
     // built (the rejection the check below would reach).
     double kept = 0;
-    for (std::size_t j = 0, g = 0; j < nj_; ++j) {
-      if (g < group_.size() && group_[g].joint == j) {
-        ++g;
-        continue;
-      }
-      kept = std::max(kept, plans_[j].segments[k].min_duration());
-    }
+    for (std::size_t j = 0; j < nj_; ++j)
+      if (!moved(j)) kept = std::max(kept, plans_[j].segments[k].min_duration());
     if (!std::isfinite(t0) || !(now - t0 - kept > 1e-13 * now)) return 0;
     for (auto& g : group_) {
       g.after = segment(g.joint, k, g.state, plans_[g.joint].states[k + 1]);
-      if (g.after.status() != trajectory::ProfileStatus::Ok) return 0;
+      if (g.after->status() != trajectory::ProfileStatus::Ok) return 0;
     }
     const double t1 = durations(k, true);
     if (!std::isfinite(t0 + t1) || !(now - t0 - t1 > 1e-13 * now)) return 0;
@@ -531,7 +529,7 @@ class Search {
       x[1] = g.a;
       plans_[g.joint].states[k] = g.state;
       plans_[g.joint].segments[k - 1] = g.before;
-      plans_[g.joint].segments[k] = g.after;
+      plans_[g.joint].segments[k] = *g.after;
     }
     T_[k - 1] = t0;
     T_[k] = t1;
@@ -657,7 +655,8 @@ class Search {
     std::size_t joint;
     double v, a;
     KinState state;
-    JerkSegment before, after;
+    JerkSegment before;
+    std::optional<JerkSegment> after;  // built only where segment k can still gain
   };
 
   const Input* in_;
