@@ -32,7 +32,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ARMTRAJ_TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # io/urdf_file reads the XML outline itself
 find_package(fcl 0.7 REQUIRED)  # distances between the robot's links and the cell (geometry/distance)
 find_package(assimp REQUIRED)   # meshes: STL, OBJ, DAE (io/mesh_file)
-find_package(Boost 1.74 REQUIRED)  # header-only Boost.Interval: certified torque bounds (robot/dynamics)
+find_package(Boost 1.74 REQUIRED)  # header-only: Interval (robot/dynamics), static_vector (trajectory/jerk_profile)
 find_package(ompl 1.5 REQUIRED)  # via points around obstacles (cell/via_points)
 pkg_check_modules(ARMTRAJ_CLP REQUIRED IMPORTED_TARGET clp)  # linear programs (optim/minimax)
 # Linked as -lompl (Debian's libompl.so, on the default library path; it links its Boost libraries itself): the
@@ -69,10 +69,10 @@ target_include_directories(armtraj PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(armtraj SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 set_target_properties(armtraj PROPERTIES POSITION_INDEPENDENT_CODE ON  # also linked into the Python module
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_link_libraries(armtraj PUBLIC Eigen3::Eigen
+target_link_libraries(armtraj PUBLIC Eigen3::Eigen Boost::headers  # static_vector in trajectory/jerk_profile.hpp
                       PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Threads::Threads urdfdom::urdfdom_model
                               ${console_bridge_LIBRARIES} PkgConfig::ARMTRAJ_TINYXML fcl assimp::assimp
-                              ompl Boost::headers PkgConfig::ARMTRAJ_CLP)
+                              ompl PkgConfig::ARMTRAJ_CLP)
 target_compile_options(armtraj PRIVATE ${ARMTRAJ_WARNINGS})
 # The viewer page's files (io/viewer): our page, three.js r111 with its orbit controls (Debian libjs-three) and
 # Chart.js 3 (libjs-chart.js), embedded as byte arrays so the program writes a self-contained page without them.

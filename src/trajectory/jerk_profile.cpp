@@ -293,6 +293,11 @@ void Profile::append_segments(std::vector<Segment>& out) const {
 }
 
 JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLimits& lim, bool monotone)
+    : JerkSegment(from, to, lim, monotone, Unevaluated{}) {
+  if (status_ == ProfileStatus::Ok && !rest_to_rest()) evaluate();
+}
+
+JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLimits& lim, bool monotone, Unevaluated)
     : from_(from),
       to_(to),
       V_(lim.max_velocity),
@@ -336,7 +341,6 @@ JerkSegment::JerkSegment(const KinState& from, const KinState& to, const JointLi
     status_ = ProfileStatus::NoMotion;
     return;
   }
-  if (!rest_to_rest()) evaluate();
 }
 
 /// Rest to rest (v0 = a0 = v1 = a1 = 0, D > 0) in closed form (docs/method.md §12.1). The no-cruise distance
@@ -357,12 +361,10 @@ bool JerkSegment::rest_to_rest() {
   }
   const Member m = member(std::min(V_, vp));
   if (!(m.vp > 0) || !m.valid || !std::isfinite(m.T)) return false;
-  members_[0] = m;
-  n_members_ = 1;
+  members_.assign(1, m);
   best_ = 0;
   t_min_ = m.T;
-  intervals_[0] = {m.T, kInf};
-  n_intervals_ = 1;
+  intervals_.assign(1, {m.T, kInf});
   rest_ = true;
   return true;
 }
@@ -568,7 +570,7 @@ bool JerkSegment::straddles(const Member& a, const Member& b) const {
 /// cell (slope_bounds(), docs/method.md §19.4), a bulge past D between valid members or a dip below it between
 /// others — the midpoint, recursively.
 void JerkSegment::refine(const Member& a, const Member& b, int depth) {
-  if (n_members_ + 4 > kMembers) {  // the member slots are full: the rest of the cell is not looked at
+  if (members_.size() + 4 > kMembers) {  // the member slots are full: the rest of the cell is not looked at
     cut_short_ |= kSlotsFull;
     return;
   }
@@ -579,7 +581,7 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
   if (crosses(a, b)) {  // the root, and what lies on either side of it (a bulge may touch the valid side)
     const Member r = member(root(a, b));
     refine(a, r, depth + 1);
-    if (n_members_ < kMembers) members_[n_members_++] = r;
+    if (members_.size() < kMembers) members_.push_back(r);
     refine(r, b, depth + 1);
     return;
   }
@@ -594,7 +596,7 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
   if (below ? top(a.d, b.d, h, lo, hi) <= D_ + tol : -top(-a.d, -b.d, h, -hi, -lo) >= D_ - tol) return;
   const Member mid = member(0.5 * (a.vp + b.vp));
   refine(a, mid, depth + 1);
-  if (n_members_ < kMembers) members_[n_members_++] = mid;
+  if (members_.size() < kMembers) members_.push_back(mid);
   refine(mid, b, depth + 1);
 }
 
@@ -602,21 +604,21 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
 /// between neighbours found by the Illinois method; each valid one is kept with its duration as an interval of its own.
 void JerkSegment::add_one_sign(bool ramp_first) {
   constexpr std::size_t kTurns = 16;
-  const std::size_t first = n_one_sign_;
+  const std::size_t first = one_sign_.size();
   Member prev;
   for (std::size_t i = 0; i <= kTurns; ++i) {
     const Member m = member_one_sign(A_ * (2.0 * static_cast<double>(i) / kTurns - 1), ramp_first);
     // d(am) is continuous whatever the shape: a root may lie between members whose velocity leaves the allowed
     // band (monotone mode: dips below 0) and still be a valid member itself.
     const bool brackets = i > 0 && std::isfinite(prev.d) && std::isfinite(m.d) && straddles(prev, m);
-    if (brackets && n_one_sign_ == one_sign_.size()) cut_short_ |= kSlotsFull;
-    if (brackets && n_one_sign_ < one_sign_.size()) {
+    if (brackets && one_sign_.size() == one_sign_.capacity()) cut_short_ |= kSlotsFull;
+    if (brackets && one_sign_.size() < one_sign_.capacity()) {
       const Member r = member_one_sign(root(prev, m), ramp_first);
-      if (r.valid) one_sign_[n_one_sign_++] = r;
+      if (r.valid) one_sign_.push_back(r);
     }
     prev = m;
   }
-  for (std::size_t i = first; i < n_one_sign_; ++i) {
+  for (std::size_t i = first; i < one_sign_.size(); ++i) {
     add_interval(one_sign_[i].T, one_sign_[i].T);
     if (one_sign_[i].T < t_min_) {
       t_min_ = one_sign_[i].T;
@@ -633,7 +635,7 @@ void JerkSegment::add_one_sign(bool ramp_first) {
 /// (docs/method.md §12.1).
 void JerkSegment::extend_one_sign(std::size_t i, std::size_t merged) const {
   Track& tr = tracks_[i];
-  tr.n = 0;
+  tr.m.clear();
   // Durations family A takes already need no track: a member inside one of A's intervals is skipped, and a track
   // ends where it enters one (the first `merged` intervals, merged before any track: the one-sign points alone have
   // lower = upper).
@@ -644,7 +646,7 @@ void JerkSegment::extend_one_sign(std::size_t i, std::size_t merged) const {
   };
   Member prev = one_sign_[i];
   if (covered(prev.T)) return;
-  tr.m[tr.n++] = prev;
+  tr.m.push_back(prev);
   for (std::size_t k = kHolds - 1; k < kHolds; --k) {
     const Member m = hold_root(prev.vp, one_sign_[i].T * std::ldexp(1.0, -2 * static_cast<int>(k)), prev.ramp_first);
     if (!m.valid || !(m.T >= t_min_) || std::abs(m.T - prev.T) > kHoldStep * one_sign_[i].T) break;
@@ -655,7 +657,7 @@ void JerkSegment::extend_one_sign(std::size_t i, std::size_t merged) const {
     const auto between = [](double x, double a, double b) { return x >= std::min(a, b) && x <= std::max(a, b); };
     if (!mid.valid || !between(mid.vp, prev.vp, m.vp) || !between(mid.T, prev.T, m.T)) break;
     add_interval(std::min(prev.T, m.T), std::max(prev.T, m.T));
-    tr.m[tr.n++] = m;
+    tr.m.push_back(m);
     prev = m;
     if (covered(m.T)) break;
   }
@@ -665,16 +667,16 @@ void JerkSegment::extend_one_sign(std::size_t i, std::size_t merged) const {
 void JerkSegment::traced() const {
   if (!tracks_pending_) return;
   tracks_pending_ = false;
-  const std::size_t before = n_intervals_;
-  for (std::size_t i = 0; i < n_one_sign_ && i < kTracks; ++i) extend_one_sign(i, before);
-  if (n_intervals_ != before) merge_intervals();
+  const std::size_t before = intervals_.size();
+  for (std::size_t i = 0; i < one_sign_.size() && i < kTracks; ++i) extend_one_sign(i, before);
+  if (intervals_.size() != before) merge_intervals();
 }
 
 /// True when a pending track may hold a duration in [lo, hi]: one of its durations lies within kHolds·kHoldStep of
 /// its member's, above it.
 bool JerkSegment::may_trace(double lo, double hi) const {
   if (!tracks_pending_) return false;
-  for (std::size_t i = 0; i < n_one_sign_ && i < kTracks; ++i) {
+  for (std::size_t i = 0; i < one_sign_.size() && i < kTracks; ++i) {
     const double T = one_sign_[i].T;
     if (T <= hi && T * (1 + kHolds * kHoldStep) + 1e-12 >= lo) return true;
   }
@@ -684,9 +686,9 @@ bool JerkSegment::may_trace(double lo, double hi) const {
 /// A profile of duration T from a one-sign track: the hold between two consecutive members whose durations bracket T,
 /// by bisection on the hold (am re-solved at each), then built with the hold that makes the duration exactly T.
 bool JerkSegment::with_hold(double T, Profile& out) const {
-  for (std::size_t t = 0; t < kTracks && t < n_one_sign_; ++t) {
+  for (std::size_t t = 0; t < kTracks && t < one_sign_.size(); ++t) {
     const Track& tr = tracks_[t];
-    for (std::size_t i = 0; i + 1 < tr.n; ++i) {
+    for (std::size_t i = 0; i + 1 < tr.m.size(); ++i) {
       Member lo = tr.m[i], hi = tr.m[i + 1];
       if (T < std::min(lo.T, hi.T) || T > std::max(lo.T, hi.T)) continue;
       const double s = lo.T <= hi.T ? 1.0 : -1.0;  // T rises with the hold (s = 1) or falls
@@ -706,6 +708,61 @@ bool JerkSegment::with_hold(double T, Profile& out) const {
   return false;
 }
 
+double JerkSegment::fastest_at(const KinState& from, const KinState& to) const {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  if (status_ != ProfileStatus::Ok) return kNaN;
+  JointLimits lim;
+  lim.lower = lower_;
+  lim.upper = upper_;
+  lim.max_velocity = V_;
+  lim.max_acceleration = A_;
+  lim.max_jerk = J_;
+  const JerkSegment other(from, to, lim, monotone_, Unevaluated{});
+  if (other.status_ != ProfileStatus::Ok || other.sign_ != sign_) return kNaN;
+  if (best_one_sign_) return other.one_sign_root_near(one_sign_[best_].vp, one_sign_[best_].ramp_first);
+  const Member& m = members_[best_];
+  if (m.vp == 0) return kNaN;     // stopping and waiting: its duration depends on d = D exactly
+  if (m.T - m.t > 1e-12 * m.T) {  // a cruise: the peak velocity stays
+    const Member o = other.member(m.vp);
+    return o.valid ? o.T : kNaN;
+  }
+  return other.root_near(m.vp);
+}
+
+/// The duration of the family-A member whose d = D nearest `vp`: at most 4 Newton steps on d′ (no_cruise_slope())
+/// until |d − D| ≤ 1e-12·max(1, D), the peak kept within ±V (past V: the cruise at V completes D); NaN where the
+/// member leaves its limits or the steps do not converge.
+double JerkSegment::root_near(double vp) const {
+  const double tol = 1e-12 * std::max(1.0, D_);
+  for (int it = 0; it < 5; ++it) {
+    const Member m = member(vp);
+    if (!m.shape_ok || !std::isfinite(m.d)) break;
+    if (std::abs(m.d - D_) <= tol) return m.t;
+    if (m.valid && vp == V_) return m.T;  // the root moved past V: the cruise at V completes D
+    if (it == 4) break;
+    const double slope = no_cruise_slope(v0_, a0_, vp, v1_, a1_, A_, J_).dd;
+    if (!(std::abs(slope) > 0) || !std::isfinite(slope)) break;
+    vp = std::clamp(vp - (m.d - D_) / slope, -V_, V_);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// The duration of the one-sign member (B′ when `ramp_first`) whose d = D nearest `am` (secant steps from am and
+/// am + 1e-7·A, at most 4, until the member is valid: |d − D| ≤ 1e-11·max(1, D)); NaN where none is found so.
+double JerkSegment::one_sign_root_near(double am, bool ramp_first) const {
+  Member a = member_one_sign(am, ramp_first);
+  if (a.valid) return a.T;
+  Member b = member_one_sign(am + (am > 0 ? -1e-7 : 1e-7) * A_, ramp_first);
+  for (int it = 0; it < 4; ++it) {
+    if (!std::isfinite(a.d) || !std::isfinite(b.d) || a.d == b.d) break;
+    const double x = std::clamp(b.vp - (b.d - D_) * (b.vp - a.vp) / (b.d - a.d), -A_, A_);
+    a = b;
+    b = member_one_sign(x, ramp_first);
+    if (b.valid) return b.T;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 /// True when `p` ends on the target state up to the solves' rounding: 1e-9·max(1, D) [rad], 1e-9·V, 1e-9·A.
 bool JerkSegment::reaches(const Profile& p) const {
   const KinState e = p.end();
@@ -714,15 +771,15 @@ bool JerkSegment::reaches(const Profile& p) const {
 }
 
 void JerkSegment::add_interval(double lo, double hi) const {
-  if (n_intervals_ < intervals_.size())
-    intervals_[n_intervals_++] = {lo, hi};
+  if (intervals_.size() < intervals_.capacity())
+    intervals_.push_back({lo, hi});
   else
     cut_short_ |= kSlotsFull;
 }
 
 void JerkSegment::evaluate() {
   // The grid: 0, linear up to V (and a geometric tail towards 0); mirrored to negative vp outside monotone mode.
-  std::array<double, kMembers> grid{};
+  std::array<double, kMembers> grid;  // the first n set below
   std::size_t n = 0;
   // The kinks of d(vp): where a velocity change is a direct ramp of the acceleration (its cheapest), d has a local
   // minimum that can dip below D between two grid members that both overshoot (a narrow valid stretch around the
@@ -753,22 +810,22 @@ void JerkSegment::evaluate() {
   std::sort(grid.begin(), grid.begin() + static_cast<std::ptrdiff_t>(n));
 
   // Members, with the zero-cruise roots inserted between the grid members that bracket one.
-  n_members_ = 0;
+  members_.clear();
   Member prev;
   for (std::size_t i = 0; i < n; ++i) {
-    if (n_members_ + 4 > kMembers) {
+    if (members_.size() + 4 > kMembers) {
       cut_short_ |= kSlotsFull;
       break;
     }
     const Member m = member(grid[i]);
     if (i > 0) refine(prev, m, 0);
-    if (n_members_ < kMembers) members_[n_members_++] = m;
+    if (members_.size() < kMembers) members_.push_back(m);
     prev = m;
   }
   // Durations: between two consecutive valid members every duration between theirs (continuity in vp);
   // a valid member alone gives its own; stopping at vp = 0 with nothing left to cover gives [t, ∞).
-  n_intervals_ = 0;
-  for (std::size_t i = 0; i < n_members_; ++i) {
+  intervals_.clear();
+  for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
     if (!m.valid) continue;
     if (m.T < t_min_) {
@@ -777,45 +834,45 @@ void JerkSegment::evaluate() {
     }
     if (m.vp == 0 && std::isfinite(m.T)) add_interval(m.T, kInf);
     if (std::isfinite(m.T)) add_interval(m.T, m.T);
-    if (i + 1 < n_members_ && members_[i + 1].valid)
+    if (i + 1 < members_.size() && members_[i + 1].valid)
       add_interval(std::min(m.T, members_[i + 1].T), std::max(m.T, members_[i + 1].T));
   }
   // Families B and B′ (jerk-limited only): each root of d(am) = D is a member reaching the target, with its own
   // duration (an isolated point among the durations).
-  n_one_sign_ = 0;
+  one_sign_.clear();
   if (std::isfinite(J_)) {
     add_one_sign(false);
     add_one_sign(true);
-    tracks_pending_ = n_one_sign_ > 0;  // traced when first needed (traced())
+    tracks_pending_ = !one_sign_.empty();  // traced when first needed (traced())
   }
   if (!std::isfinite(t_min_)) {
     status_ = ProfileStatus::NoMotion;
-    n_intervals_ = 0;
+    intervals_.clear();
     tracks_pending_ = false;
     return;
   }
   merge_intervals();
   // Tracks add at most kTracks·kHolds intervals: where they might not fit, trace now, so that cut_short() is final
   // without tracing.
-  if (tracks_pending_ && n_intervals_ + kTracks * kHolds > intervals_.size()) traced();
+  if (tracks_pending_ && intervals_.size() + kTracks * kHolds > intervals_.capacity()) traced();
 }
 
 /// Sorts the intervals and merges those that overlap.
 void JerkSegment::merge_intervals() const {
-  std::sort(intervals_.begin(), intervals_.begin() + static_cast<std::ptrdiff_t>(n_intervals_));
+  std::sort(intervals_.begin(), intervals_.end());
   std::size_t w = 0;
-  for (std::size_t i = 0; i < n_intervals_; ++i) {
+  for (std::size_t i = 0; i < intervals_.size(); ++i) {
     if (w > 0 && intervals_[i][0] <= intervals_[w - 1][1])
       intervals_[w - 1][1] = std::max(intervals_[w - 1][1], intervals_[i][1]);
     else
       intervals_[w++] = intervals_[i];
   }
-  n_intervals_ = w;
+  intervals_.resize(w);
 }
 
 bool JerkSegment::admits(double duration) const {
   const auto scan = [&] {
-    for (std::size_t i = 0; i < n_intervals_; ++i)
+    for (std::size_t i = 0; i < intervals_.size(); ++i)
       if (duration >= intervals_[i][0] && duration <= intervals_[i][1]) return true;
     return false;
   };
@@ -827,7 +884,7 @@ bool JerkSegment::admits(double duration) const {
 
 double JerkSegment::next_admitted(double duration) const {
   const auto scan = [&] {
-    for (std::size_t i = 0; i < n_intervals_; ++i)
+    for (std::size_t i = 0; i < intervals_.size(); ++i)
       if (duration <= intervals_[i][1]) return std::max(duration, intervals_[i][0]);
     return kInf;
   };
@@ -874,20 +931,20 @@ Profile JerkSegment::with_duration(double T, ProfileStatus* status) const {
     const Member slow = member(D_ / T);
     if (slow.valid && slow.T >= T) (void)solve_in(slow, members_[0], out);
   }
-  for (std::size_t i = 0; i < n_one_sign_; ++i)  // an isolated duration of family B or B′
+  for (std::size_t i = 0; i < one_sign_.size(); ++i)  // an isolated duration of family B or B′
     if (one_sign_[i].T == T)
       if (const Profile p = build_one_sign(one_sign_[i].vp, one_sign_[i].ramp_first); reaches(p)) {
         out = p;
         break;
       }
-  for (std::size_t i = 0; i < n_members_ && out.count == 0; ++i) {
+  for (std::size_t i = 0; i < members_.size() && out.count == 0; ++i) {
     const Member& a = members_[i];
     if (!a.valid) continue;
     // a member of (nearly) this duration: its cruise made T exactly (solving next to it can fail where the
     // member is a pure cruise, vp = v0 = v1, and T is an ulp off its own duration)
     if (std::abs(a.T - T) <= 1e-12 * T && accept(a, out)) break;
     if (a.vp == 0 && std::isfinite(a.T) && T >= a.T && accept(a, out)) break;  // stop, wait, go
-    if (i + 1 >= n_members_ || !members_[i + 1].valid) continue;
+    if (i + 1 >= members_.size() || !members_[i + 1].valid) continue;
     const Member& b = members_[i + 1];
     if (T < std::min(a.T, b.T) || T > std::max(a.T, b.T)) continue;
     if (solve_in(a, b, out)) break;

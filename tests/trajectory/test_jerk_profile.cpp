@@ -429,3 +429,59 @@ TEST(JerkSegment, MembersStayWithinTheirReachOfTheEnds) {
   RecordProperty("worst_excursion_over_reach", std::to_string(worst));
   std::cout << "members built " << built << ", largest excursion " << worst << " of the reach\n";
 }
+
+// JerkSegment::fastest_at carries the fastest member to nearby end states (the smooth scheme's descent takes its
+// slopes from it, docs/method.md §12.4). Against the family built anew at the nearby states (an independent full
+// evaluation): never below its minimal duration (a member is never faster than the family's fastest, to rounding),
+// and equal to it within 1e-9 relative in nearly every case (where the fastest member stays the fastest: the root
+// re-solved, not the parameter kept — keeping it misses the first-order change of a root member). At the family's
+// own states it is its minimal duration. Seeded random states, both modes, half the free ones with a position range.
+TEST(JerkSegment, TheFastestMemberCarriedToNearbyStatesIsTheirMinimalDuration) {
+  std::mt19937_64 g(59);
+  std::uniform_real_distribution<double> u(0, 1);
+  int carried = 0, equal = 0, nan = 0;
+  double worst_below = 0;
+  for (int i = 0; i < test::cases(6000); ++i) {
+    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g), D = 6 * u(g) - 3;
+    const double J = i % 10 == 0 ? std::numeric_limits<double>::infinity() : 0.5 + 99.5 * u(g);
+    const bool monotone = u(g) < 0.5;
+    const double s = D < 0 ? -1 : 1;
+    const auto from = test::random_state(g, 0, V, A, J, monotone, s),
+               to = test::random_state(g, D, V, A, J, monotone, s);
+    auto lim = test::limits(V, A, J);
+    if (!monotone && u(g) < 0.5) lim = test::limits(V, A, J, std::min(0.0, D) - u(g), std::max(0.0, D) + u(g));
+    const trajectory::JerkSegment seg(from, to, lim, monotone);
+    if (seg.status() != trajectory::ProfileStatus::Ok) continue;
+    const double self = seg.fastest_at(from, to);
+    if (!std::isnan(self)) {
+      ASSERT_NEAR(self, seg.min_duration(), 1e-12 * seg.min_duration()) << i;
+    }
+    // one coordinate of one end moved by 1e-6 of its limit, inwards
+    auto f = from, t = to;
+    auto& moved = u(g) < 0.5 ? f : t;
+    if (std::isfinite(J) && u(g) < 0.5)
+      moved.a += moved.a > 0 ? -1e-6 * A : 1e-6 * A;
+    else
+      moved.v += moved.v > 0 ? -1e-6 * V : 1e-6 * V;
+    const trajectory::JerkSegment exact(f, t, lim, monotone);
+    const double c = seg.fastest_at(f, t);
+    if (exact.status() != trajectory::ProfileStatus::Ok) continue;
+    if (std::isnan(c)) {
+      ++nan;
+      continue;
+    }
+    ++carried;
+    const double T = exact.min_duration();
+    worst_below = std::max(worst_below, (T - c) / T);
+    equal += std::abs(c - T) <= 1e-9 * T;
+  }
+  EXPECT_LE(worst_below, 1e-10);
+  EXPECT_GT(carried, test::cases(6000) / 2);
+  EXPECT_GE(equal, carried * 99 / 100);
+  EXPECT_LE(nan, carried / 100);
+  RecordProperty("carried", carried);
+  RecordProperty("equal", equal);
+  RecordProperty("nan", nan);
+  RecordProperty("worst_below", std::to_string(worst_below));
+  std::cout << "carried " << carried << " equal " << equal << " nan " << nan << " worst below " << worst_below << "\n";
+}

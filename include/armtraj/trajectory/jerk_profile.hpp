@@ -29,6 +29,8 @@
 #include <string_view>
 #include <vector>
 
+#include <boost/container/static_vector.hpp>
+
 #include "armtraj/trajectory/polynomial.hpp"
 
 namespace armtraj::trajectory {
@@ -108,7 +110,7 @@ class JerkSegment {
   /// The intervals of durations [s] the family can take, sorted and disjoint: [lower, upper] for i < intervals().
   [[nodiscard]] std::size_t intervals() const {
     traced();
-    return n_intervals_;
+    return intervals_.size();
   }
   [[nodiscard]] std::array<double, 2> interval(std::size_t i) const {
     traced();
@@ -118,6 +120,13 @@ class JerkSegment {
   [[nodiscard]] Profile fastest() const;
   /// A profile lasting exactly `duration`; `status` (if given) says why none was found (then the profile is empty).
   [[nodiscard]] Profile with_duration(double duration, ProfileStatus* status = nullptr) const;
+  /// The duration [s] of this family's fastest member carried to other end states `from`, `to` under the same limits
+  /// and mode (docs/method.md §12.4): a member of family A with a cruise keeps its peak velocity; one without (a root
+  /// of d = D) and a member of B or B′ have their root re-solved from theirs (Newton steps on d′, secant steps). A
+  /// few members instead of a family: where the member stays the fastest, its duration is the other pair's minimal
+  /// one (to the solves' rounding), so differences of it are slopes of min_duration(). NaN where the member leaves its
+  /// limits, the re-solve does not converge, the pair's status or this family's is not Ok.
+  [[nodiscard]] double fastest_at(const KinState& from, const KinState& to) const;
 
   /// Capacity of the family's grid (members evaluated) and of the duration intervals: no allocation per segment.
   static constexpr std::size_t kMembers = 128;
@@ -139,6 +148,11 @@ class JerkSegment {
     bool ramp_first = false;      // family B′: the ramp a0 → am first, then the velocity change (B reversed)
     double hold = 0;              // B, B′: seconds held at am (0: the isolated member; > 0: its extension)
   };
+  struct Unevaluated {};
+  /// The checks and the mirrored problem of the public constructor, no member evaluated (fastest_at()).
+  JerkSegment(const KinState& from, const KinState& to, const JointLimits& limits, bool monotone, Unevaluated);
+  [[nodiscard]] double root_near(double vp) const;
+  [[nodiscard]] double one_sign_root_near(double am, bool ramp_first) const;
   void change(Profile& p, double v0, double a0, double vt, double at) const;
   [[nodiscard]] Profile build(double vp, double cruise) const;
   [[nodiscard]] Profile build_one_sign(double am, bool ramp_first, double hold = 0) const;
@@ -180,10 +194,8 @@ class JerkSegment {
   ProfileStatus status_ = ProfileStatus::Ok;
   double t_min_ = 0;
   std::size_t best_ = 0;
-  std::array<Member, kMembers> members_{};  // sorted by vp
-  std::size_t n_members_ = 0;
-  std::array<Member, 16> one_sign_{};  // family B and B′ members that reach the target (isolated durations)
-  std::size_t n_one_sign_ = 0;
+  boost::container::static_vector<Member, kMembers> members_;  // sorted by vp
+  boost::container::static_vector<Member, 16> one_sign_;  // family B and B′ members that reach the target (isolated)
   /// The first kTracks one-sign members extended by a hold at am (extend_one_sign()): members of growing hold, each
   /// with its duration; the durations between two consecutive ones are taken by the holds between (with_hold()).
   /// They are traced when first needed (traced()): by a query for a duration a track may hold, by interval(), by
@@ -193,14 +205,12 @@ class JerkSegment {
   static constexpr std::size_t kTracks = 4, kHolds = 10;
   static constexpr double kHoldStep = 0.01;
   struct Track {
-    std::size_t n = 0;
-    std::array<Member, kHolds + 1> m{};
+    boost::container::static_vector<Member, kHolds + 1> m;
   };
   mutable std::array<Track, kTracks> tracks_{};
   mutable bool tracks_pending_ = false;
   bool best_one_sign_ = false;
-  mutable std::array<std::array<double, 2>, 3 * kMembers> intervals_{};
-  mutable std::size_t n_intervals_ = 0;
+  mutable boost::container::static_vector<std::array<double, 2>, 3 * kMembers> intervals_;
   mutable unsigned cut_short_ = 0;
 };
 

@@ -626,10 +626,17 @@ class Search {
           const double* x = &s_->coords_[(j * s_->n_ + w) * 3];
           const double h = x[c] + kStep > 1 ? -kStep : kStep;
           const KinState st = state_of(jp, w, jp.states[w].p, c == 0 ? x[0] + h : x[0], c == 1 ? x[1] + h : x[1]);
-          s_->build_segment(probe_, j, k, w == k ? st : jp.states[k], w == k ? jp.states[k + 1] : st);
-          ++evaluations;
-          if (probe_->status() != trajectory::ProfileStatus::Ok) continue;  // a slope into the infeasible: none
-          const double slope = (probe_->min_duration() - t) / h;
+          const KinState& from = w == k ? st : jp.states[k];
+          const KinState& to = w == k ? jp.states[k + 1] : st;
+          // The fastest member carried to the probe's states; a family only where it leaves its limits.
+          double tp = jp.segments[k].fastest_at(from, to);
+          if (std::isnan(tp)) {
+            s_->build_segment(probe_, j, k, from, to);
+            ++evaluations;
+            if (probe_->status() != trajectory::ProfileStatus::Ok) continue;  // a slope into the infeasible: none
+            tp = probe_->min_duration();
+          }
+          const double slope = (tp - t) / h;
           if (slope == 0) continue;  // a coordinate the model cannot see stays (no arbitrary moves)
           r.gradient.emplace_back(index(j, w, c), slope);
           used_[index(j, w, c)] = 1;
