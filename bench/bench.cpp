@@ -158,7 +158,8 @@ static void run_smooth(benchmark::State& st, const plan::Task& t, const scheme::
 /// allowed (task key wind_up: allow); 2: wind-up allowed with every joint's range ±2π rad (as a UR arm's), out of
 /// every free family's reach (docs/method.md §19.4); 3: wind-up allowed without scattered starts (wind_up_starts: 0,
 /// the fastest setting); 4: as 3 without the final polish (SmoothOptions::polish_level past `levels`, C++ only); 5: as
-/// 1 with every scattered start descended in full (SmoothOptions::start_checkpoint 0, C++ only).
+/// 1 with every scattered start descended in full (SmoothOptions::start_checkpoint 0, C++ only); 6: as 1 on the calling
+/// thread alone (SmoothOptions::threads 1; the others take one thread per core for the scattered starts). Wall time.
 static void BM_SmoothPaperTask(benchmark::State& st) {
   auto t = paper();
   t.method = "smooth";
@@ -175,9 +176,13 @@ static void BM_SmoothPaperTask(benchmark::State& st) {
     t.wind_up_starts = plan::kDefaultWindUpStarts;
     o.start_checkpoint = 0;
   }
+  if (st.range(0) == 6) {
+    t.wind_up_starts = plan::kDefaultWindUpStarts;
+    o.threads = 1;
+  }
   run_smooth(st, t, o);
 }
-BENCHMARK(BM_SmoothPaperTask)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothPaperTask)->DenseRange(0, 6)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 /// The smooth scheme on the paper task with wind-up allowed and N slots of the search's segment cache (0: every family
 /// built anew; the default is 512, docs/method.md §12.4): the same cycle at every N, the time the reuse saves.
@@ -189,7 +194,14 @@ static void BM_SmoothSegmentCache(benchmark::State& st) {
   options.segment_cache = static_cast<std::size_t>(st.range(0));
   run_smooth(st, t, options);
 }
-BENCHMARK(BM_SmoothSegmentCache)->Arg(0)->Arg(128)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothSegmentCache)
+    ->Arg(0)
+    ->Arg(128)
+    ->Arg(256)
+    ->Arg(512)
+    ->Arg(1024)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 /// The smooth scheme on N waypoints × 6 joints of the paper arm (waypoints uniform in 80 % of the ranges, seed 5,
 /// the paper task's limits): cost growth in N.

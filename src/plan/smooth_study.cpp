@@ -86,6 +86,8 @@ Task random_smooth_task(std::uint64_t seed, StudyDistribution distribution) {
 std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt,
                                          const std::function<void(const std::string&)>& progress) {
   std::vector<SmoothStudyRow> rows(opt.tasks);
+  scheme::SmoothOptions smooth = opt.smooth;
+  if (opt.jobs != 1 && smooth.threads == 0) smooth.threads = 1;  // the tasks share the cores: one thread each
   util::parallel_for(
       opt.tasks, opt.jobs,
       [&](std::size_t i) {
@@ -94,7 +96,7 @@ std::vector<SmoothStudyRow> smooth_study(const SmoothStudyOptions& opt,
         t.wind_up_starts = opt.wind_up_starts;
         const auto limits = effective_limits(t);
         optim::detail::Stopwatch clock;
-        const scheme::Smooth s(scheme_input(t, {}, limits), opt.smooth);
+        const scheme::Smooth s(scheme_input(t, {}, limits), smooth);
         const auto r = s.solve({t.settings, t.certify_tolerance});
         const double ms = clock.ms();
         const auto peaks = trajectory::exact_peaks(r.trajectory);

@@ -12,15 +12,21 @@ namespace armtraj::util {
 
 void run_workers(unsigned jobs, const std::function<void()>& worker) {
   std::vector<std::thread> pool;
-  for (unsigned k = 0; k < std::max(1u, jobs); ++k) {
+  for (unsigned k = 1; k < std::max(1u, jobs); ++k) {
     try {
       pool.emplace_back(worker);
     } catch (const std::system_error&) {
       break;  // the system has no more threads for us: run with those we have
     }
   }
-  if (pool.empty()) worker();
+  std::exception_ptr error;
+  try {
+    worker();  // the calling thread is one of the workers
+  } catch (...) {
+    error = std::current_exception();
+  }
   for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
 }
 
 void parallel_for(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& body,

@@ -228,6 +228,34 @@ TEST(Smooth, TheSegmentCacheChangesNoResult) {
   }
 }
 
+// With wind-up allowed the scattered starts run on SmoothOptions::threads threads, each thread with its own segment
+// cache (docs/method.md §12.4): 1, 2, 3 and 5 threads give the same bytes on random tasks of both distributions, and
+// in some of them a scattered start decides the result (shorter than without scattered starts), so the start a
+// thread other than the calling one kept is the one polished (under the sanitizer: case 0, such a task).
+TEST(Smooth, TheScatteredStartsGiveTheSameBytesOnAnyNumberOfThreads) {
+  int decided = 0;
+  for (int c = 0; c < test::cases(10); ++c) {
+    auto t = plan::random_smooth_task(703 + static_cast<std::uint64_t>(c),
+                                      c % 2 ? plan::StudyDistribution::Paper : plan::StudyDistribution::Wide);
+    t.allow_wind_up = true;
+    const auto L = plan::effective_limits(t);
+    const scheme::Input in = plan::scheme_input(t, {}, L);
+    std::vector<scheme::Solved> r;
+    for (const int threads : {1, 2, 3, 5}) {
+      scheme::SmoothOptions o;
+      o.threads = threads;
+      r.push_back(scheme::Smooth(in, o).solve({t.settings, t.certify_tolerance}));
+    }
+    for (std::size_t i = 1; i < r.size(); ++i) EXPECT_TRUE(same(r[0], r[i])) << "case " << c << ", run " << i;
+    auto none = in;
+    none.wind_up_starts = 0;
+    const double alone = scheme::Smooth(none).solve({t.settings, t.certify_tolerance}).trajectory.duration();
+    std::cout << "case " << c << " " << r[0].trajectory.duration() << " alone " << alone << "\n";
+    decided += r[0].trajectory.duration() < alone;
+  }
+  EXPECT_GT(decided, 0) << "no scattered start decided a result: the threads' starts were not tested";
+}
+
 // The best known wind-up motion of the paper task, a chain of Ruckig segments through the B and C states found by a
 // 1.4-s search (../shared/notes/time-optimal.md: 1.345397 + 0.933408 + 0.951707 = 3.230513 s, states to 6 digits):
 // the smooth scheme's families at those states synchronize to the same three durations (before the one-sign holds

@@ -15,10 +15,11 @@
 /// to jump and only the velocities are searched (the acceleration-limited problem).
 ///
 /// With wind-up allowed the cycle Σ_k max_j t_jk is a sum of maxima: from the best motion without wind-up and from
-/// `starts` scattered states, a coarse pattern search is followed by a descent by linear programs over every joint's
-/// states at once (optim/minimax: where two joints hold a segment neither can shorten it alone), and the best is
-/// polished by the pattern search's fine steps. Its velocity coordinate is relative to the room V − a²/(2J) the
-/// acceleration leaves, so every point of the search box is a state a jerk-limited motion can pass.
+/// `starts` scattered states (independent of each other: on SmoothOptions::threads threads), a coarse pattern search is
+/// followed by a descent by linear programs over every joint's states at once (optim/minimax: where two joints hold a
+/// segment neither can shorten it alone), and the best is polished by the pattern search's fine steps. Its velocity
+/// coordinate is relative to the room V − a²/(2J) the acceleration leaves, so every point of the search box is a
+/// state a jerk-limited motion can pass.
 #include <cstddef>
 
 #include "armtraj/scheme/scheme.hpp"
@@ -31,9 +32,12 @@ struct SmoothOptions {
   int coarse_levels = 3;        ///< wind-up allowed: pattern-search step sizes before each descent
   int descent_iterations = 80;  ///< wind-up allowed: linear programs per descent (optim/minimax)
   int polish_level = 6;         ///< wind-up allowed: the best is polished by steps 2^-polish_level …
-  /// Wind-up allowed: a scattered start whose descent is still longer than the best cycle found before it after this
-  /// many linear programs is given up (0: every start descends in full; docs/method.md §12.4).
+  /// Wind-up allowed: a scattered start whose descent is still longer than the descended best motion without wind-up
+  /// after this many linear programs is given up (0: every start descends in full; docs/method.md §12.4).
   int start_checkpoint = 5;
+  /// Wind-up allowed: threads for the scattered starts (0: one per core; at most one per start; 1: the calling thread
+  /// alone). The starts do not depend on each other, so the result is the same bytes with any number.
+  int threads = 0;
   std::size_t max_evaluations = 400000;  ///< trial moves per search run (each re-solves ≤ 2 segments of one joint)
   /// Wind-up allowed: segment families kept for reuse by the search (0: none). A family is a pure function of its
   /// joint, segment, two states and mode (docs/method.md §12.4), so reuse changes no result, only the time: the

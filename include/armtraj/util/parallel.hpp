@@ -6,9 +6,10 @@
 
 namespace armtraj::util {
 
-/// Runs `worker` on `jobs` threads (at least one) and joins them. When the system refuses a thread, the
-/// threads already started — or the calling thread, if none started — do the work, so callers whose
-/// workers take items from a shared counter get the same results with any count.
+/// Runs `worker` on `jobs` threads (at least one): the calling thread and jobs − 1 started ones, joined before it
+/// returns (an exception from the calling thread's worker is rethrown after the joins). When the system refuses a
+/// thread, the threads already started and the calling thread do the work, so callers whose workers take items from
+/// a shared counter get the same results with any count.
 void run_workers(unsigned jobs, const std::function<void()>& worker);
 
 /// Calls body(i) for i = 0..count−1 on up to `jobs` threads; after each item, done(d) with the number of

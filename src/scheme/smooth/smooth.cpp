@@ -2,14 +2,18 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <optional>
 #include <random>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -19,6 +23,7 @@
 #include "armtraj/trajectory/jerk_profile.hpp"
 #include "armtraj/trajectory/objective.hpp"
 #include "armtraj/util/interrupt.hpp"
+#include "armtraj/util/parallel.hpp"
 
 namespace armtraj::scheme {
 
@@ -131,6 +136,39 @@ class SegmentCache {
   std::vector<Slot> slots_;
   std::optional<JerkSegment> scratch_;
 };
+
+/// The threads for n jobs: `threads` (0: one per core), at most n, at least 1.
+std::size_t thread_count(int threads, std::size_t n) {
+  const std::size_t T =
+      threads > 0 ? static_cast<std::size_t>(threads) : std::max(1U, std::thread::hardware_concurrency());
+  return std::max<std::size_t>(1, std::min(T, n));
+}
+
+/// Runs `job(i, t, cache)` for i < n on T threads (util::run_workers), each taking the next i not yet taken (so each
+/// thread's i increase): the calling thread with `cache`, the others with a cache of their own of `slots` slots. The
+/// first exception stops the items not yet taken and is rethrown after every thread has ended.
+template <class Job>
+void on_threads(std::size_t n, std::size_t T, SegmentCache& cache, std::size_t slots, const Job& job) {
+  std::atomic<std::size_t> next{0}, ids{0};
+  std::vector<std::exception_ptr> failed(T);
+  const auto share = [&](std::size_t t, SegmentCache& own) {
+    try {
+      for (std::size_t i = next++; i < n; i = next++) job(i, t, own);
+    } catch (...) {
+      failed[t] = std::current_exception();
+      next = n;
+    }
+  };
+  const auto caller = std::this_thread::get_id();
+  util::run_workers(static_cast<unsigned>(T), [&] {  // the calling thread keeps its cache
+    const std::size_t t = ids++;
+    if (std::this_thread::get_id() == caller) return share(t, cache);
+    SegmentCache own(slots);
+    share(t, own);
+  });
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+}
 
 /// The smallest duration ≥ max(from, the slowest joint's minimum) that every joint's family admits (+∞ if none).
 double synchronized(const std::vector<const JerkSegment*>& segs, double from = 0) {
@@ -267,16 +305,29 @@ class Search {
     resynchronize();
   }
 
-  /// Free mode: moves every interior state to a random point of its range (drawn from g); false when the new
-  /// states cannot be synchronized (the caller drops this search then).
-  bool scatter(std::mt19937_64& g) {
+  /// Free mode: a random point of every interior state's range, drawn from g in (joint, waypoint, {v, a}) order
+  /// (a = 0 without a jerk limit), for scatter().
+  [[nodiscard]] std::vector<double> draw_scatter(std::mt19937_64& g) const {
     std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<double> x;
+    for (std::size_t j = 0; j < nj_; ++j)
+      for (std::size_t k = 1; k + 1 < n_; ++k) {
+        x.push_back(u(g));
+        x.push_back(std::isfinite(plans_[j].lim.max_jerk) ? u(g) : 0.0);
+      }
+    return x;
+  }
+
+  /// Free mode: moves every interior state to its point `x` of draw_scatter(); false when the new states cannot be
+  /// synchronized (the caller drops this search then).
+  bool scatter(const std::vector<double>& drawn) {
+    auto next = drawn.begin();
     for (std::size_t j = 0; j < nj_; ++j) {
       auto& jp = plans_[j];
       for (std::size_t k = 1; k + 1 < n_; ++k) {
         double* x = &coords_[(j * n_ + k) * 3];
-        x[0] = u(g);
-        x[1] = std::isfinite(jp.lim.max_jerk) ? u(g) : 0.0;
+        x[0] = *next++;
+        x[1] = *next++;
         jp.states[k] = state_of(jp, k, jp.states[k].p, x[0], x[1]);
       }
       for (std::size_t k = 0; k + 1 < n_; ++k) jp.segments[k] = segment(j, k, jp.states[k], jp.states[k + 1]);
@@ -284,6 +335,9 @@ class Search {
     resynchronize();
     return std::isfinite(cycle());
   }
+
+  /// The families' cache this search uses from now on (a thread's own: the cache is not shared between threads).
+  void use(SegmentCache& cache) { cache_ = &cache; }
 
   [[nodiscard]] double cycle() const { return std::accumulate(T_.begin(), T_.end(), 0.0); }
 
@@ -725,16 +779,40 @@ Solved Smooth::solve(const SolveContext& context) const {
     const auto refine = [&](Search& s) { out.evaluations += s.run(1, coarse) + s.descend(descent); };
     Search best = search;
     refine(best);
-    // A scattered start still longer than the best after its first programs is given up (SmoothOptions).
+    // A scattered start still longer than the descended best motion without wind-up after its first programs is
+    // given up (SmoothOptions). The starts are independent of each other: the same result in any order and with any
+    // number of threads.
     descent.checkpoint = options_.start_checkpoint;
+    descent.checkpoint_value = best.cycle();
     std::mt19937_64 g(context.settings.seed);
-    for (int start = 0; start < input_.wind_up_starts; ++start) {
+    std::vector<std::vector<double>> drawn;
+    for (int start = 0; start < input_.wind_up_starts; ++start) drawn.push_back(search.draw_scatter(g));
+    // Each thread keeps the first of its shortest starts (it takes them in increasing order); of those the shortest,
+    // the first on a tie: as one thread taking every start in order, whichever thread took which.
+    const std::size_t T = thread_count(options_.threads, drawn.size());
+    std::vector<std::optional<Search>> kept(T);
+    std::vector<std::size_t> kept_start(T, 0), evals(T, 0);
+    on_threads(drawn.size(), T, cache, options_.segment_cache, [&](std::size_t i, std::size_t t, SegmentCache& own) {
       Search other = search;
-      if (!other.scatter(g)) continue;
-      descent.checkpoint_value = best.cycle();
-      refine(other);
-      if (other.cycle() < best.cycle()) best = std::move(other);
+      other.use(own);
+      if (!other.scatter(drawn[i])) return;
+      evals[t] += other.run(1, coarse) + other.descend(descent);
+      if (other.cycle() < (kept[t] ? kept[t]->cycle() : best.cycle())) {
+        kept[t] = std::move(other);
+        kept_start[t] = i;
+      }
+    });
+    std::size_t first = drawn.size();
+    for (std::size_t t = 0; t < T; ++t) {
+      out.evaluations += evals[t];
+      if (!kept[t]) continue;
+      const bool shorter = kept[t]->cycle() < best.cycle(), tie = kept[t]->cycle() == best.cycle();
+      if (shorter || (tie && kept_start[t] < first)) {
+        best = std::move(*kept[t]);
+        first = kept_start[t];
+      }
     }
+    best.use(cache);  // a start kept by another thread pointed to that thread's cache, ended with it
     out.evaluations += best.run(std::min(levels, options_.polish_level), levels);
     if (best.cycle() < search.cycle()) search = std::move(best);
   }
