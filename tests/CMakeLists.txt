@@ -31,6 +31,7 @@ armtraj_test(test_cli apps/test_cli.cpp apps/test_safety.cpp apps/test_golden.cp
 add_dependencies(test_cli armtraj_cli)
 armtraj_test(test_plan plan/test_planner.cpp plan/test_cell_task.cpp plan/test_lin_move.cpp plan/test_program.cpp
              plan/test_torque.cpp plan/test_velocity_bound.cpp)
+armtraj_test(test_util util/test_parallel.cpp)
 armtraj_test(test_geometry geometry/test_distance.cpp)
 armtraj_test(test_cell cell/test_clearance.cpp)
 armtraj_test(test_experiment experiment/test_experiment.cpp)

@@ -35,8 +35,9 @@ struct SmoothOptions {
   /// Wind-up allowed: a scattered start whose descent is still longer than the descended best motion without wind-up
   /// after this many linear programs is given up (0: every start descends in full; docs/method.md §12.4).
   int start_checkpoint = 5;
-  /// Wind-up allowed: threads for the scattered starts (0: one per core; at most one per start; 1: the calling thread
-  /// alone). The starts do not depend on each other, so the result is the same bytes with any number.
+  /// Wind-up allowed: threads for the searches (0: one per core; at most one per search; 1: the calling thread
+  /// alone): the first descent beside the scattered starts' coarse phases, then their descents (docs/method.md §12.4).
+  /// Each search depends only on its start, so the result is the same bytes with any number.
   int threads = 0;
   std::size_t max_evaluations = 400000;  ///< trial moves per search run (each re-solves ≤ 2 segments of one joint)
   /// Wind-up allowed: segment families kept for reuse by the search (0: none). A family is a pure function of its

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <exception>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <optional>
 #include <random>
@@ -144,30 +145,41 @@ std::size_t thread_count(int threads, std::size_t n) {
   return std::max<std::size_t>(1, std::min(T, n));
 }
 
-/// Runs `job(i, t, cache)` for i < n on T threads (util::run_workers), each taking the next i not yet taken (so each
-/// thread's i increase): the calling thread with `cache`, the others with a cache of their own of `slots` slots. The
-/// first exception stops the items not yet taken and is rethrown after every thread has ended.
-template <class Job>
-void on_threads(std::size_t n, std::size_t T, SegmentCache& cache, std::size_t slots, const Job& job) {
-  std::atomic<std::size_t> next{0}, ids{0};
-  std::vector<std::exception_ptr> failed(T);
-  const auto share = [&](std::size_t t, SegmentCache& own) {
-    try {
-      for (std::size_t i = next++; i < n; i = next++) job(i, t, own);
-    } catch (...) {
-      failed[t] = std::current_exception();
-      next = n;
-    }
+/// Runs first(i, cache) for i < n1 and then, once every one of those has ended, second(i, cache) for i < n2, on T
+/// threads (util::run_workers), each taking the next item not yet taken: the calling thread with `cache`, each other
+/// thread with a cache of its own of `slots` slots, kept for both rounds (a cache is not shared between threads). The
+/// first exception ends both rounds' items not yet taken and is rethrown after every thread has ended.
+template <class First, class Second>
+void in_two_rounds(std::size_t T, SegmentCache& cache, std::size_t slots, std::size_t n1, const First& first,
+                   std::size_t n2, const Second& second) {
+  std::atomic<std::size_t> next1{0}, next2{0}, done1{0};
+  std::mutex mu;
+  std::exception_ptr error;
+  const auto fail = [&] {
+    const std::lock_guard<std::mutex> lock(mu);
+    if (!error) error = std::current_exception();
+    next1 = n1;
+    next2 = n2;
+    done1 = n1;  // no thread waits for the first round any longer
+    done1.notify_all();
   };
   const auto caller = std::this_thread::get_id();
-  util::run_workers(static_cast<unsigned>(T), [&] {  // the calling thread keeps its cache
-    const std::size_t t = ids++;
-    if (std::this_thread::get_id() == caller) return share(t, cache);
-    SegmentCache own(slots);
-    share(t, own);
+  util::run_workers(static_cast<unsigned>(T), [&] {
+    std::optional<SegmentCache> own;
+    SegmentCache& c = std::this_thread::get_id() == caller ? cache : own.emplace(slots);
+    try {
+      for (std::size_t i = next1++; i < n1; i = next1++) {
+        first(i, c);
+        ++done1;
+        done1.notify_all();
+      }
+      for (std::size_t d = done1.load(); d < n1; d = done1.load()) done1.wait(d);
+      for (std::size_t i = next2++; i < n2; i = next2++) second(i, c);
+    } catch (...) {
+      fail();
+    }
   });
-  for (const auto& e : failed)
-    if (e) std::rethrow_exception(e);
+  if (error) std::rethrow_exception(error);
 }
 
 /// The smallest duration ≥ max(from, the slowest joint's minimum) that every joint's family admits (+∞ if none).
@@ -732,6 +744,46 @@ class Search {
   bool free_ = false;   // wind-up allowed: every segment's family in free mode (with the position range)
   mutable std::vector<const JerkSegment*> scratch_;
 };
+/// Wind-up allowed (docs/method.md §12.4): the best of the first descent (from `search`, the best motion without
+/// wind-up) and the scattered starts from the states `drawn`, each a coarse pattern search and a descent by linear
+/// programs, a scattered start given up when still longer than the first descent after its first `start_checkpoint`
+/// programs; the first of the shortest (as one thread in order). Two rounds on `options.threads` threads: the first
+/// descent beside the scattered starts' coarse phases, then their descents; the same result with any number of threads.
+/// Adds the families built to `evaluations`; the result uses `cache`.
+Search wind_up_best(const Search& search, const std::vector<std::vector<double>>& drawn, const SmoothOptions& options,
+                    SegmentCache& cache, std::size_t& evaluations) {
+  const int coarse = std::min(options.levels, options.coarse_levels);
+  optim::TrustRegionOptions descent;
+  descent.max_iterations = options.descent_iterations;
+  const std::size_t n = drawn.size() + 1;  // 0: the first descent's search
+  std::vector<std::optional<Search>> runs(n);
+  std::vector<std::size_t> evals(n, 0);
+  const auto coarse_phase = [&](std::size_t i, SegmentCache& c) {
+    Search s = search;
+    s.use(c);
+    if (i > 0 && !s.scatter(drawn[i - 1])) return;  // states that cannot be synchronized: dropped
+    evals[i] = s.run(1, coarse);
+    if (i == 0) evals[i] += s.descend(descent);
+    runs[i] = std::move(s);
+  };
+  // A scattered start still longer than the first descent after its first programs is given up (SmoothOptions).
+  const auto descent_phase = [&](std::size_t i, SegmentCache& c) {
+    if (!runs[i + 1]) return;
+    optim::TrustRegionOptions checked = descent;
+    checked.checkpoint = options.start_checkpoint;
+    checked.checkpoint_value = runs[0]->cycle();  // known: the first round has ended
+    runs[i + 1]->use(c);
+    evals[i + 1] += runs[i + 1]->descend(checked);
+  };
+  in_two_rounds(thread_count(options.threads, n), cache, options.segment_cache, n, coarse_phase, n - 1, descent_phase);
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    evaluations += evals[i];
+    if (runs[i] && runs[i]->cycle() < runs[best]->cycle()) best = i;
+  }
+  runs[best]->use(cache);  // it may point to another thread's cache, which ends here
+  return std::move(*runs[best]);
+}
 }  // namespace
 
 Smooth::Smooth(Input input, SmoothOptions options) : input_(std::move(input)), options_(options) {
@@ -773,46 +825,10 @@ Solved Smooth::solve(const SolveContext& context) const {
     // From the best motion without wind-up and from scattered states (seeded): a coarse pattern search, then the
     // descent by linear programs; the best is polished by the pattern search's fine steps (docs/method.md §12.4).
     search.allow_wind_up();
-    const int coarse = std::min(levels, options_.coarse_levels);
-    optim::TrustRegionOptions descent;
-    descent.max_iterations = options_.descent_iterations;
-    const auto refine = [&](Search& s) { out.evaluations += s.run(1, coarse) + s.descend(descent); };
-    Search best = search;
-    refine(best);
-    // A scattered start still longer than the descended best motion without wind-up after its first programs is
-    // given up (SmoothOptions). The starts are independent of each other: the same result in any order and with any
-    // number of threads.
-    descent.checkpoint = options_.start_checkpoint;
-    descent.checkpoint_value = best.cycle();
     std::mt19937_64 g(context.settings.seed);
     std::vector<std::vector<double>> drawn;
     for (int start = 0; start < input_.wind_up_starts; ++start) drawn.push_back(search.draw_scatter(g));
-    // Each thread keeps the first of its shortest starts (it takes them in increasing order); of those the shortest,
-    // the first on a tie: as one thread taking every start in order, whichever thread took which.
-    const std::size_t T = thread_count(options_.threads, drawn.size());
-    std::vector<std::optional<Search>> kept(T);
-    std::vector<std::size_t> kept_start(T, 0), evals(T, 0);
-    on_threads(drawn.size(), T, cache, options_.segment_cache, [&](std::size_t i, std::size_t t, SegmentCache& own) {
-      Search other = search;
-      other.use(own);
-      if (!other.scatter(drawn[i])) return;
-      evals[t] += other.run(1, coarse) + other.descend(descent);
-      if (other.cycle() < (kept[t] ? kept[t]->cycle() : best.cycle())) {
-        kept[t] = std::move(other);
-        kept_start[t] = i;
-      }
-    });
-    std::size_t first = drawn.size();
-    for (std::size_t t = 0; t < T; ++t) {
-      out.evaluations += evals[t];
-      if (!kept[t]) continue;
-      const bool shorter = kept[t]->cycle() < best.cycle(), tie = kept[t]->cycle() == best.cycle();
-      if (shorter || (tie && kept_start[t] < first)) {
-        best = std::move(*kept[t]);
-        first = kept_start[t];
-      }
-    }
-    best.use(cache);  // a start kept by another thread pointed to that thread's cache, ended with it
+    Search best = wind_up_best(search, drawn, options_, cache, out.evaluations);
     out.evaluations += best.run(std::min(levels, options_.polish_level), levels);
     if (best.cycle() < search.cycle()) search = std::move(best);
   }
