@@ -330,8 +330,8 @@ class Search {
     return x;
   }
 
-  /// Free mode: moves every interior state to its point `x` of draw_scatter(); false when the new states cannot be
-  /// synchronized (the caller drops this search then).
+  /// Free mode: moves every interior state to its point of `drawn` (from draw_scatter()); false when the new states
+  /// cannot be synchronized (the caller drops this search then).
   bool scatter(const std::vector<double>& drawn) {
     auto next = drawn.begin();
     for (std::size_t j = 0; j < nj_; ++j) {
@@ -744,6 +744,7 @@ class Search {
   bool free_ = false;   // wind-up allowed: every segment's family in free mode (with the position range)
   mutable std::vector<const JerkSegment*> scratch_;
 };
+
 /// Wind-up allowed (docs/method.md §12.4): the best of the first descent (from `search`, the best motion without
 /// wind-up) and the scattered starts from the states `drawn`, each a coarse pattern search and a descent by linear
 /// programs, a scattered start given up when still longer than the first descent after its first `start_checkpoint`
