@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -14,6 +13,7 @@
 #include "armtraj/optim/optimizer.hpp"
 #include "armtraj/plan/task.hpp"
 #include "armtraj/scheme/scheme.hpp"
+#include "armtraj/util/parallel.hpp"
 #include "armtraj/version.hpp"
 
 namespace armtraj::cli {
@@ -103,7 +103,7 @@ double ros_period(const std::string& flag, const std::string& text) {
 
 /// Worker threads: 0 = all cores; more than the machine has are capped (results do not depend on it).
 unsigned effective_jobs(const std::string& flag, std::uint64_t jobs, bool quiet) {
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores = util::cores();
   if (jobs == 0) return cores;
   if (jobs > cores) {
     if (!quiet) say("armtraj: {} {}: this machine runs {} threads at once; using {}\n", flag, jobs, cores, cores);

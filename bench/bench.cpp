@@ -159,7 +159,7 @@ static void run_smooth(benchmark::State& st, const plan::Task& t, const scheme::
 /// every free family's reach (docs/method.md §19.4); 3: wind-up allowed without scattered starts (wind_up_starts: 0,
 /// the fastest setting); 4: as 3 without the final polish (SmoothOptions::polish_level past `levels`, C++ only); 5: as
 /// 1 with every scattered start descended in full (SmoothOptions::start_checkpoint 0, C++ only); 6: as 1 on the calling
-/// thread alone (SmoothOptions::threads 1; the others take one thread per core for the scattered starts). Wall time.
+/// thread alone (SmoothOptions::threads 1; the others run the wind-up searches on one thread per core). Wall time.
 static void BM_SmoothPaperTask(benchmark::State& st) {
   auto t = paper();
   t.method = "smooth";

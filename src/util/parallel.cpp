@@ -29,6 +29,10 @@ void run_workers(unsigned jobs, const std::function<void()>& worker) {
   if (error) std::rethrow_exception(error);
 }
 
+unsigned cores() {
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 void parallel_for(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& body,
                   const std::function<void(std::size_t)>& done) {
   std::atomic<std::size_t> next{0}, finished{0};

@@ -12,6 +12,9 @@ namespace armtraj::util {
 /// a shared counter get the same results with any count.
 void run_workers(unsigned jobs, const std::function<void()>& worker);
 
+/// The threads the machine runs at once (std::thread::hardware_concurrency(), at least 1).
+[[nodiscard]] unsigned cores();
+
 /// Calls body(i) for i = 0..count−1 on up to `jobs` threads; after each item, done(d) with the number of
 /// items finished so far (serialised; may be empty). The first exception stops the remaining items and is
 /// rethrown here. Results written by body to slot i do not depend on `jobs`.

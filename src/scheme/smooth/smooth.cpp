@@ -140,8 +140,7 @@ class SegmentCache {
 
 /// The threads for n jobs: `threads` (0: one per core), at most n, at least 1.
 std::size_t thread_count(int threads, std::size_t n) {
-  const std::size_t T =
-      threads > 0 ? static_cast<std::size_t>(threads) : std::max(1U, std::thread::hardware_concurrency());
+  const std::size_t T = threads > 0 ? static_cast<std::size_t>(threads) : util::cores();
   return std::max<std::size_t>(1, std::min(T, n));
 }
 
