@@ -242,6 +242,127 @@ void position_range(const Profile& p, std::size_t first, std::size_t last, doubl
     hi = std::max(hi, q);
   }
 }
+/// A polynomial c[0] + c[1]·x + … + c[4]·x⁴ (coefficients of the powers 0 … 4).
+using Quartic = std::array<double, 5>;
+
+double horner(const Quartic& c, int n, double x) {
+  double y = c[static_cast<std::size_t>(n)];
+  for (int k = n - 1; k >= 0; --k) y = y * x + c[static_cast<std::size_t>(k)];
+  return y;
+}
+
+/// Up to 4 real numbers, sorted.
+using Roots = boost::container::static_vector<double, 4>;
+
+/// The root of a polynomial of degree n that is monotone on [lo, hi] with values of opposite signs at the ends:
+/// the Illinois method (illinois(), at most 200 steps) until the bracket is 4 ulps wide or the value is exactly 0.
+double monotone_root(const Quartic& c, int n, double lo, double hi) {
+  struct X {
+    double vp;
+  };
+  const double width = 4 * std::numeric_limits<double>::epsilon() * std::max(std::abs(lo), std::abs(hi));
+  const auto b = illinois(
+      X{lo}, X{hi}, [](double x) { return X{x}; }, [&](const X& x) { return horner(c, n, x.vp); }, 0.0, 200, width);
+  return std::abs(b.flo) <= std::abs(b.fhi) ? b.lo.vp : b.hi.vp;
+}
+
+/// The real roots in [lo, hi] of the polynomial c of degree n ≤ 4, and (`touches`) its critical points there, where
+/// it may touch zero without changing sign: the critical points are the roots of the derivative (recursively), and
+/// between two consecutive ones (or an end) the polynomial is monotone, so it has a root there exactly when its
+/// values at the two change sign, found by monotone_root(). Complete up to rounding: no root between two sign changes
+/// of the derivative is missed, whatever its distance to the next.
+void real_roots(const Quartic& c, int n, double lo, double hi, Roots& roots, Roots* touches = nullptr) {
+  if (n <= 0) return;
+  if (n == 1) {
+    const double x = -c[0] / c[1];
+    if (x >= lo && x <= hi) roots.push_back(x);
+    return;
+  }
+  Quartic d{};
+  for (int k = 1; k <= n; ++k) d[static_cast<std::size_t>(k - 1)] = k * c[static_cast<std::size_t>(k)];
+  Roots crit;
+  real_roots(d, n - 1, lo, hi, crit);
+  double a = lo, fa = horner(c, n, lo);
+  if (fa == 0) roots.push_back(lo);
+  for (std::size_t i = 0; i <= crit.size(); ++i) {
+    const double b = i < crit.size() ? crit[i] : hi, fb = horner(c, n, b);
+    if (!(b > a)) continue;
+    if (fb == 0) {
+      if (roots.size() < roots.capacity()) roots.push_back(b);
+    } else if (fa != 0 && (fa < 0) != (fb < 0) && roots.size() < roots.capacity()) {
+      roots.push_back(monotone_root(c, n, a, b));
+    }
+    a = b;
+    fa = fb;
+  }
+  if (touches)
+    for (const double x : crit) touches->push_back(x);
+}
+
+/// Candidates for the turning acceleration x of family B's members that reach the target (docs/method.md
+/// §12.1, "Families B and B′ in closed form"), for one orientation of the problem: the velocity change
+/// (v0, a0) → (vm, x) whose acceleration first rises (dir = +1), then the ramp x → a1 rising at J (x ≤ a1),
+/// vm = v1 − (a1² − x²)/(2J). Its no-cruise distance is, without a hold (peak b = √R(x) ≤ A),
+///   d(x) = (p(x) + q(x)·√R(x))/J²,
+///   p = −x³ + (a1² − 2J·v1)·x + (a0³ − a1³)/3 − J·(a0·v0 − a1·v1),
+///   q = x² + J·(v0 + v1) − (a0² + a1²)/2,  R = x² + J·(v1 − v0) + (a0² − a1²)/2,
+/// and with a hold at A (R(x) ≥ A²) the quartic
+///   d(x) = (x⁴ − 2A·x³ + (A² + 2J·v1 − a1²)·x² + 2A·(a1² − 2J·v1)·x + c)/(2A·J²),
+///   c = A²·J·(v0 + v1) − A²·(a0² + a1²)/2 − 2A·J·(a0·v0 − a1·v1) + 2A·(a0³ − a1³)/3
+///       − J²·(v0² − v1²) + J·(a0²·v0 − a1²·v1) − (a0⁴ − a1⁴)/4.
+/// d = D without a hold is, squared, the quartic (J²D − p)² − q²·R = 0 (its x⁶ and x⁵ terms cancel). Every
+/// root of either quartic in [−A, a1] is a candidate, and so is every critical point where d touches D without
+/// crossing; each is polished by Newton steps on d (at most 30) and kept when |d − D| ≤ kCandidate. The other
+/// orientations — the change falling first (all signs flipped), family B′ (time reversed) — are the same
+/// function of transformed states (add_one_sign()). A change whose direction and final ramp run the same way
+/// merges with the ramp: its x is not a turning point, d does not depend on it, and the profile is the direct
+/// change to (v1, a1) (x = a1).
+using Candidates = boost::container::static_vector<double, 16>;
+void one_sign_candidates(double v0, double a0, double v1, double a1, double D, double A, double J, Candidates& out) {
+  constexpr double kCandidate = 1e-9;  // relative to max(1, |D|): a polished root far looser than the member's 1e-11
+  const double J2 = J * J, tol = kCandidate * std::max(1.0, std::abs(D));
+  const double p1 = a1 * a1 - 2 * J * v1, p0 = (a0 * a0 * a0 - a1 * a1 * a1) / 3 - J * (a0 * v0 - a1 * v1);
+  const double q0 = J * (v0 + v1) - (a0 * a0 + a1 * a1) / 2, r0 = J * (v1 - v0) + (a0 * a0 - a1 * a1) / 2;
+  const double e0 = p0 - J2 * D;  // p − J²D = −x³ + p1·x + e0
+  // (J²D − p)² − q²R = (−x³ + p1·x + e0)² − (x² + q0)²·(x² + r0)
+  const Quartic g = {e0 * e0 - q0 * q0 * r0, 2 * p1 * e0, p1 * p1 - 2 * q0 * r0 - q0 * q0, -2 * e0,
+                     -2 * p1 - r0 - 2 * q0};
+  const auto f_triangle = [&](double x, double& slope) {
+    const double b = std::sqrt(std::max(0.0, x * x + r0)), q = x * x + q0;
+    slope = (-3 * x * x + p1 + 2 * x * b + (b > 0 ? q * x / b : 0.0)) / J2;
+    return (-x * x * x + p1 * x + p0 + q * b) / J2 - D;
+  };
+  const double c = A * A * J * (v0 + v1) - A * A * (a0 * a0 + a1 * a1) / 2 - 2 * A * J * (a0 * v0 - a1 * v1) +
+                   2 * A * (a0 * a0 * a0 - a1 * a1 * a1) / 3 - J2 * (v0 * v0 - v1 * v1) +
+                   J * (a0 * a0 * v0 - a1 * a1 * v1) - (a0 * a0 * a0 * a0 - a1 * a1 * a1 * a1) / 4;
+  const double k = 2 * A * J2;
+  const Quartic h = {c - k * D, 2 * A * p1, A * A - p1, -2 * A, 1};  // k·(d − D) with the hold
+  const auto f_hold = [&](double x, double& slope) {
+    slope = (4 * x * x * x + 3 * h[3] * x * x + 2 * h[2] * x + h[1]) / k;
+    return horner(h, 4, x) / k;
+  };
+  const auto polish = [&](double x, const auto& f) {
+    for (int it = 0; it < 30; ++it) {  // quadratic at a simple root; linear near a fold, where two roots merge
+      double slope = 0;
+      const double e = f(x, slope);
+      if (std::abs(e) <= 1e-15 * std::max(1.0, std::abs(D)) || !(std::abs(slope) > 0)) break;
+      const double next = std::clamp(x - e / slope, -A, a1);
+      if (next == x) break;
+      x = next;
+    }
+    double slope = 0;
+    if (std::abs(f(x, slope)) <= tol && out.size() < out.capacity()) out.push_back(x);
+  };
+  Roots roots, touches;
+  real_roots(g, 4, -A, a1, roots, &touches);
+  for (const double x : roots) polish(x, f_triangle);
+  for (const double x : touches) polish(x, f_triangle);
+  roots.clear();
+  touches.clear();
+  real_roots(h, 4, -A, a1, roots, &touches);
+  for (const double x : roots) polish(x, f_hold);
+  for (const double x : touches) polish(x, f_hold);
+}
 }  // namespace
 
 std::string_view name(ProfileStatus s) {
@@ -580,6 +701,9 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
   }
   if (crosses(a, b)) {  // the root, and what lies on either side of it (a bulge may touch the valid side)
     const Member r = member(root(a, b));
+    // A root at an end of the cell: the crossing is that end's own rounding (where d is steep, neighbouring
+    // floats' d differ by more than the 1e-13 of straddles()), nothing lies between.
+    if (!(r.vp > a.vp && r.vp < b.vp)) return;
     refine(a, r, depth + 1);
     if (members_.size() < kMembers) members_.push_back(r);
     refine(r, b, depth + 1);
@@ -600,31 +724,69 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
   refine(mid, b, depth + 1);
 }
 
-/// Family B (B′ when `ramp_first`): the turning acceleration am on a grid over [−A, A], the roots of d(am) = D
-/// between neighbours found by the Illinois method; each valid one is kept with its duration as an interval of its own.
+/// Family B (B′ when `ramp_first`): its members that reach the target, from the roots of the closed forms of
+/// one_sign_candidates() in two orientations — B's change rising first (the states as they are) or falling first
+/// (every sign flipped, am = −x); B′ as B of the reversed problem from (v1, −a1) to (v0, −a0) (am = −x),
+/// rising or falling — and the direct change (am = a1); a candidate counts when its member, swept, is valid
+/// (within the limits, |d − D| ≤ 1e-11·max(1, D)).
 void JerkSegment::add_one_sign(bool ramp_first) {
-  constexpr std::size_t kTurns = 16;
-  const std::size_t first = one_sign_.size();
-  Member prev;
-  for (std::size_t i = 0; i <= kTurns; ++i) {
-    const Member m = member_one_sign(A_ * (2.0 * static_cast<double>(i) / kTurns - 1), ramp_first);
-    // d(am) is continuous whatever the shape: a root may lie between members whose velocity leaves the allowed
-    // band (monotone mode: dips below 0) and still be a valid member itself.
-    const bool brackets = i > 0 && std::isfinite(prev.d) && std::isfinite(m.d) && straddles(prev, m);
-    if (brackets && one_sign_.size() == one_sign_.capacity()) cut_short_ |= kSlotsFull;
-    if (brackets && one_sign_.size() < one_sign_.capacity()) {
-      const Member r = member_one_sign(root(prev, m), ramp_first);
-      if (r.valid) one_sign_.push_back(r);
-    }
-    prev = m;
+  boost::container::static_vector<double, 2 * 16 + 1> am;  // two orientations' candidates, the direct change
+  for (const double s : {1.0, -1.0}) {
+    Candidates x;
+    if (ramp_first)
+      one_sign_candidates(s * v1_, -s * a1_, s * v0_, -s * a0_, s * D_, A_, J_, x);
+    else
+      one_sign_candidates(s * v0_, s * a0_, s * v1_, s * a1_, s * D_, A_, J_, x);
+    for (const double c : x)
+      if (am.size() < am.capacity()) am.push_back(ramp_first ? -s * c : s * c);
   }
-  for (std::size_t i = first; i < one_sign_.size(); ++i) {
-    add_interval(one_sign_[i].T, one_sign_[i].T);
-    if (one_sign_[i].T < t_min_) {
-      t_min_ = one_sign_[i].T;
-      best_ = i;
-      best_one_sign_ = true;
+  if (!ramp_first && am.size() < am.capacity()) am.push_back(a1_);
+  std::sort(am.begin(), am.end());
+  // Candidates within 1e-12·A of each other are one root (found in two orientations, or the two sides of a fold):
+  // the member closest to d = D stands for them.
+  for (std::size_t i = 0; i < am.size();) {
+    Member best;
+    std::size_t k = i;
+    for (; k < am.size() && am[k] - am[i] <= 1e-12 * A_; ++k) {
+      const Member r = member_one_sign(am[k], ramp_first);
+      if (r.valid && (!best.valid || std::abs(r.d - D_) < std::abs(best.d - D_))) best = r;
     }
+    i = k;
+    if (!best.valid) continue;
+    // The closed forms round differently from the sweep: two secant steps on the swept d bring the member to the
+    // sweep's own root (hold tracks start from it, and their first step compares durations to the last digits).
+    for (int it = 0; it < 2 && best.d != D_; ++it) {
+      const Member n = member_one_sign(best.vp + 1e-9 * A_, ramp_first);
+      if (n.d == best.d) break;
+      const Member r = member_one_sign(best.vp - (best.d - D_) * (n.vp - best.vp) / (n.d - best.d), ramp_first);
+      if (!r.valid || !(std::abs(r.d - D_) < std::abs(best.d - D_))) break;
+      best = r;
+    }
+    if (one_sign_.size() == one_sign_.capacity()) {
+      cut_short_ |= kSlotsFull;
+      break;
+    }
+    one_sign_.push_back(best);
+  }
+}
+
+/// Orders the one-sign members by duration, fastest first, and keeps one of each duration (1e-12 relative): a profile
+/// whose hold is at neither extreme is both a member of B and of B′, and the first kTracks members are the ones
+/// traced. Each adds its duration as an interval of its own.
+void JerkSegment::settle_one_sign() {
+  // std::sort, not stable_sort (which allocates a buffer): the order is total, so deterministic.
+  std::sort(one_sign_.begin(), one_sign_.end(), [](const Member& a, const Member& b) {
+    return a.T != b.T ? a.T < b.T : (a.ramp_first != b.ramp_first ? b.ramp_first : a.vp < b.vp);
+  });
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < one_sign_.size(); ++i)
+    if (w == 0 || one_sign_[i].T - one_sign_[w - 1].T > 1e-12 * one_sign_[i].T) one_sign_[w++] = one_sign_[i];
+  one_sign_.resize(w);
+  for (const Member& m : one_sign_) add_interval(m.T, m.T);
+  if (!one_sign_.empty() && one_sign_[0].T < t_min_) {
+    t_min_ = one_sign_[0].T;
+    best_ = 0;
+    best_one_sign_ = true;
   }
 }
 
@@ -843,6 +1005,7 @@ void JerkSegment::evaluate() {
   if (std::isfinite(J_)) {
     add_one_sign(false);
     add_one_sign(true);
+    settle_one_sign();
     tracks_pending_ = !one_sign_.empty();  // traced when first needed (traced())
   }
   if (!std::isfinite(t_min_)) {

@@ -157,8 +157,9 @@ TEST(JerkSegmentOptimality, NoFasterMemberOnADenseGrid) {
   // the second brute force matters: in some cases it finds a profile faster than every member of family A
   EXPECT_GT(bang_bang, n / 100);
   RecordProperty("bang_bang_faster", static_cast<int>(bang_bang));
-  // evaluations cut short (slots full, refinement depth) are flagged, and rare: 15 of the first 20,000 cases
-  EXPECT_LT(cut, n / 500);
+  // evaluations cut short (slots full, refinement depth) are flagged; none since a root at the end of its cell ends
+  // the refinement (15 of the first 20,000 cases before)
+  EXPECT_EQ(cut, 0u);
   RecordProperty("cut_short", static_cast<int>(cut));
 }
 
@@ -484,4 +485,186 @@ TEST(JerkSegment, TheFastestMemberCarriedToNearbyStatesIsTheirMinimalDuration) {
   RecordProperty("nan", nan);
   RecordProperty("worst_below", std::to_string(worst_below));
   std::cout << "carried " << carried << " equal " << equal << " nan " << nan << " worst below " << worst_below << "\n";
+}
+
+namespace {
+/// Family B's (B′'s when `ramp_first`) members that reach the target, found by a dense scan independent of the
+/// solver's closed forms (docs/method.md §12.1): am on 20,001 points of [−A, A], each member built here with the
+/// optimality test's integrator (eq. 12.1 and one ramp), bisection (80 halvings) wherever d − D changes sign between
+/// neighbours; a root counts when its velocity keeps within ±V (and the motion's sign in monotone mode) and it ends
+/// within 1e-9·max(1, D) of D. Returns the members' turning accelerations and durations [s].
+std::vector<std::array<double, 2>> one_sign_scan(const trajectory::KinState& from, const trajectory::KinState& to,
+                                                 double V, double A, double J, bool monotone, bool ramp_first) {
+  const double sg = to.p < from.p ? -1.0 : 1.0, D = sg * (to.p - from.p);
+  const double v0 = sg * from.v, a0 = sg * from.a, v1 = sg * to.v, a1 = sg * to.a;
+  const auto at = [&](double am) {
+    test::detail::Integrator m;
+    m.v = m.lo = m.hi = v0;
+    m.a = a0;
+    if (ramp_first) {
+      m.phase(std::abs(am - a0) / J, am >= a0 ? J : -J);
+      m.a = am;
+      m.change(v1, a1, A, J);
+    } else {
+      m.change(v1 - (am + a1) * std::abs(a1 - am) / (2 * J), am, A, J);
+      m.a = am;
+      m.phase(std::abs(a1 - am) / J, a1 >= am ? J : -J);
+    }
+    return m;
+  };
+  std::vector<std::array<double, 2>> found;
+  constexpr int kGrid = 20000;
+  double xp = -A, fp = at(-A).d - D;
+  for (int i = 1; i <= kGrid; ++i) {
+    const double x = -A + 2 * A * i / kGrid, f = at(x).d - D;
+    if ((fp < 0) != (f < 0)) {
+      double lo = xp, hi = x, flo = fp;
+      for (int k = 0; k < 80; ++k) {
+        const double mid = 0.5 * (lo + hi), fm = at(mid).d - D;
+        ((fm < 0) == (flo < 0) ? lo : hi) = mid;
+        if ((fm < 0) == (flo < 0)) flo = fm;
+      }
+      const auto m = at(lo);
+      const double tol = 1e-12 * V;
+      if (std::abs(m.d - D) <= 1e-9 * std::max(1.0, D) && m.hi <= V + tol && m.lo >= -V - tol &&
+          (!monotone || m.lo >= -tol))
+        found.push_back({lo, m.t});
+    }
+    xp = x;
+    fp = f;
+  }
+  return found;
+}
+}  // namespace
+
+// Families B and B′ are complete: on random jerk-limited pairs every one-sign member a dense scan of the turning
+// acceleration finds (one_sign_scan, 20,001 points and bisection) is a duration the solver takes (within 1e-9
+// relative), and the solver's minimal duration is at most the fastest of them. Cases where two of the scan's roots
+// lie within one cell of a 17-point grid over [−A, A] (what the solver once sampled) are counted: they are the ones
+// a grid with roots only at sign changes misses.
+TEST(JerkSegment, EveryOneSignMemberOfADenseScanIsTaken) {
+  const int n = test::cases(5000);
+  std::mt19937_64 g(29);
+  std::uniform_real_distribution<double> u(0, 1);
+  int with_members = 0, members = 0, close_pairs = 0, failures = 0;
+  std::string first;
+  for (int i = 0; i < n; ++i) {
+    const double V = 0.1 + 4.9 * u(g), A = 0.1 + 9.9 * u(g), J = 0.5 + 99.5 * u(g), D = 6 * u(g) - 3;
+    const bool monotone = u(g) < 0.5;
+    const auto state = [&](double p) { return test::random_state(g, p, V, A, J, monotone, D < 0 ? -1 : 1); };
+    const auto from = state(0), to = state(D);
+    const trajectory::JerkSegment seg(from, to, test::limits(V, A, J), monotone);
+    bool any = false;
+    for (const bool ramp_first : {false, true}) {
+      const auto found = one_sign_scan(from, to, V, A, J, monotone, ramp_first);
+      for (std::size_t k = 0; k < found.size(); ++k) {
+        any = true;
+        ++members;
+        if (k > 0 && std::floor((found[k][0] + A) / (A / 8)) == std::floor((found[k - 1][0] + A) / (A / 8)))
+          ++close_pairs;
+        const double T = found[k][1];
+        const bool ok = seg.status() == trajectory::ProfileStatus::Ok && seg.min_duration() <= T * (1 + 1e-9) &&
+                        seg.next_admitted(T * (1 - 1e-9)) <= T * (1 + 1e-9);
+        if (!ok && failures++ == 0)
+          first = fmt::format(
+              "pair {}: V {} A {} J {} monotone {} from ({}, {}, {}) to ({}, {}, {}): {} member am {} "
+              "of {} s not taken (status {}, minimum {} s)",
+              i, V, A, J, monotone, from.p, from.v, from.a, to.p, to.v, to.a, ramp_first ? "B′" : "B", found[k][0], T,
+              trajectory::name(seg.status()), seg.min_duration());
+      }
+    }
+    with_members += any;
+  }
+  EXPECT_EQ(failures, 0) << first;
+  EXPECT_GT(with_members, n / 50);
+  RecordProperty("with_members", with_members);
+  RecordProperty("members", members);
+  RecordProperty("close_pairs", close_pairs);
+  std::cout << "one-sign members " << members << " in " << with_members << " of " << n << " pairs, " << close_pairs
+            << " within one cell of a 17-point grid, " << failures << " not taken\n";
+}
+
+// Four pairs (of 200,000 random ones) with a one-sign member that sampling the turning acceleration on 17 points of
+// [−A, A] and bracketing sign changes missed: a root next to the end of the turning range (am = a1), or two roots in
+// one cell. Each member the dense scan finds is taken (within 1e-9 relative).
+TEST(JerkSegment, OneSignMembersBetweenSamplesAreTaken) {
+  struct Pair {
+    double V, A, J;
+    bool monotone;
+    trajectory::KinState from, to;
+  };
+  const Pair pairs[] = {
+      {1.67134,
+       5.88596,
+       11.8589,
+       true,
+       {0, 0.25956376680177123, 5.35187806469518},
+       {0.9448064214667995, 0.50638367073610391, -3.8159439474595733}},
+      {4.15742,
+       7.10867,
+       9.51507,
+       true,
+       {0, -1.5234364240198723, -2.2726143405416854},
+       {-0.16267308160984806, -1.7222300123277468, -1.5524894686351725}},
+      {3.91079,
+       9.92355,
+       4.25198,
+       false,
+       {0, -3.2403893145186258, 5.9999727724276886},
+       {-0.81336494031517415, 0.85857577206666513, 3.4526791847327378}},
+      {4.98137,
+       9.76665,
+       2.29303,
+       true,
+       {0, 3.7216545740766569, 0.9334846143603619},
+       {2.2949564559277222, 4.0099127704594499, 0.17024779837886975}},
+  };
+  for (const Pair& c : pairs) {
+    const trajectory::JerkSegment seg(c.from, c.to, test::limits(c.V, c.A, c.J), c.monotone);
+    ASSERT_EQ(seg.status(), trajectory::ProfileStatus::Ok);
+    std::size_t found = 0;
+    for (const bool ramp_first : {false, true})
+      for (const auto& [am, T] : one_sign_scan(c.from, c.to, c.V, c.A, c.J, c.monotone, ramp_first)) {
+        ++found;
+        EXPECT_LE(seg.next_admitted(T * (1 - 1e-9)), T * (1 + 1e-9))
+            << (ramp_first ? "B′" : "B") << " member am " << am << " of " << T << " s, V " << c.V;
+      }
+    EXPECT_GE(found, 2u);
+  }
+}
+
+// Two pairs whose root of d(vp) = D lies next to a kink, where d is steep: neighbouring floats' distances differ by
+// more than the 1e-13 that counts as d = D, so the root found sat at the end of its cell and the refinement split the
+// same cell again until its depth limit (cut_short() = kDepthLimit, 41 of 200,000 random pairs). Now complete, with
+// the same fastest profile, built within the limits.
+TEST(JerkSegment, ARootAtTheEndOfItsCellEndsTheRefinement) {
+  struct Pair {
+    double V, A, J;
+    bool monotone;
+    trajectory::KinState from, to;
+  };
+  const Pair pairs[] = {
+      {4.3851295626846634,
+       8.7691773125279529,
+       30.303018708781941,
+       false,
+       {0, 3.7696231554138762, -7.6735365658023804},
+       {1.9907424410511689, 3.4414723956096327, 7.4176932423852113}},
+      {3.409667116233241,
+       5.0416767839144265,
+       59.946758182463221,
+       true,
+       {0, -1.7553649428856901, 1.159784201865701},
+       {-0.90367165275558792, -3.0264767918014615, -1.4729386045238855}},
+  };
+  for (const Pair& c : pairs) {
+    const auto lim = test::limits(c.V, c.A, c.J);
+    const trajectory::JerkSegment seg(c.from, c.to, lim, c.monotone);
+    ASSERT_EQ(seg.status(), trajectory::ProfileStatus::Ok);
+    EXPECT_EQ(seg.cut_short(), 0u);
+    EXPECT_EQ(test::check_profile(seg.fastest(), c.to, lim, c.monotone, seg.min_duration()), "");
+    bool exact = false;
+    EXPECT_LE(seg.min_duration(),
+              test::brute_force_family_a(c.from, c.to, c.V, c.A, c.J, c.monotone, exact) * (1 + 1e-9));
+  }
 }

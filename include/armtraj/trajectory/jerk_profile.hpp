@@ -13,9 +13,11 @@
 ///     durations).
 ///     B holds the acceleration only at its first extreme, B′ only at its second (docs/method.md §12.1); a hold at
 ///     the other one, am, extends either member to the durations just above its own (traced when needed).
-/// For each vp (am) the no-cruise distance d and time t are closed forms. The solver evaluates the families on
-/// fixed grids plus the roots d = D (Illinois method), splitting a cell where bounds of d′ (no_cruise_slope) allow d
-/// to cross D inside it and dropping the grid above both kinks, where d rises (docs/method.md §19.4), which gives
+/// For each vp (am) the no-cruise distance d and time t are closed forms. The solver evaluates family A on a
+/// fixed grid plus the roots d = D (Illinois method), splitting a cell where bounds of d′ (no_cruise_slope) allow d
+/// to cross D inside it and dropping the grid above both kinks, where d rises (docs/method.md §19.4); families B
+/// and B′ from the real roots of quartics in am (their distance in closed form, one per branch: docs/method.md
+/// §12.1, "Families B and B′ in closed form"), each root checked on its swept member. Which gives
 ///  - the minimal duration (the fastest member), and
 ///  - every duration the family can take, as a union of intervals: between two valid members of A the duration is
 ///    continuous in vp, so a duration T between theirs is met by the vp solving d(vp) + vp·(T − t(vp)) = D.
@@ -164,6 +166,7 @@ class JerkSegment {
   [[nodiscard]] Member member(double vp) const;
   [[nodiscard]] Member member_one_sign(double am, bool ramp_first, double hold = 0) const;
   void add_one_sign(bool ramp_first);
+  void settle_one_sign();
   [[nodiscard]] Member hold_root(double near, double hold, bool ramp_first) const;
   void extend_one_sign(std::size_t i, std::size_t merged) const;
   void traced() const;
@@ -195,7 +198,8 @@ class JerkSegment {
   double t_min_ = 0;
   std::size_t best_ = 0;
   boost::container::static_vector<Member, kMembers> members_;  // sorted by vp
-  boost::container::static_vector<Member, 16> one_sign_;  // family B and B′ members that reach the target (isolated)
+  boost::container::static_vector<Member, 16> one_sign_;  // family B and B′ members that reach the target (isolated),
+                                                          // fastest first
   /// The first kTracks one-sign members extended by a hold at am (extend_one_sign()): members of growing hold, each
   /// with its duration; the durations between two consecutive ones are taken by the holds between (with_hold()).
   /// They are traced when first needed (traced()): by a query for a duration a track may hold, by interval(), by
