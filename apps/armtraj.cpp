@@ -298,6 +298,9 @@ int cmd_plan(const PlanArgs& a) {
   if (!a.wind_up_starts.empty())
     t.wind_up_starts =
         static_cast<int>(cli::parse_count("--wind-up-starts", a.wind_up_starts, 0, plan::kMaxWindUpStarts));
+  if (!a.jobs.empty())
+    t.threads =
+        static_cast<int>(cli::effective_jobs("--jobs", cli::parse_count("--jobs", a.jobs, 0, 1'000'000), a.quiet));
   if (!a.ros_period.empty()) t.ros_period = cli::ros_period("--ros-period", a.ros_period);
   if (!a.cell.empty()) t.cell = io::load_cell(a.cell, t.robot);
   if (!a.clearance.empty()) {

@@ -202,6 +202,9 @@ Commands define(CLI::App& app, Args& a) {
   c.plan->add_option(
       "--wind-up-starts", a.plan.wind_up_starts,
       "smooth, wind-up allowed: searches from scattered states, 0 (fastest) ... 64 (default: the task's, 4)");
+  c.plan->add_option("--jobs", a.plan.jobs,
+                     "smooth, wind-up allowed: threads for those searches (default 0: all cores; capped to the cores; "
+                     "the same plan with any number)");
   c.plan->add_option("--outputs", a.plan.outputs,
                      "comma-separated outputs to write: csv, ros, json, plots, html (default: all; plots adds csv)");
   c.plan->add_option("--seed", a.plan.seed, "seed of every optimizer (overrides the task's)");
@@ -285,6 +288,7 @@ void check_values(const Args& a, const Commands& c) {
   if (*c.plan && !a.plan.ros_period.empty()) (void)ros_period("--ros-period", a.plan.ros_period);
   if (*c.plan && !a.plan.wind_up_starts.empty())
     (void)parse_count("--wind-up-starts", a.plan.wind_up_starts, 0, plan::kMaxWindUpStarts);
+  if (*c.plan && !a.plan.jobs.empty()) (void)parse_count("--jobs", a.plan.jobs, 0, 1'000'000);
   if (*c.experiment && !*c.merge) {
     (void)parse_count("--seeds", a.experiment.seeds, 1, kMaxSeeds,
                       " (each seed runs every optimizer in every configuration)");

@@ -48,7 +48,7 @@ std::string default_out(const std::string& name);
 
 struct PlanArgs {
   std::string task, optimizer = "all", mode, method, out, seed, outputs, robot_file, wind_up, wind_up_starts,
-                    ros_period, cell, clearance;
+                    ros_period, cell, clearance, jobs;
   io::ChainEnds robot_ends;
   bool json = false, quiet = false, no_plots = false, avoid = false;
 };

@@ -117,12 +117,13 @@ class Plan:
 
 
 def plan(task: Task, optimizer: str | None = None, mode: str | None = None, method: str | None = None,
-         seed: int | None = None, wind_up: str | None = None, wind_up_starts: int | None = None) -> Plan:
+         seed: int | None = None, wind_up: str | None = None, wind_up_starts: int | None = None,
+         jobs: int | None = None) -> Plan:
     """Plans `task` (on a worker thread, the GIL released; Ctrl-C stops it at its next batch of evaluations and
     raises KeyboardInterrupt). optimizer: one registered name, "all" or None (the
     task's list); mode: "synchronized" | "per-joint"; method: "spline353" | "smooth" | "bspline" | "stop" | "topp";
     seed overrides the task's; wind_up: "forbid" | "allow" (smooth) overrides the task's; wind_up_starts (0 … 64):
-    the wind-up search's scattered starts (0 is the fastest; default the task's, 4). Raises InputError (a
-    ValueError) with the same message as `armtraj plan`; ValueError / OverflowError for an out-of-range seed or
-    wind_up_starts."""
-    return Plan(_plan(task, optimizer, mode, method, seed, wind_up, wind_up_starts))
+    the wind-up search's scattered starts (0 is the fastest; default the task's, 4); jobs: threads for those
+    searches (0 or None: one per core; the same plan with any number). Raises InputError (a ValueError) with the
+    same message as `armtraj plan`; ValueError / OverflowError for an out-of-range seed, wind_up_starts or jobs."""
+    return Plan(_plan(task, optimizer, mode, method, seed, wind_up, wind_up_starts, jobs))

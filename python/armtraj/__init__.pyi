@@ -206,4 +206,5 @@ def plan(
     seed: int | None = None,
     wind_up: str | None = None,
     wind_up_starts: int | None = None,
+    jobs: int | None = None,
 ) -> Plan: ...

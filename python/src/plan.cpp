@@ -78,7 +78,7 @@ py::array_t<double> evaluate(const plan::MethodResult& r, const Array& ts, int o
 plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimizer,
                      const std::optional<std::string>& mode, const std::optional<std::string>& method,
                      const std::optional<Int>& seed, const std::optional<std::string>& wind_up,
-                     const std::optional<Int>& wind_up_starts) {
+                     const std::optional<Int>& wind_up_starts, const std::optional<Int>& jobs) {
   if (optimizer && *optimizer != "all") task.optimizers = {*optimizer};
   if (mode) task.mode = util::parse_name<plan::Mode>(*mode, "mode");
   if (method) task.method = *method;
@@ -86,6 +86,7 @@ plan::PlanOutput run(plan::Task task, const std::optional<std::string>& optimize
   if (wind_up) task.allow_wind_up = wind_up_allowed(*wind_up);
   if (wind_up_starts)
     task.wind_up_starts = static_cast<int>(int_arg(*wind_up_starts, "wind_up_starts", 0, plan::kMaxWindUpStarts));
+  if (jobs) task.threads = static_cast<int>(int_arg(*jobs, "jobs", 0, 1'000'000));
   return interruptible([&] { return plan::run_plan(std::move(task)); });
 }
 
@@ -265,7 +266,7 @@ void bind_plan(py::module_& m) {
 
   m.def("_plan", &run, py::arg("task"), py::arg("optimizer") = py::none(), py::arg("mode") = py::none(),
         py::arg("method") = py::none(), py::arg("seed") = py::none(), py::arg("wind_up") = py::none(),
-        py::arg("wind_up_starts") = py::none());
+        py::arg("wind_up_starts") = py::none(), py::arg("jobs") = py::none());
   m.def(
       "_plan_times_ms",
       [](const plan::Task& task, int repeats) {

@@ -43,6 +43,13 @@ def test_wind_up_start_and_end_are_keywords_of_task_and_plan():
         t.wind_up_starts = 65
     with pytest.raises((ValueError, OverflowError), match="wind_up_starts"):
         armtraj.plan(t, wind_up_starts=-1)
+    # the searches' threads: one or one per core, the same plan to the last digit
+    one, every = armtraj.plan(t, wind_up_starts=4, jobs=1), armtraj.plan(t, wind_up_starts=4, jobs=0)
+    assert one.total_time == every.total_time == allow.total_time
+    assert np.array_equal(one.evaluate(np.linspace(0, one.total_time, 97), 0),
+                          every.evaluate(np.linspace(0, every.total_time, 97), 0))
+    with pytest.raises((ValueError, OverflowError), match="jobs"):
+        armtraj.plan(t, jobs=-1)
     start = np.zeros((6, 2))
     start[0] = [0.5, 0.0]  # joint 1 moving at 0.5 rad/s at the first waypoint
     moving = armtraj.plan(paper_smooth(start=start))

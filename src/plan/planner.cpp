@@ -105,6 +105,7 @@ scheme::Input scheme_input(const Task& task, const std::vector<std::size_t>& joi
   in.max_duration = task.max_duration;
   in.allow_wind_up = task.allow_wind_up;
   in.wind_up_starts = task.wind_up_starts;
+  in.threads = task.threads;
   for (std::size_t j = 0; j < task.joints(); ++j)
     if (joints.empty() || std::find(joints.begin(), joints.end(), j) != joints.end()) {
       if (!task.start_state.empty()) in.start.push_back(task.start_state[j]);

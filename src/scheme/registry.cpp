@@ -19,7 +19,12 @@ Entries& builtin_schemes() {
        .own_solver = true,
        .synchronized_only = true,
        .jerk_limited = true,
-       .make = [](Input in) { return std::make_unique<Smooth>(std::move(in)); },
+       .make =
+           [](Input in) {
+             SmoothOptions o;
+             o.threads = in.threads;
+             return std::make_unique<Smooth>(std::move(in), o);
+           },
        .moving_ends = true,
        .no_wind_up = true,
        .programs = true,

@@ -345,6 +345,8 @@ TEST(CliBadInput, SmoothWindUpAndMovingEnds) {
               replace(paper_task_text(), "method: spline353", "method: smooth\nwind_up: allow\nwind_up_starts: 65"));
   expect_input_error("plan --task " + bad.string(), "wind_up_starts");
   expect_input_error("plan --method smooth --wind-up allow --wind-up-starts -1", "--wind-up-starts");
+  expect_input_error("plan --method smooth --wind-up allow --jobs -1", "--jobs");
+  expect_input_error("plan --method smooth --wind-up allow --jobs many", "--jobs");
   const std::string moving = "start:\n  velocity: [0.1, 0, 0, 0, 0, 0]\n";
   bad = write("start_count.yaml",
               replace(paper_task_text(), "method: spline353", "method: smooth\nstart:\n  velocity: [0.1, 0]"));
@@ -374,6 +376,29 @@ TEST(Cli, SmoothPlansFromAMovingStartAndWithWindUpAllowed) {
   EXPECT_EQ(line.rfind("0,", 0), 0u) << line;
   EXPECT_NE(line.find(",0.2,"), std::string::npos) << "joint 1 starts at 0.2 rad/s: " << line;
 }
+// plan --jobs: the wind-up searches on one thread or on every core give the same bytes (the trajectory and the ROS
+// file; the summary but its wall times).
+TEST(Cli, PlanJobsChangeNoByteOfTheWindUpPlan) {
+  const auto p = write("jobs.yaml", replace(paper_task_text(), "method: spline353", "method: smooth\nwind_up: allow"));
+  const auto a = scratch() / "jobs_1", b = scratch() / "jobs_0";
+  const CliRun r1 =
+      run("plan --quiet --json --jobs 1 --task " + p.string() + " --outputs json,csv,ros --out " + a.string());
+  const CliRun r2 =
+      run("plan --quiet --json --jobs 0 --task " + p.string() + " --outputs json,csv,ros --out " + b.string());
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  EXPECT_EQ(slurp(a / "trajectory_smooth.csv"), slurp(b / "trajectory_smooth.csv"));
+  EXPECT_EQ(slurp(a / "ros_joint_trajectory_smooth.yaml"), slurp(b / "ros_joint_trajectory_smooth.yaml"));
+  auto j1 = nlohmann::json::parse(r1.out), j2 = nlohmann::json::parse(r2.out);
+  for (auto* j : {&j1, &j2}) {
+    for (auto& r : (*j)["results"]) r.erase("runtime_ms");
+    (*j)["baseline"].erase("runtime_ms");
+    for (auto& c : (*j)["certificates"]) c.erase("runtime_ms");
+  }
+  EXPECT_EQ(j1.dump(), j2.dump());
+  EXPECT_LT(j1["results"].back()["total_time"].get<double>(), 3.2305);  // the wind-up plan, not the default one
+}
+
 TEST(CliBadInput, UnknownOptimizerInFileAndFlag) {
   const auto p = write("optimizer.yaml", replace(paper_task_text(), "[gkso, pso, ipso]", "[gkso, sa]"));
   expect_input_error("plan --task " + p.string(), "unknown optimizer 'sa'");

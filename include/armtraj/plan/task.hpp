@@ -113,6 +113,9 @@ struct Task {
   /// wind-up (task key wind_up_starts, 0 … 64). 0 is the fastest; each start adds about as much time again and makes
   /// a better local optimum likelier (docs/method.md §12.4).
   int wind_up_starts = kDefaultWindUpStarts;
+  /// Smooth method with wind-up allowed: threads for those searches (0: one per core; CLI plan --jobs, Python
+  /// plan(jobs=); no task key: it changes how fast a plan comes, not the plan — the same bytes with any number).
+  int threads = 0;
   /// Per joint (velocity [rad/s], acceleration [rad/s²]) at the first / last waypoint (task keys start, end);
   /// empty = at rest. Only the smooth method plans from or to a moving state.
   std::vector<std::array<double, 2>> start_state, end_state;

@@ -69,6 +69,9 @@ struct Input {
   /// Smooth with wind-up allowed: searches from scattered states (seeded) besides the one from the best motion without
   /// wind-up (plan::scheme_input copies the task's; 4 as plan::kDefaultWindUpStarts).
   int wind_up_starts = 4;
+  /// Smooth with wind-up allowed: threads for those searches (0: one per core; 1: the calling thread alone). Only the
+  /// time depends on it: each search depends on its start alone (SmoothOptions::threads).
+  int threads = 0;
   /// Per waypoint (empty: none): a fly-by zone, pass within this Euclidean joint-space distance of the waypoint [rad]
   /// instead of through it (0: exactly; the ends are always passed exactly). Schemes that do not use zones pass
   /// exactly, which keeps them.
