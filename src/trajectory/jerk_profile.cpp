@@ -245,68 +245,8 @@ void position_range(const Profile& p, std::size_t first, std::size_t last, doubl
 /// A polynomial c[0] + c[1]·x + … + c[4]·x⁴ (coefficients of the powers 0 … 4).
 using Quartic = std::array<double, 5>;
 
-double horner(const Quartic& c, int n, double x) {
-  double y = c[static_cast<std::size_t>(n)];
-  for (int k = n - 1; k >= 0; --k) y = y * x + c[static_cast<std::size_t>(k)];
-  return y;
-}
-
-/// Up to 4 real numbers, sorted.
-using Roots = boost::container::static_vector<double, 4>;
-
-/// The root of a polynomial of degree n that is monotone on [lo, hi] with values of opposite signs at the ends:
-/// the Illinois method (illinois(), at most 100 steps) until the bracket is `width` wide or the value exactly 0.
-double monotone_root(const Quartic& c, int n, double lo, double hi, double width) {
-  struct X {
-    double vp;
-  };
-  const auto b = illinois(
-      X{lo}, X{hi}, [](double x) { return X{x}; }, [&](const X& x) { return horner(c, n, x.vp); }, 0.0, 100, width);
-  return std::abs(b.flo) <= std::abs(b.fhi) ? b.lo.vp : b.hi.vp;
-}
-
-/// The real roots in [lo, hi] of the polynomial c of degree n ≤ 4 to `width`, and (`touches`) its critical points
-/// there, where it may touch zero without changing sign. A quadratic's are its closed form (the stable one,
-/// q = −(b + sign(b)·√(b² − 4ac))/2, roots q/a and c/q); above that the critical points are the roots of the
-/// derivative (recursively), and between two consecutive ones (or an end) the polynomial is monotone, so it has a
-/// root there exactly when its values at the two differ in sign, found by monotone_root(). Complete up to rounding:
-/// no root is missed however close to another it lies.
-void real_roots(const Quartic& c, int n, double lo, double hi, double width, Roots& roots, Roots* touches = nullptr) {
-  const auto keep = [&](double x) {
-    if (x >= lo && x <= hi && roots.size() < roots.capacity()) roots.push_back(x);
-  };
-  if (n == 2 && c[2] != 0) {
-    const double disc = c[1] * c[1] - 4 * c[2] * c[0];
-    if (touches) touches->push_back(std::clamp(-c[1] / (2 * c[2]), lo, hi));
-    if (disc < 0) return;
-    const double q = -0.5 * (c[1] + std::copysign(std::sqrt(disc), c[1]));
-    const double r1 = q / c[2], r2 = q != 0 ? c[0] / q : r1;
-    keep(std::min(r1, r2));
-    if (r2 != r1) keep(std::max(r1, r2));
-    return;
-  }
-  if (n <= 2) {
-    if (n >= 1 && c[1] != 0) keep(-c[0] / c[1]);
-    return;
-  }
-  Quartic d{};
-  for (int k = 1; k <= n; ++k) d[static_cast<std::size_t>(k - 1)] = k * c[static_cast<std::size_t>(k)];
-  Roots crit;
-  real_roots(d, n - 1, lo, hi, width, crit);
-  double a = lo, fa = horner(c, n, lo);
-  if (fa == 0) keep(lo);
-  for (std::size_t i = 0; i <= crit.size(); ++i) {
-    const double b = i < crit.size() ? crit[i] : hi, fb = horner(c, n, b);
-    if (!(b > a)) continue;
-    if (fb == 0)
-      keep(b);
-    else if (fa != 0 && (fa < 0) != (fb < 0))
-      keep(monotone_root(c, n, a, b, width));
-    a = b;
-    fa = fb;
-  }
-  if (touches)
-    for (const double x : crit) touches->push_back(x);
+double horner(const Quartic& c, double x) {
+  return (((c[4] * x + c[3]) * x + c[2]) * x + c[1]) * x + c[0];
 }
 
 /// Candidates for the turning acceleration x of family B's members that reach the target (docs/method.md
@@ -330,9 +270,9 @@ void real_roots(const Quartic& c, int n, double lo, double hi, double width, Roo
 using Candidates = boost::container::static_vector<double, 16>;
 void one_sign_candidates(double v0, double a0, double v1, double a1, double D, double A, double J, Candidates& out) {
   constexpr double kCandidate = 1e-9;  // relative to max(1, |D|): a polished root far looser than the member's 1e-11
-  // A quartic's roots to 1e-10·A (Newton polishes them on d), and a critical point polished only where d comes within
-  // 1e-6·max(1, |D|) of D: a touch of D there is a double root of the quartic, near the critical point.
-  const double width = 1e-10 * A, kTouch = 1e-6 * std::max(1.0, std::abs(D));
+  // A critical point is polished only where d comes within 1e-6·max(1, |D|) of D: a touch of D there is a double
+  // root of the quartic, at the critical point.
+  const double kTouch = 1e-6 * std::max(1.0, std::abs(D));
   const double J2 = J * J, tol = kCandidate * std::max(1.0, std::abs(D));
   const double p1 = a1 * a1 - 2 * J * v1, p0 = (a0 * a0 * a0 - a1 * a1 * a1) / 3 - J * (a0 * v0 - a1 * v1);
   const double q0 = J * (v0 + v1) - (a0 * a0 + a1 * a1) / 2, r0 = J * (v1 - v0) + (a0 * a0 - a1 * a1) / 2;
@@ -352,7 +292,7 @@ void one_sign_candidates(double v0, double a0, double v1, double a1, double D, d
   const Quartic h = {c - k * D, 2 * A * p1, A * A - p1, -2 * A, 1};  // k·(d − D) with the hold
   const auto f_hold = [&](double x, double& slope) {
     slope = (4 * x * x * x + 3 * h[3] * x * x + 2 * h[2] * x + h[1]) / k;
-    return horner(h, 4, x) / k;
+    return horner(h, x) / k;
   };
   const auto polish = [&](double x, const auto& f, bool touch) {
     double slope = 0;
@@ -366,15 +306,14 @@ void one_sign_candidates(double v0, double a0, double v1, double a1, double D, d
     }
     if (std::abs(f(x, slope)) <= tol && out.size() < out.capacity()) out.push_back(x);
   };
-  Roots roots, touches;
-  real_roots(g, 4, -A, a1, width, roots, &touches);
-  for (const double x : roots) polish(x, f_triangle, false);
-  for (const double x : touches) polish(x, f_triangle, true);
-  roots.clear();
-  touches.clear();
-  real_roots(h, 4, -A, a1, width, roots, &touches);
-  for (const double x : roots) polish(x, f_hold, false);
-  for (const double x : touches) polish(x, f_hold, true);
+  double roots[4], touches[3];
+  int nt = 0;
+  int nr = real_roots(g, 4, -A, a1, roots, touches, &nt);
+  for (int i = 0; i < nr; ++i) polish(roots[i], f_triangle, false);
+  for (int i = 0; i < nt; ++i) polish(touches[i], f_triangle, true);
+  nr = real_roots(h, 4, -A, a1, roots, touches, &nt);
+  for (int i = 0; i < nr; ++i) polish(roots[i], f_hold, false);
+  for (int i = 0; i < nt; ++i) polish(touches[i], f_hold, true);
 }
 }  // namespace
 
@@ -708,7 +647,7 @@ void JerkSegment::refine(const Member& a, const Member& b, int depth) {
     cut_short_ |= kSlotsFull;
     return;
   }
-  if (depth > 8) {  // a cell of 2^-9 grid spacing: narrower features are not resolved
+  if (depth > 12) {  // a cell of 2^-13 grid spacing: narrower features are not resolved
     cut_short_ |= kDepthLimit;
     return;
   }

@@ -69,12 +69,12 @@ double bracketed_root(const P& p, double lo, double hi, double flo) {
   return x;
 }
 
-/// Roots in (0, T) of p given the sorted critical points cps (roots of p') in (0, T).
-int roots_between(const P& p, double T, const double* cps, int ncp, double* out) {
+/// Roots in (lo, hi) of p given the sorted critical points cps (roots of p') in (lo, hi).
+int roots_between(const P& p, double lo, double hi, const double* cps, int ncp, double* out) {
   int n = 0;
-  double a = 0, fa = p.f(0);
+  double a = lo, fa = p.f(lo);
   for (int i = 0; i <= ncp; ++i) {
-    const double b = i < ncp ? cps[i] : T;
+    const double b = i < ncp ? cps[i] : hi;
     const double fb = p.f(b);
     if (fb == 0 && i < ncp) {
       out[n++] = b;
@@ -87,14 +87,15 @@ int roots_between(const P& p, double T, const double* cps, int ncp, double* out)
   return n;
 }
 
-/// Roots of c0 + c1 τ + c2 τ² in (0, T), sorted (numerically stable quadratic formula).
-int quad_roots(double c0, double c1, double c2, double T, double* out) {
+/// Roots of c0 + c1 τ + c2 τ² in (lo, hi), sorted (numerically stable quadratic formula).
+int quad_roots(double c0, double c1, double c2, double lo, double hi, double* out) {
   int n = 0;
   auto push = [&](double x) {
-    if (x > 0 && x < T) out[n++] = x;
+    if (x > lo && x < hi) out[n++] = x;
   };
-  const double scale = std::abs(c0) + std::abs(c1) * T + std::abs(c2) * T * T;
-  if (std::abs(c2) * T * T <= 1e-14 * scale) {
+  const double X = std::max(std::abs(lo), std::abs(hi));
+  const double scale = std::abs(c0) + std::abs(c1) * X + std::abs(c2) * X * X;
+  if (std::abs(c2) * X * X <= 1e-14 * scale) {
     if (c1 != 0) push(-c0 / c1);
     return n;
   }
@@ -137,7 +138,7 @@ int cubic_roots(const P& p, double T, double* out) {
   int n = 0;
   if (scale == 0) return 0;
   if (std::abs(a3) <= 1e-12 * scale) {
-    n = quad_roots(a0, a1, a2, 1.0, u);
+    n = quad_roots(a0, a1, a2, 0.0, 1.0, u);
   } else {
     const double b = a2 / a3, c = a1 / a3, d = a0 / a3;
     const double pp = c - b * b / 3, qq = 2 * b * b * b / 27 - b * c / 3 + d;
@@ -237,13 +238,48 @@ Hull hull_check(const double* b, double lo, double hi, int depth) {
 
 }  // namespace
 
+int real_roots(const std::array<double, 5>& c, int n, double lo, double hi, double* roots, double* critical,
+               int* ncritical) {
+  if (ncritical) *ncritical = 0;
+  if (n < 1 || !(hi > lo)) return 0;
+  P d[5];  // the polynomial and its derivatives
+  d[0].n = n;
+  for (int i = 0; i <= n; ++i) d[0].k[i] = c[static_cast<std::size_t>(i)];
+  for (int m = 1; m < n; ++m) {
+    d[m].n = n - m;
+    for (int i = 0; i <= d[m].n; ++i) d[m].k[i] = (i + 1) * d[m - 1].k[i + 1];
+  }
+  double r[2][4];
+  int nr = 0, cur = 0;
+  if (n == 1) {
+    if (d[0].k[1] != 0) {
+      const double x = -d[0].k[0] / d[0].k[1];
+      if (x > lo && x < hi) r[0][nr++] = x;
+    }
+  } else {
+    nr = quad_roots(d[n - 2].k[0], d[n - 2].k[1], d[n - 2].k[2], lo, hi, r[0]);
+    if (n == 2 && critical && ncritical && d[1].k[1] != 0) {  // the quadratic's vertex
+      const double x = -d[1].k[0] / d[1].k[1];
+      if (x > lo && x < hi) critical[(*ncritical)++] = x;
+    }
+    for (int m = n - 3; m >= 0; --m) {
+      if (m == 0 && critical && ncritical)
+        for (int i = 0; i < nr; ++i) critical[(*ncritical)++] = r[cur][i];
+      nr = roots_between(d[m], lo, hi, r[cur], nr, r[1 - cur]);
+      cur = 1 - cur;
+    }
+  }
+  for (int i = 0; i < nr; ++i) roots[i] = r[cur][i];
+  return nr;
+}
+
 int critical_times(const Segment& s, double* out) {
   Chain ch;
   make_polys(s, ch);
   const double T = s.duration;
-  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
-  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
-  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
+  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], 0.0, T, ch.jr);
+  ch.nar = roots_between(ch.acc, 0.0, T, ch.jr, ch.njr, ch.ar);
+  ch.nvr = roots_between(ch.vel, 0.0, T, ch.ar, ch.nar, ch.vr);
   int n = 0;
   for (int i = 0; i < ch.njr; ++i) out[n++] = ch.jr[i];
   for (int i = 0; i < ch.nar; ++i) out[n++] = ch.ar[i];
@@ -262,13 +298,13 @@ Extrema extrema(const Segment& s) {
     const double ts = -24 * s.c[4] / (120 * s.c[5]);
     if (ts > 0 && ts < T) e.j_abs = std::max(e.j_abs, std::abs(s.jerk(ts)));
   }
-  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
+  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], 0.0, T, ch.jr);
   e.a_abs = std::max(std::abs(s.acceleration(0)), std::abs(s.acceleration(T)));
   for (int i = 0; i < ch.njr; ++i) e.a_abs = std::max(e.a_abs, std::abs(s.acceleration(ch.jr[i])));
-  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
+  ch.nar = roots_between(ch.acc, 0.0, T, ch.jr, ch.njr, ch.ar);
   e.v_abs = std::max(std::abs(s.velocity(0)), std::abs(s.velocity(T)));
   for (int i = 0; i < ch.nar; ++i) e.v_abs = std::max(e.v_abs, std::abs(s.velocity(ch.ar[i])));
-  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
+  ch.nvr = roots_between(ch.vel, 0.0, T, ch.ar, ch.nar, ch.vr);
   e.q_min = std::min(s.position(0), s.position(T));
   e.q_max = std::max(s.position(0), s.position(T));
   for (int i = 0; i < ch.nvr; ++i) {
@@ -289,7 +325,7 @@ Peaks peaks(const Segment& s, double lower, double upper) {
   }
   Chain ch;
   make_polys(s, ch);
-  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
+  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], 0.0, T, ch.jr);
   p.a_abs = std::max(std::abs(s.acceleration(0)), std::abs(s.acceleration(T)));
   p.v_abs = std::max(std::abs(s.velocity(0)), std::abs(s.velocity(T)));
   for (int i = 0; i < ch.njr; ++i) {
@@ -310,8 +346,8 @@ Peaks peaks(const Segment& s, double lower, double upper) {
     p.in_range = h == Hull::Inside;
     return p;
   }
-  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
-  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
+  ch.nar = roots_between(ch.acc, 0.0, T, ch.jr, ch.njr, ch.ar);
+  ch.nvr = roots_between(ch.vel, 0.0, T, ch.ar, ch.nar, ch.vr);
   for (int i = 0; i < ch.nvr; ++i) {
     const double q = s.position(ch.vr[i]);
     if (q < lower || q > upper) {
@@ -339,7 +375,7 @@ bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
   Chain ch;
   make_polys(s, ch);
   if (std::abs(s.acceleration(0)) > amax || std::abs(s.acceleration(T)) > amax) return false;
-  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], T, ch.jr);
+  ch.njr = quad_roots(ch.jer.k[0], ch.jer.k[1], ch.jer.k[2], 0.0, T, ch.jr);
   for (int i = 0; i < ch.njr; ++i)
     if (std::abs(s.acceleration(ch.jr[i])) > amax) return false;
   if (std::abs(s.velocity(0)) > vmax || std::abs(s.velocity(T)) > vmax) return false;
@@ -370,8 +406,8 @@ bool within_limits(const Segment& s, const JointLimits& lim, double tol) {
   if (hp == Hull::Inside) return true;
   // The quartic's roots are bracketed by the acceleration roots (velocity is monotone between
   // them), so this rare fallback uses the complete bracketed chain, not the closed form.
-  ch.nar = roots_between(ch.acc, T, ch.jr, ch.njr, ch.ar);
-  ch.nvr = roots_between(ch.vel, T, ch.ar, ch.nar, ch.vr);
+  ch.nar = roots_between(ch.acc, 0.0, T, ch.jr, ch.njr, ch.ar);
+  ch.nvr = roots_between(ch.vel, 0.0, T, ch.ar, ch.nar, ch.vr);
   for (int i = 0; i < ch.nvr; ++i) {
     const double q = s.position(ch.vr[i]);
     if (q < qlo || q > qhi) return false;

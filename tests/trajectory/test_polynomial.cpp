@@ -1,4 +1,11 @@
 // Segments meet their boundary conditions; exact extrema agree with dense sampling.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "armtraj/trajectory/polynomial.hpp"
@@ -112,4 +119,69 @@ TEST(Polynomial, LimitsValidateRejectsNaNAndNonPositive) {
   l.lower = -1;
   l.max_jerk = 0;
   EXPECT_THROW(l.validate(), std::invalid_argument);
+}
+
+// real_roots() on random polynomials of degree 1–4 built from their roots (a·Π(x − r_i), some pairs 1e-4 of the
+// interval apart, some roots outside it): every root inside is found, no other, sorted, each within 10³ ulps of its
+// condition — ε·Σ|c_j|·|r|^j / |p′(r)|, how far rounding the coefficients alone moves it (a pair's roots are
+// ~1/spacing worse conditioned) — or 1e-12 of the interval; the critical points are the derivative's roots (its
+// value there against its scale).
+TEST(Polynomial, RealRootsFindEveryRootOfRandomQuartics) {
+  std::mt19937_64 g(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  int checked = 0, close = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const int n = 1 + static_cast<int>(u(g) * 4);
+    const double lo = -1 - 4 * u(g), hi = lo + 0.5 + 6 * u(g), a = (u(g) < 0.5 ? -1 : 1) * std::pow(10.0, 4 * u(g) - 2);
+    std::vector<std::array<double, 1>> r;
+    bool paired = false;
+    for (int k = 0; k < n; ++k) {
+      paired = k > 0 && !paired && u(g) < 0.2;  // pairs, not triples
+      if (paired) {
+        r.push_back({r.back()[0] + 1e-4 * (hi - lo)});
+        ++close;
+      } else {
+        r.push_back({lo - 1 + (hi - lo + 2) * u(g)});
+      }
+    }
+    std::array<double, 5> c{};
+    c[0] = a;
+    for (int deg = 0; deg < n; ++deg) {  // multiply by (x − root)
+      const double x = r[static_cast<std::size_t>(deg)][0];
+      for (int k = deg + 1; k >= 1; --k)
+        c[static_cast<std::size_t>(k)] = c[static_cast<std::size_t>(k - 1)] - x * c[static_cast<std::size_t>(k)];
+      c[0] = -x * c[0];
+    }
+    double got[4], crit[3];
+    int nc = 0;
+    const int m = real_roots(c, n, lo, hi, got, crit, &nc);
+    std::vector<std::array<double, 2>> want;  // root, tolerance
+    for (const auto& x : r) {
+      if (!(x[0] > lo + 1e-9 * (hi - lo) && x[0] < hi - 1e-9 * (hi - lo))) continue;
+      double size = 0, slope = 0;
+      for (int j = n; j >= 0; --j) size += std::abs(c[static_cast<std::size_t>(j)]) * std::pow(std::abs(x[0]), j);
+      for (int j = n; j >= 1; --j) slope = slope * x[0] + j * c[static_cast<std::size_t>(j)];
+      const double condition = size / std::abs(slope);
+      want.push_back({x[0], std::max(1e-12 * (hi - lo), 1e3 * std::numeric_limits<double>::epsilon() * condition)});
+    }
+    std::sort(want.begin(), want.end());
+    ASSERT_EQ(m, static_cast<int>(want.size())) << "case " << i << " degree " << n;
+    for (int k = 0; k < m; ++k) {
+      EXPECT_NEAR(got[k], want[static_cast<std::size_t>(k)][0], want[static_cast<std::size_t>(k)][1]) << "case " << i;
+      if (k > 0) EXPECT_LE(got[k - 1], got[k]);
+    }
+    double scale = 0;
+    for (int k = 1; k <= n; ++k)
+      scale += k * std::abs(c[static_cast<std::size_t>(k)]) * std::pow(std::max(std::abs(lo), std::abs(hi)), k - 1);
+    for (int k = 0; k < nc; ++k) {
+      double d = 0;
+      for (int j = n; j >= 1; --j) d = d * crit[k] + j * c[static_cast<std::size_t>(j)];
+      EXPECT_LE(std::abs(d), 1e-9 * scale) << "case " << i;
+      EXPECT_GT(crit[k], lo);
+      EXPECT_LT(crit[k], hi);
+    }
+    checked += m;
+  }
+  EXPECT_GT(checked, 20000);
+  EXPECT_GT(close, 1000);
 }

@@ -135,7 +135,7 @@ class JerkSegment {
 
   /// Why the evaluation was cut short (bits; 0: complete): the member or interval slots were full, so members
   /// were dropped (the result may be slower than the family's fastest or refuse a duration it has), or a cell's
-  /// refinement reached its depth (features narrower than 2^-9 of a grid cell are not resolved).
+  /// refinement reached its depth (features narrower than 2^-13 of a grid cell are not resolved).
   static constexpr unsigned kSlotsFull = 1, kDepthLimit = 2;
   [[nodiscard]] unsigned cut_short() const { return cut_short_; }
 
