@@ -242,6 +242,7 @@ void position_range(const Profile& p, std::size_t first, std::size_t last, doubl
     hi = std::max(hi, q);
   }
 }
+
 /// A polynomial c[0] + c[1]·x + … + c[4]·x⁴ (coefficients of the powers 0 … 4).
 using Quartic = std::array<double, 5>;
 
@@ -306,14 +307,26 @@ void one_sign_candidates(double v0, double a0, double v1, double a1, double D, d
     }
     if (std::abs(f(x, slope)) <= tol && out.size() < out.capacity()) out.push_back(x);
   };
-  double roots[4], touches[3];
-  int nt = 0;
-  int nr = real_roots(g, 4, -A, a1, roots, touches, &nt);
-  for (int i = 0; i < nr; ++i) polish(roots[i], f_triangle, false);
-  for (int i = 0; i < nt; ++i) polish(touches[i], f_triangle, true);
-  nr = real_roots(h, 4, -A, a1, roots, touches, &nt);
-  for (int i = 0; i < nr; ++i) polish(roots[i], f_hold, false);
-  for (int i = 0; i < nt; ++i) polish(touches[i], f_hold, true);
+  // Each quartic where its branch holds: the triangle where R ≤ A² (|x| ≤ s), the hold where R ≥ A²
+  // (|x| ≥ s), s = √(A² − r0), widened by 1e-9·A (the two agree at R = A²); the roots to 1e-10 relative, for
+  // the candidates are polished on d itself.
+  constexpr double kRoot = 1e-10;
+  const double s = std::sqrt(std::max(0.0, A * A - r0)), margin = 1e-9 * A;
+  const auto search = [&](const Quartic& p, double lo, double hi, const auto& f) {
+    if (!(hi > lo)) return;
+    double roots[4], touches[3];
+    int nt = 0;
+    const int nr = real_roots(p, 4, lo, hi, roots, touches, &nt, kRoot);
+    for (int i = 0; i < nr; ++i) polish(roots[i], f, false);
+    for (int i = 0; i < nt; ++i) polish(touches[i], f, true);
+  };
+  if (A * A - r0 < 0) {  // R > A² throughout: the hold
+    search(h, -A, a1, f_hold);
+    return;
+  }
+  search(g, std::max(-A, -s - margin), std::min(a1, s + margin), f_triangle);
+  search(h, -A, std::min(a1, -s + margin), f_hold);
+  search(h, std::max(-A, s - margin), a1, f_hold);
 }
 }  // namespace
 

@@ -48,8 +48,8 @@ struct P {
 };
 
 /// Root of the monotone p on [lo, hi] with p(lo)·p(hi) < 0: Newton steps kept inside the bracket,
-/// bisection when a step leaves it.
-double bracketed_root(const P& p, double lo, double hi, double flo) {
+/// bisection when a step leaves it, until a step or the bracket is below `rel`·(1 + |x|).
+double bracketed_root(const P& p, double lo, double hi, double flo, double rel = 1e-13) {
   double x = 0.5 * (lo + hi);
   for (int it = 0; it < 80; ++it) {
     const double fx = p.f(x);
@@ -63,14 +63,14 @@ double bracketed_root(const P& p, double lo, double hi, double flo) {
     if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
     // A root of a derivative locates an extremum: an error δ in t changes the peak by O(δ²), so
     // δ ≤ 1e-13·(1 + |t|) is far below rounding of the peak value itself.
-    if (std::abs(xn - x) <= 1e-13 * (1 + std::abs(x)) || hi - lo <= 1e-13 * (1 + std::abs(x))) return xn;
+    if (std::abs(xn - x) <= rel * (1 + std::abs(x)) || hi - lo <= rel * (1 + std::abs(x))) return xn;
     x = xn;
   }
   return x;
 }
 
-/// Roots in (lo, hi) of p given the sorted critical points cps (roots of p') in (lo, hi).
-int roots_between(const P& p, double lo, double hi, const double* cps, int ncp, double* out) {
+/// Roots in (lo, hi) of p given the sorted critical points cps (roots of p') in (lo, hi), to `rel` (bracketed_root).
+int roots_between(const P& p, double lo, double hi, const double* cps, int ncp, double* out, double rel = 1e-13) {
   int n = 0;
   double a = lo, fa = p.f(lo);
   for (int i = 0; i <= ncp; ++i) {
@@ -79,7 +79,7 @@ int roots_between(const P& p, double lo, double hi, const double* cps, int ncp, 
     if (fb == 0 && i < ncp) {
       out[n++] = b;
     } else if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) {
-      out[n++] = bracketed_root(p, a, b, fa);
+      out[n++] = bracketed_root(p, a, b, fa, rel);
     }
     a = b;
     fa = fb;
@@ -239,9 +239,9 @@ Hull hull_check(const double* b, double lo, double hi, int depth) {
 }  // namespace
 
 int real_roots(const std::array<double, 5>& c, int n, double lo, double hi, double* roots, double* critical,
-               int* ncritical) {
+               int* ncritical, double rel) {
   if (ncritical) *ncritical = 0;
-  if (n < 1 || !(hi > lo)) return 0;
+  if (n < 1 || n > 4 || !(hi > lo)) return 0;
   P d[5];  // the polynomial and its derivatives
   d[0].n = n;
   for (int i = 0; i <= n; ++i) d[0].k[i] = c[static_cast<std::size_t>(i)];
@@ -265,7 +265,7 @@ int real_roots(const std::array<double, 5>& c, int n, double lo, double hi, doub
     for (int m = n - 3; m >= 0; --m) {
       if (m == 0 && critical && ncritical)
         for (int i = 0; i < nr; ++i) critical[(*ncritical)++] = r[cur][i];
-      nr = roots_between(d[m], lo, hi, r[cur], nr, r[1 - cur]);
+      nr = roots_between(d[m], lo, hi, r[cur], nr, r[1 - cur], rel);
       cur = 1 - cur;
     }
   }

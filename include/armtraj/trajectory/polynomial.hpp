@@ -77,11 +77,11 @@ int critical_times(const Segment& s, double* out);
 
 /// The real roots in (lo, hi) of c[0] + c[1]·x + … + c[n]·x^n, n ≤ 4, sorted, by the root chain of extrema(): the
 /// derivatives' roots, from the quadratic's closed form up, cut (lo, hi) into pieces on which the polynomial is
-/// monotone, and each piece whose ends differ in sign holds one root (safeguarded Newton, to 1e-13·(1 + |x − lo|)).
-/// None is missed however close to another it lies. `critical` (if given; room for n − 1) receives the roots of the
-/// derivative in (lo, hi), where the polynomial may touch zero without changing sign, and `ncritical` their count.
-/// Returns the number of roots (at most n).
+/// monotone, and each piece whose ends differ in sign holds one root (safeguarded Newton, until a step is below
+/// `rel`·(1 + |x|)). None is missed however close to another it lies. `critical` (if given; room for n − 1) receives
+/// the roots of the derivative in (lo, hi), where the polynomial may touch zero without changing sign, and
+/// `ncritical` their count. Returns the number of roots (at most n).
 int real_roots(const std::array<double, 5>& c, int n, double lo, double hi, double* roots, double* critical = nullptr,
-               int* ncritical = nullptr);
+               int* ncritical = nullptr, double rel = 1e-13);
 
 }  // namespace armtraj::trajectory
