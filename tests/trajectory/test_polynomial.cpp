@@ -168,7 +168,9 @@ TEST(Polynomial, RealRootsFindEveryRootOfRandomQuartics) {
     ASSERT_EQ(m, static_cast<int>(want.size())) << "case " << i << " degree " << n;
     for (int k = 0; k < m; ++k) {
       EXPECT_NEAR(got[k], want[static_cast<std::size_t>(k)][0], want[static_cast<std::size_t>(k)][1]) << "case " << i;
-      if (k > 0) EXPECT_LE(got[k - 1], got[k]);
+      if (k > 0) {
+        EXPECT_LE(got[k - 1], got[k]);
+      }
     }
     double scale = 0;
     for (int k = 1; k <= n; ++k)
