@@ -270,9 +270,10 @@ double horner(const Quartic& c, double x) {
 /// change to (v1, a1) (x = a1).
 using Candidates = boost::container::static_vector<double, 16>;
 void one_sign_candidates(double v0, double a0, double v1, double a1, double D, double A, double J, Candidates& out) {
-  constexpr double kCandidate = 1e-9;  // relative to max(1, |D|): a polished root far looser than the member's 1e-11
-  // A critical point is polished only where d comes within 1e-6·max(1, |D|) of D: a touch of D there is a double
-  // root of the quartic, at the critical point.
+  // [rad], relative to max(1, |D|): a polished root far looser than the member's 1e-11
+  constexpr double kCandidate = 1e-9;
+  // A critical point is polished only where d comes within 1e-6·max(1, |D|) [rad] of D: a touch of D there is a
+  // double root of the quartic, at the critical point.
   const double kTouch = 1e-6 * std::max(1.0, std::abs(D));
   const double J2 = J * J, tol = kCandidate * std::max(1.0, std::abs(D));
   const double p1 = a1 * a1 - 2 * J * v1, p0 = (a0 * a0 * a0 - a1 * a1 * a1) / 3 - J * (a0 * v0 - a1 * v1);
@@ -308,8 +309,8 @@ void one_sign_candidates(double v0, double a0, double v1, double a1, double D, d
     if (std::abs(f(x, slope)) <= tol && out.size() < out.capacity()) out.push_back(x);
   };
   // Each quartic where its branch holds: the triangle where R ≤ A² (|x| ≤ s), the hold where R ≥ A²
-  // (|x| ≥ s), s = √(A² − r0), widened by 1e-9·A (the two agree at R = A²); the roots to 1e-10 relative, for
-  // the candidates are polished on d itself.
+  // (|x| ≥ s), s = √(A² − r0) [rad/s²], widened by 1e-9·A (the two agree at R = A²); the roots to 1e-10
+  // relative, for the candidates are polished on d itself.
   constexpr double kRoot = 1e-10;
   const double s = std::sqrt(std::max(0.0, A * A - r0)), margin = 1e-9 * A;
   const auto search = [&](const Quartic& p, double lo, double hi, const auto& f) {

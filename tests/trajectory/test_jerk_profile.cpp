@@ -535,6 +535,13 @@ std::vector<std::array<double, 2>> one_sign_scan(const trajectory::KinState& fro
   }
   return found;
 }
+
+/// One state pair of the regression tests below: limits V [rad/s], A [rad/s²], J [rad/s³], mode, end states.
+struct StatePair {
+  double V, A, J;
+  bool monotone;
+  trajectory::KinState from, to;
+};
 }  // namespace
 
 // Families B and B′ are complete: on random jerk-limited pairs every one-sign member a dense scan of the turning
@@ -588,12 +595,7 @@ TEST(JerkSegment, EveryOneSignMemberOfADenseScanIsTaken) {
 // [−A, A] and bracketing sign changes missed: a root next to the end of the turning range (am = a1), or two roots in
 // one cell. Each member the dense scan finds is taken (within 1e-9 relative).
 TEST(JerkSegment, OneSignMembersBetweenSamplesAreTaken) {
-  struct Pair {
-    double V, A, J;
-    bool monotone;
-    trajectory::KinState from, to;
-  };
-  const Pair pairs[] = {
+  const StatePair pairs[] = {
       {1.67134,
        5.88596,
        11.8589,
@@ -619,7 +621,7 @@ TEST(JerkSegment, OneSignMembersBetweenSamplesAreTaken) {
        {0, 3.7216545740766569, 0.9334846143603619},
        {2.2949564559277222, 4.0099127704594499, 0.17024779837886975}},
   };
-  for (const Pair& c : pairs) {
+  for (const StatePair& c : pairs) {
     const trajectory::JerkSegment seg(c.from, c.to, test::limits(c.V, c.A, c.J), c.monotone);
     ASSERT_EQ(seg.status(), trajectory::ProfileStatus::Ok);
     std::size_t found = 0;
@@ -638,12 +640,7 @@ TEST(JerkSegment, OneSignMembersBetweenSamplesAreTaken) {
 // same cell again until its depth limit (cut_short() = kDepthLimit, 41 of 200,000 random pairs). Now complete, with
 // the same fastest profile, built within the limits.
 TEST(JerkSegment, ARootAtTheEndOfItsCellEndsTheRefinement) {
-  struct Pair {
-    double V, A, J;
-    bool monotone;
-    trajectory::KinState from, to;
-  };
-  const Pair pairs[] = {
+  const StatePair pairs[] = {
       {4.3851295626846634,
        8.7691773125279529,
        30.303018708781941,
@@ -657,7 +654,7 @@ TEST(JerkSegment, ARootAtTheEndOfItsCellEndsTheRefinement) {
        {0, -1.7553649428856901, 1.159784201865701},
        {-0.90367165275558792, -3.0264767918014615, -1.4729386045238855}},
   };
-  for (const Pair& c : pairs) {
+  for (const StatePair& c : pairs) {
     const auto lim = test::limits(c.V, c.A, c.J);
     const trajectory::JerkSegment seg(c.from, c.to, lim, c.monotone);
     ASSERT_EQ(seg.status(), trajectory::ProfileStatus::Ok);
